@@ -1,0 +1,87 @@
+"""Native work on a worker thread, driven by a modal operator (bpy only on the main thread).
+
+A NativeJob runs `work(progress)` on a thread; `progress(f)` stores f and returns False once
+cancel() was called, which makes the native side raise Cancelled. The operator polls the job
+from a timer, shows progress, and applies the result on the main thread.
+"""
+import threading
+
+
+class NativeJob:
+    def __init__(self, work):
+        self._work = work
+        self.fraction = 0.0
+        self.result = None
+        self.error = None
+        self._cancel = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def start(self):
+        self._thread.start()
+        return self
+
+    def _progress(self, fraction):
+        self.fraction = float(fraction)
+        return not self._cancel.is_set()
+
+    def _run(self):
+        try:
+            self.result = self._work(self._progress)
+        except BaseException as exc:  # reported on the main thread, never raised into Blender
+            self.error = exc
+
+    def cancel(self):
+        self._cancel.set()
+
+    @property
+    def done(self):
+        return not self._thread.is_alive()
+
+
+class ModalJobMixin:
+    """Mixin for operators: start_job(context, work) in invoke(); finish_job(context, result)."""
+
+    _job = None
+    _timer = None
+
+    def start_job(self, context, work, label):
+        self._label = label
+        self._job = NativeJob(work).start()
+        wm = context.window_manager
+        self._timer = wm.event_timer_add(0.1, window=context.window)
+        wm.progress_begin(0.0, 1.0)
+        wm.modal_handler_add(self)
+        return {"RUNNING_MODAL"}
+
+    def _end(self, context):
+        wm = context.window_manager
+        wm.event_timer_remove(self._timer)
+        wm.progress_end()
+        if context.area:
+            context.area.header_text_set(None)
+        context.workspace.status_text_set(None)
+
+    def modal(self, context, event):
+        job = self._job
+        if event.type == "ESC":
+            job.cancel()
+        if event.type != "TIMER":
+            return {"RUNNING_MODAL"}
+        context.window_manager.progress_update(job.fraction)
+        context.workspace.status_text_set("%s: %d%% (Esc to cancel)" % (self._label, 100 * job.fraction))
+        if not job.done:
+            return {"RUNNING_MODAL"}
+        self._end(context)
+        from ..errors import Cancelled
+
+        if isinstance(job.error, Cancelled):
+            self.report({"WARNING"}, "%s cancelled; nothing was changed" % self._label)
+            return {"CANCELLED"}
+        if job.error is not None:
+            self.report({"ERROR"}, str(job.error))
+            return {"CANCELLED"}
+        try:
+            return self.finish_job(context, job.result)
+        except Exception as exc:  # never let an exception escape into Blender
+            self.report({"ERROR"}, "%s failed: %s" % (self._label, exc))
+            return {"CANCELLED"}

@@ -1,0 +1,50 @@
+"""Terminal progress for long native work: a bar on stderr, Ctrl-C cancels (bpy-free)."""
+import signal
+import sys
+import time
+
+
+class TerminalProgress:
+    """Callable passed as ``progress=``; returns False after Ctrl-C so the native side stops.
+
+    Use as a context manager: it installs a SIGINT handler for its lifetime.
+    """
+
+    def __init__(self, label, stream=None, enabled=None):
+        self.label = label
+        self.stream = stream or sys.stderr
+        self.enabled = self.stream.isatty() if enabled is None else enabled
+        self.cancelled = False
+        self._last = 0.0
+        self._start = time.monotonic()
+        self._previous_handler = None
+
+    def __enter__(self):
+        try:
+            self._previous_handler = signal.signal(signal.SIGINT, self._on_sigint)
+        except ValueError:  # not the main thread
+            self._previous_handler = None
+        return self
+
+    def __exit__(self, *exc):
+        if self._previous_handler is not None:
+            signal.signal(signal.SIGINT, self._previous_handler)
+        if self.enabled:
+            self.stream.write("\n")
+            self.stream.flush()
+        return False
+
+    def _on_sigint(self, signum, frame):
+        self.cancelled = True
+
+    def __call__(self, fraction):
+        now = time.monotonic()
+        if self.enabled and (now - self._last > 0.1 or fraction >= 1.0):
+            self._last = now
+            width = 30
+            filled = int(width * fraction)
+            self.stream.write("\r%s [%s%s] %3d%% %.1fs" % (
+                self.label, "#" * filled, "." * (width - filled), int(100 * fraction),
+                now - self._start))
+            self.stream.flush()
+        return not self.cancelled

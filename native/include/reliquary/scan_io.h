@@ -1,0 +1,61 @@
+// Reading and writing scans: Leica .pts/.ptx, .xyz/.txt/.csv and .ply; writing .ply and .pts.
+//
+// Text formats are memory-mapped and parsed in parallel chunks split at line ends (fast_float
+// for numbers). Survey coordinates are kept exact by storing float32 positions relative to a
+// double offset, chosen automatically when coordinates are large, and added back on export.
+#pragma once
+#include <optional>
+#include <string>
+
+#include "reliquary/point_cloud.h"
+
+namespace rq {
+
+struct ReadOptions {
+  // Global offset to subtract; when unset it is chosen automatically (see auto_offset_above).
+  std::optional<Eigen::Vector3d> offset;
+  // Coordinates whose magnitude exceeds this (metres) get an automatic offset: float32 keeps
+  // about 0.1 mm at 1 km, so beyond that precision would be lost.
+  double auto_offset_above = 1000.0;
+  ProgressCallback progress;
+};
+
+struct ReadReport {
+  std::string format;           // "pts", "ptx", "xyz", "ply-ascii", "ply-binary-le", ...
+  size_t dropped_nonfinite = 0;  // rows with NaN/inf coordinates, dropped and counted
+  size_t no_return = 0;          // .ptx cells "0 0 0" (no laser return), skipped
+  size_t scans = 0;              // scans (count-line blocks in .pts, headers in .ptx)
+};
+
+struct ReadResult {
+  PointCloud cloud;
+  ReadReport report;
+};
+
+// Reads any supported file; the format comes from the extension (.pts .ptx .xyz .txt .csv .ply).
+// Errors name the file, the line (or byte offset) and the problem: std::invalid_argument for bad
+// content, std::runtime_error for an unreadable file, Cancelled when progress returns false.
+ReadResult read_point_cloud(const std::string& path, const ReadOptions& options = {});
+
+// Same, from bytes in memory; `name` is used in messages and for the format (by extension).
+ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std::string& name,
+                                        const ReadOptions& options = {});
+
+struct WriteOptions {
+  // Write positions as double (world = local + offset). Default: double when the offset is
+  // non-zero, so survey coordinates round-trip; float otherwise.
+  std::optional<bool> double_precision;
+  ProgressCallback progress;
+};
+
+// Binary little-endian PLY with every attribute the cloud has, and faces when present.
+void write_ply(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {});
+
+// Leica .pts: a count line, then "x y z intensity r g b" (columns the cloud has).
+void write_pts(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {});
+
+// Writes by extension (.ply or .pts).
+void write_point_cloud(const std::string& path, const PointCloud& cloud,
+                       const WriteOptions& options = {});
+
+}  // namespace rq

@@ -1,0 +1,149 @@
+// Bindings for reliquary/scan_io.h: readers and writers over numpy arrays.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "common.h"
+#include "reliquary/scan_io.h"
+
+namespace rq::py_bind {
+
+namespace {
+
+py::dict cloud_to_dict(PointCloud&& c, const ReadReport* report) {
+  py::dict d;
+  d["positions"] = to_numpy(std::move(c.positions));
+  d["offset"] = py::array_t<double>(3, c.offset.data());
+  d["colors"] = c.has_colors() ? py::object(to_numpy(std::move(c.colors))) : py::none();
+  d["intensity"] = c.has_intensity() ? py::object(to_numpy(std::move(c.intensity))) : py::none();
+  d["normals"] = c.has_normals() ? py::object(to_numpy(std::move(c.normals))) : py::none();
+  d["station"] = c.has_stations() ? py::object(to_numpy(std::move(c.station))) : py::none();
+  py::list stations;
+  for (const Station& s : c.stations) {
+    py::dict sd;
+    sd["position"] = s.has_position ? py::object(py::array_t<double>(3, s.position.data())) : py::none();
+    Eigen::Matrix<double, 4, 4, Eigen::RowMajor> t = s.transform;
+    sd["transform"] = py::array_t<double>({4, 4}, t.data());
+    stations.append(sd);
+  }
+  d["stations"] = stations;
+  py::dict labels;
+  for (auto& [name, values] : c.labels) labels[py::str(name)] = to_numpy(std::move(values));
+  d["labels"] = labels;
+  d["faces"] = c.faces.rows() ? py::object(to_numpy(std::move(c.faces))) : py::none();
+  if (report) {
+    py::dict r;
+    r["format"] = report->format;
+    r["dropped_nonfinite"] = report->dropped_nonfinite;
+    r["no_return"] = report->no_return;
+    r["scans"] = report->scans;
+    d["report"] = r;
+  }
+  return d;
+}
+
+template <class Dst, class T>
+void copy_rows(Dst& dst, py::handle h, const char* name, py::ssize_t rows, py::ssize_t cols) {
+  if (h.is_none()) return;
+  auto a = as_matrix<T>(h, name, rows, cols);
+  if (cols == 1) {
+    dst.resize(a.shape(0), 1);
+  } else {
+    dst.resize(a.shape(0), cols);
+  }
+  std::memcpy(dst.data(), a.data(), sizeof(T) * a.size());
+}
+
+PointCloud cloud_from_arrays(py::handle positions, py::handle offset, py::handle colors,
+                             py::handle intensity, py::handle normals, py::handle station,
+                             py::handle stations, py::handle labels, py::handle faces) {
+  PointCloud c;
+  copy_rows<RowMatX3f, float>(c.positions, positions, "positions", -1, 3);
+  const py::ssize_t n = c.positions.rows();
+  if (!c.positions.allFinite()) throw py::value_error("positions: contains NaN or inf");
+  if (!offset.is_none()) {
+    auto o = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offset);
+    if (!o || o.size() != 3) throw py::value_error("offset: expected 3 numbers");
+    c.offset = Eigen::Vector3d(o.at(0), o.at(1), o.at(2));
+  }
+  copy_rows<RowMatX3u8, uint8_t>(c.colors, colors, "colors", n, 3);
+  copy_rows<VecXf, float>(c.intensity, intensity, "intensity", n, 1);
+  copy_rows<RowMatX3f, float>(c.normals, normals, "normals", n, 3);
+  copy_rows<VecXi, int32_t>(c.station, station, "station", n, 1);
+  if (!stations.is_none()) {
+    for (py::handle s : stations) {
+      Station st;
+      py::object pos = py::reinterpret_borrow<py::object>(s);
+      if (py::isinstance<py::dict>(s)) pos = s.cast<py::dict>().contains("position") ? py::object(s["position"]) : py::none();
+      if (!pos.is_none()) {
+        auto p = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(pos);
+        if (!p || p.size() != 3) throw py::value_error("stations: each position must be 3 numbers");
+        st.position = Eigen::Vector3d(p.at(0), p.at(1), p.at(2));
+        st.has_position = true;
+      }
+      c.stations.push_back(st);
+    }
+  }
+  if (c.has_stations() && c.stations.empty() && n > 0) c.stations.resize(c.station.maxCoeff() + 1);
+  if (!labels.is_none())
+    for (auto [k, v] : labels.cast<py::dict>()) {
+      const std::string name = py::str(k);
+      copy_rows<VecXi, int32_t>(c.labels[name], v, name.c_str(), n, 1);
+    }
+  copy_rows<RowMatX3i, int32_t>(c.faces, faces, "faces", -1, 3);
+  try {
+    validate(c);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+  return c;
+}
+
+}  // namespace
+
+void bind_scan_io(py::module_& m) {
+  m.def(
+      "read_point_cloud",
+      [](const std::string& path, py::object offset, double auto_offset_above, py::object progress) {
+        ReadOptions o;
+        if (!offset.is_none()) {
+          auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offset);
+          if (!a || a.size() != 3) throw py::value_error("offset: expected 3 numbers");
+          o.offset = Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
+        }
+        o.auto_offset_above = auto_offset_above;
+        ReadResult r = run_released(progress, [&](ProgressCallback cb) {
+          o.progress = cb;
+          return read_point_cloud(path, o);
+        });
+        return cloud_to_dict(std::move(r.cloud), &r.report);
+      },
+      py::arg("path"), py::arg("offset") = py::none(), py::arg("auto_offset_above") = 1000.0,
+      py::arg("progress") = py::none(),
+      "Reads .pts/.ptx/.xyz/.txt/.csv/.ply into a dict of numpy arrays (positions float32 local "
+      "to 'offset', colors uint8, intensity, normals, station, stations, labels, faces, report).");
+
+  m.def(
+      "write_point_cloud",
+      [](const std::string& path, py::object positions, py::object offset, py::object colors,
+         py::object intensity, py::object normals, py::object station, py::object stations,
+         py::object labels, py::object faces, py::object double_precision, py::object progress) {
+        PointCloud c = cloud_from_arrays(positions, offset, colors, intensity, normals, station,
+                                         stations, labels, faces);
+        WriteOptions o;
+        if (!double_precision.is_none()) o.double_precision = double_precision.cast<bool>();
+        run_released(progress, [&](ProgressCallback cb) {
+          o.progress = cb;
+          write_point_cloud(path, c, o);
+          return 0;
+        });
+      },
+      py::arg("path"), py::arg("positions"), py::arg("offset") = py::none(),
+      py::arg("colors") = py::none(), py::arg("intensity") = py::none(),
+      py::arg("normals") = py::none(), py::arg("station") = py::none(),
+      py::arg("stations") = py::none(), py::arg("labels") = py::none(),
+      py::arg("faces") = py::none(), py::arg("double_precision") = py::none(),
+      py::arg("progress") = py::none(),
+      "Writes a binary little-endian .ply or a Leica .pts (by extension).");
+}
+
+}  // namespace rq::py_bind

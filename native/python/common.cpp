@@ -1,0 +1,34 @@
+#include "common.h"
+
+namespace rq::py_bind {
+
+std::string describe(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
+  if (a.ndim() == 1) s += ",";
+  return s + ") " + std::string(py::str(a.dtype()));
+}
+
+ProgressCallback PythonProgress::callback() {
+  if (callable_.is_none()) return {};
+  return [this](float value) {
+    py::gil_scoped_acquire acquire;
+    try {
+      py::object r = callable_(value);
+      return r.is_none() || r.cast<bool>();
+    } catch (py::error_already_set& e) {
+      error_.emplace(std::move(e));
+      return false;
+    }
+  };
+}
+
+void PythonProgress::rethrow_if_failed() {
+  if (error_) {
+    py::error_already_set e = std::move(*error_);
+    error_.reset();
+    throw e;
+  }
+}
+
+}  // namespace rq::py_bind

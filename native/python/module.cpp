@@ -1,0 +1,27 @@
+// The reliquary._native module: one bind_<area>() per file, no logic here.
+#include <pybind11/pybind11.h>
+
+#include "reliquary/types.h"
+
+namespace py = pybind11;
+
+namespace rq::py_bind {
+void bind_scan_io(py::module_& m);
+}
+
+PYBIND11_MODULE(_native, m) {
+  m.doc() = "Reliquary native library (C++): scan I/O and geometry algorithms.";
+  // rq::Cancelled becomes the package's pure-Python reliquary.errors.Cancelled.
+  static std::string errors_module;
+  const std::string package = py::str(m.attr("__name__")).cast<std::string>();
+  errors_module = package.substr(0, package.rfind('.')) + ".errors";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const rq::Cancelled& e) {
+      py::object cls = py::module_::import(errors_module.c_str()).attr("Cancelled");
+      PyErr_SetString(cls.ptr(), e.what());
+    }
+  });
+  rq::py_bind::bind_scan_io(m);
+}

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian packages Reliquary needs (when missing), then configures and builds.
+# Idempotent: a second run only rebuilds what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(build-essential cmake pkg-config clang git
+          libeigen3-dev libembree-dev libtbb-dev pybind11-dev libfast-float-dev libnanoflann-dev
+          libgtest-dev python3-dev python3-numpy python3-pytest
+          blender xvfb xauth)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+build_dir=${RELIQUARY_BUILD_DIR:-build}
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 > "$build_dir.cmake.log" 2>&1 \
+  || { cat "$build_dir.cmake.log"; exit 1; }
+cmake --build "$build_dir" -j"$(nproc)"
+echo "setup: built $build_dir; the Python module is in addon/reliquary/"

@@ -1,0 +1,41 @@
+"""`python3 -m reliquary info|convert`: output, JSON, exit codes, one-line errors."""
+import json
+
+
+def test_info_json(cli, source_dir):
+    r = cli("info", source_dir + "/assets/sample/room.pts", "--json")
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["points"] == 35600
+    assert s["offset"] == [512300.0, 5401200.0, 100.0]
+    assert set(s["attributes"]) == {"colors", "intensity", "station"}
+    assert 512299 < s["bbox_min"][0] < s["bbox_max"][0] < 512305
+
+
+def test_convert_then_info(cli, source_dir, tmp_path):
+    out = tmp_path / "room.ply"
+    r = cli("convert", source_dir + "/assets/sample/room.pts", out)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(cli("info", out, "--json").stdout)
+    assert s["points"] == 35600 and s["format"] == "ply-binary-le"
+
+
+def test_bad_input_exit_2_one_line(cli, tmp_path):
+    bad = tmp_path / "bad.ply"
+    bad.write_text("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n")
+    r = cli("info", bad)
+    assert r.returncode == 2
+    assert r.stderr.strip().count("\n") == 0
+    assert "bad.ply: header declares 2 vertex items, but the file ends after 1" in r.stderr
+
+
+def test_bad_arguments_exit_2(cli):
+    r = cli("info")
+    assert r.returncode == 2 and "error" in r.stderr
+    r = cli("frobnicate")
+    assert r.returncode == 2
+
+
+def test_unknown_output_format(cli, source_dir, tmp_path):
+    r = cli("convert", source_dir + "/assets/sample/room.pts", tmp_path / "x.obj")
+    assert r.returncode == 2 and "cannot write '.obj' files" in r.stderr
