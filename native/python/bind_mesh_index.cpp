@@ -1,0 +1,75 @@
+// Bindings for reliquary/mesh_index.h: closest points and ray casts over numpy arrays.
+#include <pybind11/eigen.h>
+
+#include "common.h"
+#include "reliquary/mesh_index.h"
+
+namespace rq::py_bind {
+
+namespace {
+Eigen::Map<const RowMatX3f> map3f(const py::array_t<float, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0)), 3};
+}
+}  // namespace
+
+void bind_mesh_index(py::module_& m) {
+  py::class_<MeshIndex>(m, "MeshIndex",
+                        "Spatial index over a triangle mesh (Embree): closest points and ray casts.")
+      .def(py::init([](py::object vertices, py::object faces) {
+             auto V = as_matrix<float>(vertices, "vertices", -1, 3);
+             auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
+             Eigen::Map<const RowMatX3i> Fm(F.data(), Eigen::Index(F.shape(0)), 3);
+             py::gil_scoped_release release;
+             return std::make_unique<MeshIndex>(map3f(V), Fm);
+           }),
+           py::arg("vertices"), py::arg("faces"))
+      .def_property_readonly("num_vertices", &MeshIndex::num_vertices)
+      .def_property_readonly("num_triangles", &MeshIndex::num_triangles)
+      .def(
+          "closest_points",
+          [](const MeshIndex& self, py::object queries, float max_distance, py::object progress) {
+            auto Q = as_matrix<float>(queries, "queries", -1, 3);
+            ClosestPoints r = run_released(progress, [&](ProgressCallback cb) {
+              ClosestPointOptions o;
+              o.max_distance = max_distance;
+              o.progress = cb;
+              return self.closest_points(map3f(Q), o);
+            });
+            py::dict d;
+            d["points"] = to_numpy(std::move(r.points));
+            d["distances"] = to_numpy(std::move(r.distances));
+            d["triangles"] = to_numpy(std::move(r.triangles));
+            d["barycentrics"] = to_numpy(std::move(r.barycentrics));
+            return d;
+          },
+          py::arg("queries"), py::arg("max_distance") = std::numeric_limits<float>::infinity(),
+          py::arg("progress") = py::none(),
+          "Closest surface point per query: dict(points, distances (inf when none within "
+          "max_distance), triangles (-1 when none), barycentrics).")
+      .def(
+          "ray_cast",
+          [](const MeshIndex& self, py::object origins, py::object directions, float t_max,
+             float t_min, py::object progress) {
+            auto O = as_matrix<float>(origins, "origins", -1, 3);
+            auto D = as_matrix<float>(directions, "directions", O.shape(0), 3);
+            RayHits r = run_released(progress, [&](ProgressCallback cb) {
+              RayCastOptions o;
+              o.t_min = t_min;
+              o.t_max = t_max;
+              o.progress = cb;
+              return self.ray_cast(map3f(O), map3f(D), o);
+            });
+            py::dict d;
+            d["distances"] = to_numpy(std::move(r.distances));
+            d["triangles"] = to_numpy(std::move(r.triangles));
+            d["barycentrics"] = to_numpy(std::move(r.barycentrics));
+            return d;
+          },
+          py::arg("origins"), py::arg("directions"),
+          py::arg("t_max") = std::numeric_limits<float>::infinity(), py::arg("t_min") = 0.f,
+          py::arg("progress") = py::none(),
+          "First hit per ray: dict(distances (inf for a miss; in units of |direction|), "
+          "triangles (-1 for a miss), barycentrics).");
+}
+
+}  // namespace rq::py_bind
