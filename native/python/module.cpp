@@ -8,6 +8,8 @@ namespace py = pybind11;
 namespace rq::py_bind {
 void bind_scan_io(py::module_& m);
 void bind_mesh_index(py::module_& m);
+void bind_tls_simulator(py::module_& m);
+void bind_evaluate(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -26,4 +28,6 @@ PYBIND11_MODULE(_native, m) {
   });
   rq::py_bind::bind_scan_io(m);
   rq::py_bind::bind_mesh_index(m);
+  rq::py_bind::bind_tls_simulator(m);
+  rq::py_bind::bind_evaluate(m);
 }

@@ -1,0 +1,118 @@
+"""`simulate`: a TLS simulation of a charnel chapel with ground truth (bpy-free).
+
+Writes OUT_DIR/scan.ply, scan.pts, truth.ply, scene.json and stations/ (see docs/simulator.md).
+"""
+import json
+import os
+
+from .. import native
+from ..progress import TerminalProgress
+
+SCENE_FORMAT = "reliquary-chapel-1"
+
+
+def register(subparsers):
+    p = subparsers.add_parser(
+        "simulate", help="simulate a laser scan of a charnel chapel, with ground truth")
+    p.add_argument("out_dir")
+    p.add_argument("--points", type=int, default=1000000,
+                   help="wanted returns over all stations (sets the angular step; default 1e6)")
+    p.add_argument("--stations", type=int, default=None,
+                   help="number of stations (default 17, or those listed in --scene)")
+    p.add_argument("--seed", type=int, default=None, help="scene and noise seed (default 1)")
+    p.add_argument("--scene", default=None,
+                   help="JSON overriding the scene: {'parameters': {...}, 'scanner': {...}, "
+                        "'stations': [[x, y, z], ...], 'seed': S} or just the parameters; "
+                        "an OUT_DIR/scene.json from an earlier run works")
+    p.add_argument("--angular-step", type=float, default=0.0,
+                   help="angular step in degrees (overrides --points)")
+    p.add_argument("--no-station-files", action="store_true",
+                   help="skip stations/*.ptx and *.pts (saves time and disk for big scans)")
+    p.add_argument("--no-pts", action="store_true", help="skip scan.pts")
+    p.set_defaults(func=run)
+
+
+def load_scene_file(path):
+    with open(path) as f:
+        try:
+            doc = json.load(f)
+        except json.JSONDecodeError as exc:
+            raise ValueError("%s: not valid JSON (line %d: %s)" % (path, exc.lineno, exc.msg))
+    if not isinstance(doc, dict):
+        raise ValueError("%s: expected a JSON object" % path)
+    known = {"parameters", "scanner", "stations", "seed"}
+    if "parameters" in doc or doc.get("format") == SCENE_FORMAT:
+        parameters = doc.get("parameters", {})
+        scanner = doc.get("scanner", {})
+        stations = doc.get("stations")
+        seed = doc.get("seed")
+    else:  # a bare parameter dict
+        parameters = {k: v for k, v in doc.items() if k not in known}
+        scanner, stations, seed = doc.get("scanner", {}), doc.get("stations"), doc.get("seed")
+    if stations is not None:
+        stations = [s["position"] if isinstance(s, dict) else s for s in stations]
+    return parameters, scanner, stations, seed
+
+
+def run(args):
+    parameters, scanner, stations, seed = {}, {}, None, None
+    if args.scene:
+        parameters, scanner, stations, seed = load_scene_file(args.scene)
+    if args.seed is not None:
+        seed = args.seed
+    seed = 1 if seed is None else int(seed)
+    if args.points <= 0:
+        raise ValueError("--points must be positive, got %d" % args.points)
+    m = native.load()
+    if args.stations is not None:
+        if args.stations < 1:
+            raise ValueError("--stations must be at least 1, got %d" % args.stations)
+        stations = m.chapel_stations(parameters, args.stations, seed)
+    os.makedirs(args.out_dir, exist_ok=True)
+    # Scanner parameters actually used (defaults filled in), recorded in scene.json.
+    scanner_used = dict(min_range=0.4, max_range=120.0, range_noise=0.002, range_noise_per_m=0.0004,
+                        elevation_min_deg=-45.0, elevation_max_deg=90.0)
+    scanner_used.update(scanner)
+    with TerminalProgress("simulating") as progress:
+        summary = m.simulate_chapel(
+            args.out_dir, parameters=parameters, points=args.points, stations=stations, seed=seed,
+            angular_step_deg=args.angular_step, scanner=scanner_used,
+            scan_pts=not args.no_pts, station_files=not args.no_station_files, progress=progress)
+    stations_out = []
+    for i, s in enumerate(summary["stations"]):
+        entry = {"index": i, "position": s["position"], "yaw": s["yaw"],
+                 "pose": s["pose"].tolist(), "columns": s["columns"], "rows": s["rows"],
+                 "points": s["points"]}
+        if not args.no_station_files:
+            entry["files"] = {"ptx": "stations/station_%02d.ptx" % i,
+                              "pts": "stations/station_%02d.pts" % i}
+        stations_out.append(entry)
+    files = {"scan_ply": "scan.ply", "truth_ply": "truth.ply"}
+    if not args.no_pts:
+        files["scan_pts"] = "scan.pts"
+    doc = {
+        "format": SCENE_FORMAT,
+        "seed": seed,
+        "requested_points": args.points,
+        "points": summary["points"],
+        "angular_step_deg": summary["angular_step_deg"],
+        "units": "metres; x west to east, y south to north, z up, floor at z = 0",
+        "parts": summary["parts"],
+        "materials": list(m.chapel_material_names()),
+        "truth_labels": "per vertex: 'part' and 'material' (parts and materials never share vertices)",
+        "intensity": "scan.ply/.pts: Leica units -2048..2047; .ptx: [0, 1]",
+        "stations": stations_out,
+        "scanner": scanner_used,
+        "parameters": summary["parameters"],
+        "triangles": summary["triangles"],
+        "vertices": summary["vertices"],
+        "seconds": summary["seconds"],
+        "files": files,
+    }
+    with open(os.path.join(args.out_dir, "scene.json"), "w") as f:
+        json.dump(doc, f, indent=1)
+    print("wrote %s: %d points from %d stations (step %.4f deg), truth %d triangles; "
+          "scan %.1f s, write %.1f s" % (
+              args.out_dir, summary["points"], len(stations_out), summary["angular_step_deg"],
+              summary["triangles"], summary["seconds"]["scan"], summary["seconds"]["write"]))
+    return 0

@@ -1,0 +1,132 @@
+// Bindings for reliquary/evaluate.h: reconstruction metrics and mesh topology.
+#include <pybind11/stl.h>
+
+#include "common.h"
+#include "reliquary/evaluate.h"
+
+namespace rq::py_bind {
+
+namespace {
+Eigen::Map<const RowMatX3f> mapf(const py::array_t<float, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0)), 3};
+}
+Eigen::Map<const RowMatX3i> mapi(const py::array_t<int32_t, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0)), 3};
+}
+py::dict topology_dict(const MeshTopology& t) {
+  py::dict d;
+  d["vertices"] = t.vertices;
+  d["triangles"] = t.triangles;
+  d["degenerate_triangles"] = t.degenerate_triangles;
+  d["edges"] = t.edges;
+  d["boundary_edges"] = t.boundary_edges;
+  d["nonmanifold_edges"] = t.nonmanifold_edges;
+  d["components"] = t.components;
+  d["area"] = t.area;
+  return d;
+}
+}  // namespace
+
+void bind_evaluate(py::module_& m) {
+  m.def(
+      "mesh_topology",
+      [](py::object V, py::object F) {
+        auto v = as_matrix<float>(V, "vertices", -1, 3);
+        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
+        return topology_dict(mesh_topology(mapf(v), mapi(f)));
+      },
+      py::arg("vertices"), py::arg("faces"),
+      "dict(vertices, triangles, degenerate_triangles, edges, boundary_edges, nonmanifold_edges, components, area).");
+
+  m.def(
+      "sample_surface",
+      [](py::object V, py::object F, int64_t count, uint64_t seed) {
+        auto v = as_matrix<float>(V, "vertices", -1, 3);
+        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
+        SurfaceSamples s;
+        {
+          py::gil_scoped_release release;
+          s = sample_surface(mapf(v), mapi(f), count, seed);
+        }
+        py::dict d;
+        d["points"] = to_numpy(std::move(s.points));
+        d["triangles"] = to_numpy(std::move(s.triangles));
+        return d;
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("count"), py::arg("seed") = 1,
+      "Area-uniform seeded samples: dict(points, triangles).");
+
+  m.def(
+      "evaluate",
+      [](py::object Vr, py::object Fr, py::object Vt, py::object Ft, double tau, int64_t samples, uint64_t seed,
+         py::object scan, double visibility_radius, py::object progress) {
+        auto vr = as_matrix<float>(Vr, "reconstruction vertices", -1, 3);
+        auto fr = as_matrix<int32_t>(Fr, "reconstruction faces", -1, 3);
+        auto vt = as_matrix<float>(Vt, "reference vertices", -1, 3);
+        auto ft = as_matrix<int32_t>(Ft, "reference faces", -1, 3);
+        py::array_t<float, py::array::c_style> sc =
+            scan.is_none() ? py::array_t<float, py::array::c_style>(std::vector<py::ssize_t>{0, 3})
+                           : as_matrix<float>(scan, "scan", -1, 3);
+        EvaluateOptions o;
+        o.tau = tau;
+        o.samples = samples;
+        o.seed = seed;
+        o.visibility_radius = visibility_radius;
+        Evaluation e = run_released(progress, [&](ProgressCallback cb) {
+          o.progress = cb;
+          return evaluate_reconstruction(mapf(vr), mapi(fr), mapf(vt), mapi(ft), mapf(sc), o);
+        });
+        py::dict d;
+        d["precision"] = e.precision;
+        d["recall"] = e.recall;
+        d["fscore"] = e.fscore;
+        d["chamfer"] = e.chamfer;
+        d["hausdorff"] = e.hausdorff;
+        d["accuracy"] = e.accuracy;
+        d["completeness"] = e.completeness;
+        d["recall_all"] = e.recall_all;
+        d["unseen_fraction"] = e.unseen_fraction;
+        d["unseen_covered"] = e.unseen_covered;
+        d["visibility_known"] = e.visibility_known;
+        d["reconstruction_samples"] = e.reconstruction_samples;
+        d["reference_samples"] = e.reference_samples;
+        d["visible_samples"] = e.visible_samples;
+        d["reconstruction"] = topology_dict(e.reconstruction);
+        d["reference"] = topology_dict(e.reference);
+        return d;
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
+      py::arg("tau"), py::arg("samples") = 1000000, py::arg("seed") = 1, py::arg("scan") = py::none(),
+      py::arg("visibility_radius") = 0.0, py::arg("progress") = py::none(),
+      "Precision, recall, F-score at tau, Chamfer and Hausdorff distances, topology (see evaluate.h).");
+
+  m.def(
+      "visible_from_stations",
+      [](py::object V, py::object F, py::object points, py::object stations, double tolerance, double min_range,
+         double max_range, double elevation_min_deg) {
+        auto v = as_matrix<float>(V, "vertices", -1, 3);
+        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
+        auto p = as_matrix<float>(points, "points", -1, 3);
+        auto s = as_matrix<double>(stations, "stations", -1, 3);
+        std::vector<Eigen::Vector3d> st;
+        for (py::ssize_t i = 0; i < s.shape(0); ++i) st.emplace_back(s.at(i, 0), s.at(i, 1), s.at(i, 2));
+        LineOfSightOptions o;
+        o.tolerance = tolerance;
+        o.min_range = min_range;
+        o.max_range = max_range;
+        o.elevation_min_deg = elevation_min_deg;
+        std::vector<uint8_t> r;
+        {
+          py::gil_scoped_release release;
+          r = visible_from_stations(mapf(v), mapi(f), mapf(p), st, o);
+        }
+        py::array_t<bool> out(py::ssize_t(r.size()));
+        std::copy(r.begin(), r.end(), out.mutable_data());
+        return out;
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("stations"), py::arg("tolerance") = 0.005,
+      py::arg("min_range") = 0.4, py::arg("max_range") = 120.0, py::arg("elevation_min_deg") = -45.0,
+      "Per point: True when some station sees it along an unobstructed line of sight.");
+}
+
+}  // namespace rq::py_bind
