@@ -13,10 +13,11 @@ namespace {
 template <class F>
 void for_each_parameter(ChapelParameters& p, F&& f) {
   f("length", p.length); f("width", p.width); f("wall_height", p.wall_height); f("vault_rise", p.vault_rise);
-  f("grid", p.grid); f("shelf_depth", p.shelf_depth); f("shelf_thickness", p.shelf_thickness);
+  f("grid", p.grid); f("shelf_depth", p.shelf_depth); f("shelf_thickness", p.shelf_thickness); f("shelf_bay", p.shelf_bay);
   f("shelf_levels", p.shelf_levels); f("crania_on_floor", p.crania_on_floor);
   f("cranium_length", p.cranium_length); f("cranium_jitter", p.cranium_jitter);
   f("cranium_spacing", p.cranium_spacing); f("back_row_probability", p.back_row_probability);
+  f("second_tier_probability", p.second_tier_probability); f("box_core_inset", p.box_core_inset);
   f("cranium_subdivisions", p.cranium_subdivisions); f("box_size", p.box_size);
   f("box_centre_x", p.box_centre_x); f("bones_per_box", p.bones_per_box); f("crania_per_box", p.crania_per_box);
   f("bone_length_min", p.bone_length_min); f("bone_length_max", p.bone_length_max);

@@ -236,7 +236,8 @@ void add_cranium(Builder& b, std::mt19937_64& rng, const Vec3& centre, double si
     amp[k] = 0.12 * u(rng);
   }
   const Vec3 scale(0.5 * size, 0.375 * size * (1 + 0.08 * u(rng)), 0.375 * size * (1 + 0.08 * u(rng)));
-  const Eigen::Vector3d tint(1 + 0.06 * u(rng), 1 + 0.06 * u(rng), 1 + 0.08 * u(rng));
+  const double bright = 0.1 * u(rng), age = 0.06 * u(rng);  // lighter/darker, whiter/yellower
+  const Eigen::Vector3d tint(1 + bright, 1 + bright - 0.3 * age, 1 + bright - age);
   const int base = int(b.V.size());
   for (const Vec3& d : sv) {
     double r = 1.0;
@@ -264,7 +265,8 @@ void add_long_bone(Builder& b, std::mt19937_64& rng, const Vec3& centre, const V
   prof.push_back({h - 0.35 * e, 0.75 * e});
   prof.push_back({h, 0});
   const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
-  const Eigen::Vector3d tint(1 + 0.07 * u(rng), 1 + 0.07 * u(rng), 1 + 0.1 * u(rng));
+  const double bright = 0.1 * u(rng), age = 0.06 * u(rng);
+  const Eigen::Vector3d tint(1 + bright, 1 + bright - 0.3 * age, 1 + bright - age);
   b.lathe(prof, 8, R, centre, part, BONE, tint);
 }
 
@@ -377,9 +379,12 @@ ChapelScene generate_chapel(const ChapelParameters& P, uint64_t seed) {
     const double y0 = s.y, y1 = s.y + in * P.shelf_depth;
     const double ylo = std::min(y0, y1), yhi = std::max(y0, y1);
     const double top = levels.empty() ? 0.0 : levels.back() + 0.25;
-    if (!levels.empty()) {
-      b.box(Vec3(s.x0 + 0.005, ylo, 0), Vec3(s.x0 + 0.035, yhi, top), s.part, WOOD);
-      b.box(Vec3(s.x1 - 0.035, ylo, 0), Vec3(s.x1 - 0.005, yhi, top), s.part, WOOD);
+    if (!levels.empty()) {  // uprights: at both ends and every shelf_bay or less
+      const int bays = std::max(1, int(std::ceil((s.x1 - s.x0) / std::max(0.2, P.shelf_bay) - 1e-9)));
+      for (int k = 0; k <= bays; ++k) {
+        const double xc = std::clamp(s.x0 + (s.x1 - s.x0) * k / bays, s.x0 + 0.02, s.x1 - 0.02);
+        b.box(Vec3(xc - 0.015, ylo, 0), Vec3(xc + 0.015, yhi, top), s.part, WOOD);
+      }
     }
     std::vector<double> surfaces;
     if (P.crania_on_floor) surfaces.push_back(0.0);
@@ -390,11 +395,13 @@ ChapelScene generate_chapel(const ChapelParameters& P, uint64_t seed) {
     for (double z : surfaces) {
       for (double x = s.x0 + 0.05 + 0.5 * P.cranium_spacing; x < s.x1 - 0.05 - 0.4 * P.cranium_spacing;
            x += P.cranium_spacing * (0.9 + 0.2 * u01(rng))) {
-        for (int row = 0; row < 2; ++row) {
+        for (int row = 0; row < 3; ++row) {  // front, back, and stacked on the front one
           if (row == 1 && u01(rng) >= P.back_row_probability) continue;
+          if (row == 2 && u01(rng) >= P.second_tier_probability) continue;
           const double size = P.cranium_length * (1 + P.cranium_jitter * u(rng));
-          const double depth = row == 0 ? 0.62 : 0.27;
-          const Vec3 c(x + 0.02 * u(rng), s.y + in * P.shelf_depth * (depth + 0.05 * u(rng)), z + 0.33 * size);
+          const double depth = row == 1 ? 0.27 : 0.62;
+          const double lift = row == 2 ? 0.3 * P.cranium_length * 1.0 + 0.33 * size : 0.33 * size;
+          const Vec3 c(x + 0.02 * u(rng), s.y + in * P.shelf_depth * (depth + 0.05 * u(rng)), z + lift + (row == 2 ? 0.33 * size : 0));
           // Faces look into the room, give or take.
           const double facing = (in > 0 ? kPi / 2 : -kPi / 2) + 0.6 * u(rng);
           add_cranium(b, rng, c, size, rotation(facing, 0.2 * u(rng), 0.15 * u(rng)), s.part);
@@ -408,6 +415,8 @@ ChapelScene generate_chapel(const ChapelParameters& P, uint64_t seed) {
     const int part = k == 0 ? BOX1 : BOX2;
     const Vec3 size(P.box_size[0], P.box_size[1], P.box_size[2]);
     const Vec3 lo(P.box_centre_x[k] - size.x() / 2, W / 2 - size.y() / 2, 0), hi = lo + size;
+    if (P.box_core_inset > 0 && 2 * P.box_core_inset < std::min(size.x(), size.y()) && P.box_core_inset < size.z())
+      b.box(lo + Vec3(P.box_core_inset, P.box_core_inset, 0), hi - Vec3::Constant(P.box_core_inset), part, BONE);
     for (int i = 0; i < P.bones_per_box; ++i) {
       const double len = P.bone_length_min + (P.bone_length_max - P.bone_length_min) * u01(rng);
       const double rad = P.bone_radius_min + (P.bone_radius_max - P.bone_radius_min) * u01(rng);

@@ -48,17 +48,20 @@ struct ChapelParameters {
   double grid = 0.08;             // edge length of the architecture's triangles (colour detail)
   double shelf_depth = 0.4;
   double shelf_thickness = 0.04;
+  double shelf_bay = 1.0;         // uprights at most this far apart along a shelf
   std::vector<double> shelf_levels = {0.75, 1.4, 2.05};  // top surfaces of the boards
   bool crania_on_floor = true;    // a row of crania on the floor under the lowest board
   double cranium_length = 0.19;   // mean; width and height are 0.75 of it
   double cranium_jitter = 0.12;   // relative size variation
-  double cranium_spacing = 0.22;  // along a shelf
-  double back_row_probability = 0.35;  // chance of a second cranium behind each one
+  double cranium_spacing = 0.17;  // along a shelf
+  double back_row_probability = 0.6;   // chance of a second cranium behind each one
+  double second_tier_probability = 0.6;  // chance of a cranium stacked on a front-row one
   int cranium_subdivisions = 2;   // icosphere level (2: 320 triangles per cranium)
   std::array<double, 3> box_size = {2.0, 1.2, 1.2};  // x, y, z of each stack
   std::array<double, 2> box_centre_x = {3.4, 7.5};   // the eastern stack ends 0.5 m from the east wall
   int bones_per_box = 600;        // long bones (capsules with bulging ends)
   int crania_per_box = 30;
+  double box_core_inset = 0.12;   // a solid core this far inside each stack (the hidden bones); 0: none
   double bone_length_min = 0.25, bone_length_max = 0.46;
   double bone_radius_min = 0.013, bone_radius_max = 0.024;
   double door_x = 5.0;            // west edge of the doorway in the south wall
