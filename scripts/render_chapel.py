@@ -149,6 +149,7 @@ for view, name, cut in ((BIRD, "chapel_truth.png", True), (INSIDE, "chapel_truth
         bm = bmesh.new()
         bm.from_mesh(obj.data)
         bmesh.ops.delete(bm, geom=[f for f in bm.faces if f.calc_center_median().z > H + 0.01 or
+                                   f.calc_center_median().y < -0.01 or
                                    (abs(f.calc_center_median().y) < 0.01 and f.calc_center_median().z > 0.05 and
                                     abs(f.normal.y) > 0.5)], context="FACES")
         bm.to_mesh(obj.data)
@@ -160,7 +161,7 @@ clear()
 setup_render()
 v, f = read_binary_ply(os.path.join(OUT, "truth.ply"))
 xyz = np.stack([v["x"], v["y"], v["z"]], 1)
-keep = ~(np.all(xyz[f][:, :, 2] > H + 0.01, axis=1))
+keep = ~(np.all(xyz[f][:, :, 2] > H + 0.01, axis=1) | np.all(xyz[f][:, :, 1] < -0.01, axis=1))
 mesh_object("parts", xyz, f[keep], PART_COLORS[v["part"]])
 camera(*BIRD)
 render(os.path.join(DOCS, "chapel_parts.png"))
@@ -175,6 +176,7 @@ for view, name, cut in ((BIRD, "chapel_scan.png", True), (INSIDE, "chapel_scan_i
     sel = xyz[:, 2] < H + 0.01 if cut else np.ones(len(xyz), bool)
     if cut:
         sel &= ~((xyz[:, 1] < 0.03) & (xyz[:, 2] > 0.05))  # the south wall, to look in
+        sel &= xyz[:, 1] > -0.01  # and the entrance passage
     points_as_splats(xyz[sel], rgb[sel], 0.012 if cut else 0.008)
     camera(*view)
     render(os.path.join(DOCS, name))

@@ -423,10 +423,17 @@ ChapelScene generate_chapel(const ChapelParameters& P, uint64_t seed) {
       const double az = 2 * kPi * u01(rng), el = 0.45 * u(rng);
       const Vec3 axis(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
       const Vec3 half = (0.5 * len * axis.cwiseAbs()).array() + 1.6 * rad;
+      // Centres in the shell around the core (bones deep inside would never be seen).
+      const Vec3 core_lo = lo + Vec3(P.box_core_inset, P.box_core_inset, 0), core_hi = hi - Vec3::Constant(P.box_core_inset);
       Vec3 c;
-      for (int a = 0; a < 3; ++a) {
-        const double l = lo[a] + half[a], h = hi[a] - half[a];
-        c[a] = l < h ? l + (h - l) * u01(rng) : 0.5 * (lo[a] + hi[a]);
+      for (int attempt = 0; attempt < 30; ++attempt) {
+        for (int a = 0; a < 3; ++a) {
+          const double l = lo[a] + half[a], h = hi[a] - half[a];
+          c[a] = l < h ? l + (h - l) * u01(rng) : 0.5 * (lo[a] + hi[a]);
+        }
+        double depth = 1e9;  // how far inside the core
+        for (int a = 0; a < 3; ++a) depth = std::min({depth, c[a] - core_lo[a] + (a == 2 ? 1e9 : 0.0), core_hi[a] - c[a]});
+        if (P.box_core_inset <= 0 || depth < 0.02) break;
       }
       add_long_bone(b, rng, c, axis, len, rad, part);
     }

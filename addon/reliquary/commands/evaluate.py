@@ -67,6 +67,15 @@ def run(args):
         "triangles": rec["triangles"], "area": rec["area"],
         "reference_topology": r["reference"], "samples": args.samples,
     }
+    notes = []
+    if rec["nonmanifold_edges"]:
+        notes.append("the mesh is non-manifold (%d edges shared by 3+ triangles); measured, not an "
+                     "error" % rec["nonmanifold_edges"])
+    if not r["visibility_known"]:
+        notes.append("no --visible scan: recall counts the whole true surface, seen or not")
+    out["notes"] = notes
+    for n in notes:
+        print("reliquary: note: " + n, file=sys.stderr)
     if args.json:
         print(json.dumps(out, indent=2))
         return 0
@@ -83,7 +92,4 @@ def run(args):
     print("  mesh       %d triangles, %d components, %d boundary edges, %d non-manifold edges%s" % (
         rec["triangles"], rec["components"], rec["boundary_edges"], rec["nonmanifold_edges"],
         ", %d degenerate triangles" % rec["degenerate_triangles"] if rec["degenerate_triangles"] else ""))
-    if rec["nonmanifold_edges"]:
-        print("  note: the mesh is non-manifold (%d edges shared by 3+ triangles); measured, "
-              "not an error" % rec["nonmanifold_edges"], file=sys.stderr)
     return 0

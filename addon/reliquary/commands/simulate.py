@@ -29,6 +29,8 @@ def register(subparsers):
     p.add_argument("--no-station-files", action="store_true",
                    help="skip stations/*.ptx and *.pts (saves time and disk for big scans)")
     p.add_argument("--no-pts", action="store_true", help="skip scan.pts")
+    p.add_argument("--decimals", type=int, default=4,
+                   help="decimals of a metre in .pts/.ptx (default 4; 3 = millimetres)")
     p.set_defaults(func=run)
 
 
@@ -77,7 +79,8 @@ def run(args):
         summary = m.simulate_chapel(
             args.out_dir, parameters=parameters, points=args.points, stations=stations, seed=seed,
             angular_step_deg=args.angular_step, scanner=scanner_used,
-            scan_pts=not args.no_pts, station_files=not args.no_station_files, progress=progress)
+            scan_pts=not args.no_pts, station_files=not args.no_station_files,
+            decimals=args.decimals, progress=progress)
     stations_out = []
     for i, s in enumerate(summary["stations"]):
         entry = {"index": i, "position": s["position"], "yaw": s["yaw"],

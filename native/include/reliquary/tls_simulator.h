@@ -45,7 +45,7 @@ struct ChapelParameters {
   double width = 4.5;             // y extent
   double wall_height = 3.0;       // springing of the vault
   double vault_rise = 1.5;        // segmental barrel vault: apex at wall_height + vault_rise
-  double grid = 0.08;             // edge length of the architecture's triangles (colour detail)
+  double grid = 0.1;              // edge length of the architecture's triangles (colour detail)
   double shelf_depth = 0.4;
   double shelf_thickness = 0.04;
   double shelf_bay = 1.0;         // uprights at most this far apart along a shelf
@@ -59,7 +59,7 @@ struct ChapelParameters {
   int cranium_subdivisions = 2;   // icosphere level (2: 320 triangles per cranium)
   std::array<double, 3> box_size = {2.0, 1.2, 1.2};  // x, y, z of each stack
   std::array<double, 2> box_centre_x = {3.4, 7.5};   // the eastern stack ends 0.5 m from the east wall
-  int bones_per_box = 600;        // long bones (capsules with bulging ends)
+  int bones_per_box = 500;        // long bones (capsules with bulging ends)
   int crania_per_box = 30;
   double box_core_inset = 0.12;   // a solid core this far inside each stack (the hidden bones); 0: none
   double bone_length_min = 0.25, bone_length_max = 0.46;
