@@ -49,13 +49,19 @@ foreach(tool_source ${RELIQUARY_TOOLS})
 endforeach()
 
 if(RELIQUARY_FUZZ)
+  # The core compiled once more, instrumented (clang: libFuzzer + ASan + UBSan), for the fuzzers.
+  set(FUZZ_FLAGS -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_library(reliquary_fuzz_core STATIC ${RELIQUARY_CORE_SOURCES})
+  target_include_directories(reliquary_fuzz_core PUBLIC native/include PRIVATE native/src ${FAST_FLOAT_INCLUDE})
+  target_compile_options(reliquary_fuzz_core PRIVATE ${FUZZ_FLAGS})
+  target_link_libraries(reliquary_fuzz_core PUBLIC Eigen3::Eigen TBB::tbb embree)
   file(GLOB RELIQUARY_FUZZERS CONFIGURE_DEPENDS native/fuzz/*.cpp)
   foreach(fuzz_source ${RELIQUARY_FUZZERS})
     get_filename_component(fuzz_name ${fuzz_source} NAME_WE)
     add_executable(${fuzz_name} ${fuzz_source})
-    target_compile_options(${fuzz_name} PRIVATE -fsanitize=fuzzer,address)
-    target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer,address)
-    target_link_libraries(${fuzz_name} PRIVATE reliquary_core)
+    target_compile_options(${fuzz_name} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined)
+    target_link_options(${fuzz_name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${fuzz_name} PRIVATE reliquary_fuzz_core)
   endforeach()
 endif()
 
@@ -72,6 +78,14 @@ if(RELIQUARY_TESTS)
   add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   set_tests_properties(python PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/addon;RELIQUARY_BUILD_DIR=${CMAKE_BINARY_DIR}")
+
+  # Fuzz each reader for a bounded time (builds an instrumented copy of the core with clang).
+  find_program(CLANGXX_EXECUTABLE clang++)
+  if(CLANGXX_EXECUTABLE)
+    add_test(NAME fuzz.readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 10)
+    set_tests_properties(fuzz.readers PROPERTIES LABELS fuzz TIMEOUT 900
+      ENVIRONMENT "RELIQUARY_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
+  endif()
 
   find_program(BLENDER_EXECUTABLE blender)
   if(BLENDER_EXECUTABLE)

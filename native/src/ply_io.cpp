@@ -2,6 +2,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -344,7 +345,14 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
               throw std::invalid_argument(name + ": line " + std::to_string(line) +
                                           ": bad list length " + std::to_string(v));
             std::vector<long long> idx(static_cast<size_t>(v));
-            for (auto& k : idx) { double d; next(d); k = (long long)d; }
+            for (auto& k : idx) {
+              double d;
+              next(d);
+              if (!(d >= 0 && d < 2147483647.0))
+                throw std::invalid_argument(name + ": line " + std::to_string(line) + ": face " +
+                                            std::to_string(i) + " names vertex " + std::to_string(d));
+              k = static_cast<long long>(d);
+            }
             if (is_face_list(prop)) add_triangles(faces, idx.data(), (long long)idx.size());
           }
           q = nl ? nl + 1 : e_end;
@@ -380,8 +388,10 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         VertexLayout L = vertex_layout(e, name);
         std::vector<int> off(e.props.size());
         for (size_t k = 0, s = 0; k < e.props.size(); ++k) { off[k] = int(s); s += type_size(e.props[k].type); }
-        if (size - at < size_t(e.count) * size_t(stride))
-          throw truncated((long long)((size - at) / std::max(1, stride)));
+        if (stride == 0 && e.count > 0)
+          throw std::invalid_argument(name + ": the vertex element has no properties");
+        if (size_t(e.count) > (size - at) / size_t(stride))
+          throw truncated((long long)((size - at) / size_t(stride)));
         const char* base = data + at;
         const long long n = e.count;
         auto value = [&](long long i, int k) { return read_binary(base + i * stride + off[k], e.props[k].type, swap); };
@@ -396,6 +406,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         std::vector<VecXi*> label_arrays;
         for (auto& [lname, k] : L.labels) label_arrays.push_back(&cloud.labels[lname]);
         std::vector<uint8_t> finite(n, 1);
+        std::atomic<bool> bad_label{false};
         const Eigen::Vector3d offset = cloud.offset;
         const long long block = 1 << 18;
         for (long long b0 = 0; b0 < n; b0 += block * 8) {
@@ -409,8 +420,8 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
             if (L.red >= 0) {
               const int cols[3] = {L.red, L.green, L.blue};
               for (int c = 0; c < 3; ++c) {
-                double v = value(i, cols[c]) * L.color_scale;
-                cloud.colors(i, c) = uint8_t(std::clamp(v + 0.5, 0.0, 255.0));
+                const double v = value(i, cols[c]) * L.color_scale;
+                cloud.colors(i, c) = v >= 0 ? uint8_t(std::min(v + 0.5, 255.0)) : uint8_t(0);
               }
             }
             if (L.nx >= 0) {
@@ -419,10 +430,21 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
               cloud.normals(i, 2) = float(value(i, L.nz));
             }
             if (L.intensity >= 0) cloud.intensity[i] = float(value(i, L.intensity));
-            for (size_t k = 0; k < L.labels.size(); ++k) (*label_arrays[k])[i] = int32_t(value(i, L.labels[k].second));
+            for (size_t k = 0; k < L.labels.size(); ++k) {
+              const double label = value(i, L.labels[k].second);
+              if (label >= -2147483648.0 && label <= 2147483647.0) {
+                (*label_arrays[k])[i] = int32_t(label);
+              } else {
+                (*label_arrays[k])[i] = 0;
+                bad_label = true;
+              }
+            }
           }, tbb::static_partitioner());
           report_progress(o.progress, 0.9f * float(b1) / float(n));
         }
+        if (bad_label)
+          throw std::invalid_argument(name + ": a vertex label (" + L.labels[0].first +
+                                      "...) is not a 32-bit integer");
         // Drop non-finite vertices (remapping faces).
         long long w = 0;
         remap.assign(n, -1);
@@ -449,7 +471,8 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         }
         at += size_t(n) * size_t(stride);
       } else if (stride >= 0) {
-        if (size - at < size_t(e.count) * size_t(stride)) throw truncated((long long)((size - at) / std::max(1, stride)));
+        if (stride > 0 && size_t(e.count) > (size - at) / size_t(stride))
+          throw truncated((long long)((size - at) / size_t(stride)));
         at += size_t(e.count) * size_t(stride);
       } else {
         const bool is_face = e.name == "face";
@@ -465,7 +488,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
             if (size - at < size_t(cs)) throw truncated(i);
             const double len = read_binary(data + at, prop.count_type, swap);
             at += cs;
-            if (len < 0 || len > 1e6)
+            if (!(len >= 0 && len <= 1e6))
               throw std::invalid_argument(name + ": " + e.name + " " + std::to_string(i) +
                                           ": bad list length " + std::to_string(len) + " (byte offset " +
                                           std::to_string(at - cs) + ")");
@@ -473,7 +496,13 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
             if (size - at < bytes) throw truncated(i);
             if (is_face && is_face_list(prop)) {
               idx.resize(size_t(len));
-              for (size_t k = 0; k < idx.size(); ++k) idx[k] = (long long)read_binary(data + at + k * is, prop.type, swap);
+              for (size_t k = 0; k < idx.size(); ++k) {
+                const double d = read_binary(data + at + k * is, prop.type, swap);
+                if (!(d >= 0 && d < 2147483647.0))
+                  throw std::invalid_argument(name + ": face " + std::to_string(i) + " names vertex " +
+                                              std::to_string(d) + " (byte offset " + std::to_string(at) + ")");
+                idx[k] = static_cast<long long>(d);
+              }
               add_triangles(faces, idx.data(), (long long)idx.size());
             }
             at += bytes;

@@ -16,13 +16,39 @@ constexpr size_t kChunkBytes = size_t(4) << 20;
 constexpr int kMaxColumns = 32;
 
 inline bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == ';' || c == '\r'; }
+inline bool is_digit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
 
-// Parses one number starting at p (no leading separators); returns the end or nullptr.
+constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
+// Parses one number starting at p (no leading separators); returns its end or nullptr.
+// Fast path for plain decimals ([-]ddd[.ddd], at most 15 digits): the digits form an exact
+// integer m < 2^53 and m / 10^k is then correctly rounded (Clinger's fast path), which is what
+// fast_float would return. Anything else (exponents, long mantissas, nan, inf) goes to fast_float.
 inline const char* parse_number(const char* p, const char* end, double& v) {
-  if (p < end && *p == '+') ++p;
+  const char* q = p;
+  bool negative = false;
+  if (*q == '-') negative = true, ++q;
+  else if (*q == '+') ++q;
+  uint64_t m = 0;
+  const char* digits = q;
+  while (q < end && is_digit(*q)) m = m * 10 + uint64_t(*q++ - '0');
+  long total = q - digits;
+  long frac = 0;
+  if (q < end && *q == '.') {
+    const char* f = ++q;
+    while (q < end && is_digit(*q)) m = m * 10 + uint64_t(*q++ - '0');
+    frac = q - f;
+    total += frac;
+  }
+  if (total > 0 && total <= 15 && (q == end || is_separator(*q) || *q == '\n')) {
+    v = double(m) / kPow10[frac];
+    if (negative) v = -v;
+    return q;
+  }
+  if (*p == '+') ++p;
   auto r = fast_float::from_chars(p, end, v);
   if (r.ec != std::errc()) return nullptr;
-  if (r.ptr < end && !is_separator(*r.ptr)) return nullptr;
+  if (r.ptr < end && !is_separator(*r.ptr) && *r.ptr != '\n') return nullptr;
   return r.ptr;
 }
 
@@ -137,26 +163,31 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
     Eigen::Index w = base + first_line[c];
     double v[kMaxColumns];
     for (; p < chunk_end; ++line) {
-      const char* eol = static_cast<const char*>(std::memchr(p, '\n', chunk_end - p));
-      if (!eol) eol = chunk_end;
-      const char* q = p;
       int n = 0;
-      while (true) {
-        while (q < eol && is_separator(*q)) ++q;
-        if (q >= eol) break;
-        if (n == kMaxColumns) { n = kMaxColumns + 1; break; }
-        const char* r = parse_number(q, eol, v[n]);
+      while (true) {  // the numbers of one line, up to its '\n'
+        while (p < chunk_end && is_separator(*p)) ++p;
+        if (p >= chunk_end || *p == '\n') break;
+        if (n == kMaxColumns) {
+          n = kMaxColumns + 1;
+          break;
+        }
+        const char* r = parse_number(p, chunk_end, v[n]);
         if (!r) {
-          set_error(s, line, "column " + std::to_string(n + 1) + ": '" + token_at(q, eol) +
+          const char* eol = static_cast<const char*>(std::memchr(p, '\n', chunk_end - p));
+          set_error(s, line, "column " + std::to_string(n + 1) + ": '" + token_at(p, eol ? eol : chunk_end) +
                                  "' is not a number");
           return;
         }
         ++n;
-        q = r;
+        p = r;
       }
-      p = eol + 1;
+      if (n > kMaxColumns) {
+        const char* eol = static_cast<const char*>(std::memchr(p, '\n', chunk_end - p));
+        p = eol ? eol : chunk_end;
+      }
+      if (p < chunk_end) ++p;  // past the '\n'
       if (n == 0) continue;  // blank line
-      if (n == 1 && opt.allow_count_lines && v[0] >= 0 && v[0] == std::floor(v[0])) {
+      if (n == 1 && opt.allow_count_lines && v[0] >= 0 && v[0] < 9e15 && v[0] == std::floor(v[0])) {
         s.counts.push_back({line, static_cast<long long>(v[0]), s.rows, s.kept});
         continue;
       }
@@ -198,7 +229,15 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
         N[3 * w + 1] = static_cast<float>(v[m.ny]);
         N[3 * w + 2] = static_cast<float>(v[m.nz]);
       }
-      for (size_t k = 0; k < L.size(); ++k) L[k][w] = static_cast<int32_t>(v[m.labels[k].second]);
+      for (size_t k = 0; k < L.size(); ++k) {
+        const double label = v[m.labels[k].second];
+        if (!(label >= -2147483648.0 && label <= 2147483647.0 && label == std::floor(label))) {
+          set_error(s, line, "'" + m.labels[k].first + "' value " + std::to_string(label) +
+                                 " is not a 32-bit integer");
+          return;
+        }
+        L[k][w] = static_cast<int32_t>(label);
+      }
       ++w;
       ++s.kept;
     }

@@ -1,0 +1,61 @@
+"""Scan import speed: Reliquary's reader against Open3D's read_point_cloud and `wc -l`.
+
+Generates a 7-column Leica .pts (x y z intensity r g b) of --points points, then reads it with
+each tool in the same run (warm page cache for all) and prints times and ratios.
+
+    /usr/bin/python3 tests/bench/bench_import.py [--points 10000000] [--loadtxt]
+"""
+import argparse
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+
+from _common import best_of
+
+from reliquary import cloud as cloud_io
+
+
+def make_pts(path, n, seed=1):
+    rng = np.random.default_rng(seed)
+    c = cloud_io.PointCloud(
+        positions=(rng.random((n, 3), dtype=np.float32) * np.float32(30)),
+        offset=np.array([512300.0, 5401200.0, 100.0]),
+        intensity=rng.integers(-2048, 2047, n).astype(np.float32),
+        colors=rng.integers(0, 255, (n, 3), dtype=np.uint8))
+    cloud_io.write(path, c)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--points", type=int, default=10_000_000)
+    ap.add_argument("--loadtxt", action="store_true", help="also time numpy.loadtxt (slow)")
+    ap.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args()
+
+    path = os.path.join(tempfile.gettempdir(), "reliquary_bench_%d.pts" % args.points)
+    if not os.path.exists(path):
+        make_pts(path, args.points)
+    size_mb = os.path.getsize(path) / 1e6
+    print("input: %s, %d points, %.0f MB" % (path, args.points, size_mb))
+
+    t_wc, _ = best_of(lambda: subprocess.run(["wc", "-l", path], capture_output=True, check=True), args.repeat)
+    t_rq, c = best_of(lambda: cloud_io.read(path), args.repeat)
+    assert len(c) == args.points, len(c)
+    import open3d as o3d
+
+    t_o3d, pc = best_of(lambda: o3d.io.read_point_cloud(path, format="pts"), max(1, args.repeat - 1))
+    assert len(pc.points) == args.points, len(pc.points)
+    rows = [("wc -l", t_wc), ("reliquary", t_rq), ("open3d read_point_cloud", t_o3d)]
+    if args.loadtxt:
+        t_np, _ = best_of(lambda: np.loadtxt(path, skiprows=1), 1)
+        rows.append(("numpy.loadtxt", t_np))
+    for name, t in rows:
+        print("%-26s %7.3f s  %7.0f MB/s" % (name, t, size_mb / t))
+    print("ratio open3d / reliquary: %.1fx" % (t_o3d / t_rq))
+    print("ratio reliquary / wc -l:  %.2fx" % (t_rq / t_wc))
+
+
+if __name__ == "__main__":
+    main()
