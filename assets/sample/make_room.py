@@ -17,12 +17,12 @@ def plane(n, origin, u, v, colour):
 
 def scan(station):
     parts = [
-        plane(6000, np.array([0, 0, 0.0]), np.array([4.0, 0, 0]), np.array([0, 3.0, 0]), [150, 140, 120]),
+        plane(6000, np.array([0, 0, 0.0]), np.array([4.0, 0, 0]), np.array([0, 3.0, 0]), [170, 90, 60]),
         plane(3000, np.array([0, 0, 0.0]), np.array([4.0, 0, 0]), np.array([0, 0, 2.5]), [200, 190, 170]),
         plane(3000, np.array([0, 3.0, 0]), np.array([4.0, 0, 0]), np.array([0, 0, 2.5]), [200, 190, 170]),
         plane(2500, np.array([0, 0, 0.0]), np.array([0, 3.0, 0]), np.array([0, 0, 2.5]), [190, 185, 160]),
         plane(2500, np.array([4.0, 0, 0]), np.array([0, 3.0, 0]), np.array([0, 0, 2.5]), [190, 185, 160]),
-        plane(800, np.array([1.5, 1.2, 0.6]), np.array([1.0, 0, 0]), np.array([0, 0.6, 0]), [230, 225, 205]),
+        plane(800, np.array([1.5, 1.2, 0.6]), np.array([1.0, 0, 0]), np.array([0, 0.6, 0]), [60, 110, 170]),
     ]
     p = np.concatenate([a for a, _ in parts])
     c = np.concatenate([b for _, b in parts])

@@ -1,9 +1,9 @@
 """Everything that imports bpy: operators, panels, properties, scene <-> numpy."""
 import bpy
 
-from . import import_scan, panels
+from . import import_scan, panels, point_draw
 
-_modules = (import_scan, panels)
+_modules = (import_scan, panels, point_draw)
 
 
 def register():

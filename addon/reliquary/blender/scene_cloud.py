@@ -1,4 +1,9 @@
-"""Point clouds in the scene: preview objects that point at their full-resolution source."""
+"""Point clouds in the scene: preview objects that point at their full-resolution source.
+
+A preview is a vertex-only mesh (capped subsample) with a "Col" colour attribute; point_draw.py
+draws it as coloured points in the viewport, and a geometry-nodes modifier (off in the viewport)
+turns it into points with the scan material for renders.
+"""
 import bpy
 import numpy as np
 
@@ -73,12 +78,14 @@ def create_preview_object(context, name, cloud, source_path, index, collection=N
         attr.data.foreach_set("value", np.ascontiguousarray(cloud.station[index], dtype=np.int32))
     mesh.update()
     obj = bpy.data.objects.new(name, mesh)
+    obj.display_type = "BOUNDS"  # Blender's own loose-vertex dots would z-fight our coloured points
     obj["reliquary_source"] = str(source_path)
     obj["reliquary_offset"] = [float(v) for v in cloud.offset]
     obj["reliquary_points"] = len(cloud)
     obj["reliquary_preview_points"] = len(positions)
     mod = obj.modifiers.new("Reliquary points", "NODES")
     mod.node_group = _points_node_group()
+    mod.show_viewport = False  # the viewport draws the points itself (point_draw.py)
     obj.data.materials.append(_scan_material())
     (collection or context.collection).objects.link(obj)
     return obj
