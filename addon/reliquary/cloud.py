@@ -46,9 +46,9 @@ class PointCloud:
     def summary(self):
         """A JSON-ready description (what `python3 -m reliquary info --json` prints)."""
         n = len(self)
-        if n:
-            world = self.world_positions()
-            lo, hi = world.min(axis=0).tolist(), world.max(axis=0).tolist()
+        if n:  # float32 extremes plus the offset: no float64 copy of the whole cloud
+            lo = (self.positions.min(axis=0).astype(np.float64) + self.offset).tolist()
+            hi = (self.positions.max(axis=0).astype(np.float64) + self.offset).tolist()
         else:
             lo = hi = None
         stations = []

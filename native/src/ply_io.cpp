@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "detail/mapped_file.h"
 #include "detail/scan_formats.h"
 #include "detail/text_rows.h"
 #include "reliquary/scan_io.h"
@@ -297,7 +298,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         m.labels = L.labels;
         if (L.station >= 0) m.labels.emplace_back("station", L.station);
         opt.colors_unit_range = L.color_scale == 255.0;
-        opt.first_line = int(line);
+        opt.first_line = line;
         opt.name = name;
         opt.progress = o.progress;
         // Offset from the first vertex.
@@ -440,6 +441,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
               }
             }
           }, tbb::static_partitioner());
+          if (o.release_parsed_pages) release_pages(base + b0 * stride, base + b1 * stride);
           report_progress(o.progress, 0.9f * float(b1) / float(n));
         }
         if (bad_label)

@@ -117,6 +117,7 @@ ReadResult read_pts(const char* data, size_t size, const std::string& name, cons
   const auto first = numbers_of(l, name, "column");
   opt.offset = choose_offset({first[0], first[1], first[2]}, o);
   opt.allow_count_lines = true;
+  opt.release_parsed_pages = o.release_parsed_pages;
   opt.name = name;
   opt.progress = o.progress;
   PointCloud& cloud = result.cloud;
@@ -221,7 +222,8 @@ ReadResult read_ptx(const char* data, size_t size, const std::string& name, cons
       opt.transform_points = true;
       opt.transform = st.transform;
       opt.skip_zero_points = true;
-      opt.first_line = int(line_no);
+      opt.release_parsed_pages = o.release_parsed_pages;
+      opt.first_line = line_no;
       opt.name = name;
       opt.progress = o.progress;
       opt.progress_from = float(data_begin - data) / float(size);
@@ -265,7 +267,7 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
   for (auto [b, e] : l.tokens)
     if (!parse_double(b, e, dummy)) header = true;
   const char* data_begin = data;
-  int first_line = 1;
+  long long first_line = 1;
   if (header) {
     // Column names, e.g. "x,y,z,r,g,b" or CloudCompare's "//X Y Z R G B Nx Ny Nz".
     m = ColumnMap{};
@@ -293,7 +295,7 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
     if ((m.red >= 0) != (m.green >= 0) || (m.red >= 0) != (m.blue >= 0)) m.red = m.green = m.blue = -1;
     if ((m.nx >= 0) != (m.ny >= 0) || (m.nx >= 0) != (m.nz >= 0)) m.nx = m.ny = m.nz = -1;
     data_begin = l.end;
-    first_line = int(l.number + 1);
+    first_line = l.number + 1;
     if (!next_nonblank_line(p, end, line_no, l)) empty_error(size, name);
   } else {
     const int n = int(l.tokens.size());
@@ -320,6 +322,7 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
   opt.first_line = first_line;
   opt.name = name;
   opt.progress = o.progress;
+  opt.release_parsed_pages = o.release_parsed_pages;
   ReadResult result;
   result.report.format = "xyz";
   result.report.scans = 1;
@@ -351,7 +354,9 @@ ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std
 
 ReadResult read_point_cloud(const std::string& path, const ReadOptions& options) {
   detail::MappedFile file(path);
-  return read_point_cloud_from_memory(file.data(), file.size(), path, options);
+  ReadOptions o = options;
+  o.release_parsed_pages = true;
+  return read_point_cloud_from_memory(file.data(), file.size(), path, o);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -12,7 +12,7 @@ import tempfile
 
 import numpy as np
 
-from _common import best_of
+from _common import SOURCE_DIR, best_of
 
 from reliquary import cloud as cloud_io
 
@@ -54,6 +54,14 @@ def main():
     for name, t in rows:
         print("%-26s %7.3f s  %7.0f MB/s" % (name, t, size_mb / t))
     print("ratio open3d / reliquary: %.1fx" % (t_o3d / t_rq))
+    # Peak memory of `reliquary info` in a fresh process, against the arrays it returns.
+    env = dict(os.environ, PYTHONPATH=os.path.join(SOURCE_DIR, "addon"))
+    r = subprocess.run(["/usr/bin/time", "-f", "%M", "/usr/bin/python3", "-m", "reliquary", "info", path],
+                       capture_output=True, text=True, env=env, check=True)
+    peak_mb = int(r.stderr.strip().splitlines()[-1]) / 1024.0
+    arrays_mb = (c.positions.nbytes + c.colors.nbytes + c.intensity.nbytes) / 2**20
+    print("info peak RSS %.0f MB for %.0f MB of arrays (file %.0f MB): %.2fx the arrays" % (
+        peak_mb, arrays_mb, size_mb, peak_mb / arrays_mb))
     print("ratio reliquary / wc -l:  %.2fx" % (t_rq / t_wc))
 
 

@@ -18,6 +18,9 @@ struct ReadOptions {
   // about 0.1 mm at 1 km, so beyond that precision would be lost.
   double auto_offset_above = 1000.0;
   ProgressCallback progress;
+  // Set by read_point_cloud for memory-mapped files: parsed pages are handed back to the kernel
+  // as the parse moves on, so peak memory stays near the size of the arrays returned.
+  bool release_parsed_pages = false;
 };
 
 struct ReadReport {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
@@ -30,6 +31,13 @@ MappedFile::MappedFile(const std::string& path) {
     data_ = static_cast<const char*>(p);
   }
   ::close(fd);
+}
+
+void release_pages(const char* begin, const char* end) {
+  const uintptr_t page = uintptr_t(sysconf(_SC_PAGESIZE));
+  const uintptr_t from = (uintptr_t(begin) + page - 1) & ~(page - 1);
+  const uintptr_t to = uintptr_t(end) & ~(page - 1);
+  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
 }
 
 MappedFile::~MappedFile() {

@@ -18,4 +18,8 @@ class MappedFile {
   size_t size_ = 0;
 };
 
+// Hands the whole pages inside [begin, end) back to the kernel. Only for read-only file
+// mappings: a dropped page is read again (from the page cache or the file) if touched later.
+void release_pages(const char* begin, const char* end);
+
 }  // namespace rq::detail

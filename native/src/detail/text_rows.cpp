@@ -1,5 +1,7 @@
 #include "detail/text_rows.h"
 
+#include "detail/mapped_file.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -126,6 +128,7 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
     long long n = std::count(cuts[c], cuts[c + 1], '\n');
     if (cuts[c + 1] > cuts[c] && cuts[c + 1][-1] != '\n') ++n;
     lines[c] = n;
+    if (opt.release_parsed_pages) release_pages(cuts[c], cuts[c + 1]);
   });
   std::vector<long long> first_line(chunks + 1, 0);
   for (size_t c = 0; c < chunks; ++c) first_line[c + 1] = first_line[c] + lines[c];
@@ -255,6 +258,7 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
         throw std::invalid_argument(opt.name + ": line " + std::to_string(state[c].error_line) +
                                     ": " + state[c].error);
       }
+    if (opt.release_parsed_pages) release_pages(cuts[c0], cuts[c1]);
     const float done = float(cuts[c1] - begin) / float(total_bytes);
     try {
       report_progress(opt.progress, opt.progress_from + (opt.progress_to - opt.progress_from) * done);

@@ -30,7 +30,8 @@ struct TextRowsOptions {
   bool skip_zero_points = false;     // ptx: "0 0 0" means no return
   bool allow_count_lines = false;    // pts: a line with one integer starts a scan
   bool colors_unit_range = false;    // colours given as 0..1 floats (ascii ply float colours)
-  int first_line = 1;                // line number of the range's first line, for messages
+  long long first_line = 1;          // line number of the range's first line, for messages
+  bool release_parsed_pages = false; // madvise(DONTNEED) parsed pages (memory-mapped files only)
   std::string name;                  // file name, for messages
   ProgressCallback progress;
   float progress_from = 0.f, progress_to = 1.f;
