@@ -7,6 +7,8 @@ namespace py = pybind11;
 
 namespace rq::py_bind {
 void bind_scan_io(py::module_& m);
+void bind_point_index(py::module_& m);
+void bind_normals(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -24,4 +26,6 @@ PYBIND11_MODULE(_native, m) {
     }
   });
   rq::py_bind::bind_scan_io(m);
+  rq::py_bind::bind_point_index(m);
+  rq::py_bind::bind_normals(m);
 }

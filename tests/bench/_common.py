@@ -1,0 +1,75 @@
+"""Shared by the benchmarks: synthetic scan-like clouds and isolated timed runs.
+
+Each measured case runs in its own /usr/bin/python3 subprocess, so its peak memory (ru_maxrss)
+is its own and an out-of-memory or time-out in the peer does not end the benchmark.
+"""
+import json
+import os
+import resource
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+SOURCE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(SOURCE_DIR, "addon"))
+
+
+def room_cloud(n, seed=0):
+    """(n, 3) float32: the six faces of a 10 x 6 x 4 m room plus 40 spheres (skulls on shelves),
+    1 mm noise, shuffled (scan order would flatter any method)."""
+    rng = np.random.default_rng(seed)
+    n_room = n * 2 // 3
+    size = np.array([10.0, 6.0, 4.0])
+    areas = np.array([size[1] * size[2], size[1] * size[2], size[0] * size[2], size[0] * size[2],
+                      size[0] * size[1], size[0] * size[1]])
+    face = rng.choice(6, n_room, p=areas / areas.sum())
+    p = rng.random((n_room, 3)) * size
+    axis = face // 2
+    p[np.arange(n_room), axis] = np.where(face % 2 == 0, 0.0, size[axis])
+    centres = rng.random((40, 3)) * (size - 1.0) + 0.5
+    radii = rng.uniform(0.08, 0.12, 40)
+    which = rng.integers(0, 40, n - n_room)
+    d = rng.normal(size=(n - n_room, 3))
+    d /= np.linalg.norm(d, axis=1)[:, None]
+    s = centres[which] + d * radii[which, None]
+    pts = np.concatenate([p, s]) + rng.normal(scale=0.001, size=(n, 3))
+    return pts[rng.permutation(n)].astype(np.float32)
+
+
+def cached_cloud(n, seed=0):
+    path = "/tmp/reliquary_bench_room_%d_%d.npy" % (n, seed)
+    if not os.path.exists(path):
+        np.save(path, room_cloud(n, seed))
+    return path
+
+
+def run_case(code, timeout=None, memory_limit_gb=None):
+    """Runs `code` (Python source that sets `result`, a dict) in a subprocess.
+    Returns the dict plus seconds (wall, whole case), max_rss_gb, or status 'timeout'/'failed'."""
+    prog = ("import json, resource, sys, time\nsys.path.insert(0, %r)\n" % os.path.join(SOURCE_DIR, "addon")
+            + code + "\nresult['max_rss_gb'] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20\n"
+            "print('RESULT ' + json.dumps(result))\n")
+
+    def limit():
+        if memory_limit_gb:
+            b = int(memory_limit_gb * 2**30)
+            resource.setrlimit(resource.RLIMIT_AS, (b, b))
+
+    try:
+        r = subprocess.run([sys.executable, "-c", prog], capture_output=True, text=True, timeout=timeout,
+                           preexec_fn=limit)
+    except subprocess.TimeoutExpired:
+        return {"status": "timeout after %ds" % timeout}
+    for line in r.stdout.splitlines():
+        if line.startswith("RESULT "):
+            d = json.loads(line[7:])
+            d["status"] = "ok"
+            return d
+    tail = (r.stderr.strip().splitlines() or ["exit %d" % r.returncode])[-1]
+    return {"status": "failed (exit %d): %s" % (r.returncode, tail[:120])}
+
+
+def fmt(d, key="seconds"):
+    return "%.2f s" % d[key] if d.get("status") == "ok" else d["status"]
