@@ -1,0 +1,98 @@
+"""`normals` and `outliers`: PCA normals (oriented toward the scanner stations when the scan
+knows them) and statistical outlier removal, from the command line."""
+import numpy as np
+
+from .. import cloud as cloud_io
+from .. import native
+from ..progress import TerminalProgress
+from .scan import read_with_progress
+
+ORIENTATIONS = ("auto", "stations", "toward", "mst", "none")
+
+
+def register(subparsers):
+    p = subparsers.add_parser(
+        "normals", help="estimate PCA normals and orient them (stations, a point, or MST propagation)")
+    p.add_argument("input")
+    p.add_argument("output", help=".ply or .pts; the input's attributes are kept, normals added")
+    p.add_argument("--k", type=int, default=16, help="neighbours per point, itself included (default 16)")
+    p.add_argument("--radius", type=float, default=0.0,
+                   help="use the neighbours within this distance instead (at most K; K=0 no cap)")
+    p.add_argument("--toward", type=_point, metavar="X,Y,Z",
+                   help="orient toward this point (the file's world coordinates)")
+    p.add_argument("--orientation", choices=ORIENTATIONS, default="auto",
+                   help="auto: scanner stations when the input has them (PTX, or 'station' + station "
+                        "comments in our PLY), else --toward, else mst")
+    p.set_defaults(func=normals)
+
+    p = subparsers.add_parser("outliers", help="drop points far from their neighbours (statistical outlier removal)")
+    p.add_argument("input")
+    p.add_argument("output")
+    p.add_argument("--k", type=int, default=16, help="neighbours per point (default 16)")
+    p.add_argument("--std", type=float, default=2.0,
+                   help="drop points whose mean neighbour distance exceeds mean + STD standard deviations")
+    p.set_defaults(func=outliers)
+
+
+def _point(text):
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        values = []
+    if len(values) != 3 or not all(np.isfinite(values)):
+        import argparse
+        raise argparse.ArgumentTypeError("expected X,Y,Z (three numbers), got %r" % text)
+    return values
+
+
+def station_arrays(c):
+    """(station (N,) int32, station positions (S, 3) float32 in c's local frame) or None when
+    the cloud has no per-point station or a station used by a point has no known position."""
+    if c.station is None or not c.stations:
+        return None
+    used = np.unique(c.station)
+    if used.size and (used.min() < 0 or used.max() >= len(c.stations)):
+        return None
+    if any(c.stations[int(s)].get("position") is None for s in used):
+        return None
+    positions = np.array([np.zeros(3) if s.get("position") is None else np.asarray(s["position"], float)
+                          for s in c.stations]) - c.offset
+    return c.station.astype(np.int32), positions.astype(np.float32)
+
+
+def normals(args):
+    c = read_with_progress(args.input)
+    stations = station_arrays(c)
+    if args.orientation == "stations" and stations is None:
+        raise ValueError("%s: --orientation stations, but the scan has no per-point station with known "
+                         "scanner positions" % args.input)
+    if args.orientation == "toward" and args.toward is None:
+        raise ValueError("--orientation toward needs --toward X,Y,Z")
+    use_stations = stations is not None and args.orientation in ("auto", "stations")
+    toward = None if args.toward is None else (np.asarray(args.toward) - c.offset).astype(np.float32)
+    with TerminalProgress("normals") as progress:
+        c.normals = native.load().estimate_normals(
+            c.positions, k=args.k, radius=args.radius,
+            station=stations[0] if use_stations else None,
+            station_positions=stations[1] if use_stations else None,
+            toward=toward, orientation=args.orientation, progress=progress)
+    with TerminalProgress("writing " + str(args.output)) as progress:
+        cloud_io.write(args.output, c, progress=progress)
+    how = args.orientation
+    if how == "auto":
+        how = "stations" if use_stations else ("toward" if toward is not None else "mst")
+    print("wrote %s: %d points with normals (orientation: %s)" % (args.output, len(c), how))
+    return 0
+
+
+def outliers(args):
+    c = read_with_progress(args.input)
+    if c.faces is not None:
+        raise ValueError("%s: has faces; outlier removal works on point clouds" % args.input)
+    with TerminalProgress("outliers") as progress:
+        keep = native.load().statistical_outlier_mask(c.positions, k=args.k, std_ratio=args.std, progress=progress)
+    kept = c.subset(keep)
+    with TerminalProgress("writing " + str(args.output)) as progress:
+        cloud_io.write(args.output, kept, progress=progress)
+    print("wrote %s: kept %d of %d points (%d outliers removed)" % (args.output, len(kept), len(c), len(c) - len(kept)))
+    return 0
