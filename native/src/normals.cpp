@@ -63,6 +63,12 @@ void check_stations(Eigen::Index n, const Eigen::Ref<const VecXi>& station, cons
                                   " station positions");
 }
 
+// Prim over a graph of n vertices (g neighbours each, adj row-major n by g); normals at
+// nrm + i * stride; z(i) the height used for seeds. Returns the number of components.
+template <class Height>
+int orient_mst_core(float* nrm, Eigen::Index stride, Height&& z, const int32_t* adj, Eigen::Index n, int g,
+                    const ProgressCallback& progress);
+
 RowMatX3f estimate(const Eigen::Ref<const RowMatX3f>& P, const NormalOptions& o, bool have_stations,
                    const Eigen::Ref<const VecXi>* station, const Eigen::Ref<const RowMatX3f>* S,
                    const ProgressCallback& progress) {
@@ -87,9 +93,16 @@ RowMatX3f estimate(const Eigen::Ref<const RowMatX3f>& P, const NormalOptions& o,
   const float pca_share = mst ? 0.6f : 1.f;
 
   PointIndex index(P);
+  const auto& order = index.order();
+  // The mst runs in the index's (Morton) order: the graph's neighbours then sit close in memory,
+  // which makes Prim's random accesses mostly cache hits. Normals go to slot j = point order[j].
+  std::vector<int32_t> rank;
+  if (mst) {
+    rank.resize(n);
+    tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index j) { rank[order[j]] = int32_t(j); });
+  }
   RowMatX3f N(n, 3);
   RowMatXi graph(mst ? n : 0, mst ? gk : 0);
-  const auto& order = index.order();
   const Eigen::Index batch = std::max<Eigen::Index>(1 << 16, n / 64);
   for (Eigen::Index start = 0; start < n; start += batch) {
     const Eigen::Index end = std::min(n, start + batch);
@@ -98,20 +111,23 @@ RowMatX3f estimate(const Eigen::Ref<const RowMatX3f>& P, const NormalOptions& o,
       std::vector<float> dist(std::max(kq, 1));
       for (Eigen::Index j = r.begin(); j < r.end(); ++j) {
         const Eigen::Index i = order[j];  // the index's memory order: cache-friendly
+        const Eigen::Index row = mst ? j : i;
         const Eigen::Vector3f p = P.row(i).transpose();
         if (kq > 0) index.knn(p, kq, idx.data(), dist.data());
-        if (mst) std::copy(idx.begin(), idx.begin() + gk, graph.row(i).data());
+        if (mst)
+          for (int c = 0; c < gk; ++c) graph(j, c) = rank[idx[c]];
         if (o.radius > 0.f) {
           Neighbours nb = index.radius_search(p, o.radius);
           const int count = o.k > 0 ? std::min<int>(o.k, int(nb.indices.size())) : int(nb.indices.size());
-          N.row(i) = pca_normal(count, [&](int c) { return P.row(nb.indices[c]).transpose(); }).transpose();
+          N.row(row) = pca_normal(count, [&](int c) { return P.row(nb.indices[c]).transpose(); }).transpose();
         } else {
-          N.row(i) = pca_normal(k, [&](int c) { return P.row(idx[c]).transpose(); }).transpose();
+          N.row(row) = pca_normal(k, [&](int c) { return P.row(idx[c]).transpose(); }).transpose();
         }
       }
     });
     report_progress(progress, pca_share * float(end) / float(n));
   }
+  std::vector<int32_t>().swap(rank);
 
   switch (orientation) {
     case NormalOrientation::stations: orient_normals_toward_stations(P, N, *station, *S); break;
@@ -119,7 +135,11 @@ RowMatX3f estimate(const Eigen::Ref<const RowMatX3f>& P, const NormalOptions& o,
     case NormalOrientation::mst: {
       ProgressCallback sub;
       if (progress) sub = [&](float f) { return progress(pca_share + (1.f - pca_share) * f); };
-      orient_normals_mst(P, N, graph, sub);
+      orient_mst_core(N.data(), 3, [&](Eigen::Index j) { return P(order[j], 2); }, graph.data(), n, gk, sub);
+      graph.resize(0, 0);
+      RowMatX3f by_point(n, 3);
+      tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index j) { by_point.row(order[j]) = N.row(j); });
+      N = std::move(by_point);
       break;
     }
     default: break;
@@ -234,6 +254,16 @@ int orient_normals_mst(const Eigen::Ref<const RowMatX3f>& P, Eigen::Ref<RowMatX3
       throw std::invalid_argument("graph: entry " + std::to_string(e / g) + "," + std::to_string(e % g) + " is " +
                                   std::to_string(adj[e]) + ", not a point index");
 
+  return orient_mst_core(N.data(), N.outerStride(), [&](Eigen::Index i) { return P(i, 2); }, adj, n, g, progress);
+}
+
+namespace {
+
+template <class Height>
+int orient_mst_core(float* nrm, Eigen::Index stride, Height&& z, const int32_t* adj, Eigen::Index n, int g,
+                    const ProgressCallback& progress) {
+  const std::size_t edges = std::size_t(n) * g;
+  auto normal = [&](int32_t i) { return Eigen::Map<Eigen::Vector3f>(nrm + i * stride); };
   // Reverse edges in CSR form, so that Prim sees the kNN graph as undirected.
   std::vector<int64_t> start(n + 1, 0);
   for (std::size_t e = 0; e < edges; ++e) ++start[adj[e] + 1];
@@ -250,7 +280,7 @@ int orient_normals_mst(const Eigen::Ref<const RowMatX3f>& P, Eigen::Ref<RowMatX3
   std::vector<int32_t> by_height(n);
   std::iota(by_height.begin(), by_height.end(), 0);
   tbb::parallel_sort(by_height.begin(), by_height.end(), [&](int32_t a, int32_t b) {
-    return P(a, 2) > P(b, 2) || (P(a, 2) == P(b, 2) && a < b);
+    return z(a) > z(b) || (z(a) == z(b) && a < b);
   });
   report_progress(progress, 0.2f);
 
@@ -263,7 +293,7 @@ int orient_normals_mst(const Eigen::Ref<const RowMatX3f>& P, Eigen::Ref<RowMatX3
   const Eigen::Index report_every = std::max<Eigen::Index>(1 << 18, n / 50);
   auto relax = [&](int32_t u, int32_t v) {
     if (v == u || slot[v] == kDone) return;
-    const float w = 1.f - std::abs(N.row(u).dot(N.row(v)));
+    const float w = 1.f - std::abs(normal(u).dot(normal(v)));
     if (w < key[v]) {
       key[v] = w;
       parent[v] = u;
@@ -274,13 +304,13 @@ int orient_normals_mst(const Eigen::Ref<const RowMatX3f>& P, Eigen::Ref<RowMatX3
   for (const int32_t seed : by_height) {
     if (slot[seed] == kDone) continue;
     ++components;
-    if (N(seed, 2) < 0.f) N.row(seed) = -N.row(seed);
+    if (normal(seed)[2] < 0.f) normal(seed) = -normal(seed);
     key[seed] = 0.f;
     heap.push(seed);
     while (!heap.empty()) {
       const int32_t u = heap.pop();
       slot[u] = kDone;
-      if (parent[u] >= 0 && N.row(u).dot(N.row(parent[u])) < 0.f) N.row(u) = -N.row(u);
+      if (parent[u] >= 0 && normal(u).dot(normal(parent[u])) < 0.f) normal(u) = -normal(u);
       for (int c = 0; c < g; ++c) relax(u, adj[std::size_t(u) * g + c]);
       for (int64_t e = start[u]; e < start[u + 1]; ++e) relax(u, reverse[e]);
       if (++popped % report_every == 0) report_progress(progress, 0.2f + 0.8f * float(popped) / float(n));
@@ -289,5 +319,7 @@ int orient_normals_mst(const Eigen::Ref<const RowMatX3f>& P, Eigen::Ref<RowMatX3
   report_progress(progress, 1.f);
   return components;
 }
+
+}  // namespace
 
 }  // namespace rq

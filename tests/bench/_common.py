@@ -16,9 +16,10 @@ SOURCE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")
 sys.path.insert(0, os.path.join(SOURCE_DIR, "addon"))
 
 
-def room_cloud(n, seed=0):
+def room_cloud(n, seed=0, truth=False):
     """(n, 3) float32: the six faces of a 10 x 6 x 4 m room plus 40 spheres (skulls on shelves),
-    1 mm noise, shuffled (scan order would flatter any method)."""
+    1 mm noise, shuffled (scan order would flatter any method). With truth=True also returns
+    outward unit normals (n, 3) and a component label (0 = room, 1..40 = sphere)."""
     rng = np.random.default_rng(seed)
     n_room = n * 2 // 3
     size = np.array([10.0, 6.0, 4.0])
@@ -28,6 +29,8 @@ def room_cloud(n, seed=0):
     p = rng.random((n_room, 3)) * size
     axis = face // 2
     p[np.arange(n_room), axis] = np.where(face % 2 == 0, 0.0, size[axis])
+    wall_normal = np.zeros((n_room, 3))
+    wall_normal[np.arange(n_room), axis] = np.where(face % 2 == 0, -1.0, 1.0)
     centres = rng.random((40, 3)) * (size - 1.0) + 0.5
     radii = rng.uniform(0.08, 0.12, 40)
     which = rng.integers(0, 40, n - n_room)
@@ -35,13 +38,21 @@ def room_cloud(n, seed=0):
     d /= np.linalg.norm(d, axis=1)[:, None]
     s = centres[which] + d * radii[which, None]
     pts = np.concatenate([p, s]) + rng.normal(scale=0.001, size=(n, 3))
-    return pts[rng.permutation(n)].astype(np.float32)
+    order = rng.permutation(n)
+    pts = pts[order].astype(np.float32)
+    if not truth:
+        return pts
+    normals = np.concatenate([wall_normal, d])[order].astype(np.float32)
+    label = np.concatenate([np.zeros(n_room, np.int32), which.astype(np.int32) + 1])[order]
+    return pts, normals, label
 
 
 def cached_cloud(n, seed=0):
-    path = "/tmp/reliquary_bench_room_%d_%d.npy" % (n, seed)
+    """Path of an .npz with P (n, 3) float32, normals (outward truth) and label; made once."""
+    path = "/tmp/reliquary_bench_room_%d_%d.npz" % (n, seed)
     if not os.path.exists(path):
-        np.save(path, room_cloud(n, seed))
+        P, normals, label = room_cloud(n, seed, truth=True)
+        np.savez(path, P=P, normals=normals, label=label)
     return path
 
 

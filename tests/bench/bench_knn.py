@@ -14,7 +14,7 @@ from _common import cached_cloud, fmt, run_case
 OURS = """
 import numpy as np
 from reliquary import _native
-P = np.load(%(path)r)
+P = np.load(%(path)r)['P']
 t0 = time.perf_counter(); ix = _native.PointIndex(P, backend=%(backend)r); t1 = time.perf_counter()
 I, D = ix.knn(P, %(k)d); t2 = time.perf_counter()
 np.save('/tmp/reliquary_bench_knn_%(backend)s.npy', D)
@@ -23,7 +23,7 @@ result = {'build': t1 - t0, 'query': t2 - t1, 'seconds': t2 - t0}
 
 O3D_TENSOR = """
 import numpy as np, open3d as o3d
-P = np.load(%(path)r)
+P = np.load(%(path)r)['P']
 t0 = time.perf_counter()
 nns = o3d.core.nns.NearestNeighborSearch(o3d.core.Tensor(P))
 nns.knn_index(); t1 = time.perf_counter()
@@ -34,7 +34,7 @@ result = {'build': t1 - t0, 'query': t2 - t1, 'seconds': t2 - t0}
 
 O3D_LEGACY = """
 import numpy as np, open3d as o3d
-P = np.load(%(path)r)
+P = np.load(%(path)r)['P']
 t0 = time.perf_counter()
 pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(P.astype(np.float64)))
 tree = o3d.geometry.KDTreeFlann(pc); t1 = time.perf_counter()
