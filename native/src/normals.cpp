@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <string>
 
@@ -92,8 +93,9 @@ RowMatX3f estimate(const Eigen::Ref<const RowMatX3f>& P, const NormalOptions& o,
   const int kq = o.radius > 0.f ? gk : std::max(k, gk);
   const float pca_share = mst ? 0.6f : 1.f;
 
-  PointIndex index(P);
-  const auto& order = index.order();
+  auto index_owner = std::make_unique<PointIndex>(P);
+  const PointIndex& index = *index_owner;
+  const std::vector<int32_t> order = index.order();
   // The mst runs in the index's (Morton) order: the graph's neighbours then sit close in memory,
   // which makes Prim's random accesses mostly cache hits. Normals go to slot j = point order[j].
   std::vector<int32_t> rank;
@@ -128,6 +130,7 @@ RowMatX3f estimate(const Eigen::Ref<const RowMatX3f>& P, const NormalOptions& o,
     report_progress(progress, pca_share * float(end) / float(n));
   }
   std::vector<int32_t>().swap(rank);
+  index_owner.reset();  // the orientation needs no index: free it before the mst's arrays
 
   switch (orientation) {
     case NormalOrientation::stations: orient_normals_toward_stations(P, N, *station, *S); break;
