@@ -5,6 +5,8 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -19,6 +21,25 @@ constexpr Eigen::Index kBlock = Eigen::Index(1) << 22;  // points between progre
 struct HalfSpace {
   double nx, ny, nz, c;
 };
+// Bit j of mask[i] = point i kept by plane j. Cloned for AVX2 (4 doubles a lane, no FMA, so
+// results are bit-identical to the default path).
+__attribute__((target_clones("avx2", "default")))
+void plane_masks(const float* row, Eigen::Index stride, int m, const HalfSpace* hs, int planes,
+                 uint64_t* mask) {
+  constexpr int kTile = 256;
+  double x[kTile], y[kTile], z[kTile];
+  for (int i = 0; i < m; ++i) {  // deinterleave to double so the plane loops vectorise
+    x[i] = row[i * stride];
+    y[i] = row[i * stride + 1];
+    z[i] = row[i * stride + 2];
+    mask[i] = 0;
+  }
+  for (int j = 0; j < planes; ++j) {
+    const double nx = hs[j].nx, ny = hs[j].ny, nz = hs[j].nz, c = hs[j].c;
+    for (int i = 0; i < m; ++i) mask[i] |= uint64_t(nx * x[i] + ny * y[i] + nz * z[i] >= c) << j;
+  }
+}
+
 }  // namespace
 
 Segmentation segment(const Eigen::Ref<const RowMatX3f>& P,
@@ -53,26 +74,49 @@ Segmentation segment(const Eigen::Ref<const RowMatX3f>& P,
   Segmentation out;
   out.labels.resize(np);
   tbb::combinable<std::vector<int64_t>> counts([&] { return std::vector<int64_t>(K + 1, 0); });
-  const HalfSpace* hs = planes.data();
-  const size_t* fk = first.data();
+  const int J = int(planes.size());
+  // Component masks over plane bits (up to 64 planes: one bit each, evaluated branch-free).
+  std::vector<uint64_t> cmask(K, 0);
+  for (int k = 0; k < K; ++k)
+    for (size_t j = first[k]; j < first[k + 1]; ++j) cmask[k] |= uint64_t(1) << j;
+  const auto label_range = [&](Eigen::Index b, Eigen::Index e, std::vector<int64_t>& c) {
+    if (J > 64) {  // general path: first matching component, early exit
+      for (Eigen::Index i = b; i != e; ++i) {
+        const double x = P(i, 0), y = P(i, 1), z = P(i, 2);
+        int label = 0;
+        for (int k = 0; k < K && !label; ++k) {
+          bool in = true;
+          for (size_t j = first[k]; j < first[k + 1] && in; ++j)
+            in = planes[j].nx * x + planes[j].ny * y + planes[j].nz * z >= planes[j].c;
+          if (in) label = k + 1;
+        }
+        out.labels[i] = label;
+        ++c[label];
+      }
+      return;
+    }
+    // Tiles of points: plane bits for the tile, then the first component whose bits are all set.
+    constexpr int kTile = 256;  // as in plane_masks
+    uint64_t mask[kTile];
+    for (Eigen::Index t0 = b; t0 < e; t0 += kTile) {
+      const int m = int(std::min<Eigen::Index>(kTile, e - t0));
+      const float* row = P.data() + t0 * P.outerStride();
+      plane_masks(row, P.outerStride(), m, planes.data(), J, mask);
+      int32_t* lab = out.labels.data() + t0;
+      for (int i = 0; i < m; ++i) {
+        int32_t label = 0;
+        for (int k = K - 1; k >= 0; --k) label = (mask[i] & cmask[k]) == cmask[k] ? k + 1 : label;
+        lab[i] = label;
+        ++c[label];
+      }
+    }
+  };
   report_progress(options.progress, 0.f);
   for (Eigen::Index b0 = 0; b0 < np; b0 += kBlock) {
     const Eigen::Index b1 = std::min(np, b0 + kBlock);
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(b0, b1, 1 << 14),
                       [&](const tbb::blocked_range<Eigen::Index>& r) {
-                        std::vector<int64_t>& c = counts.local();
-                        for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
-                          const double x = P(i, 0), y = P(i, 1), z = P(i, 2);
-                          int label = 0;
-                          for (int k = 0; k < K && !label; ++k) {
-                            bool in = true;
-                            for (size_t j = fk[k]; j < fk[k + 1] && in; ++j)
-                              in = hs[j].nx * x + hs[j].ny * y + hs[j].nz * z >= hs[j].c;
-                            if (in) label = k + 1;
-                          }
-                          out.labels[i] = label;
-                          ++c[label];
-                        }
+                        label_range(r.begin(), r.end(), counts.local());
                       });
     report_progress(options.progress, float(b1) / float(np));
   }
