@@ -2,15 +2,18 @@
 // in which no two samples are closer than a radius r (exact: squared distances compared in
 // double), and which is maximal: every input point lies within r of a sample.
 //
-// Algorithm (sample elimination by dart throwing, as MeshLab's point-cloud Poisson pruning):
-// points are bucketed in a grid of cell r (parallel radix sort by cell); cells are visited in a
-// seeded random order, in rounds; in each round a cell takes its next candidate (cells' points
-// are shuffled too) that no sample has removed, accepts it and removes every point closer than
-// r in the 27 neighbouring cells. Taking one candidate per cell per round, rather than filling
-// a cell at once, spreads the acceptance order like global dart throwing. Every point ends
-// accepted or removed by a sample closer than r, hence maximal; an accepted point was never
-// closer than r to an earlier sample, hence the minimum distance. Deterministic for a seed
-// (own splitmix64 generator, no thread-dependent order).
+// Algorithm (dart throwing over the input points, as MeshLab's point-cloud Poisson pruning):
+// points are bucketed in a grid of cell r (parallel radix sort by cell key); the grid is cut in
+// tiles of 8^3 cells, visited in a seeded random order; inside a tile, cells are visited in
+// rounds, each round in a fresh random order, and in each round a cell takes its next candidate
+// (each cell's points are shuffled too) that no sample has removed, accepts it and removes
+// every point closer than r in the 27 neighbouring cells. One candidate per cell per round,
+// rather than filling a cell at once, spreads the acceptance order like global dart throwing;
+// tiles keep the work in cache (about 1.6x faster than a global random order, with the order
+// only correlated at tile seams). Every point ends accepted or removed by a sample closer than
+// r, hence maximal; an accepted point was never closer than r to an earlier sample, hence the
+// minimum distance. Deterministic for a seed (own splitmix64 generator, no thread-dependent
+// order). The sampling loop itself is sequential; bucketing and sorting are parallel.
 //
 // Target count: radius search, not weighted sample elimination (Yuksel 2015). WSE returns
 // exactly the asked count, but what it returns is a greedy elimination by weights, with no

@@ -143,15 +143,15 @@ std::vector<size_t> run_starts(const std::vector<KeyIndex>& a) {
   return starts;
 }
 
-void CellTable::build(const std::vector<KeyIndex>& sorted, const std::vector<size_t>& starts) {
-  const size_t cells = starts.size() - 1;
+void CellTable::build(const std::vector<uint64_t>& unique_keys) {
+  const size_t cells = unique_keys.size();
   size_t size = 16;
   while (size < 2 * cells) size <<= 1;
   keys_.assign(size, 0);
   ids_.assign(size, 0);
   mask_ = size - 1;
   for (size_t c = 0; c < cells; ++c) {
-    const uint64_t key = sorted[starts[c]].key;
+    const uint64_t key = unique_keys[c];
     size_t h = hash(key) & mask_;
     while (keys_[h] != 0) h = (h + 1) & mask_;
     keys_[h] = key + 1;

@@ -46,10 +46,10 @@ void radix_sort(std::vector<KeyIndex>& a, int key_bits);
 // Starts of the runs of equal keys in a sorted array, plus a final a.size().
 std::vector<size_t> run_starts(const std::vector<KeyIndex>& a);
 
-// key -> cell id, open addressing (linear probing).
+// key -> id, open addressing (linear probing).
 class CellTable {
  public:
-  void build(const std::vector<KeyIndex>& sorted, const std::vector<size_t>& starts);
+  void build(const std::vector<uint64_t>& unique_keys);  // keys[id] -> id
   int64_t find(uint64_t key) const {  // -1 when absent
     size_t h = hash(key) & mask_;
     while (true) {
