@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "detail/huge_pages.h"
 #include "detail/point_grid.h"
 
 namespace rq {
@@ -58,7 +59,8 @@ std::vector<int64_t> sample_at_radius(const Eigen::Ref<const RowMatX3f>& P, doub
   int key_bits = 3 * kTileBits;
   while (key_bits < 64 && std::ldexp(1.0, key_bits - 3 * kTileBits) < tiles_total) ++key_bits;
   const double inv = 1.0 / r;
-  std::vector<KeyIndex> sorted(n);
+  std::vector<KeyIndex> sorted;
+  detail::resize_huge(sorted, n);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 15), [&](const tbb::blocked_range<size_t>& rg) {
     for (size_t i = rg.begin(); i != rg.end(); ++i) {
       sorted[i].key = tg.key(detail::cell_index(P(i, 0), inv) - g.lo[0], detail::cell_index(P(i, 1), inv) - g.lo[1],
@@ -92,7 +94,8 @@ std::vector<int64_t> sample_at_radius(const Eigen::Ref<const RowMatX3f>& P, doub
   detail::CellTable tile_table;
   tile_table.build(tile_keys);
   // Positions in cell order, so neighbour scans read contiguous memory.
-  std::vector<float> xyz(3 * n);
+  std::vector<float> xyz;
+  detail::resize_huge(xyz, 3 * n);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 15), [&](const tbb::blocked_range<size_t>& rg) {
     for (size_t s = rg.begin(); s != rg.end(); ++s)
       for (int a = 0; a < 3; ++a) xyz[3 * s + a] = P(sorted[s].index, a);
@@ -108,7 +111,8 @@ std::vector<int64_t> sample_at_radius(const Eigen::Ref<const RowMatX3f>& P, doub
   };
 
   const double r2 = r * r;
-  std::vector<uint8_t> removed(n, 0);
+  std::vector<uint8_t> removed;
+  detail::resize_huge(removed, n);
   std::vector<size_t> cursor(starts.begin(), starts.end() - 1);
   std::vector<uint32_t> tile_order(tiles);
   std::iota(tile_order.begin(), tile_order.end(), 0u);

@@ -1,5 +1,7 @@
 #include "reliquary/segment.h"
 
+#include "detail/huge_pages.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
@@ -73,6 +75,7 @@ Segmentation segment(const Eigen::Ref<const RowMatX3f>& P,
   const int K = int(components.size());
   Segmentation out;
   out.labels.resize(np);
+  detail::advise_huge_pages(out.labels.data(), size_t(np) * sizeof(int32_t));
   tbb::combinable<std::vector<int64_t>> counts([&] { return std::vector<int64_t>(K + 1, 0); });
   const int J = int(planes.size());
   // Component masks over plane bits (up to 64 planes: one bit each, evaluated branch-free).

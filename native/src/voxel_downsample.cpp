@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "detail/huge_pages.h"
 #include "detail/point_grid.h"
 
 namespace rq {
@@ -36,6 +37,7 @@ VoxelDownsampleResult voxel_downsample(const Eigen::Ref<const RowMatX3f>& P,
   const Eigen::Index voxels = Eigen::Index(starts.size() - 1);
   const bool has_c = C.rows() > 0, has_i = I.size() > 0, has_n = N.rows() > 0;
   r.positions.resize(voxels, 3);
+  detail::advise_huge_pages(r.positions.data(), size_t(voxels) * 3 * sizeof(float));
   if (has_c) r.colors.resize(voxels, 3);
   if (has_i) r.intensity.resize(voxels);
   if (has_n) r.normals.resize(voxels, 3);

@@ -91,7 +91,7 @@ def bench_poisson(n, radius):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", type=int, nargs="+", default=[1_000_000, 10_000_000])
-    ap.add_argument("--voxel", type=float, default=0.01)
+    ap.add_argument("--voxel", type=float, default=0.02)
     ap.add_argument("--segment-points", type=int, default=60_000_000)
     ap.add_argument("--poisson-points", type=int, default=10_000_000)
     ap.add_argument("--poisson-radius", type=float, default=0.02)

@@ -1,5 +1,7 @@
 #include "detail/point_grid.h"
 
+#include "detail/huge_pages.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -79,7 +81,8 @@ std::vector<KeyIndex> sorted_cell_keys(const Eigen::Ref<const RowMatX3f>& P, con
   const Eigen::Index n = P.rows();
   if (uint64_t(n) >= (uint64_t(1) << 32))
     throw std::invalid_argument("point grids handle fewer than 2^32 points");
-  std::vector<KeyIndex> a(n);
+  std::vector<KeyIndex> a;
+  resize_huge(a, size_t(n));
   const double inv = 1.0 / g.cell;
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1 << 15),
                     [&](const tbb::blocked_range<Eigen::Index>& r) {
@@ -100,7 +103,8 @@ void radix_sort(std::vector<KeyIndex>& a, int key_bits) {
   if (n < 2 || key_bits <= 0) return;
   // Fixed chunking (not the scheduler's) keeps the scatter stable and the result repeatable.
   const size_t chunks = std::max<size_t>(1, std::min<size_t>(64, n / (1 << 16)));
-  std::vector<KeyIndex> tmp(n);
+  std::vector<KeyIndex> tmp;
+  resize_huge(tmp, n);
   std::vector<size_t> hist(chunks * kDigits);
   for (int shift = 0; shift < key_bits; shift += kBits) {
     std::fill(hist.begin(), hist.end(), 0);
