@@ -32,14 +32,18 @@ def room(n, seed=0):
     return p.astype(np.float32), colors, nrm
 
 
-def best(f, repeat):
+def best(f, repeat, cpu=None):
+    """Best wall time of `repeat` runs; `cpu` (a list) receives that run's CPU seconds (all threads)."""
     times = []
     out = None
     for _ in range(repeat):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         out = f()
-        times.append(time.perf_counter() - t)
-    return min(times), out
+        times.append((time.perf_counter() - t, time.process_time() - c))
+    wall, used = min(times)
+    if cpu is not None:
+        cpu.append(used)
+    return wall, out
 
 
 def bench_voxel(sizes, voxel, repeat):
@@ -71,12 +75,15 @@ def bench_segment(n, repeat):
     # against all 8 before falling into the remainder).
     comps = [[plane((x0, 0, 0), (1, 0.05, 0)), plane((x0 + 1, 0, 0), (1, 0, 0.02), "negative")]
              for x0 in (1.0, 4.0, 7.0, 10.0)]
-    t, s = best(lambda: nat.segment(p, comps), repeat)
-    print("  4 components x 2 planes: %.3f s (%.1f M points/s), counts %s" % (t, n / t / 1e6, s["counts"].tolist()))
+    cpu = []
+    t, s = best(lambda: nat.segment(p, comps), repeat, cpu)
+    print("  4 components x 2 planes: %.3f s wall, %.3f s CPU (%.1f M points/s), counts %s"
+          % (t, cpu[-1], n / t / 1e6, s["counts"].tolist()))
     # Worst case: one component of 8 planes that every point passes (all 8 evaluated per point).
     comps = [[plane((-1, -1, -1), (1, k * 0.1, 0.05)) for k in range(8)]]
-    t, s = best(lambda: nat.segment(p, comps), repeat)
-    print("  1 component x 8 planes, all kept: %.3f s (%.1f M points/s), counts %s" % (t, n / t / 1e6, s["counts"].tolist()))
+    t, s = best(lambda: nat.segment(p, comps), repeat, cpu)
+    print("  1 component x 8 planes, all kept: %.3f s wall, %.3f s CPU (%.1f M points/s), counts %s"
+          % (t, cpu[-1], n / t / 1e6, s["counts"].tolist()))
 
 
 def bench_poisson(n, radius):
@@ -97,7 +104,7 @@ def main():
     ap.add_argument("--poisson-radius", type=float, default=0.02)
     ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args()
-    print("threads: %d cores" % os.cpu_count())
+    print("threads: %d cores, load average %.1f" % (os.cpu_count(), os.getloadavg()[0]))
     bench_voxel(a.sizes, a.voxel, a.repeat)
     bench_segment(a.segment_points, a.repeat)
     bench_poisson(a.poisson_points, a.poisson_radius)

@@ -15,7 +15,9 @@ def register(subparsers):
     p.add_argument("input")
     p.add_argument("output")
     g = p.add_mutually_exclusive_group(required=True)
-    g.add_argument("--voxel", type=float, metavar="SIZE", help="voxel size (m): one centroid per occupied voxel")
+    g.add_argument("--voxel", type=float, metavar="SIZE",
+                   help="voxel size (m): one centroid per occupied voxel (colours, intensity, normals "
+                        "averaged; station ids and labels dropped)")
     g.add_argument("--poisson-radius", type=float, metavar="R", help="Poisson-disk: minimum distance between samples (m)")
     g.add_argument("--poisson-count", type=int, metavar="N", help="Poisson-disk: about N samples (radius search)")
     p.add_argument("--seed", type=int, default=0, help="Poisson-disk random seed (default 0)")
@@ -87,7 +89,8 @@ def align(args):
             s["transform"] = M @ np.asarray(s["transform"], dtype=np.float64)
         stations.append(s)
     out = PointCloud(positions=aligned, offset=np.zeros(3), colors=c.colors, intensity=c.intensity,
-                     normals=normals, station=c.station, stations=stations, labels=dict(c.labels))
+                     normals=normals, station=c.station, stations=stations, labels=dict(c.labels),
+                     faces=c.faces)
     _write(args.output, out)
     print("wrote %s: %d points aligned%s; world -> aligned matrix:" % (
         args.output, len(out), " (upright)" if args.upright else ""))
