@@ -9,6 +9,7 @@ namespace rq::py_bind {
 void bind_scan_io(py::module_& m);
 void bind_point_index(py::module_& m);
 void bind_normals(py::module_& m);
+void bind_geometry(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -28,4 +29,5 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_scan_io(m);
   rq::py_bind::bind_point_index(m);
   rq::py_bind::bind_normals(m);
+  rq::py_bind::bind_geometry(m);
 }
