@@ -60,7 +60,13 @@ std::vector<SegmentComponent> components_from(py::handle components) {
       CuttingPlane p;
       p.point = vector3(d["point"], at + ".point");
       p.normal = vector3(d["normal"], at + ".normal");
-      if (d.contains("offset")) p.offset = d["offset"].cast<double>();
+      if (d.contains("offset")) {
+        try {
+          p.offset = d["offset"].cast<double>();
+        } catch (const py::cast_error&) {
+          throw py::value_error(at + ".offset: expected a number (metres)");
+        }
+      }
       if (d.contains("keep")) {
         const std::string keep = py::str(d["keep"]);
         if (keep == "positive") p.side = 1;

@@ -97,6 +97,10 @@ def test_segment_errors():
         nat.segment(P, [[dict(point=(0, 0, 0), normal=(0, 0, 1), keep="up")]])
     with pytest.raises(ValueError, match="unknown key 'offest'"):
         nat.segment(P, [[dict(point=(0, 0, 0), normal=(0, 0, 1), offest=1)]])
+    with pytest.raises(ValueError, match=r"offset: expected a number"):
+        nat.segment(P, [[dict(point=(0, 0, 0), normal=(0, 0, 1), offset="far")]])
+    P2 = np.array([[0, 0, 1], [np.nan, 0, 1]], np.float32)
+    np.testing.assert_array_equal(nat.segment(P2, [[dict(point=(0, 0, 0), normal=(0, 0, 1))]])["labels"], [1, 0])
     with pytest.raises(ValueError, match="component 1 has no planes"):
         nat.segment(P, [[]])
     with pytest.raises(ValueError, match="normal"):

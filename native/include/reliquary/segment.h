@@ -42,7 +42,8 @@ struct Segmentation {
 
 // Segments P by components.
 //   P  #P by 3 positions (local coordinates: give plane points in the same frame)
-// Evaluated in double per point, in parallel. Throws std::invalid_argument for a component
+// Evaluated in double per point, in parallel; a non-finite position is kept by no plane, so it
+// lands in the remainder (label 0). Throws std::invalid_argument for a component
 // without planes, a zero/non-finite normal, a non-finite point/offset or side not +/-1; Cancelled.
 Segmentation segment(const Eigen::Ref<const RowMatX3f>& P,
                      const std::vector<SegmentComponent>& components,
