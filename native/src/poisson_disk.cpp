@@ -56,6 +56,9 @@ std::vector<int64_t> sample_at_radius(const Eigen::Ref<const RowMatX3f>& P, doub
     tg.tiles[a] = (g.dims[a] + kTile - 1) / kTile;
   }
   const double tiles_total = double(tg.tiles[0]) * double(tg.tiles[1]) * double(tg.tiles[2]);
+  if (!(tiles_total < std::ldexp(1.0, 63 - 3 * kTileBits)))
+    throw std::invalid_argument("poisson_disk_sample: radius " + std::to_string(r) +
+                                " is too small for the cloud's extent: the grid would overflow");
   int key_bits = 3 * kTileBits;
   while (key_bits < 64 && std::ldexp(1.0, key_bits - 3 * kTileBits) < tiles_total) ++key_bits;
   const double inv = 1.0 / r;
