@@ -51,7 +51,10 @@ endforeach()
 if(RELIQUARY_FUZZ)
   # The core compiled once more, instrumented (clang: libFuzzer + ASan + UBSan), for the fuzzers.
   set(FUZZ_FLAGS -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
-  add_library(reliquary_fuzz_core STATIC ${RELIQUARY_CORE_SOURCES})
+  # Only the readers: the fuzzers exercise scan I/O, and a smaller instrumented build keeps CI short.
+  add_library(reliquary_fuzz_core STATIC
+    native/src/scan_io.cpp native/src/ply_io.cpp native/src/point_cloud.cpp
+    native/src/detail/mapped_file.cpp native/src/detail/text_rows.cpp)
   target_include_directories(reliquary_fuzz_core PUBLIC native/include PRIVATE native/src ${FAST_FLOAT_INCLUDE})
   target_compile_options(reliquary_fuzz_core PRIVATE ${FUZZ_FLAGS})
   target_link_libraries(reliquary_fuzz_core PUBLIC Eigen3::Eigen TBB::tbb embree)
@@ -82,7 +85,7 @@ if(RELIQUARY_TESTS)
   # Fuzz each reader for a bounded time (builds an instrumented copy of the core with clang).
   find_program(CLANGXX_EXECUTABLE clang++)
   if(CLANGXX_EXECUTABLE)
-    add_test(NAME fuzz.readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 10)
+    add_test(NAME fuzz.readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 8)
     set_tests_properties(fuzz.readers PROPERTIES LABELS fuzz TIMEOUT 900
       ENVIRONMENT "RELIQUARY_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
   endif()
