@@ -11,3 +11,59 @@ def register():
 
     reliquary.register()
     return reliquary
+
+
+SAMPLE = os.path.join(SOURCE_DIR, "assets", "sample", "room.pts")
+# The sample room (world = local to the scene offset): floor z = -10, walls x = 0, x = 4, y = 0,
+# y = 3 up to z = -7.5, a plinth top 1.5..2.5 x 1.2..1.8 at z = -9.4.
+FLOOR_Z = -10.0
+
+
+def fresh_scene():
+    """An empty scene with the add-on registered, its cache folder fresh."""
+    import bpy
+
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    return bpy.context.scene
+
+
+def import_sample(preview_points=10000):
+    import bpy
+
+    result = bpy.ops.reliquary.import_scan(filepath=SAMPLE, preview_points=preview_points)
+    assert result == {"FINISHED"}, result
+    return bpy.data.objects["room"]
+
+
+def add_landmarks(group, rays):
+    """Landmarks from a list of (origin, direction) world rays."""
+    import bpy
+
+    for origin, direction in rays:
+        r = bpy.ops.reliquary.add_landmark(group=group, origin=origin, direction=direction)
+        assert r == {"FINISHED"}, r
+
+
+def down(x, y):
+    return ((x, y, -5.0), (0.0, 0.0, -1.0))
+
+
+def towards_minus_x(y, z):
+    return ((2.0, y, z), (-1.0, 0.0, 0.0))
+
+
+def full_cloud(obj):
+    """The full-resolution cloud behind a preview (positions local to the scene offset)."""
+    import bpy
+
+    from reliquary import cloud as cloud_io
+
+    return cloud_io.read(bpy.path.abspath(obj["reliquary_cache"]),
+                         offset=list(bpy.context.scene["reliquary_offset"]))
+
+
+def world(obj, positions):
+    import numpy as np
+
+    m = np.array([list(r) for r in obj.matrix_world])
+    return np.asarray(positions, dtype=np.float64) @ m[:3, :3].T + m[:3, 3]

@@ -1,9 +1,9 @@
 """Everything that imports bpy: operators, panels, properties, scene <-> numpy."""
 import bpy
 
-from . import import_scan, panels
+from . import cache, components, import_scan, landmarks, panels, planes, pose, props, scene_project
 
-_modules = (import_scan, panels)
+_modules = (props, cache, import_scan, pose, landmarks, planes, components, scene_project, panels)
 
 
 def register():

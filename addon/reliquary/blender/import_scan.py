@@ -1,75 +1,140 @@
-"""File > Import > Laser scan: reads natively on a worker thread, creates a preview object."""
+"""File > Import > Laser scan: reads natively on a worker thread, writes the full-resolution
+cache, creates one preview object per scan (several files at once)."""
 import os
 
 import bpy
-from bpy.props import IntProperty, StringProperty
+from bpy.props import CollectionProperty, FloatProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
-from .jobs import ModalJobMixin
+from .jobs import ModalJobMixin, run_sync
 
 
-def _read_and_pick(path, cap, progress):
+def read_scans(paths, caps, offset, cache_dir, progress):
+    """Worker: reads each scan (local to `offset`, or the first scan's own), writes its cache.
+
+    Returns a list of dict(path, cloud, index, cache). Runs without bpy; on failure or cancel
+    the caches written so far are removed.
+    """
     from .. import cloud as cloud_io
+    from ..pipeline import check_progress, sub_progress
     from ..preview import preview_indices
+    from .cache import unique_path
 
-    cloud = cloud_io.read(path, progress=progress)
-    if len(cloud) == 0:
-        raise ValueError("%s: no points in file" % path)
-    return cloud, preview_indices(len(cloud), cap)
+    out, written = [], []
+    try:
+        for i, (path, cap) in enumerate(zip(paths, caps)):
+            lo, hi = i / len(paths), (i + 1) / len(paths)
+            c = cloud_io.read(path, offset=None if offset is None else list(offset),
+                              progress=sub_progress(progress, lo, lo + 0.7 * (hi - lo)))
+            if len(c) == 0:
+                raise ValueError("%s: no points in file" % path)
+            if offset is None:
+                offset = c.offset.copy()
+            name = os.path.splitext(os.path.basename(path))[0]
+            cache = unique_path(cache_dir, name, taken=written)
+            written.append(cache)
+            cloud_io.write(cache, c, progress=sub_progress(progress, lo + 0.7 * (hi - lo), hi))
+            out.append(dict(path=os.path.abspath(path), cloud=c, index=preview_indices(len(c), cap), cache=cache, cap=cap))
+            check_progress(progress, hi)
+    except BaseException:
+        for p in written:
+            if os.path.exists(p):
+                os.remove(p)
+        raise
+    return out
+
+
+def add_scan_objects(context, results, names=None, collection=None):
+    """Main thread: preview objects for read_scans() results; sets the scene offset if unset."""
+    from .cache import scene_offset, set_scene_offset
+    from .scene_cloud import create_preview_object
+
+    scene = context.scene
+    if scene_offset(scene) is None and results:
+        set_scene_offset(scene, results[0]["cloud"].offset)
+    objs = []
+    for i, r in enumerate(results):
+        name = names[i] if names else os.path.splitext(os.path.basename(r["path"]))[0]
+        obj = create_preview_object(context, name, r["cloud"], r["path"], r["index"],
+                                    collection=collection or scans_collection(context), cache=r["cache"])
+        obj["reliquary_preview_cap"] = int(r.get("cap", len(r["index"])))
+        objs.append(obj)
+    return objs
+
+
+def scans_collection(context):
+    coll = bpy.data.collections.get("Scans")
+    if coll is None:
+        coll = bpy.data.collections.new("Scans")
+    if coll.name not in context.scene.collection.children:
+        context.scene.collection.children.link(coll)
+    return coll
 
 
 class RELIQUARY_OT_import_scan(bpy.types.Operator, ImportHelper, ModalJobMixin):
-    """Import a terrestrial laser scan as a preview point cloud"""
+    """Import one or several terrestrial laser scans as preview point clouds"""
 
     bl_idname = "reliquary.import_scan"
     bl_label = "Import Laser Scan"
     bl_options = {"REGISTER", "UNDO"}
 
     filter_glob: StringProperty(default="*.pts;*.ptx;*.xyz;*.txt;*.csv;*.ply", options={"HIDDEN"})
+    files: CollectionProperty(type=bpy.types.OperatorFileListElement, options={"HIDDEN", "SKIP_SAVE"})
+    directory: StringProperty(subtype="DIR_PATH", options={"HIDDEN", "SKIP_SAVE"})
     preview_points: IntProperty(name="Preview points", default=2_000_000, min=1000, max=50_000_000,
-                                description="Cap on the points shown in the scene; the full cloud stays on disk")
+                                description="Cap on the points shown in the scene per scan; the full cloud stays on disk")
+    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"},
+                                description="Testing: cancel once progress reaches this fraction")
 
-    def _check(self):
+    def _paths(self):
+        names = [f.name for f in self.files if f.name]
+        if names:
+            base = self.directory or os.path.dirname(self.filepath)
+            return [os.path.join(base, n) for n in names]
+        return [self.filepath]
+
+    def _check(self, paths):
         from .. import native
 
         reason = native.missing_reason()
         if reason:
             self.report({"ERROR"}, reason)
             return False
-        if not os.path.isfile(self.filepath):
-            self.report({"ERROR"}, "no such file: %s" % self.filepath)
-            return False
+        for p in paths:
+            if not os.path.isfile(p):
+                self.report({"ERROR"}, "no such file: %s" % p)
+                return False
         return True
 
     def execute(self, context):
-        if not self._check():
+        from .cache import cache_dir, scene_offset
+
+        paths = self._paths()
+        if not self._check(paths):
             return {"CANCELLED"}
+        caps = [self.preview_points] * len(paths)
+        offset, directory = scene_offset(context.scene), cache_dir()
+        self._count = len(paths)
+        work = lambda progress: read_scans(paths, caps, offset, directory, progress)
+        label = "Importing " + (os.path.basename(paths[0]) if len(paths) == 1 else "%d scans" % len(paths))
         if context.window is not None and not bpy.app.background:
-            path, cap = self.filepath, self.preview_points
-            return self.start_job(context, lambda progress: _read_and_pick(path, cap, progress),
-                                  "Importing " + os.path.basename(path))
-        try:  # synchronous: background mode and scripts
-            result = _read_and_pick(self.filepath, self.preview_points, None)
-        except Exception as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
-        return self.finish_job(context, result)
+            return self.start_job(context, work, label)
+        return run_sync(self, context, work, label)
 
     def modal(self, context, event):
         return ModalJobMixin.modal(self, context, event)
 
-    def finish_job(self, context, result):
-        from .scene_cloud import create_preview_object
-
-        cloud, index = result
-        name = os.path.splitext(os.path.basename(self.filepath))[0]
-        obj = create_preview_object(context, name, cloud, os.path.abspath(self.filepath), index)
+    def finish_job(self, context, results):
+        objs = add_scan_objects(context, results)
         for o in context.selected_objects:
             o.select_set(False)
-        obj.select_set(True)
-        context.view_layer.objects.active = obj
-        self.report({"INFO"}, "Imported %d points (%d shown) from %s" % (
-            len(cloud), len(index), os.path.basename(self.filepath)))
+        for o in objs:
+            o.select_set(True)
+        context.view_layer.objects.active = objs[-1]
+        total = sum(len(r["cloud"]) for r in results)
+        shown = sum(len(r["index"]) for r in results)
+        what = os.path.basename(results[0]["path"]) if len(results) == 1 else "%d scans" % len(results)
+        self.report({"INFO"}, "Imported %d points (%d shown) from %s" % (total, shown, what))
         return {"FINISHED"}
 
 

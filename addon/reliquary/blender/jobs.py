@@ -85,3 +85,31 @@ class ModalJobMixin:
         except Exception as exc:  # never let an exception escape into Blender
             self.report({"ERROR"}, "%s failed: %s" % (self._label, exc))
             return {"CANCELLED"}
+
+
+def run_sync(op, context, work, label):
+    """Background mode and scripts: run `work` on this thread with the same reporting as modal.
+
+    An operator property `cancel_after` >= 0 makes the progress callback cancel once it reaches
+    that fraction (how tests check that a cancelled job leaves the scene unchanged).
+    """
+    from ..errors import Cancelled
+
+    stop_at = getattr(op, "cancel_after", -1.0)
+
+    def progress(fraction):
+        return not (0.0 <= stop_at <= fraction)
+
+    try:
+        result = work(progress)
+    except Cancelled:
+        op.report({"WARNING"}, "%s cancelled; nothing was changed" % label)
+        return {"CANCELLED"}
+    except Exception as exc:  # reported, never raised into Blender
+        op.report({"ERROR"}, str(exc))
+        return {"CANCELLED"}
+    try:
+        return op.finish_job(context, result)
+    except Exception as exc:
+        op.report({"ERROR"}, "%s failed: %s" % (label, exc))
+        return {"CANCELLED"}

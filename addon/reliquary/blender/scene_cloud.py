@@ -54,8 +54,13 @@ def srgb_to_linear(c):
     return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
 
 
-def create_preview_object(context, name, cloud, source_path, index, collection=None):
-    """A vertex-only mesh of cloud[index] drawn as coloured points; records source and offset."""
+def create_preview_object(context, name, cloud, source_path, index, collection=None, cache=None,
+                          kind="scan"):
+    """A vertex-only mesh of cloud[index] drawn as coloured points; records source and offset.
+
+    cache: the full-resolution binary PLY this preview stands for (see cache.py); kind: "scan"
+    or "component".
+    """
     positions = cloud.positions[index]
     mesh = bpy.data.meshes.new(name)
     mesh.vertices.add(len(positions))
@@ -77,8 +82,70 @@ def create_preview_object(context, name, cloud, source_path, index, collection=N
     obj["reliquary_offset"] = [float(v) for v in cloud.offset]
     obj["reliquary_points"] = len(cloud)
     obj["reliquary_preview_points"] = len(positions)
+    obj["reliquary_kind"] = kind
+    if cache is not None:
+        obj["reliquary_cache"] = str(cache)
     mod = obj.modifiers.new("Reliquary points", "NODES")
     mod.node_group = _points_node_group()
     obj.data.materials.append(_scan_material())
     (collection or context.collection).objects.link(obj)
     return obj
+
+
+def is_cloud(obj, kinds=("scan", "component")):
+    return obj is not None and obj.type == "MESH" and obj.get("reliquary_kind") in kinds
+
+
+def scan_objects(scene, kinds=("scan",)):
+    """Cloud objects of the given kinds in the scene, in a stable order (by name)."""
+    return sorted((o for o in scene.objects if is_cloud(o, kinds)), key=lambda o: o.name)
+
+
+def object_matrix(obj):
+    """The object's world matrix as a (4, 4) float64 numpy array."""
+    return np.array([list(r) for r in obj.matrix_world], dtype=np.float64)
+
+
+def set_object_matrix(obj, matrix):
+    from mathutils import Matrix
+
+    obj.matrix_world = Matrix([list(map(float, r)) for r in np.asarray(matrix)])
+
+
+def preview_positions(obj):
+    """(M, 3) float32 local vertex positions of a preview mesh (in edit mode: as last synced)."""
+    mesh = obj.data
+    co = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+    mesh.vertices.foreach_get("co", co)
+    return co.reshape(-1, 3)
+
+
+def preview_world_positions(obj):
+    m = object_matrix(obj)
+    return preview_positions(obj).astype(np.float64) @ m[:3, :3].T + m[:3, 3]
+
+
+def selection_attribute(component_name):
+    return ("rq_sel_" + component_name)[:63]
+
+
+def read_selection(obj, component_name):
+    """(M,) bool of a component's stored manual selection on a preview, or None."""
+    attr = obj.data.attributes.get(selection_attribute(component_name))
+    if attr is None:
+        return None
+    sel = np.zeros(len(obj.data.vertices), dtype=bool)
+    attr.data.foreach_get("value", sel)
+    return sel
+
+
+def write_selection(obj, component_name, selected):
+    name = selection_attribute(component_name)
+    attr = obj.data.attributes.get(name)
+    if attr is not None:
+        obj.data.attributes.remove(attr)
+    selected = np.asarray(selected, dtype=bool)
+    if not selected.any():
+        return
+    attr = obj.data.attributes.new(name, "BOOLEAN", "POINT")
+    attr.data.foreach_set("value", selected)

@@ -1,0 +1,333 @@
+"""Components (paper section 3.2): half-spaces of cutting planes + manual selection -> clouds.
+
+"Segment" reads every scan's full-resolution cache, labels the points natively on a worker
+thread (first matching component wins, the rest is the remainder), writes one cache per
+component and creates its preview object in the "Components" collection.
+"""
+import os
+
+import bpy
+import numpy as np
+from bpy.props import EnumProperty, FloatProperty, IntProperty, StringProperty
+
+from .jobs import ModalJobMixin, run_sync
+
+COMPONENTS = "Components"
+
+
+def components_collection(context):
+    coll = bpy.data.collections.get(COMPONENTS)
+    if coll is None:
+        coll = bpy.data.collections.new(COMPONENTS)
+    if coll.name not in context.scene.collection.children:
+        context.scene.collection.children.link(coll)
+    return coll
+
+
+def component_specs(scene):
+    """The scene's components as bpy-free dicts, and plane name -> world matrix."""
+    from .scene_cloud import object_matrix
+
+    specs, planes = [], {}
+    for comp in scene.reliquary.components:
+        uses = []
+        for use in comp.planes:
+            if use.plane is None:
+                raise ValueError("component %r has an empty plane slot" % comp.name)
+            planes[use.plane.name] = object_matrix(use.plane)
+            uses.append({"plane": use.plane.name, "keep": use.keep, "offset": float(use.offset)})
+        spec = {"name": comp.name, "planes": uses}
+        if comp.manual != "none":
+            spec["manual"] = {"mode": comp.manual}
+        specs.append(spec)
+    return specs, planes
+
+
+def segment_work(scans, specs, planes, offset, directory, caps_total, remainder_name):
+    """Worker (no bpy): scans = list of dict(name, cache, matrix, manual={comp: (preview, sel)})."""
+    def work(progress):
+        from .. import cloud as cloud_io
+        from ..pipeline import check_progress, component_clouds, segment_cloud, sub_progress
+        from ..preview import preview_indices
+        from .cache import read_full, unique_path
+
+        n = len(scans)
+        loaded, labels = [], []
+        for i, s in enumerate(scans):
+            lo = 0.7 * i / n
+            c = read_full(s["cache"], offset)
+            check_progress(progress, lo + 0.2 / n)
+            labels.append(segment_cloud(c, s["matrix"], specs, planes, manual=s["manual"],
+                                        progress=sub_progress(progress, lo + 0.2 / n, 0.7 * (i + 1) / n)))
+            loaded.append((c, s["matrix"]))
+        clouds = component_clouds(loaded, labels, len(specs))
+        total = max(1, sum(len(c) for c in clouds))
+        names = [remainder_name] + [s["name"] for s in specs]
+        out, written = [], []
+        try:
+            for k, (name, c) in enumerate(zip(names, clouds)):
+                check_progress(progress, 0.7 + 0.3 * k / len(clouds))
+                if len(c) == 0:
+                    out.append(dict(name=name, cloud=c, cache=None, index=None))
+                    continue
+                path = unique_path(directory, name, taken=written)
+                written.append(path)
+                cloud_io.write(path, c)
+                cap = max(1000, int(round(caps_total * len(c) / total)))
+                out.append(dict(name=name, cloud=c, cache=path, index=preview_indices(len(c), cap)))
+            check_progress(progress, 1.0)
+        except BaseException:
+            for p in written:
+                if os.path.exists(p):
+                    os.remove(p)
+            raise
+        return dict(results=out, points_in=sum(len(c) for c, _ in loaded))
+    return work
+
+
+def remove_component_objects(context):
+    for obj in [o for o in context.scene.objects if o.get("reliquary_kind") == "component"]:
+        mesh = obj.data
+        bpy.data.objects.remove(obj, do_unlink=True)
+        if mesh is not None and mesh.users == 0:
+            bpy.data.meshes.remove(mesh)
+
+
+def apply_segmentation(context, result):
+    """Main thread: replaces previous component objects with the new ones; returns the objects."""
+    from .scene_cloud import create_preview_object, scan_objects
+
+    settings = context.scene.reliquary
+    remove_component_objects(context)
+    coll = components_collection(context)
+    objs = {}
+    for r in result["results"]:
+        if r["cache"] is None:
+            continue
+        obj = create_preview_object(context, r["name"], r["cloud"], r["cache"], r["index"],
+                                    collection=coll, cache=r["cache"], kind="component")
+        obj["reliquary_component"] = r["name"]
+        objs[r["name"]] = obj
+    counts = {r["name"]: len(r["cloud"]) for r in result["results"]}
+    for comp in settings.components:
+        comp.points = counts.get(comp.name, 0)
+    settings.remainder_points = counts.get(settings.remainder_name, 0)
+    if settings.hide_scans_after_segment:
+        for o in scan_objects(context.scene):
+            o.hide_set(True)
+    return objs, counts
+
+
+def gather_segmentation(context):
+    """Main thread: everything the worker needs, as plain data (raises ValueError)."""
+    from ..pipeline import validate_components
+    from .cache import cache_path, scene_offset
+    from .scene_cloud import object_matrix, preview_positions, read_selection, scan_objects
+
+    scene = context.scene
+    settings = scene.reliquary
+    if context.mode == "EDIT_MESH":  # sync edit-mode data before reading selections
+        bpy.ops.object.mode_set(mode="OBJECT")
+    specs, planes = component_specs(scene)
+    if not specs:
+        raise ValueError("segment: define at least one component")
+    validate_components(specs, planes)
+    if settings.remainder_name in {s["name"] for s in specs}:
+        raise ValueError("segment: %r is both a component and the remainder" % settings.remainder_name)
+    scans = []
+    for obj in scan_objects(scene):
+        manual = {}
+        for s in specs:
+            if "manual" in s:
+                sel = read_selection(obj, s["name"])
+                if sel is not None:
+                    manual[s["name"]] = (preview_positions(obj), sel)
+        scans.append(dict(name=obj.name, cache=cache_path(obj), matrix=object_matrix(obj), manual=manual))
+    if not scans:
+        raise ValueError("segment: import a scan first")
+    return scans, specs, planes, scene_offset(scene)
+
+
+class RELIQUARY_OT_segment(bpy.types.Operator, ModalJobMixin):
+    """Split the full-resolution scans into the components (native, on a worker thread)"""
+
+    bl_idname = "reliquary.segment"
+    bl_label = "Segment"
+    bl_options = {"REGISTER", "UNDO"}
+
+    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
+
+    def execute(self, context):
+        from .. import native
+        from .cache import cache_dir
+
+        reason = native.missing_reason()
+        if reason:
+            self.report({"ERROR"}, reason)
+            return {"CANCELLED"}
+        settings = context.scene.reliquary
+        try:
+            scans, specs, planes, offset = gather_segmentation(context)
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        work = segment_work(scans, specs, planes, offset, cache_dir(), settings.preview_points,
+                            settings.remainder_name)
+        label = "Segmenting into %d components" % len(specs)
+        if context.window is not None and not bpy.app.background:
+            return self.start_job(context, work, label)
+        return run_sync(self, context, work, label)
+
+    def modal(self, context, event):
+        return ModalJobMixin.modal(self, context, event)
+
+    def finish_job(self, context, result):
+        objs, counts = apply_segmentation(context, result)
+        self.report({"INFO"}, "Segmented %d points: %s" % (
+            result["points_in"], ", ".join("%s %d" % kv for kv in counts.items())))
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_add_component(bpy.types.Operator):
+    """Add a component (choose its planes and sides below)"""
+
+    bl_idname = "reliquary.add_component"
+    bl_label = "Add Component"
+    bl_options = {"REGISTER", "UNDO"}
+
+    name: StringProperty(name="Name", default="")
+
+    def execute(self, context):
+        settings = context.scene.reliquary
+        names = {c.name for c in settings.components}
+        name = self.name
+        if not name:
+            i = 1
+            while "component-%d" % i in names:
+                i += 1
+            name = "component-%d" % i
+        if name in names:
+            self.report({"ERROR"}, "a component named %r exists" % name)
+            return {"CANCELLED"}
+        comp = settings.components.add()
+        comp.name = name
+        settings.active_component = len(settings.components) - 1
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_remove_component(bpy.types.Operator):
+    """Remove the active component"""
+
+    bl_idname = "reliquary.remove_component"
+    bl_label = "Remove Component"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        settings = context.scene.reliquary
+        if not 0 <= settings.active_component < len(settings.components):
+            return {"CANCELLED"}
+        settings.components.remove(settings.active_component)
+        settings.active_component = max(0, settings.active_component - 1)
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_component_add_plane(bpy.types.Operator):
+    """Add a cutting plane and a side to the active component (default: the active plane object)"""
+
+    bl_idname = "reliquary.component_add_plane"
+    bl_label = "Add Plane"
+    bl_options = {"REGISTER", "UNDO"}
+
+    plane: StringProperty(name="Plane")
+    keep: EnumProperty(items=(("positive", "Positive", ""), ("negative", "Negative", "")), default="positive")
+    offset: FloatProperty(name="Offset", default=0.0, subtype="DISTANCE", unit="LENGTH")
+    component: IntProperty(default=-1, options={"SKIP_SAVE"})
+
+    def execute(self, context):
+        settings = context.scene.reliquary
+        k = self.component if self.component >= 0 else settings.active_component
+        if not 0 <= k < len(settings.components):
+            self.report({"ERROR"}, "add a component first")
+            return {"CANCELLED"}
+        obj = bpy.data.objects.get(self.plane) if self.plane else context.active_object
+        if self.plane and obj is None:
+            self.report({"ERROR"}, "no plane object named %r" % self.plane)
+            return {"CANCELLED"}
+        if obj is not None and not obj.get("reliquary_plane"):
+            obj = None
+        comp = settings.components[k]
+        use = comp.planes.add()
+        use.plane, use.keep, use.offset = obj, self.keep, self.offset
+        comp.active_plane = len(comp.planes) - 1
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_component_remove_plane(bpy.types.Operator):
+    """Remove a plane from the active component"""
+
+    bl_idname = "reliquary.component_remove_plane"
+    bl_label = "Remove Plane"
+    bl_options = {"REGISTER", "UNDO"}
+
+    index: IntProperty(default=-1)
+
+    def execute(self, context):
+        settings = context.scene.reliquary
+        if not 0 <= settings.active_component < len(settings.components):
+            return {"CANCELLED"}
+        comp = settings.components[settings.active_component]
+        i = self.index if self.index >= 0 else comp.active_plane
+        if not 0 <= i < len(comp.planes):
+            return {"CANCELLED"}
+        comp.planes.remove(i)
+        comp.active_plane = max(0, min(comp.active_plane, len(comp.planes) - 1))
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_component_store_selection(bpy.types.Operator):
+    """Store the vertices selected in edit mode on the scan previews as the active component's manual selection"""
+
+    bl_idname = "reliquary.component_store_selection"
+    bl_label = "Store Selection"
+    bl_options = {"REGISTER", "UNDO"}
+
+    mode: EnumProperty(items=(("add", "Add", ""), ("subtract", "Subtract", "")), default="add")
+    clear: bpy.props.BoolProperty(default=False, description="Forget the stored selection")
+
+    def execute(self, context):
+        from .scene_cloud import scan_objects, write_selection
+
+        settings = context.scene.reliquary
+        if not 0 <= settings.active_component < len(settings.components):
+            self.report({"ERROR"}, "add a component first")
+            return {"CANCELLED"}
+        comp = settings.components[settings.active_component]
+        was_edit = context.mode == "EDIT_MESH"
+        if was_edit:
+            bpy.ops.object.mode_set(mode="OBJECT")
+        total = 0
+        for obj in scan_objects(context.scene):
+            sel = np.zeros(len(obj.data.vertices), dtype=bool)
+            if not self.clear:
+                obj.data.vertices.foreach_get("select", sel)
+            write_selection(obj, comp.name, sel)
+            total += int(sel.sum())
+        comp.manual = "none" if self.clear or total == 0 else self.mode
+        if was_edit:
+            bpy.ops.object.mode_set(mode="EDIT")
+        self.report({"INFO"}, "%s: %d preview points stored (%s)" % (comp.name, total, comp.manual))
+        return {"FINISHED"}
+
+
+class RELIQUARY_UL_components(bpy.types.UIList):
+    def draw_item(self, context, layout, data, item, icon, active_data, active_propname, index=0):
+        row = layout.row(align=True)
+        row.prop(item, "name", text="", emboss=False, icon="OUTLINER_OB_POINTCLOUD")
+        row.label(text="%d planes" % len(item.planes) + (" +sel" if item.manual == "add" else
+                                                        " -sel" if item.manual == "subtract" else ""))
+        row.label(text="-" if item.points < 0 else "{:,}".format(item.points))
+
+
+classes = (RELIQUARY_OT_segment, RELIQUARY_OT_add_component, RELIQUARY_OT_remove_component,
+           RELIQUARY_OT_component_add_plane, RELIQUARY_OT_component_remove_plane,
+           RELIQUARY_OT_component_store_selection, RELIQUARY_UL_components)

@@ -1,0 +1,267 @@
+"""Landmarks (paper Fig. 12): empties snapped to full-resolution scan points, one group per plane.
+
+Picking: the preview point nearest the mouse ray (front-most in a small cone), then the nearest
+point of the full-resolution cloud (native PointIndex on the cache). The modal tool and the
+scriptable operator (ray or screen position + view matrices) share `place_landmark()`.
+"""
+import bpy
+import numpy as np
+from bpy.props import FloatVectorProperty, IntVectorProperty, StringProperty
+
+LANDMARKS = "Landmarks"
+
+
+def landmarks_collection(context):
+    coll = bpy.data.collections.get(LANDMARKS)
+    if coll is None:
+        coll = bpy.data.collections.new(LANDMARKS)
+    if coll.name not in context.scene.collection.children:
+        context.scene.collection.children.link(coll)
+    return coll
+
+
+def group_collection(context, group, create=True):
+    """The child collection of "Landmarks" holding one plane's landmarks."""
+    parent = landmarks_collection(context)
+    for c in parent.children:
+        if c.get("reliquary_landmark_group") == group:
+            return c
+    if not create:
+        return None
+    coll = bpy.data.collections.new("LM " + group)
+    coll["reliquary_landmark_group"] = group
+    parent.children.link(coll)
+    return coll
+
+
+def landmark_objects(scene, group=None):
+    objs = [o for o in scene.objects if o.type == "EMPTY" and o.get("reliquary_landmark_group")
+            and (group is None or o["reliquary_landmark_group"] == group)]
+    return sorted(objs, key=lambda o: o.name)
+
+
+def landmark_groups(scene):
+    """group -> list of landmark empties (sorted by name), in order of first appearance."""
+    out = {}
+    for o in landmark_objects(scene):
+        out.setdefault(o["reliquary_landmark_group"], []).append(o)
+    return out
+
+
+def pickable_objects(context):
+    from .scene_cloud import scan_objects
+
+    return [o for o in scan_objects(context.scene, kinds=("scan", "component")) if o.visible_get()]
+
+
+def pick(context, origin, direction, tolerance):
+    """(object, clicked world point) front-most over all visible clouds, or (None, None)."""
+    from ..pipeline import ray_pick
+    from .scene_cloud import preview_world_positions
+
+    best, best_t = (None, None), np.inf
+    d = np.asarray(direction, dtype=np.float64)
+    d = d / np.linalg.norm(d)
+    for obj in pickable_objects(context):
+        pts = preview_world_positions(obj)
+        i = ray_pick(pts, origin, d, tolerance)
+        if i is None:
+            continue
+        t = float(np.dot(pts[i] - np.asarray(origin), d))
+        if t < best_t:
+            # the preview hit gives the depth; the clicked spot is on the ray at that depth, and
+            # the full-resolution point nearest to it is usually not a preview point
+            best, best_t = (obj, np.asarray(origin, dtype=np.float64) + t * d), t
+    return best
+
+
+def snap(context, obj, world_point):
+    """World position of the full-resolution point of obj's cloud nearest world_point."""
+    from ..pipeline import snap_to_cloud, transform_points
+    from .cache import cache_path, point_index, scene_offset
+    from .scene_cloud import object_matrix
+
+    index, cloud = point_index(cache_path(obj), scene_offset(context.scene))
+    m = object_matrix(obj)
+    i, _ = snap_to_cloud(index, world_point, m)
+    return transform_points(m, cloud.positions[i:i + 1])[0]
+
+
+def new_landmark(context, group, location, snapped_to=None):
+    coll = group_collection(context, group)
+    n = len(landmark_objects(context.scene, group)) + 1
+    empty = bpy.data.objects.new("%s.lm%02d" % (group, n), None)
+    empty.empty_display_type = "SPHERE"
+    empty.empty_display_size = 0.03
+    empty.location = [float(v) for v in location]
+    empty["reliquary_landmark_group"] = group
+    if snapped_to is not None:
+        empty["reliquary_snapped_to"] = snapped_to
+    coll.objects.link(empty)
+    return empty
+
+
+def place_landmark(context, origin, direction, group=None):
+    """Picks along a world ray and adds a snapped landmark; returns the empty or raises ValueError."""
+    settings = context.scene.reliquary
+    group = group or settings.landmark_group
+    if not group:
+        raise ValueError("choose a plane (landmark group) name first")
+    obj, hit = pick(context, origin, direction, settings.pick_tolerance)
+    if obj is None:
+        raise ValueError("no scan point under the mouse (within %.2f°)" % np.degrees(settings.pick_tolerance))
+    return new_landmark(context, group, snap(context, obj, hit), snapped_to=obj.name)
+
+
+def _native_missing(op):
+    from .. import native
+
+    reason = native.missing_reason()
+    if reason:
+        op.report({"ERROR"}, reason)
+    return reason
+
+
+class RELIQUARY_OT_add_landmark(bpy.types.Operator):
+    """Add a landmark where a ray (or a screen position seen through view matrices) meets the scan"""
+
+    bl_idname = "reliquary.add_landmark"
+    bl_label = "Add Landmark"
+    bl_options = {"REGISTER", "UNDO"}
+
+    group: StringProperty(name="Plane", description="Landmark group; empty: the scene's current one")
+    origin: FloatVectorProperty(name="Ray origin", size=3)
+    direction: FloatVectorProperty(name="Ray direction", size=3)
+    screen: FloatVectorProperty(name="Screen position", size=2, description="Pixel (x, y) in the region")
+    region_size: IntVectorProperty(name="Region size", size=2, default=(0, 0))
+    view_matrix: FloatVectorProperty(size=16, description="World to camera, row-major")
+    projection_matrix: FloatVectorProperty(size=16, description="Camera to clip, row-major")
+
+    def execute(self, context):
+        from ..pipeline import screen_ray
+
+        if _native_missing(self):
+            return {"CANCELLED"}
+        try:
+            if self.region_size[0] > 0:
+                origin, direction = screen_ray(self.screen[0], self.screen[1], self.region_size[0],
+                                               self.region_size[1],
+                                               np.reshape(self.view_matrix, (4, 4)),
+                                               np.reshape(self.projection_matrix, (4, 4)))
+            else:
+                origin, direction = np.asarray(self.origin), np.asarray(self.direction)
+                if np.linalg.norm(direction) == 0:
+                    raise ValueError("give a ray direction or a screen position with view matrices")
+            empty = place_landmark(context, origin, direction, self.group or None)
+        except (ValueError, np.linalg.LinAlgError) as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        self.report({"INFO"}, "Landmark %s at %.3f %.3f %.3f" % ((empty.name,) + tuple(empty.location)))
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
+    """Click on the cloud to place landmarks for the current plane (right-click or Esc: done)"""
+
+    bl_idname = "reliquary.place_landmarks"
+    bl_label = "Place Landmarks"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return context.area is not None and context.area.type == "VIEW_3D"
+
+    def invoke(self, context, event):
+        if _native_missing(self):
+            return {"CANCELLED"}
+        if not pickable_objects(context):
+            self.report({"ERROR"}, "import a scan first")
+            return {"CANCELLED"}
+        self._added = 0
+        self._header(context)
+        context.window_manager.modal_handler_add(self)
+        return {"RUNNING_MODAL"}
+
+    def _header(self, context):
+        context.area.header_text_set("Landmarks for '%s': click on the cloud (%d placed) — "
+                                     "right-click / Esc / Enter: done" % (context.scene.reliquary.landmark_group, self._added))
+
+    def modal(self, context, event):
+        from bpy_extras import view3d_utils
+
+        if event.type in {"RIGHTMOUSE", "ESC", "RET"} and event.value == "PRESS":
+            context.area.header_text_set(None)
+            return {"FINISHED"} if self._added else {"CANCELLED"}
+        if event.type == "LEFTMOUSE" and event.value == "PRESS":
+            region, rv3d = context.region, context.region_data
+            if region is None or rv3d is None or region.type != "WINDOW":
+                return {"PASS_THROUGH"}
+            xy = (event.mouse_region_x, event.mouse_region_y)
+            origin = np.array(view3d_utils.region_2d_to_origin_3d(region, rv3d, xy))
+            direction = np.array(view3d_utils.region_2d_to_vector_3d(region, rv3d, xy))
+            try:
+                empty = place_landmark(context, origin, direction)
+            except Exception as exc:  # never into Blender
+                self.report({"WARNING"}, str(exc))
+                return {"RUNNING_MODAL"}
+            self._added += 1
+            self.report({"INFO"}, "Landmark %s" % empty.name)
+            self._header(context)
+            return {"RUNNING_MODAL"}
+        return {"PASS_THROUGH"}  # navigation keeps working
+
+
+class RELIQUARY_OT_snap_landmarks(bpy.types.Operator):
+    """Move landmarks (the selected ones, or all) onto the nearest full-resolution scan point"""
+
+    bl_idname = "reliquary.snap_landmarks"
+    bl_label = "Snap Landmarks"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        if _native_missing(self):
+            return {"CANCELLED"}
+        marks = [o for o in landmark_objects(context.scene) if o.select_get()] or landmark_objects(context.scene)
+        clouds = pickable_objects(context)
+        if not marks or not clouds:
+            self.report({"ERROR"}, "snap: need landmarks and a visible scan")
+            return {"CANCELLED"}
+        moved = 0.0
+        try:
+            for m in marks:
+                p = np.array(m.matrix_world.translation)
+                best = min((snap(context, c, p) for c in clouds), key=lambda q: np.linalg.norm(q - p))
+                moved = max(moved, float(np.linalg.norm(best - p)))
+                m.matrix_world.translation = [float(v) for v in best]
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        self.report({"INFO"}, "Snapped %d landmark(s); largest move %.4f m" % (len(marks), moved))
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_new_landmark_group(bpy.types.Operator):
+    """Start landmarks for a new cutting plane"""
+
+    bl_idname = "reliquary.new_landmark_group"
+    bl_label = "New Plane Group"
+    bl_options = {"REGISTER", "UNDO"}
+
+    name: StringProperty(name="Name", default="")
+
+    def execute(self, context):
+        groups = set(landmark_groups(context.scene)) | {
+            c["reliquary_landmark_group"] for c in landmarks_collection(context).children}
+        name = self.name
+        if not name:
+            i = 1
+            while "plane-%d" % i in groups:
+                i += 1
+            name = "plane-%d" % i
+        group_collection(context, name)
+        context.scene.reliquary.landmark_group = name
+        return {"FINISHED"}
+
+
+classes = (RELIQUARY_OT_add_landmark, RELIQUARY_OT_place_landmarks, RELIQUARY_OT_snap_landmarks,
+           RELIQUARY_OT_new_landmark_group)

@@ -1,0 +1,245 @@
+"""Cutting planes (paper Figs. 6, 7): plane objects whose world matrix is the plane.
+
+Local z is the normal; the positive ("in" by default) side is where the arrow child points.
+Moving or rotating the object moves the plane; the fit RMS is a custom property.
+"""
+import bpy
+import numpy as np
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, StringProperty
+
+from .props import METHOD_ITEMS
+
+PLANES = "Cutting planes"
+PLANE_MATERIAL = "Reliquary Cutting Plane"
+
+
+def planes_collection(context):
+    coll = bpy.data.collections.get(PLANES)
+    if coll is None:
+        coll = bpy.data.collections.new(PLANES)
+    if coll.name not in context.scene.collection.children:
+        context.scene.collection.children.link(coll)
+    return coll
+
+
+def plane_objects(scene):
+    return sorted((o for o in scene.objects if o.get("reliquary_plane")), key=lambda o: o.name)
+
+
+def scene_centre_and_size(context):
+    """World bounding-box centre and largest extent of the visible clouds (for orienting and sizing)."""
+    from .scene_cloud import scan_objects
+
+    corners = []
+    for o in scan_objects(context.scene, kinds=("scan", "component")):
+        m = np.array([list(r) for r in o.matrix_world])
+        bb = np.array([list(c) for c in o.bound_box], dtype=np.float64)
+        corners.append(bb @ m[:3, :3].T + m[:3, 3])
+    if not corners:
+        return None, 1.0
+    c = np.concatenate(corners)
+    lo, hi = c.min(axis=0), c.max(axis=0)
+    return (lo + hi) / 2, float(max(np.max(hi - lo), 1e-3))
+
+
+def _material():
+    mat = bpy.data.materials.get(PLANE_MATERIAL)
+    if mat is None:
+        mat = bpy.data.materials.new(PLANE_MATERIAL)
+        mat.diffuse_color = (1.0, 0.8, 0.1, 0.25)
+        mat.blend_method = "BLEND"
+        mat.use_backface_culling = False
+    return mat
+
+
+def _plane_mesh(name, size):
+    """A square grid (size x size) in local xy, drawn as wire so the cloud shows through."""
+    mesh = bpy.data.meshes.new(name)
+    n = 8
+    s = np.linspace(-size / 2, size / 2, n + 1)
+    xx, yy = np.meshgrid(s, s)
+    verts = np.c_[xx.ravel(), yy.ravel(), np.zeros(xx.size)]
+    faces = []
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            faces.append((a, a + 1, a + n + 2, a + n + 1))
+    mesh.from_pydata(verts.tolist(), [], faces)
+    mesh.update()
+    mesh.materials.append(_material())
+    return mesh
+
+
+def create_plane_object(context, name, matrix, size, props):
+    """A plane object with world matrix `matrix` (rigid), a grid of `size`, and an arrow child."""
+    from .scene_cloud import set_object_matrix
+
+    obj = bpy.data.objects.new(name, _plane_mesh(name, size))
+    obj["reliquary_plane"] = True
+    for k, v in props.items():
+        obj[k] = v
+    obj.display_type = "WIRE"
+    obj.show_in_front = True
+    obj.color = (1.0, 0.8, 0.1, 1.0)
+    planes_collection(context).objects.link(obj)
+    set_object_matrix(obj, matrix)
+    arrow = bpy.data.objects.new(name + ".in", None)
+    arrow.empty_display_type = "SINGLE_ARROW"
+    arrow.empty_display_size = 0.15 * size
+    arrow["reliquary_plane_arrow"] = True
+    arrow.parent = obj
+    arrow.hide_select = True
+    planes_collection(context).objects.link(arrow)
+    return obj
+
+
+def remove_plane_object(obj):
+    for child in list(obj.children):
+        bpy.data.objects.remove(child, do_unlink=True)
+    mesh = obj.data
+    bpy.data.objects.remove(obj, do_unlink=True)
+    if mesh is not None and mesh.users == 0:
+        bpy.data.meshes.remove(mesh)
+
+
+def fit_group(context, group, method, flip=False):
+    """Fits a plane to a landmark group (world positions); returns the fit dict (raises ValueError)."""
+    from ..pipeline import fit_landmark_plane
+    from .landmarks import landmark_objects
+
+    marks = landmark_objects(context.scene, group)
+    if len(marks) < 3:
+        raise ValueError("needs at least 3 landmarks, it has %d" % len(marks))
+    pts = np.array([list(m.matrix_world.translation) for m in marks], dtype=np.float64)
+    centre, _ = scene_centre_and_size(context)
+    return fit_landmark_plane(pts, method, towards=centre, flip=flip), len(marks)
+
+
+def make_landmark_plane(context, group, method, flip=False, matrix=None):
+    """Creates or refits the plane object of a landmark group; returns (object, fit)."""
+    fit, count = fit_group(context, group, method, flip)
+    _, size = scene_centre_and_size(context)
+    existing = [o for o in plane_objects(context.scene) if o.get("reliquary_landmarks") == group
+                and not o.get("reliquary_offset_of")]
+    props = {"reliquary_landmarks": group, "reliquary_method": method, "reliquary_rms": float(fit["rms"]),
+             "reliquary_landmark_count": count, "reliquary_flip": bool(flip)}
+    m = fit["matrix"] if matrix is None else matrix
+    if existing:
+        from .scene_cloud import set_object_matrix
+
+        obj = existing[0]
+        for k, v in props.items():
+            obj[k] = v
+        set_object_matrix(obj, m)
+    else:
+        obj = create_plane_object(context, group, m, size, props)
+    return obj, fit
+
+
+def make_offset_plane(context, source, distance, name=None, matrix=None):
+    from ..pipeline import offset_matrix
+    from .scene_cloud import object_matrix
+
+    src_m = object_matrix(source)
+    # rigid part only: the source may have been scaled in the UI
+    _, size = scene_centre_and_size(context)
+    m = offset_matrix(_rigid(src_m), distance) if matrix is None else matrix
+    name = name or "%s%+.2f" % (source.name, distance)
+    return create_plane_object(context, name, m, size, {
+        "reliquary_offset_of": source.name, "reliquary_offset_distance": float(distance),
+        "reliquary_rms": float(source.get("reliquary_rms", 0.0))})
+
+
+def _rigid(m):
+    from ..pipeline import plane_matrix, plane_of_matrix
+
+    q, n = plane_of_matrix(m)
+    return plane_matrix(q, n)
+
+
+class RELIQUARY_OT_plane_from_landmarks(bpy.types.Operator):
+    """Fit a cutting plane to the landmarks of a plane group (least squares); shows the RMS"""
+
+    bl_idname = "reliquary.plane_from_landmarks"
+    bl_label = "Plane from Landmarks"
+    bl_options = {"REGISTER", "UNDO"}
+
+    group: StringProperty(name="Plane", description="Landmark group; empty: the scene's current one")
+    method: EnumProperty(items=(("SCENE", "Scene setting", ""),) + METHOD_ITEMS, name="Fit", default="SCENE")
+    flip: BoolProperty(name="Flip", default=False, description="Point the normal away from the scans' centre")
+
+    def execute(self, context):
+        from .. import native
+
+        reason = native.missing_reason()
+        if reason:
+            self.report({"ERROR"}, reason)
+            return {"CANCELLED"}
+        settings = context.scene.reliquary
+        group = self.group or settings.landmark_group
+        method = settings.fit_method if self.method == "SCENE" else self.method
+        try:
+            obj, fit = make_landmark_plane(context, group, method, self.flip)
+        except ValueError as exc:
+            self.report({"ERROR"}, "plane %r: %s" % (group, exc))
+            return {"CANCELLED"}
+        self.report({"INFO"}, "Plane %s: RMS %.4f m over %d landmarks (%s)" % (
+            obj.name, fit["rms"], obj["reliquary_landmark_count"], method))
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_offset_plane(bpy.types.Operator):
+    """Make a parallel copy of the active cutting plane, moved along its normal"""
+
+    bl_idname = "reliquary.offset_plane"
+    bl_label = "Offset Plane"
+    bl_options = {"REGISTER", "UNDO"}
+
+    plane: StringProperty(name="Plane", description="Plane object; empty: the active object")
+    distance: FloatProperty(name="Distance", default=0.1, subtype="DISTANCE", unit="LENGTH")
+    name: StringProperty(name="Name", default="")
+
+    def invoke(self, context, event):
+        self.distance = context.scene.reliquary.offset_distance
+        return self.execute(context)
+
+    def execute(self, context):
+        src = bpy.data.objects.get(self.plane) if self.plane else context.active_object
+        if src is None or not src.get("reliquary_plane"):
+            self.report({"ERROR"}, "offset: choose a cutting plane object")
+            return {"CANCELLED"}
+        try:
+            obj = make_offset_plane(context, src, self.distance, self.name or None)
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        for o in context.selected_objects:
+            o.select_set(False)
+        obj.select_set(True)
+        context.view_layer.objects.active = obj
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_flip_plane(bpy.types.Operator):
+    """Turn the active cutting plane over: its normal (the positive side) points the other way"""
+
+    bl_idname = "reliquary.flip_plane"
+    bl_label = "Flip Plane"
+    bl_options = {"REGISTER", "UNDO"}
+
+    plane: StringProperty(name="Plane")
+
+    def execute(self, context):
+        from .scene_cloud import object_matrix, set_object_matrix
+
+        obj = bpy.data.objects.get(self.plane) if self.plane else context.active_object
+        if obj is None or not obj.get("reliquary_plane"):
+            self.report({"ERROR"}, "flip: choose a cutting plane object")
+            return {"CANCELLED"}
+        set_object_matrix(obj, object_matrix(obj) @ np.diag([1.0, -1.0, -1.0, 1.0]))
+        if "reliquary_flip" in obj:
+            obj["reliquary_flip"] = not obj["reliquary_flip"]
+        return {"FINISHED"}
+
+
+classes = (RELIQUARY_OT_plane_from_landmarks, RELIQUARY_OT_offset_plane, RELIQUARY_OT_flip_plane)

@@ -1,0 +1,109 @@
+"""Pose (paper Fig. 4): PCA alignment of the scans, set on the objects' transforms only."""
+import bpy
+from bpy.props import EnumProperty, FloatProperty
+
+from .jobs import ModalJobMixin, run_sync
+
+
+def _work(paths, matrices, offset, upright):
+    def work(progress):
+        from ..pipeline import pose_matrices, sub_progress
+        from .cache import read_full
+
+        clouds = []
+        for i, p in enumerate(paths):
+            clouds.append(read_full(p, offset))
+            if progress is not None and progress(0.5 * (i + 1) / len(paths)) is False:
+                from ..errors import Cancelled
+                raise Cancelled("cancelled")
+        return pose_matrices(clouds, matrices, upright=upright, progress=sub_progress(progress, 0.5, 1.0))
+    return work
+
+
+class RELIQUARY_OT_align(bpy.types.Operator, ModalJobMixin):
+    """Align the scans by principal component analysis (largest spread along x); the data is not rewritten"""
+
+    bl_idname = "reliquary.align"
+    bl_label = "Align Scans"
+    bl_options = {"REGISTER", "UNDO"}
+
+    mode: EnumProperty(items=(("pca", "PCA", "Largest eigenvector = x, smallest = z"),
+                              ("upright", "Upright", "Keep z (levelled scanner); turn about z only")),
+                       name="Mode", default="pca")
+    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
+
+    def execute(self, context):
+        from .. import native
+        from .cache import cache_path, scene_offset
+        from .scene_cloud import object_matrix, scan_objects
+
+        reason = native.missing_reason()
+        if reason:
+            self.report({"ERROR"}, reason)
+            return {"CANCELLED"}
+        scans = scan_objects(context.scene)
+        if not scans:
+            self.report({"ERROR"}, "align: import a scan first")
+            return {"CANCELLED"}
+        try:
+            paths = [cache_path(o) for o in scans]
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        self._names = [o.name for o in scans]
+        work = _work(paths, [object_matrix(o) for o in scans], scene_offset(context.scene), self.mode == "upright")
+        label = "Aligning (%s)" % self.mode
+        if context.window is not None and not bpy.app.background:
+            return self.start_job(context, work, label)
+        return run_sync(self, context, work, label)
+
+    def modal(self, context, event):
+        return ModalJobMixin.modal(self, context, event)
+
+    def finish_job(self, context, result):
+        import numpy as np
+
+        from .scene_cloud import object_matrix, set_object_matrix
+
+        matrices, frame = result
+        delta = np.asarray(frame["matrix"], dtype=np.float64)
+        # landmarks and planes were placed on the data: they move with it
+        for obj in context.scene.objects:
+            if obj.parent is None and (obj.get("reliquary_landmark_group") or obj.get("reliquary_plane")):
+                set_object_matrix(obj, delta @ object_matrix(obj))
+        for name, m in zip(self._names, matrices):
+            set_object_matrix(bpy.data.objects[name], m)
+        context.scene.reliquary.pose = self.mode
+        ev = np.asarray(frame["eigenvalues"])
+        self.report({"INFO"}, "Aligned %d scan(s) (%s); eigenvalues %s" % (
+            len(matrices), self.mode, ", ".join("%.3g" % v for v in ev)))
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_reset_pose(bpy.types.Operator):
+    """Put the scans back at their imported pose (identity transform)"""
+
+    bl_idname = "reliquary.reset_pose"
+    bl_label = "Reset Pose"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        import numpy as np
+
+        from .scene_cloud import object_matrix, scan_objects, set_object_matrix
+
+        scans = scan_objects(context.scene)
+        if not scans:
+            self.report({"ERROR"}, "no scans")
+            return {"CANCELLED"}
+        inv = np.linalg.inv(object_matrix(scans[0]))
+        for obj in context.scene.objects:
+            if obj.parent is None and (obj.get("reliquary_landmark_group") or obj.get("reliquary_plane")):
+                set_object_matrix(obj, inv @ object_matrix(obj))
+        for o in scans:
+            set_object_matrix(o, np.eye(4))
+        context.scene.reliquary.pose = "none"
+        return {"FINISHED"}
+
+
+classes = (RELIQUARY_OT_align, RELIQUARY_OT_reset_pose)

@@ -1,0 +1,245 @@
+"""Scene <-> project file. The scene is the source of truth; the project is its export."""
+import os
+
+import bpy
+import numpy as np
+from bpy.props import StringProperty
+from bpy_extras.io_utils import ExportHelper, ImportHelper
+
+from .jobs import ModalJobMixin, run_sync
+
+
+def export_project(context, name=None):
+    """The scene's Workflow I state as a project dict (see reliquary.project)."""
+    from .cache import scene_offset
+    from .landmarks import landmark_groups
+    from .planes import plane_objects
+    from .scene_cloud import object_matrix, read_selection, scan_objects
+
+    scene = context.scene
+    settings = scene.reliquary
+    offset = scene_offset(scene)
+    scans = []
+    for obj in scan_objects(scene):
+        scans.append({"name": obj.name, "path": obj["reliquary_source"],
+                      "preview_points": int(obj.get("reliquary_preview_cap", settings.preview_points)),
+                      "matrix": object_matrix(obj).tolist()})
+    landmarks = {g: [list(map(float, m.matrix_world.translation)) for m in marks]
+                 for g, marks in landmark_groups(scene).items()}
+    planes = []
+    for obj in plane_objects(scene):
+        if obj.get("reliquary_offset_of"):
+            continue
+        planes.append({"name": obj.name, "landmarks": obj.get("reliquary_landmarks", obj.name),
+                       "method": obj.get("reliquary_method", "orthogonal"),
+                       "flip": bool(obj.get("reliquary_flip", False)), "matrix": object_matrix(obj).tolist()})
+    # offset copies after their source (possibly chained)
+    pending = [o for o in plane_objects(scene) if o.get("reliquary_offset_of")]
+    known = {p["name"] for p in planes}
+    while pending:
+        ready = [o for o in pending if o["reliquary_offset_of"] in known]
+        if not ready:
+            raise ValueError("offset plane %s: its source plane %r is gone" % (
+                pending[0].name, pending[0]["reliquary_offset_of"]))
+        for o in ready:
+            planes.append({"name": o.name, "offset_of": o["reliquary_offset_of"],
+                           "distance": float(o["reliquary_offset_distance"]), "matrix": object_matrix(o).tolist()})
+            known.add(o.name)
+            pending.remove(o)
+    components = []
+    for comp in settings.components:
+        c = {"name": comp.name, "planes": [{"plane": u.plane.name if u.plane else "", "keep": u.keep,
+                                            "offset": float(u.offset)} for u in comp.planes]}
+        if comp.manual != "none":
+            sel = {}
+            for obj in scan_objects(scene):
+                s = read_selection(obj, comp.name)
+                if s is not None and s.any():
+                    sel[obj.name] = np.flatnonzero(s).tolist()
+            c["manual"] = {"mode": comp.manual, "selection": sel}
+        components.append(c)
+    return {
+        "version": 1,
+        "name": name or (os.path.splitext(os.path.basename(bpy.data.filepath))[0] or "reliquary"),
+        "offset": [0.0, 0.0, 0.0] if offset is None else [float(v) for v in offset],
+        "preview_points": int(settings.preview_points),
+        "pose": settings.pose or "none",
+        "scans": scans,
+        "landmarks": landmarks,
+        "planes": planes,
+        "components": components,
+        "remainder": settings.remainder_name,
+        "settings": {"pick_tolerance": float(settings.pick_tolerance), "fit_method": settings.fit_method},
+    }
+
+
+def clear_workflow(context):
+    """Removes every Reliquary object and component definition from the scene."""
+    from .components import remove_component_objects
+
+    remove_component_objects(context)
+    for obj in list(context.scene.objects):
+        if (obj.get("reliquary_kind") or obj.get("reliquary_landmark_group") or obj.get("reliquary_plane")
+                or obj.get("reliquary_plane_arrow")):
+            data = obj.data
+            bpy.data.objects.remove(obj, do_unlink=True)
+            if isinstance(data, bpy.types.Mesh) and data.users == 0:
+                bpy.data.meshes.remove(data)
+    context.scene.reliquary.components.clear()
+    if "reliquary_offset" in context.scene:
+        del context.scene["reliquary_offset"]
+
+
+def read_project_scans(project, directory):
+    """Worker for building a scene: reads the project's scans with its offset."""
+    from .import_scan import read_scans
+
+    offset = np.asarray(project["offset"], dtype=np.float64) if any(project["offset"]) else None
+    paths = [s["path"] for s in project["scans"]]
+    caps = [s["preview_points"] for s in project["scans"]]
+    for p in paths:
+        if not os.path.isfile(p):
+            raise ValueError("project scan %s: no such file" % p)
+    return lambda progress: read_scans(paths, caps, offset, directory, progress)
+
+
+def build_scene(context, project, scan_results, fit_planes=True, timings=None):
+    """Main thread: scans (already read), pose, landmarks, planes, components from a project."""
+    import time
+
+    from ..project import plane_matrices
+    from .cache import set_scene_offset
+    from .import_scan import add_scan_objects
+    from .landmarks import new_landmark
+    from .planes import create_plane_object, make_landmark_plane, scene_centre_and_size
+    from .scene_cloud import set_object_matrix, write_selection
+
+    t0 = time.perf_counter()
+    # fit the planes first: a bad project must fail before the scene is touched
+    lo, hi = [], []
+    for r, s in zip(scan_results, project["scans"]):
+        m = np.asarray(s.get("matrix", np.eye(4)), dtype=np.float64)
+        bb = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=np.float64)
+        pmin, pmax = r["cloud"].positions.min(axis=0), r["cloud"].positions.max(axis=0)
+        corners = (pmin + bb * (pmax - pmin)) @ m[:3, :3].T + m[:3, 3]
+        lo.append(corners.min(axis=0))
+        hi.append(corners.max(axis=0))
+    centre = (np.min(lo, axis=0) + np.max(hi, axis=0)) / 2
+    matrices, fits = plane_matrices(project, scan_centre=centre)
+    clear_workflow(context)
+    settings = context.scene.reliquary
+    settings.preview_points = project["preview_points"]
+    settings.remainder_name = project["remainder"]
+    settings.pose = project["pose"]
+    if "pick_tolerance" in project["settings"]:
+        settings.pick_tolerance = float(project["settings"]["pick_tolerance"])
+    if any(project["offset"]):
+        set_scene_offset(context.scene, project["offset"])
+    objs = add_scan_objects(context, scan_results, names=[s["name"] for s in project["scans"]])
+    by_name = {}
+    for obj, s in zip(objs, project["scans"]):
+        obj["reliquary_preview_cap"] = s["preview_points"]
+        if "matrix" in s:
+            set_object_matrix(obj, s["matrix"])
+        by_name[s["name"]] = obj
+    if timings is not None:
+        timings["scene"] = time.perf_counter() - t0
+    for group, pts in project["landmarks"].items():
+        for p in pts:
+            new_landmark(context, group, p)
+    _, size = scene_centre_and_size(context)
+    plane_objs = {}
+    for p in project["planes"]:
+        if "offset_of" in p:
+            obj = create_plane_object(context, p["name"], matrices[p["name"]], size, {
+                "reliquary_offset_of": p["offset_of"], "reliquary_offset_distance": p["distance"],
+                "reliquary_rms": float(plane_objs[p["offset_of"]].get("reliquary_rms", 0.0))})
+        else:
+            obj, _ = make_landmark_plane(context, p["landmarks"], p["method"], p["flip"],
+                                         matrix=matrices[p["name"]])
+            if obj.name != p["name"]:
+                obj.name = p["name"]
+        plane_objs[p["name"]] = obj
+    for c in project["components"]:
+        comp = settings.components.add()
+        comp.name = c["name"]
+        for u in c["planes"]:
+            use = comp.planes.add()
+            use.plane, use.keep, use.offset = plane_objs[u["plane"]], u["keep"], u["offset"]
+        if "manual" in c:
+            comp.manual = c["manual"]["mode"]
+            for scan_name, idx in c["manual"]["selection"].items():
+                obj = by_name[scan_name]
+                sel = np.zeros(len(obj.data.vertices), dtype=bool)
+                idx = np.asarray(idx, dtype=np.int64)
+                if len(idx) and idx.max() >= len(sel):
+                    raise ValueError("component %r: selection index %d out of range for %s (%d preview points)"
+                                     % (c["name"], idx.max(), scan_name, len(sel)))
+                sel[idx] = True
+                write_selection(obj, c["name"], sel)
+    return dict(scans=objs, planes=plane_objs, fits=fits)
+
+
+class RELIQUARY_OT_save_project(bpy.types.Operator, ExportHelper):
+    """Export the scene's scans, pose, landmarks, planes and components as a project file"""
+
+    bl_idname = "reliquary.save_project"
+    bl_label = "Save Project"
+
+    filename_ext = ".json"
+    filter_glob: StringProperty(default="*.json", options={"HIDDEN"})
+
+    def execute(self, context):
+        from .. import project as project_io
+
+        try:
+            path = project_io.save(self.filepath, export_project(context))
+        except (ValueError, OSError) as exc:
+            self.report({"ERROR"}, "save project: %s" % exc)
+            return {"CANCELLED"}
+        self.report({"INFO"}, "Saved project %s" % path)
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_load_project(bpy.types.Operator, ImportHelper, ModalJobMixin):
+    """Rebuild the scene from a project file (replaces the scene's Reliquary objects)"""
+
+    bl_idname = "reliquary.load_project"
+    bl_label = "Load Project"
+    bl_options = {"REGISTER", "UNDO"}
+
+    filename_ext = ".json"
+    filter_glob: StringProperty(default="*.json", options={"HIDDEN"})
+    cancel_after: bpy.props.FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
+
+    def execute(self, context):
+        from .. import native
+        from .. import project as project_io
+        from .cache import cache_dir
+
+        reason = native.missing_reason()
+        if reason:
+            self.report({"ERROR"}, reason)
+            return {"CANCELLED"}
+        try:
+            self._project = project_io.load(self.filepath)
+            work = read_project_scans(self._project, cache_dir())
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        label = "Loading project " + os.path.basename(self.filepath)
+        if context.window is not None and not bpy.app.background:
+            return self.start_job(context, work, label)
+        return run_sync(self, context, work, label)
+
+    def modal(self, context, event):
+        return ModalJobMixin.modal(self, context, event)
+
+    def finish_job(self, context, results):
+        built = build_scene(context, self._project, results)
+        self.report({"INFO"}, "Loaded project %s: %d scans, %d planes, %d components" % (
+            self._project["name"], len(built["scans"]), len(built["planes"]), len(self._project["components"])))
+        return {"FINISHED"}
+
+
+classes = (RELIQUARY_OT_save_project, RELIQUARY_OT_load_project)

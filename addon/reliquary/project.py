@@ -1,0 +1,291 @@
+"""The project file (bpy-free): a versioned JSON export of a Workflow I scene.
+
+The scene is the source of truth; this file is its export, and what a background run
+(`scripts/reconstruct.py`) rebuilds the scene from. Coordinates are the scene's world frame:
+survey coordinates minus the project ``offset`` (float64), in metres. Relative paths are relative
+to the project file's folder.
+
+    {
+      "version": 1,
+      "name": "chapel",
+      "offset": [x, y, z],                 # scene offset (survey coordinates of world origin)
+      "preview_points": 2000000,           # total preview cap
+      "pose": "none" | "pca" | "upright",  # how the scans were aligned (matrices below win)
+      "scans": [{"name": "scan", "path": "scan.ply", "preview_points": 2000000,
+                 "matrix": [[4 x 4]]}],    # object matrix (optional, default identity / pose)
+      "landmarks": {"wall-1": [[x, y, z], ...]},          # per plane, world coordinates
+      "planes": [{"name": "wall-1", "landmarks": "wall-1", "method": "orthogonal" | "z",
+                  "flip": false, "matrix": [[4 x 4]]},      # matrix optional: the fit if absent
+                 {"name": "wall-1-in", "offset_of": "wall-1", "distance": 0.2}],
+      "components": [{"name": "wall-shelf-1",
+                      "planes": [{"plane": "wall-1", "keep": "positive", "offset": 0.0}],
+                      "manual": {"mode": "add" | "subtract",
+                                 "selection": {"scan": [preview vertex indices]}}}],
+      "remainder": "remainder",
+      "settings": {"pick_tolerance": 0.01}
+    }
+
+A fitted plane's normal points towards the centre of the scans unless "flip" is true; its
+positive side is the side the normal points to.
+"""
+import json
+import os
+
+import numpy as np
+
+VERSION = 1
+POSES = ("none", "pca", "upright")
+METHODS = ("orthogonal", "z")
+KEEPS = ("positive", "negative")
+MANUAL_MODES = ("add", "subtract")
+DEFAULT_PREVIEW_POINTS = 2_000_000
+
+
+class ProjectError(ValueError):
+    """A project file that does not follow the schema; the message names the key path."""
+
+
+def _fail(where, message):
+    raise ProjectError("%s: %s" % (where, message))
+
+
+def _type_name(v):
+    return {dict: "an object", list: "a list", str: "a string", bool: "a boolean",
+            type(None): "null"}.get(type(v), type(v).__name__)
+
+
+def _get(obj, key, where, kind, required=True, default=None):
+    if key not in obj:
+        if required:
+            _fail(where, "missing key %r" % key)
+        return default
+    v = obj[key]
+    ok = {
+        "str": isinstance(v, str) and v != "",
+        "int": isinstance(v, int) and not isinstance(v, bool),
+        "num": isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v),
+        "bool": isinstance(v, bool),
+        "list": isinstance(v, list),
+        "dict": isinstance(v, dict),
+    }[kind]
+    if not ok:
+        _fail("%s.%s" % (where, key), "expected %s, got %s" % (
+            {"str": "a non-empty string", "int": "an integer", "num": "a finite number",
+             "bool": "true or false", "list": "a list", "dict": "an object"}[kind],
+            json.dumps(v) if not isinstance(v, (dict, list)) else _type_name(v)))
+    return v
+
+
+def _vec3(v, where):
+    if (not isinstance(v, list) or len(v) != 3
+            or not all(isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x) for x in v)):
+        _fail(where, "expected 3 finite numbers [x, y, z], got %s" % json.dumps(v)[:80])
+    return [float(x) for x in v]
+
+
+def _matrix(v, where):
+    if (not isinstance(v, list) or len(v) != 4
+            or not all(isinstance(r, list) and len(r) == 4 for r in v)
+            or not all(isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x)
+                       for r in v for x in r)):
+        _fail(where, "expected a 4x4 matrix (4 rows of 4 finite numbers)")
+    m = np.asarray(v, dtype=np.float64)
+    if abs(np.linalg.det(m[:3, :3])) < 1e-12:
+        _fail(where, "matrix is singular")
+    return [[float(x) for x in r] for r in v]
+
+
+def _choice(obj, key, where, choices, default):
+    v = obj.get(key, default)
+    if v not in choices:
+        _fail("%s.%s" % (where, key), "expected one of %s, got %s" % (", ".join(map(repr, choices)), json.dumps(v)))
+    return v
+
+
+def validate(data, source="project"):
+    """Checks `data` against the schema; returns a normalised copy (defaults filled in)."""
+    if not isinstance(data, dict):
+        _fail(source, "expected a JSON object at the top level, got %s" % _type_name(data))
+    version = data.get("version")
+    if version != VERSION:
+        _fail(source + ".version", "expected %d, got %s (this Reliquary reads version %d project files)"
+              % (VERSION, json.dumps(version), VERSION))
+    out = {"version": VERSION}
+    out["name"] = _get(data, "name", source, "str", required=False, default="reliquary")
+    out["offset"] = _vec3(data.get("offset", [0.0, 0.0, 0.0]), source + ".offset")
+    out["preview_points"] = _get(data, "preview_points", source, "int", required=False,
+                                 default=DEFAULT_PREVIEW_POINTS)
+    if out["preview_points"] < 1:
+        _fail(source + ".preview_points", "must be positive")
+    out["pose"] = _choice(data, "pose", source, POSES, "none")
+
+    scans, scan_names = [], set()
+    for i, s in enumerate(_get(data, "scans", source, "list")):
+        where = "%s.scans[%d]" % (source, i)
+        if not isinstance(s, dict):
+            _fail(where, "expected an object, got %s" % _type_name(s))
+        scan = {"name": _get(s, "name", where, "str"), "path": _get(s, "path", where, "str")}
+        if scan["name"] in scan_names:
+            _fail(where + ".name", "scan name %r is used twice" % scan["name"])
+        scan_names.add(scan["name"])
+        scan["preview_points"] = _get(s, "preview_points", where, "int", required=False,
+                                      default=out["preview_points"])
+        if "matrix" in s:
+            scan["matrix"] = _matrix(s["matrix"], where + ".matrix")
+        scans.append(scan)
+    if not scans:
+        _fail(source + ".scans", "a project needs at least one scan")
+    out["scans"] = scans
+
+    landmarks = {}
+    for group, pts in _get(data, "landmarks", source, "dict", required=False, default={}).items():
+        where = "%s.landmarks.%s" % (source, group)
+        if not isinstance(pts, list):
+            _fail(where, "expected a list of [x, y, z], got %s" % _type_name(pts))
+        landmarks[group] = [_vec3(p, "%s[%d]" % (where, j)) for j, p in enumerate(pts)]
+    out["landmarks"] = landmarks
+
+    planes, plane_names = [], set()
+    for i, p in enumerate(_get(data, "planes", source, "list", required=False, default=[])):
+        where = "%s.planes[%d]" % (source, i)
+        if not isinstance(p, dict):
+            _fail(where, "expected an object, got %s" % _type_name(p))
+        plane = {"name": _get(p, "name", where, "str")}
+        if plane["name"] in plane_names:
+            _fail(where + ".name", "plane name %r is used twice" % plane["name"])
+        if "offset_of" in p:
+            plane["offset_of"] = _get(p, "offset_of", where, "str")
+            if plane["offset_of"] not in plane_names:
+                _fail(where + ".offset_of", "unknown plane %r (an offset copy must follow its plane)"
+                      % plane["offset_of"])
+            plane["distance"] = float(_get(p, "distance", where, "num"))
+        else:
+            plane["landmarks"] = _get(p, "landmarks", where, "str", required=False, default=plane["name"])
+            if plane["landmarks"] not in landmarks:
+                _fail(where + ".landmarks", "no landmarks named %r" % plane["landmarks"])
+            if len(landmarks[plane["landmarks"]]) < 3:
+                _fail(where + ".landmarks", "plane %r needs at least 3 landmarks, %r has %d"
+                      % (plane["name"], plane["landmarks"], len(landmarks[plane["landmarks"]])))
+            plane["method"] = _choice(p, "method", where, METHODS, "orthogonal")
+            plane["flip"] = _get(p, "flip", where, "bool", required=False, default=False)
+        if "matrix" in p:
+            plane["matrix"] = _matrix(p["matrix"], where + ".matrix")
+        plane_names.add(plane["name"])
+        planes.append(plane)
+    out["planes"] = planes
+
+    components, comp_names = [], set()
+    for i, c in enumerate(_get(data, "components", source, "list", required=False, default=[])):
+        where = "%s.components[%d]" % (source, i)
+        if not isinstance(c, dict):
+            _fail(where, "expected an object, got %s" % _type_name(c))
+        comp = {"name": _get(c, "name", where, "str"), "planes": []}
+        if comp["name"] in comp_names:
+            _fail(where + ".name", "component name %r is used twice" % comp["name"])
+        comp_names.add(comp["name"])
+        for j, use in enumerate(_get(c, "planes", where, "list", required=False, default=[])):
+            w = "%s.planes[%d]" % (where, j)
+            if not isinstance(use, dict):
+                _fail(w, "expected an object, got %s" % _type_name(use))
+            name = _get(use, "plane", w, "str")
+            if name not in plane_names:
+                _fail(w + ".plane", "unknown plane %r" % name)
+            comp["planes"].append({"plane": name, "keep": _choice(use, "keep", w, KEEPS, "positive"),
+                                   "offset": float(_get(use, "offset", w, "num", required=False, default=0.0))})
+        manual = c.get("manual")
+        if manual is not None:
+            w = where + ".manual"
+            if not isinstance(manual, dict):
+                _fail(w, "expected an object, got %s" % _type_name(manual))
+            sel = {}
+            for scan_name, idx in _get(manual, "selection", w, "dict").items():
+                if scan_name not in scan_names:
+                    _fail("%s.selection.%s" % (w, scan_name), "unknown scan %r" % scan_name)
+                if not isinstance(idx, list) or not all(isinstance(x, int) and not isinstance(x, bool)
+                                                        and x >= 0 for x in idx):
+                    _fail("%s.selection.%s" % (w, scan_name), "expected a list of preview vertex indices")
+                sel[scan_name] = idx
+            comp["manual"] = {"mode": _choice(manual, "mode", w, MANUAL_MODES, "add"), "selection": sel}
+        if not comp["planes"] and not (comp.get("manual") and comp["manual"]["mode"] == "add"):
+            _fail(where, "component %r has no cutting plane and no manual selection to add" % comp["name"])
+        components.append(comp)
+    out["components"] = components
+    out["remainder"] = _get(data, "remainder", source, "str", required=False, default="remainder")
+    if out["remainder"] in comp_names:
+        _fail(source + ".remainder", "%r is also a component name" % out["remainder"])
+    settings = _get(data, "settings", source, "dict", required=False, default={})
+    out["settings"] = dict(settings)
+    return out
+
+
+def load(path):
+    """Reads and validates a project file; relative scan paths become absolute."""
+    path = os.path.abspath(str(path))
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = json.load(f)
+    except json.JSONDecodeError as exc:
+        raise ProjectError("%s: not valid JSON: line %d column %d: %s" % (path, exc.lineno, exc.colno, exc.msg)) from None
+    except OSError as exc:
+        raise ProjectError("%s: %s" % (path, exc.strerror or exc)) from None
+    project = validate(data, source=os.path.basename(path))
+    base = os.path.dirname(path)
+    for scan in project["scans"]:
+        scan["path"] = os.path.normpath(os.path.join(base, os.path.expanduser(scan["path"])))
+    project["path"] = path
+    return project
+
+
+def save(path, project):
+    """Validates and writes a project; scan paths inside the project's folder are made relative."""
+    path = os.path.abspath(str(path))
+    data = {k: v for k, v in project.items() if k != "path"}
+    base = os.path.dirname(path)
+    scans = []
+    for s in data.get("scans", []):
+        s = dict(s)
+        p = os.path.abspath(s["path"])
+        rel = os.path.relpath(p, base)
+        s["path"] = rel if not rel.startswith("..") else p
+        scans.append(s)
+    data["scans"] = scans
+    data = validate(json.loads(json.dumps(data, default=_jsonable)), source=os.path.basename(path))
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        json.dump(data, f, indent=1)
+        f.write("\n")
+    os.replace(tmp, path)
+    return path
+
+
+def _jsonable(v):
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    raise TypeError("not JSON serialisable: %r" % type(v))
+
+
+def plane_matrices(project, scan_centre=None):
+    """name -> 4x4 world matrix for every plane of a validated project, plus fit results.
+
+    Landmark planes are fitted (native) and oriented towards `scan_centre`; a stored "matrix"
+    wins over the fit (the user moved the plane object). Returns (matrices, fits) where fits maps
+    a landmark plane's name to its fit dict.
+    """
+    from .pipeline import fit_landmark_plane, offset_matrix
+
+    matrices, fits = {}, {}
+    for p in project["planes"]:
+        if "offset_of" in p:
+            m = np.asarray(p["matrix"]) if "matrix" in p else offset_matrix(matrices[p["offset_of"]], p["distance"])
+        else:
+            try:
+                fit = fit_landmark_plane(project["landmarks"][p["landmarks"]], p["method"],
+                                         towards=scan_centre, flip=p["flip"])
+            except ValueError as exc:
+                raise ProjectError("plane %r: %s" % (p["name"], exc)) from None
+            fits[p["name"]] = fit
+            m = np.asarray(p["matrix"]) if "matrix" in p else fit["matrix"]
+        matrices[p["name"]] = np.asarray(m, dtype=np.float64)
+    return matrices, fits
