@@ -107,6 +107,7 @@ def fit_group(context, group, method, flip=False):
     from ..pipeline import fit_landmark_plane
     from .landmarks import landmark_objects
 
+    context.view_layer.update()  # matrix_world of empties placed by scripts
     marks = landmark_objects(context.scene, group)
     if len(marks) < 3:
         raise ValueError("needs at least 3 landmarks, it has %d" % len(marks))

@@ -19,6 +19,7 @@ def export_project(context, name=None):
     scene = context.scene
     settings = scene.reliquary
     offset = scene_offset(scene)
+    context.view_layer.update()
     scans = []
     for obj in scan_objects(scene):
         scans.append({"name": obj.name, "path": obj["reliquary_source"],
