@@ -289,3 +289,49 @@ def plane_matrices(project, scan_centre=None):
             m = np.asarray(p["matrix"]) if "matrix" in p else fit["matrix"]
         matrices[p["name"]] = np.asarray(m, dtype=np.float64)
     return matrices, fits
+
+
+def scans_centre(clouds, matrices):
+    """Centre of the scans' world bounding box: fitted normals point towards it."""
+    lo, hi = [], []
+    unit = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=np.float64)
+    for c, m in zip(clouds, matrices):
+        if len(c) == 0:
+            continue
+        m = np.asarray(m, dtype=np.float64)
+        pmin = c.positions.min(axis=0).astype(np.float64)
+        pmax = c.positions.max(axis=0).astype(np.float64)
+        corners = (pmin + unit * (pmax - pmin)) @ m[:3, :3].T + m[:3, 3]
+        lo.append(corners.min(axis=0))
+        hi.append(corners.max(axis=0))
+    if not lo:
+        return None
+    return (np.min(lo, axis=0) + np.max(hi, axis=0)) / 2
+
+
+def segment_project(project, clouds, progress=None):
+    """Runs a validated project's segmentation on its scans without Blender.
+
+    clouds: the project's scans read with its offset (in order). Returns (labels per scan,
+    names: index 0 the remainder, then the components). Manual selections are applied through
+    the seeded preview subsample (the same preview the scene shows).
+    """
+    from .pipeline import segment_cloud, sub_progress
+    from .preview import preview_indices
+
+    matrices = [np.asarray(s.get("matrix", np.eye(4)), dtype=np.float64) for s in project["scans"]]
+    planes, _ = plane_matrices(project, scan_centre=scans_centre(clouds, matrices))
+    specs = [dict(c) for c in project["components"]]
+    labels = []
+    for i, (scan, c, m) in enumerate(zip(project["scans"], clouds, matrices)):
+        manual = {}
+        for comp in specs:
+            sel = comp.get("manual", {}).get("selection", {}).get(scan["name"])
+            if sel is not None:
+                index = preview_indices(len(c), scan["preview_points"])
+                mask = np.zeros(len(index), dtype=bool)
+                mask[np.asarray(sel, dtype=np.int64)] = True
+                manual[comp["name"]] = (c.positions[index], mask)
+        labels.append(segment_cloud(c, m, specs, planes, manual=manual,
+                                    progress=sub_progress(progress, i / len(clouds), (i + 1) / len(clouds))))
+    return labels, [project["remainder"]] + [c["name"] for c in specs]

@@ -108,7 +108,7 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
     """Main thread: scans (already read), pose, landmarks, planes, components from a project."""
     import time
 
-    from ..project import plane_matrices
+    from ..project import plane_matrices, scans_centre
     from .cache import set_scene_offset
     from .import_scan import add_scan_objects
     from .landmarks import new_landmark
@@ -117,15 +117,8 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
 
     t0 = time.perf_counter()
     # fit the planes first: a bad project must fail before the scene is touched
-    lo, hi = [], []
-    for r, s in zip(scan_results, project["scans"]):
-        m = np.asarray(s.get("matrix", np.eye(4)), dtype=np.float64)
-        bb = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=np.float64)
-        pmin, pmax = r["cloud"].positions.min(axis=0), r["cloud"].positions.max(axis=0)
-        corners = (pmin + bb * (pmax - pmin)) @ m[:3, :3].T + m[:3, 3]
-        lo.append(corners.min(axis=0))
-        hi.append(corners.max(axis=0))
-    centre = (np.min(lo, axis=0) + np.max(hi, axis=0)) / 2
+    centre = scans_centre([r["cloud"] for r in scan_results],
+                          [s.get("matrix", np.eye(4)) for s in project["scans"]])
     matrices, fits = plane_matrices(project, scan_centre=centre)
     clear_workflow(context)
     settings = context.scene.reliquary
