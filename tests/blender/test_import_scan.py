@@ -44,3 +44,13 @@ except RuntimeError as exc:
     assert "line 2: column 3: 'oops' is not a number" in str(exc), exc
 assert len(bpy.data.objects) == before
 print("test_import_scan: OK")
+
+# the preview draws: the evaluated object has geometry carrying the colours
+obj = bpy.data.objects["room"]
+ev = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+if bpy.app.version < (4, 2, 0):  # splats: a mesh with the colour attribute
+    me = ev.to_mesh()
+    assert len(me.vertices) == 4 * 10000, len(me.vertices)
+    assert "Col" in me.attributes, list(me.attributes.keys())
+    ev.to_mesh_clear()
+print("test_import_scan: preview geometry OK")

@@ -17,7 +17,15 @@ def _native_box(layout):
 
 
 def _count(n):
-    return "{:,}".format(int(n))
+    """Short point counts for a narrow sidebar: 35.6k, 2.0M."""
+    n = int(n)
+    if n >= 1_000_000:
+        return "%.1fM" % (n / 1e6)
+    if n >= 10_000:
+        return "%.0fk" % (n / 1e3)
+    if n >= 1000:
+        return "%.1fk" % (n / 1e3)
+    return str(n)
 
 
 class _Panel:
@@ -40,14 +48,14 @@ class VIEW3D_PT_reliquary_scans(_Panel, bpy.types.Panel):
         scans = scan_objects(context.scene)
         if not scans:
             layout.label(text="No scans yet", icon="INFO")
+        col = layout.column(align=True)
         for o in scans:
-            row = layout.row()
-            row.label(text=o.name, icon="OUTLINER_OB_POINTCLOUD")
-            row.label(text="%s pts (%s shown)" % (_count(o.get("reliquary_points", 0)),
-                                                 _count(o.get("reliquary_preview_points", 0))))
-        row = layout.row(align=True)
-        row.operator("reliquary.load_project", icon="FILE_FOLDER", text="Load Project")
-        row.operator("reliquary.save_project", icon="FILE_TICK", text="Save Project")
+            col.label(text="%s: %s (%s shown)" % (o.name, _count(o.get("reliquary_points", 0)),
+                                                  _count(o.get("reliquary_preview_points", 0))),
+                      icon="OUTLINER_OB_POINTCLOUD")
+        col = layout.column(align=True)
+        col.operator("reliquary.load_project", icon="FILE_FOLDER", text="Load Project")
+        col.operator("reliquary.save_project", icon="FILE_TICK", text="Save Project")
 
 
 class VIEW3D_PT_reliquary_pose(_Panel, bpy.types.Panel):
@@ -60,9 +68,9 @@ class VIEW3D_PT_reliquary_pose(_Panel, bpy.types.Panel):
         if not native.available():
             layout.label(text="needs the native module", icon="ERROR")
             return
-        row = layout.row(align=True)
-        row.operator("reliquary.align", text="Align (PCA)", icon="ORIENTATION_GLOBAL").mode = "pca"
-        row.operator("reliquary.align", text="Align upright", icon="EMPTY_SINGLE_ARROW").mode = "upright"
+        col = layout.column(align=True)
+        col.operator("reliquary.align", text="Align (PCA)", icon="ORIENTATION_GLOBAL").mode = "pca"
+        col.operator("reliquary.align", text="Align upright", icon="EMPTY_SINGLE_ARROW").mode = "upright"
         pose = context.scene.reliquary.pose
         row = layout.row()
         row.label(text="Pose: " + {"none": "as imported", "pca": "PCA", "upright": "PCA upright"}.get(pose, pose))
@@ -85,16 +93,16 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
         row = layout.row(align=True)
         row.prop(settings, "landmark_group", text="Plane")
         row.operator("reliquary.new_landmark_group", text="", icon="ADD")
-        layout.operator("reliquary.place_landmarks", icon="RESTRICT_SELECT_OFF")
-        row = layout.row(align=True)
-        row.operator("reliquary.snap_landmarks", icon="SNAP_ON")
-        row.prop(settings, "pick_tolerance", text="Tol")
-        row = layout.row(align=True)
-        row.prop(settings, "fit_method", text="")
-        row.operator("reliquary.plane_from_landmarks", icon="MESH_PLANE")
-        row = layout.row(align=True)
-        row.prop(settings, "offset_distance")
-        row.operator("reliquary.offset_plane", icon="MOD_OFFSET")
+        col = layout.column(align=True)
+        col.operator("reliquary.place_landmarks", icon="RESTRICT_SELECT_OFF")
+        col.operator("reliquary.snap_landmarks", icon="SNAP_ON")
+        col.prop(settings, "pick_tolerance", text="Pick cone")
+        col = layout.column(align=True)
+        col.prop(settings, "fit_method", text="Fit")
+        col.operator("reliquary.plane_from_landmarks", icon="MESH_PLANE")
+        col = layout.column(align=True)
+        col.prop(settings, "offset_distance", text="Offset")
+        col.operator("reliquary.offset_plane", icon="MOD_OFFSET")
         groups = landmark_groups(context.scene)
         planes = {o.get("reliquary_landmarks"): o for o in plane_objects(context.scene)
                   if not o.get("reliquary_offset_of")}
@@ -104,27 +112,27 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
                 groups.setdefault(c.get("reliquary_landmark_group", c.name), [])
         if groups or planes:
             col = layout.column(align=True)
+            col.label(text="Plane: landmarks, fit RMS")
             for g, marks in groups.items():
-                row = col.row()
                 icon = "RADIOBUT_ON" if g == settings.landmark_group else "RADIOBUT_OFF"
-                row.label(text="%s: %d landmarks" % (g, len(marks)), icon=icon)
                 p = planes.get(g)
                 if p is not None:
-                    row.label(text="RMS %.1f mm" % (1000 * p.get("reliquary_rms", 0.0)), icon="MESH_PLANE")
+                    state = "%.1f mm" % (1000 * p.get("reliquary_rms", 0.0))
                 elif len(marks) >= 3:
-                    row.label(text="ready to fit")
+                    state = "ready to fit"
                 else:
-                    row.label(text="need %d more" % (3 - len(marks)))
+                    state = "needs %d more" % (3 - len(marks))
+                col.label(text="%s: %d, %s" % (g, len(marks), state), icon=icon)
             for o in plane_objects(context.scene):
                 if o.get("reliquary_offset_of"):
-                    col.label(text="%s: %s %+.3f m" % (o.name, o["reliquary_offset_of"], o["reliquary_offset_distance"]),
+                    col.label(text="%s: %s %+.2f m" % (o.name, o["reliquary_offset_of"], o["reliquary_offset_distance"]),
                               icon="MOD_OFFSET")
         ob = context.active_object
         if ob is not None and ob.get("reliquary_plane"):
             box = layout.box()
             box.label(text="Active plane: " + ob.name, icon="MESH_PLANE")
             n = ob.matrix_world.to_3x3().col[2].normalized()
-            box.label(text="normal %.3f %.3f %.3f" % tuple(n))
+            box.label(text="normal %.2f %.2f %.2f" % tuple(n))
             box.label(text="fit RMS %.2f mm" % (1000 * ob.get("reliquary_rms", 0.0)))
             box.operator("reliquary.flip_plane", icon="ARROW_LEFTRIGHT")
 
@@ -151,29 +159,28 @@ class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
             box = layout.box()
             box.prop(comp, "name")
             for i, use in enumerate(comp.planes):
-                r = box.row(align=True)
+                c = box.column(align=True)
+                r = c.row(align=True)
                 r.prop(use, "plane", text="")
+                r.operator("reliquary.component_remove_plane", text="", icon="X").index = i
+                r = c.row(align=True)
                 r.prop(use, "keep", text="")
                 r.prop(use, "offset", text="")
-                op = r.operator("reliquary.component_remove_plane", text="", icon="X")
-                op.index = i
-            box.operator("reliquary.component_add_plane", icon="ADD", text="Add Plane (active object)")
+            box.operator("reliquary.component_add_plane", icon="ADD", text="Add Plane (active)")
             r = box.row(align=True)
-            r.prop(comp, "manual", text="Selection")
+            r.prop(comp, "manual", text="Sel.")
             r.operator("reliquary.component_store_selection", text="", icon="RESTRICT_SELECT_OFF").mode = \
                 "subtract" if comp.manual == "subtract" else "add"
-        row = layout.row(align=True)
-        row.prop(settings, "remainder_name")
+        layout.prop(settings, "remainder_name", text="Rest")
         layout.operator("reliquary.segment", icon="MOD_BOOLEAN")
         if any(c.points >= 0 for c in settings.components):
             col = layout.column(align=True)
+            col.label(text="Points per component:")
             for c in settings.components:
-                r = col.row()
-                r.label(text=c.name)
-                r.label(text="-" if c.points < 0 else _count(c.points) + " pts")
-            r = col.row()
-            r.label(text=settings.remainder_name)
-            r.label(text=_count(max(settings.remainder_points, 0)) + " pts")
+                col.label(text="%s: %s" % (c.name, "-" if c.points < 0 else "{:,}".format(c.points)),
+                          icon="OUTLINER_OB_POINTCLOUD")
+            col.label(text="%s: %s" % (settings.remainder_name, "{:,}".format(max(settings.remainder_points, 0))),
+                      icon="OUTLINER_OB_POINTCLOUD")
 
 
 classes = (VIEW3D_PT_reliquary_scans, VIEW3D_PT_reliquary_pose, VIEW3D_PT_reliquary_landmarks,

@@ -27,18 +27,22 @@ def plane_objects(scene):
 
 
 def scene_centre_and_size(context):
-    """World bounding-box centre and largest extent of the visible clouds (for orienting and sizing)."""
-    from .scene_cloud import scan_objects
+    """World bounding-box centre and largest extent of the clouds (for orienting and sizing).
 
-    corners = []
+    From the preview vertices, not bound_box: that is not evaluated yet right after an import.
+    """
+    from .scene_cloud import preview_world_positions, scan_objects
+
+    lo, hi = [], []
     for o in scan_objects(context.scene, kinds=("scan", "component")):
-        m = np.array([list(r) for r in o.matrix_world])
-        bb = np.array([list(c) for c in o.bound_box], dtype=np.float64)
-        corners.append(bb @ m[:3, :3].T + m[:3, 3])
-    if not corners:
+        if len(o.data.vertices) == 0:
+            continue
+        w = preview_world_positions(o)
+        lo.append(w.min(axis=0))
+        hi.append(w.max(axis=0))
+    if not lo:
         return None, 1.0
-    c = np.concatenate(corners)
-    lo, hi = c.min(axis=0), c.max(axis=0)
+    lo, hi = np.min(lo, axis=0), np.max(hi, axis=0)
     return (lo + hi) / 2, float(max(np.max(hi - lo), 1e-3))
 
 

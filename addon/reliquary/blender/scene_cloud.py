@@ -8,44 +8,94 @@ COLOR_ATTRIBUTE = "Col"
 
 
 def _points_node_group():
-    """Geometry nodes that draw a vertex-only mesh as points in object mode."""
+    """Geometry nodes that draw a vertex-only mesh as points in object mode (input: radius)."""
     group = bpy.data.node_groups.get(PREVIEW_GROUP)
     if group is not None:
         return group
     group = bpy.data.node_groups.new(PREVIEW_GROUP, "GeometryNodeTree")
     if hasattr(group, "interface"):  # Blender 4.0+
         group.interface.new_socket("Geometry", in_out="INPUT", socket_type="NodeSocketGeometry")
+        radius = group.interface.new_socket("Radius", in_out="INPUT", socket_type="NodeSocketFloat")
         group.interface.new_socket("Geometry", in_out="OUTPUT", socket_type="NodeSocketGeometry")
     else:
         group.inputs.new("NodeSocketGeometry", "Geometry")
+        radius = group.inputs.new("NodeSocketFloat", "Radius")
         group.outputs.new("NodeSocketGeometry", "Geometry")
+    radius.default_value = 0.005
+    radius.min_value = 0.0
     nodes, links = group.nodes, group.links
     gin = nodes.new("NodeGroupInput")
     gout = nodes.new("NodeGroupOutput")
-    to_points = nodes.new("GeometryNodeMeshToPoints")
-    to_points.inputs["Radius"].default_value = 0.005
     set_material = nodes.new("GeometryNodeSetMaterial")
     set_material.inputs["Material"].default_value = _scan_material()
-    links.new(gin.outputs[0], to_points.inputs["Mesh"])
-    links.new(to_points.outputs["Points"], set_material.inputs["Geometry"])
+    if bpy.app.version >= (4, 2, 0):  # EEVEE Next and Workbench draw point clouds with attributes
+        to_points = nodes.new("GeometryNodeMeshToPoints")
+        links.new(gin.outputs[0], to_points.inputs["Mesh"])
+        links.new(gin.outputs[1], to_points.inputs["Radius"])
+        links.new(to_points.outputs["Points"], set_material.inputs["Geometry"])
+    else:
+        # Blender 3.x draws point clouds without their colours (Workbench) or not at all (EEVEE):
+        # a small tetrahedron per point keeps the colour attribute, shown in Solid > Attribute
+        splat = nodes.new("GeometryNodeMeshCone")
+        splat.inputs["Vertices"].default_value = 3
+        splat.inputs["Radius Top"].default_value = 0.0
+        splat.inputs["Radius Bottom"].default_value = 1.0
+        splat.inputs["Depth"].default_value = 1.0
+        instance = nodes.new("GeometryNodeInstanceOnPoints")
+        realize = nodes.new("GeometryNodeRealizeInstances")
+        links.new(gin.outputs[0], instance.inputs["Points"])
+        links.new(splat.outputs["Mesh"], instance.inputs["Instance"])
+        links.new(gin.outputs[1], instance.inputs["Scale"])
+        links.new(instance.outputs["Instances"], realize.inputs["Geometry"])
+        links.new(realize.outputs["Geometry"], set_material.inputs["Geometry"])
+        splat.location, instance.location, realize.location = (-400, -200), (-200, 0), (-50, 0)
     links.new(set_material.outputs["Geometry"], gout.inputs[0])
-    gin.location, to_points.location, set_material.location, gout.location = (-400, 0), (-200, 0), (0, 0), (200, 0)
+    gin.location, set_material.location, gout.location = (-600, 0), (100, 0), (300, 0)
     return group
 
 
+def _radius_identifier(group):
+    if hasattr(group, "interface"):
+        return [i for i in group.interface.items_tree if getattr(i, "in_out", "") == "INPUT" and i.name == "Radius"][0].identifier
+    return group.inputs["Radius"].identifier
+
+
+def point_radius(positions):
+    """A third of the mean spacing of points spread over their bounding box's faces (a room's surfaces)."""
+    if len(positions) < 2:
+        return 0.005
+    ext = np.maximum(positions.max(axis=0) - positions.min(axis=0), 1e-3).astype(np.float64)
+    area = 2.0 * (ext[0] * ext[1] + ext[1] * ext[2] + ext[0] * ext[2])
+    return float(np.clip(0.33 * np.sqrt(area / len(positions)), 0.0005, 0.05))
+
+
+def set_point_radius(obj, radius):
+    mod = obj.modifiers.get("Reliquary points")
+    if mod is not None and mod.node_group is not None:
+        mod[_radius_identifier(mod.node_group)] = float(radius)
+        obj.data.update()
+
+
 def _scan_material():
-    """A material showing the scan colours (colour attribute 'Col')."""
+    """A material showing the scan colours (colour attribute 'Col') unlit, as scanned."""
     mat = bpy.data.materials.get(PREVIEW_MATERIAL)
     if mat is not None:
         return mat
     mat = bpy.data.materials.new(PREVIEW_MATERIAL)
     mat.use_nodes = True
-    nodes = mat.node_tree.nodes
-    bsdf = nodes.get("Principled BSDF")
+    mat.diffuse_color = (0.75, 0.7, 0.6, 1.0)  # solid mode
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    for n in list(nodes):
+        if n.type != "OUTPUT_MATERIAL":
+            nodes.remove(n)
+    out = [n for n in nodes if n.type == "OUTPUT_MATERIAL"][0]
     attr = nodes.new("ShaderNodeAttribute")
     attr.attribute_name = COLOR_ATTRIBUTE
-    attr.location = (-300, 200)
-    mat.node_tree.links.new(attr.outputs["Color"], bsdf.inputs["Base Color"])
+    attr.location = (-400, 0)
+    emit = nodes.new("ShaderNodeEmission")  # scan colours already hold the light: show them unlit
+    emit.location = (-150, 0)
+    links.new(attr.outputs["Color"], emit.inputs["Color"])
+    links.new(emit.outputs["Emission"], out.inputs["Surface"])
     return mat
 
 
@@ -87,6 +137,7 @@ def create_preview_object(context, name, cloud, source_path, index, collection=N
         obj["reliquary_cache"] = str(cache)
     mod = obj.modifiers.new("Reliquary points", "NODES")
     mod.node_group = _points_node_group()
+    set_point_radius(obj, point_radius(positions))
     obj.data.materials.append(_scan_material())
     (collection or context.collection).objects.link(obj)
     return obj
