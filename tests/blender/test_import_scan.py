@@ -45,12 +45,9 @@ except RuntimeError as exc:
 assert len(bpy.data.objects) == before
 print("test_import_scan: OK")
 
-# the preview draws: the evaluated object has geometry carrying the colours
+# renders: geometry nodes make points (the viewport draws them itself, point_draw.py)
 obj = bpy.data.objects["room"]
-ev = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
-if bpy.app.version < (4, 2, 0):  # splats: a mesh with the colour attribute
-    me = ev.to_mesh()
-    assert len(me.vertices) == 4 * 10000, len(me.vertices)
-    assert "Col" in me.attributes, list(me.attributes.keys())
-    ev.to_mesh_clear()
+mod = obj.modifiers["Reliquary points"]
+assert not mod.show_viewport and mod.show_render
+assert any(n.bl_idname == "GeometryNodeMeshToPoints" for n in mod.node_group.nodes)
 print("test_import_scan: preview geometry OK")

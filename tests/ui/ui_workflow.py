@@ -120,7 +120,6 @@ def workflow():
     space.show_region_ui = True
     space.overlay.show_floor = False
     space.shading.type = "SOLID"
-    space.shading.color_type = "VERTEX"  # Solid > Attribute: the scan colours (see docs/user-guide.md)
     yield 0.5
     log("tabs")
     ui = [r for r in area.regions if r.type == "UI"][0]
@@ -275,15 +274,6 @@ def workflow():
     frame()
     yield 1.0
     screenshot("05-components")
-    # each component in its own colour: object colours in solid mode
-    rng = np.random.default_rng(1)
-    win, area, region = view3d()
-    area.spaces.active.shading.color_type = "OBJECT"
-    for o in scene.objects:
-        if o.get("reliquary_kind") == "component":
-            o.color = (*rng.uniform(0.2, 1.0, 3), 1.0)
-    yield 1.0
-    screenshot("06-components-by-colour")
 
 
 def runner(gen=workflow()):

@@ -1,4 +1,9 @@
-"""Point clouds in the scene: preview objects that point at their full-resolution source."""
+"""Point clouds in the scene: preview objects that point at their full-resolution source.
+
+A preview is a vertex-only mesh (capped subsample) with a "Col" colour attribute; point_draw.py
+draws it as coloured points in the viewport, and a geometry-nodes modifier (off in the viewport)
+turns it into points with the scan material for renders.
+"""
 import bpy
 import numpy as np
 
@@ -8,7 +13,7 @@ COLOR_ATTRIBUTE = "Col"
 
 
 def _points_node_group():
-    """Geometry nodes that draw a vertex-only mesh as points in object mode (input: radius)."""
+    """Geometry nodes turning the vertex-only mesh into points of a given radius (for renders)."""
     group = bpy.data.node_groups.get(PREVIEW_GROUP)
     if group is not None:
         return group
@@ -28,27 +33,11 @@ def _points_node_group():
     gout = nodes.new("NodeGroupOutput")
     set_material = nodes.new("GeometryNodeSetMaterial")
     set_material.inputs["Material"].default_value = _scan_material()
-    if bpy.app.version >= (4, 2, 0):  # EEVEE Next and Workbench draw point clouds with attributes
-        to_points = nodes.new("GeometryNodeMeshToPoints")
-        links.new(gin.outputs[0], to_points.inputs["Mesh"])
-        links.new(gin.outputs[1], to_points.inputs["Radius"])
-        links.new(to_points.outputs["Points"], set_material.inputs["Geometry"])
-    else:
-        # Blender 3.x draws point clouds without their colours (Workbench) or not at all (EEVEE):
-        # a small tetrahedron per point keeps the colour attribute, shown in Solid > Attribute
-        splat = nodes.new("GeometryNodeMeshCone")
-        splat.inputs["Vertices"].default_value = 3
-        splat.inputs["Radius Top"].default_value = 0.0
-        splat.inputs["Radius Bottom"].default_value = 1.0
-        splat.inputs["Depth"].default_value = 1.0
-        instance = nodes.new("GeometryNodeInstanceOnPoints")
-        realize = nodes.new("GeometryNodeRealizeInstances")
-        links.new(gin.outputs[0], instance.inputs["Points"])
-        links.new(splat.outputs["Mesh"], instance.inputs["Instance"])
-        links.new(gin.outputs[1], instance.inputs["Scale"])
-        links.new(instance.outputs["Instances"], realize.inputs["Geometry"])
-        links.new(realize.outputs["Geometry"], set_material.inputs["Geometry"])
-        splat.location, instance.location, realize.location = (-400, -200), (-200, 0), (-50, 0)
+    to_points = nodes.new("GeometryNodeMeshToPoints")
+    links.new(gin.outputs[0], to_points.inputs["Mesh"])
+    links.new(gin.outputs[1], to_points.inputs["Radius"])
+    links.new(to_points.outputs["Points"], set_material.inputs["Geometry"])
+    to_points.location = (-300, 0)
     links.new(set_material.outputs["Geometry"], gout.inputs[0])
     gin.location, set_material.location, gout.location = (-600, 0), (100, 0), (300, 0)
     return group
@@ -128,6 +117,7 @@ def create_preview_object(context, name, cloud, source_path, index, collection=N
         attr.data.foreach_set("value", np.ascontiguousarray(cloud.station[index], dtype=np.int32))
     mesh.update()
     obj = bpy.data.objects.new(name, mesh)
+    obj.display_type = "BOUNDS"  # Blender's own loose-vertex dots would z-fight our coloured points
     obj["reliquary_source"] = str(source_path)
     obj["reliquary_offset"] = [float(v) for v in cloud.offset]
     obj["reliquary_points"] = len(cloud)
@@ -137,6 +127,7 @@ def create_preview_object(context, name, cloud, source_path, index, collection=N
         obj["reliquary_cache"] = str(cache)
     mod = obj.modifiers.new("Reliquary points", "NODES")
     mod.node_group = _points_node_group()
+    mod.show_viewport = False  # the viewport draws the points itself (point_draw.py)
     set_point_radius(obj, point_radius(positions))
     obj.data.materials.append(_scan_material())
     (collection or context.collection).objects.link(obj)
