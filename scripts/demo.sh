@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job on the bundled sample: set up, import the sample scan, summarise it, write a PLY.
+# The main job on the bundled sample: set up, import the sample scan, summarise it, write a PLY,
+# then run Workflow I headless on the sample project (scans -> pose -> planes -> components).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -11,3 +12,17 @@ export PYTHONPATH="$PWD/addon${PYTHONPATH:+:$PYTHONPATH}"
 /usr/bin/python3 -m reliquary convert "$sample" "$out/room.ply"
 /usr/bin/python3 -m reliquary info "$out/room.ply"
 echo "demo: wrote $out/room.ply"
+
+# Workflow I on the simulated chapel (or the small room when the chapel sample is absent)
+project=assets/chapel/project.json
+[ -f "$project" ] || project=assets/sample/room_project.json
+blender -b --factory-startup -P scripts/reconstruct.py -- "$project" --out "$out/reconstruct"
+/usr/bin/python3 - "$out/reconstruct/report.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+for s in r["steps"]:
+    print("demo: %-8s %7.2f s  %10d -> %10d points" % (s["step"], s["time_s"], s["points_in"], s["points_out"]))
+for name, n in r["components"].items():
+    print("demo:   %-14s %10d" % (name, n))
+print("demo: wrote %s" % r["blend"])
+PY
