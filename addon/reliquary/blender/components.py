@@ -323,11 +323,10 @@ class RELIQUARY_UL_components(bpy.types.UIList):
     def draw_item(self, context, layout, data, item, icon, active_data, active_propname, index=0):
         from .panels import _count
 
-        row = layout.row(align=True)
-        row.prop(item, "name", text="", emboss=False, icon="OUTLINER_OB_POINTCLOUD")
-        row.label(text="%dp%s %s" % (len(item.planes), "+s" if item.manual == "add" else
-                                     "-s" if item.manual == "subtract" else "",
-                                     "" if item.points < 0 else _count(item.points)))
+        split = layout.split(factor=0.62, align=True)
+        split.prop(item, "name", text="", emboss=False, icon="OUTLINER_OB_POINTCLOUD")
+        split.label(text=("" if item.points < 0 else _count(item.points)) +
+                    (" +sel" if item.manual == "add" else " -sel" if item.manual == "subtract" else ""))
 
 
 classes = (RELIQUARY_OT_segment, RELIQUARY_OT_add_component, RELIQUARY_OT_remove_component,
