@@ -50,8 +50,14 @@ def pose_matrices(clouds, matrices, upright=False, progress=None):
     """
     if not clouds:
         raise ValueError("align: no scans to align")
-    world = np.concatenate([transform_points(m, c.positions).astype(np.float32)
-                            for c, m in zip(clouds, matrices)])
+    def to_world(c, m):  # identity (the usual first alignment): no float64 copy of the cloud
+        if np.array_equal(as_matrix4(m), np.eye(4)):
+            return c.positions
+        return np.concatenate([transform_points(m, c.positions[i:i + 4_000_000]).astype(np.float32)
+                               for i in range(0, len(c), 4_000_000)] or [np.zeros((0, 3), np.float32)])
+
+    world = [to_world(c, m) for c, m in zip(clouds, matrices)]
+    world = world[0] if len(world) == 1 else np.concatenate(world)
     if len(world) < 3:
         raise ValueError("align: need at least 3 points, got %d" % len(world))
     frame = native.load().pca_frame(np.ascontiguousarray(world), upright=upright, progress=progress)
