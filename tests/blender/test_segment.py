@@ -45,9 +45,12 @@ def reference(matrix):
     """Labels by numpy: plinth (nearest preview vertex selected), ground, wall-1, rest."""
     world = full.positions.astype(np.float64) @ matrix[:3, :3].T + matrix[:3, 3]
     labels = np.zeros(len(world), dtype=np.int32)
-    nearest = np.concatenate([((full.positions[i:i + 2000, None, :] - co[None, :, :]) ** 2).sum(-1).argmin(1)
-                              for i in range(0, len(full), 2000)])
-    labels[sel[nearest]] = 1
+    # brute-force nearest preview vertex, for the points near the selection only (elsewhere the
+    # nearest preview vertex, a few cm away, is unselected)
+    lo, hi = co[sel].min(axis=0) - 0.2, co[sel].max(axis=0) + 0.2
+    near = np.flatnonzero(np.all((full.positions > lo) & (full.positions < hi), axis=1))
+    nearest = ((full.positions[near, None, :] - co[None, :, :]) ** 2).sum(-1).argmin(1)
+    labels[near[sel[nearest]]] = 1
     q, n = plane("floor")
     labels[(labels == 0) & ((world - q) @ n - 0.05 <= 0)] = 2
     q, n = plane("wall-x0-in")
