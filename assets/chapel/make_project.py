@@ -8,7 +8,7 @@ its planes, the side holding a reference point, so the project does not depend o
 fit gives its normal. Chapel frame (the simulator's): x west -> east (0..9 m), y south -> north
 (0..4.5 m), z up, floor z = 0, walls to z = 3 m, door in the south wall at x 5..6 m.
 
-    PYTHONPATH=addon /usr/bin/python3 assets/chapel/make_project.py
+    PYTHONPATH=addon /usr/bin/python3 assets/chapel/make_project.py [SCAN.ply [PROJECT.json]]
 """
 import json
 import os
@@ -78,7 +78,9 @@ def snap(world, spots):
 
 
 def main():
-    c = cloud_io.read(SCAN)
+    scan = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else SCAN
+    out = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else os.path.join(HERE, "project.json")
+    c = cloud_io.read(scan)
     world = c.world_positions() - c.offset  # the scene frame (local to the offset)
     offset = [float(v) for v in c.offset]
     spots = {k: [np.asarray(s, dtype=np.float64) - c.offset for s in v] for k, v in SPOTS.items()}
@@ -86,7 +88,7 @@ def main():
     planes = [{"name": k, "landmarks": k, "method": "orthogonal"} for k in SPOTS]
     planes += [{"name": n, "offset_of": src, "distance": d} for n, src, d in OFFSETS]
     draft = {"version": 1, "name": "chapel", "offset": offset, "preview_points": 2_000_000,
-             "pose": "none", "scans": [{"name": "scan", "path": SCAN}], "landmarks": landmarks,
+             "pose": "none", "scans": [{"name": "scan", "path": scan}], "landmarks": landmarks,
              "planes": planes, "components": [], "remainder": REMAINDER}
     p = project_io.validate(json.loads(json.dumps(draft)))
     centre = project_io.scans_centre([c], [np.eye(4)])
@@ -100,15 +102,15 @@ def main():
     matrices, fits = project_io.plane_matrices(p, scan_centre=centre)
     components = []
     for name, uses in COMPONENTS:
-        out = []
+        chosen = []
         for plane, ref, margin in uses:
             q, n = plane_of_matrix(matrices[plane])
             s = 1.0 if np.dot(np.asarray(ref, dtype=np.float64) - c.offset - q, n) >= 0 else -1.0
-            out.append({"plane": plane, "keep": "positive" if s > 0 else "negative",
-                        "offset": round(-margin * s, 6)})
-        components.append({"name": name, "planes": out})
+            chosen.append({"plane": plane, "keep": "positive" if s > 0 else "negative",
+                           "offset": round(-margin * s, 6)})
+        components.append({"name": name, "planes": chosen})
     draft["components"] = components
-    path = project_io.save(os.path.join(HERE, "project.json"), draft)
+    path = project_io.save(out, draft)
     for name, f in fits.items():
         print("%-10s %d landmarks, RMS %.1f mm" % (name, len(f["residuals"]), 1000 * f["rms"]))
     print("wrote", path)
