@@ -21,7 +21,8 @@ blender -b --factory-startup -P scripts/reconstruct.py -- "$project" --out "$out
 import json, sys
 r = json.load(open(sys.argv[1]))
 for s in r["steps"]:
-    print("demo: %-8s %7.2f s  %10d -> %10d points" % (s["step"], s["time_s"], s["points_in"], s["points_out"]))
+    print("demo: %-8s %7.2f s  %10d -> %10d %s" % (s["step"], s["time_s"], s["points_in"], s["points_out"],
+                                                 s.get("counts", "points")))
 for name, n in r["components"].items():
     print("demo:   %-14s %10d" % (name, n))
 print("demo: wrote %s" % r["blend"])

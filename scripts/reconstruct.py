@@ -82,7 +82,7 @@ def run(args):
     marks = sum(len(v) for v in project["landmarks"].values())
     planes = {n: {"rms": float(f["rms"]), "landmarks": len(f["residuals"]), "method": f["method"]}
               for n, f in built["fits"].items()}
-    step("planes", t0, marks, len(built["planes"]), planes=planes)
+    step("planes", t0, marks, len(built["planes"]), planes=planes, counts="landmarks in, planes out")
 
     # segment
     t0 = time.perf_counter()
