@@ -44,3 +44,10 @@ except RuntimeError as exc:
     assert "line 2: column 3: 'oops' is not a number" in str(exc), exc
 assert len(bpy.data.objects) == before
 print("test_import_scan: OK")
+
+# renders: geometry nodes make points (the viewport draws them itself, point_draw.py)
+obj = bpy.data.objects["room"]
+mod = obj.modifiers["Reliquary points"]
+assert not mod.show_viewport and mod.show_render
+assert any(n.bl_idname == "GeometryNodeMeshToPoints" for n in mod.node_group.nodes)
+print("test_import_scan: preview geometry OK")

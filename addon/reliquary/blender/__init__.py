@@ -1,9 +1,10 @@
 """Everything that imports bpy: operators, panels, properties, scene <-> numpy."""
 import bpy
 
-from . import import_scan, panels, point_draw
+from . import (cache, components, import_scan, landmarks, panels, planes, point_draw, pose, props,
+               scene_project)
 
-_modules = (import_scan, panels, point_draw)
+_modules = (props, cache, import_scan, pose, landmarks, planes, components, scene_project, panels, point_draw)
 
 
 def register():

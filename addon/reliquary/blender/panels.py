@@ -1,30 +1,187 @@
-"""The Reliquary tab in the 3D view's sidebar (N panel)."""
+"""The Reliquary tab in the 3D view's sidebar (N panel): Workflow I top to bottom."""
 import bpy
 
 
-class VIEW3D_PT_reliquary_scans(bpy.types.Panel):
+def _native_box(layout):
+    """Draws why the native module is missing; returns True when it is."""
+    from .. import native
+
+    reason = native.missing_reason()
+    if not reason:
+        return False
+    box = layout.box()
+    box.alert = True
+    box.label(text="Native module missing:", icon="ERROR")
+    box.label(text="run scripts/setup.sh to build it")
+    return True
+
+
+def _count(n):
+    """Short point counts for a narrow sidebar: 35.6k, 2.0M."""
+    n = int(n)
+    if n >= 1_000_000:
+        return "%.1fM" % (n / 1e6)
+    if n >= 10_000:
+        return "%.0fk" % (n / 1e3)
+    if n >= 1000:
+        return "%.1fk" % (n / 1e3)
+    return str(n)
+
+
+class _Panel:
     bl_space_type = "VIEW_3D"
     bl_region_type = "UI"
     bl_category = "Reliquary"
-    bl_label = "Scans"
+
+
+class VIEW3D_PT_reliquary_scans(_Panel, bpy.types.Panel):
+    bl_label = "1 Scans"
+
+    def draw(self, context):
+        from .scene_cloud import scan_objects
+
+        layout = self.layout
+        if _native_box(layout):
+            return
+        row = layout.row(align=True)
+        row.operator("reliquary.import_scan", icon="IMPORT", text="Import Scans")
+        scans = scan_objects(context.scene)
+        if not scans:
+            layout.label(text="No scans yet", icon="INFO")
+        col = layout.column(align=True)
+        for o in scans:
+            col.label(text="%s: %s (%s shown)" % (o.name, _count(o.get("reliquary_points", 0)),
+                                                  _count(o.get("reliquary_preview_points", 0))),
+                      icon="OUTLINER_OB_POINTCLOUD")
+        col = layout.column(align=True)
+        col.operator("reliquary.load_project", icon="FILE_FOLDER", text="Load Project")
+        col.operator("reliquary.save_project", icon="FILE_TICK", text="Save Project")
+
+
+class VIEW3D_PT_reliquary_pose(_Panel, bpy.types.Panel):
+    bl_label = "2 Pose"
 
     def draw(self, context):
         from .. import native
 
         layout = self.layout
-        reason = native.missing_reason()
-        if reason:
-            box = layout.box()
-            box.alert = True
-            box.label(text="Native module missing:", icon="ERROR")
-            box.label(text="run scripts/setup.sh to build it")
+        if not native.available():
+            layout.label(text="needs the native module", icon="ERROR")
             return
-        layout.operator("reliquary.import_scan", icon="IMPORT")
-        scans = [o for o in context.scene.objects if "reliquary_source" in o]
-        for o in scans:
-            row = layout.row()
-            row.label(text=o.name, icon="OUTLINER_OB_POINTCLOUD")
-            row.label(text="%d pts" % o.get("reliquary_points", 0))
+        col = layout.column(align=True)
+        col.operator("reliquary.align", text="Align (PCA)", icon="ORIENTATION_GLOBAL").mode = "pca"
+        col.operator("reliquary.align", text="Align upright", icon="EMPTY_SINGLE_ARROW").mode = "upright"
+        pose = context.scene.reliquary.pose
+        row = layout.row()
+        row.label(text="Pose: " + {"none": "as imported", "pca": "PCA", "upright": "PCA upright"}.get(pose, pose))
+        row.operator("reliquary.reset_pose", text="", icon="LOOP_BACK")
 
 
-classes = (VIEW3D_PT_reliquary_scans,)
+class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
+    bl_label = "3 Landmarks & planes"
+
+    def draw(self, context):
+        from .. import native
+        from .landmarks import LANDMARKS, landmark_groups
+        from .planes import plane_objects
+
+        layout = self.layout
+        if not native.available():
+            layout.label(text="needs the native module", icon="ERROR")
+            return
+        settings = context.scene.reliquary
+        row = layout.row(align=True)
+        row.prop(settings, "landmark_group", text="Plane")
+        row.operator("reliquary.new_landmark_group", text="", icon="ADD")
+        col = layout.column(align=True)
+        col.operator("reliquary.place_landmarks", icon="RESTRICT_SELECT_OFF")
+        col.operator("reliquary.snap_landmarks", icon="SNAP_ON")
+        col.prop(settings, "pick_tolerance", text="Pick cone")
+        col = layout.column(align=True)
+        col.prop(settings, "fit_method", text="Fit")
+        col.operator("reliquary.plane_from_landmarks", icon="MESH_PLANE")
+        col = layout.column(align=True)
+        col.prop(settings, "offset_distance", text="Offset")
+        col.operator("reliquary.offset_plane", icon="MOD_OFFSET")
+        groups = landmark_groups(context.scene)
+        planes = {o.get("reliquary_landmarks"): o for o in plane_objects(context.scene)
+                  if not o.get("reliquary_offset_of")}
+        coll = bpy.data.collections.get(LANDMARKS)
+        if coll is not None:  # empty groups too (draw() must not create data)
+            for c in coll.children:
+                groups.setdefault(c.get("reliquary_landmark_group", c.name), [])
+        if groups or planes:
+            col = layout.column(align=True)
+            col.label(text="Plane: landmarks, fit RMS")
+            for g, marks in groups.items():
+                icon = "RADIOBUT_ON" if g == settings.landmark_group else "RADIOBUT_OFF"
+                p = planes.get(g)
+                if p is not None:
+                    state = "%.1f mm" % (1000 * p.get("reliquary_rms", 0.0))
+                elif len(marks) >= 3:
+                    state = "ready to fit"
+                else:
+                    state = "needs %d more" % (3 - len(marks))
+                col.label(text="%s: %d, %s" % (g, len(marks), state), icon=icon)
+            for o in plane_objects(context.scene):
+                if o.get("reliquary_offset_of"):
+                    col.label(text="%s: %s %+.2f m" % (o.name, o["reliquary_offset_of"], o["reliquary_offset_distance"]),
+                              icon="MOD_OFFSET")
+        ob = context.active_object
+        if ob is not None and ob.get("reliquary_plane"):
+            box = layout.box()
+            box.label(text="Active plane: " + ob.name, icon="MESH_PLANE")
+            n = ob.matrix_world.to_3x3().col[2].normalized()
+            box.label(text="normal %.2f %.2f %.2f" % tuple(n))
+            box.label(text="fit RMS %.2f mm" % (1000 * ob.get("reliquary_rms", 0.0)))
+            box.operator("reliquary.flip_plane", icon="ARROW_LEFTRIGHT")
+
+
+class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
+    bl_label = "4 Components"
+
+    def draw(self, context):
+        from .. import native
+
+        layout = self.layout
+        if not native.available():
+            layout.label(text="needs the native module", icon="ERROR")
+            return
+        settings = context.scene.reliquary
+        row = layout.row()
+        row.template_list("RELIQUARY_UL_components", "", settings, "components", settings,
+                          "active_component", rows=4)
+        col = row.column(align=True)
+        col.operator("reliquary.add_component", text="", icon="ADD")
+        col.operator("reliquary.remove_component", text="", icon="REMOVE")
+        if 0 <= settings.active_component < len(settings.components):
+            comp = settings.components[settings.active_component]
+            box = layout.box()
+            box.prop(comp, "name")
+            for i, use in enumerate(comp.planes):
+                c = box.column(align=True)
+                r = c.row(align=True)
+                r.prop(use, "plane", text="")
+                r.operator("reliquary.component_remove_plane", text="", icon="X").index = i
+                r = c.row(align=True)
+                r.prop(use, "keep", text="")
+                r.prop(use, "offset", text="")
+            box.operator("reliquary.component_add_plane", icon="ADD", text="Add Plane (active)")
+            r = box.row(align=True)
+            r.prop(comp, "manual", text="Sel.")
+            r.operator("reliquary.component_store_selection", text="", icon="RESTRICT_SELECT_OFF").mode = \
+                "subtract" if comp.manual == "subtract" else "add"
+        layout.prop(settings, "remainder_name", text="Rest")
+        layout.operator("reliquary.segment", icon="MOD_BOOLEAN")
+        if any(c.points >= 0 for c in settings.components):
+            col = layout.column(align=True)
+            col.label(text="Points per component:")
+            for c in settings.components:
+                col.label(text="%s: %s" % (c.name, "-" if c.points < 0 else "{:,}".format(c.points)),
+                          icon="OUTLINER_OB_POINTCLOUD")
+            col.label(text="%s: %s" % (settings.remainder_name, "{:,}".format(max(settings.remainder_points, 0))),
+                      icon="OUTLINER_OB_POINTCLOUD")
+
+
+classes = (VIEW3D_PT_reliquary_scans, VIEW3D_PT_reliquary_pose, VIEW3D_PT_reliquary_landmarks,
+           VIEW3D_PT_reliquary_components)
