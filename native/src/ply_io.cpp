@@ -299,6 +299,8 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         if (L.station >= 0) m.labels.emplace_back("station", L.station);
         opt.colors_unit_range = L.color_scale == 255.0;
         opt.first_line = line;
+        opt.mapped_fd = o.mapped_file_descriptor;
+        opt.mapped_offset = p - data;
         opt.name = name;
         opt.progress = o.progress;
         // Offset from the first vertex.
@@ -441,7 +443,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
               }
             }
           }, tbb::static_partitioner());
-          if (o.release_parsed_pages) release_pages(base + b0 * stride, base + b1 * stride);
+          if (o.mapped_file_descriptor >= 0) release_pages(base + b0 * stride, base + b1 * stride);
           report_progress(o.progress, 0.9f * float(b1) / float(n));
         }
         if (bad_label)

@@ -117,7 +117,7 @@ ReadResult read_pts(const char* data, size_t size, const std::string& name, cons
   const auto first = numbers_of(l, name, "column");
   opt.offset = choose_offset({first[0], first[1], first[2]}, o);
   opt.allow_count_lines = true;
-  opt.release_parsed_pages = o.release_parsed_pages;
+  opt.mapped_fd = o.mapped_file_descriptor;
   opt.name = name;
   opt.progress = o.progress;
   PointCloud& cloud = result.cloud;
@@ -222,7 +222,8 @@ ReadResult read_ptx(const char* data, size_t size, const std::string& name, cons
       opt.transform_points = true;
       opt.transform = st.transform;
       opt.skip_zero_points = true;
-      opt.release_parsed_pages = o.release_parsed_pages;
+      opt.mapped_fd = o.mapped_file_descriptor;
+      opt.mapped_offset = data_begin - data;
       opt.first_line = line_no;
       opt.name = name;
       opt.progress = o.progress;
@@ -322,7 +323,8 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
   opt.first_line = first_line;
   opt.name = name;
   opt.progress = o.progress;
-  opt.release_parsed_pages = o.release_parsed_pages;
+  opt.mapped_fd = o.mapped_file_descriptor;
+  opt.mapped_offset = data_begin - data;
   ReadResult result;
   result.report.format = "xyz";
   result.report.scans = 1;
@@ -355,7 +357,7 @@ ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std
 ReadResult read_point_cloud(const std::string& path, const ReadOptions& options) {
   detail::MappedFile file(path);
   ReadOptions o = options;
-  o.release_parsed_pages = true;
+  o.mapped_file_descriptor = file.descriptor();
   return read_point_cloud_from_memory(file.data(), file.size(), path, o);
 }
 

@@ -18,9 +18,10 @@ struct ReadOptions {
   // about 0.1 mm at 1 km, so beyond that precision would be lost.
   double auto_offset_above = 1000.0;
   ProgressCallback progress;
-  // Set by read_point_cloud for memory-mapped files: parsed pages are handed back to the kernel
-  // as the parse moves on, so peak memory stays near the size of the arrays returned.
-  bool release_parsed_pages = false;
+  // Set by read_point_cloud for memory-mapped files (the descriptor of the mapped file): parsed
+  // pages are handed back to the kernel as the parse moves on, so peak memory stays near the
+  // size of the arrays returned. Leave at -1 when passing your own memory.
+  int mapped_file_descriptor = -1;
 };
 
 struct ReadReport {

@@ -30,7 +30,7 @@ MappedFile::MappedFile(const std::string& path) {
     ::madvise(p, size_, MADV_SEQUENTIAL | MADV_WILLNEED);
     data_ = static_cast<const char*>(p);
   }
-  ::close(fd);
+  fd_ = fd;
 }
 
 void release_pages(const char* begin, const char* end) {
@@ -42,6 +42,7 @@ void release_pages(const char* begin, const char* end) {
 
 MappedFile::~MappedFile() {
   if (data_) ::munmap(const_cast<char*>(data_), size_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 }  // namespace rq::detail

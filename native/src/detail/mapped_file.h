@@ -12,10 +12,12 @@ class MappedFile {
   MappedFile& operator=(const MappedFile&) = delete;
   const char* data() const { return data_; }
   size_t size() const { return size_; }
+  int descriptor() const { return fd_; }  // kept open while mapped (for pread)
 
  private:
   const char* data_ = nullptr;
   size_t size_ = 0;
+  int fd_ = -1;
 };
 
 // Hands the whole pages inside [begin, end) back to the kernel. Only for read-only file

@@ -1,6 +1,9 @@
 #include "detail/text_rows.h"
 
+#include "detail/huge_pages.h"
 #include "detail/mapped_file.h"
+
+#include <unistd.h>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -58,6 +61,38 @@ std::string token_at(const char* p, const char* end) {
   const char* q = p;
   while (q < end && !is_separator(*q) && q - p < 40) ++q;
   return std::string(p, q);
+}
+
+// Newlines in [p, end): byte lanes compared 32 at a time (vectorises; std::count did not).
+long long count_newlines(const char* p, const char* end) {
+  long long total = 0;
+  while (p < end) {
+    const size_t len = std::min<size_t>(size_t(end - p), 255 * 32);
+    uint8_t lanes[32] = {0};
+    size_t i = 0;
+    for (; i + 32 <= len; i += 32)
+      for (int k = 0; k < 32; ++k) lanes[k] += uint8_t(p[i + k] == '\n');
+    for (int k = 0; k < 32; ++k) total += lanes[k];
+    for (; i < len; ++i) total += p[i] == '\n';
+    p += len;
+  }
+  return total;
+}
+
+// The same count, reading the file (pread into a small buffer) instead of touching the mapping:
+// page faults are expensive on VMs, and this way each page of the mapping is faulted only once,
+// by the parse, which hands it back right after. -1 when reading fails.
+long long count_newlines_by_reading(int fd, long long offset, long long bytes) {
+  thread_local std::vector<char> buffer(size_t(1) << 20);
+  long long total = 0;
+  while (bytes > 0) {
+    const ssize_t got = ::pread(fd, buffer.data(), size_t(std::min<long long>(bytes, buffer.size())), offset);
+    if (got <= 0) return -1;
+    total += count_newlines(buffer.data(), buffer.data() + got);
+    offset += got;
+    bytes -= got;
+  }
+  return total;
 }
 
 struct ChunkState {
@@ -125,10 +160,12 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
   // Pass 1: lines per chunk (line numbers for messages, capacity for the output).
   std::vector<long long> lines(chunks);
   tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-    long long n = std::count(cuts[c], cuts[c + 1], '\n');
+    long long n = opt.mapped_fd >= 0
+                      ? count_newlines_by_reading(opt.mapped_fd, opt.mapped_offset + (cuts[c] - begin), cuts[c + 1] - cuts[c])
+                      : count_newlines(cuts[c], cuts[c + 1]);
+    if (n < 0) n = count_newlines(cuts[c], cuts[c + 1]);  // read failed: count in the mapping
     if (cuts[c + 1] > cuts[c] && cuts[c + 1][-1] != '\n') ++n;
     lines[c] = n;
-    if (opt.release_parsed_pages) release_pages(cuts[c], cuts[c + 1]);
   });
   std::vector<long long> first_line(chunks + 1, 0);
   for (size_t c = 0; c < chunks; ++c) first_line[c + 1] = first_line[c] + lines[c];
@@ -148,6 +185,11 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
     throw std::invalid_argument(opt.name + ": line " + std::to_string(opt.first_line) +
                                 ": this scan's columns differ from the previous scan's");
   grow(base + capacity);
+  // Fresh output pages: ask for huge pages before the first touch (4 KiB faults dominate here).
+  advise_huge_pages(out.positions.data(), sizeof(float) * out.positions.size());
+  if (want_colors) advise_huge_pages(out.colors.data(), out.colors.size());
+  if (want_intensity) advise_huge_pages(out.intensity.data(), sizeof(float) * out.intensity.size());
+  if (want_normals) advise_huge_pages(out.normals.data(), sizeof(float) * out.normals.size());
   float* P = out.positions.data();
   uint8_t* C = want_colors ? out.colors.data() : nullptr;
   float* I = want_intensity ? out.intensity.data() : nullptr;
@@ -258,7 +300,7 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
         throw std::invalid_argument(opt.name + ": line " + std::to_string(state[c].error_line) +
                                     ": " + state[c].error);
       }
-    if (opt.release_parsed_pages) release_pages(cuts[c0], cuts[c1]);
+    if (opt.mapped_fd >= 0) release_pages(cuts[c0], cuts[c1]);
     const float done = float(cuts[c1] - begin) / float(total_bytes);
     try {
       report_progress(opt.progress, opt.progress_from + (opt.progress_to - opt.progress_from) * done);

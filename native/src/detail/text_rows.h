@@ -31,7 +31,10 @@ struct TextRowsOptions {
   bool allow_count_lines = false;    // pts: a line with one integer starts a scan
   bool colors_unit_range = false;    // colours given as 0..1 floats (ascii ply float colours)
   long long first_line = 1;          // line number of the range's first line, for messages
-  bool release_parsed_pages = false; // madvise(DONTNEED) parsed pages (memory-mapped files only)
+  // Memory-mapped files only: the file, and the file offset of `begin`. Lines are then counted by
+  // reading the file, and parsed pages are handed back to the kernel (madvise DONTNEED).
+  int mapped_fd = -1;
+  long long mapped_offset = 0;
   std::string name;                  // file name, for messages
   ProgressCallback progress;
   float progress_from = 0.f, progress_to = 1.f;
