@@ -7,6 +7,7 @@ namespace py = pybind11;
 
 namespace rq::py_bind {
 void bind_scan_io(py::module_& m);
+void bind_ball_pivoting(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -24,4 +25,5 @@ PYBIND11_MODULE(_native, m) {
     }
   });
   rq::py_bind::bind_scan_io(m);
+  rq::py_bind::bind_ball_pivoting(m);
 }

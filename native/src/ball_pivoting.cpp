@@ -1,0 +1,1064 @@
+// Ball pivoting (Bernardini et al. 1999) on a uniform grid of cell size 2*rho, parallel over
+// slabs (Digne, IPOL 2014) with a sequential stitch of the slab borders.
+//
+// Manifoldness is structural: an edge stores the third vertex of each of its (at most two)
+// faces, one per direction, so a face is only added when its three directed edges are free
+// (consistent orientation, never a third face on an edge). Pinched vertices (two fans meeting at
+// a vertex, which the front needs to merge or split) are allowed while meshing and resolved at
+// the end by removing the smaller fans.
+#include "reliquary/ball_pivoting.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+#include <tbb/task_arena.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <sstream>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+namespace rq {
+
+namespace {
+
+struct PhaseTimer {  // RQ_BPA_TIMING=1 prints phase times to stderr (for profiling)
+  bool on = std::getenv("RQ_BPA_TIMING") != nullptr;
+  std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
+  void lap(const char* what) {
+    if (!on) return;
+    const auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "bpa %-24s %8.3f s\n", what, std::chrono::duration<double>(now - t).count());
+    t = now;
+  }
+};
+
+using V3 = Eigen::Vector3d;
+
+inline uint64_t mix64(uint64_t x) {
+  x ^= x >> 30; x *= 0xbf58476d1ce4e5b9ull;
+  x ^= x >> 27; x *= 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Uniform grid over a subset of points, sorted by cell; cells found by open addressing.
+struct GridPoint {
+  float x, y, z;
+  int32_t idx;
+};
+
+class Grid {
+ public:
+  void build(const std::vector<V3>& pos, const std::vector<int32_t>& subset, double cell,
+             const V3& lo) {
+    cell_ = cell;
+    inv_ = 1.0 / cell;
+    origin_ = lo - V3::Constant(2.0 * cell);
+    const size_t n = subset.size();
+    std::vector<std::pair<uint64_t, int32_t>> keyed(n);
+    tbb::parallel_for(size_t(0), n, [&](size_t t) {
+      const int32_t i = subset[t];
+      keyed[t] = {key_of(cell_of(pos[i])), i};
+    });
+    tbb::parallel_sort(keyed.begin(), keyed.end());
+    pts_.resize(n);
+    size_t cells = 0;
+    for (size_t t = 0; t < n; ++t)
+      if (t == 0 || keyed[t].first != keyed[t - 1].first) ++cells;
+    size_t cap = 16;
+    while (cap < 2 * cells + 2) cap <<= 1;
+    mask_ = cap - 1;
+    cells_.assign(cap, Cell{kEmpty, 0, 0});
+    for (size_t t = 0; t < n; ++t) {
+      const int32_t i = keyed[t].second;
+      pts_[t] = {float(pos[i].x()), float(pos[i].y()), float(pos[i].z()), i};
+      if (t == 0 || keyed[t].first != keyed[t - 1].first) {
+        size_t s = mix64(keyed[t].first) & mask_;
+        while (cells_[s].key != kEmpty) s = (s + 1) & mask_;
+        cells_[s] = Cell{keyed[t].first, uint32_t(t), uint32_t(t)};
+        last_ = s;
+      }
+      cells_[last_].end = uint32_t(t + 1);
+    }
+    // Columns (x, y): their points are contiguous and sorted by z cell.
+    zc_.resize(n);
+    size_t columns = 0;
+    for (size_t t = 0; t < n; ++t) {
+      zc_[t] = int32_t(keyed[t].first & 0x1fffff);
+      if (t == 0 || (keyed[t].first >> 21) != (keyed[t - 1].first >> 21)) ++columns;
+    }
+    cap = 16;
+    while (cap < 2 * columns + 2) cap <<= 1;
+    cmask_ = cap - 1;
+    cols_.assign(cap, Cell{kEmpty, 0, 0});
+    size_t lastc = 0;
+    for (size_t t = 0; t < n; ++t) {
+      const uint64_t ck = keyed[t].first >> 21;
+      if (t == 0 || ck != (keyed[t - 1].first >> 21)) {
+        size_t s = mix64(ck) & cmask_;
+        while (cols_[s].key != kEmpty) s = (s + 1) & cmask_;
+        cols_[s] = Cell{ck, uint32_t(t), uint32_t(t)};
+        lastc = s;
+      }
+      cols_[lastc].end = uint32_t(t + 1);
+    }
+  }
+
+  Eigen::Vector3i cell_of(const V3& p) const {
+    V3 c = (p - origin_) * inv_;
+    return Eigen::Vector3i(int(std::floor(c.x())), int(std::floor(c.y())), int(std::floor(c.z())));
+  }
+
+  // Calls f(GridPoint) for every point in the cells within `ring` cells of the cell of c.
+  template <class F>
+  void for_each_near(const V3& c, F&& f, int ring = 1) const {
+    const Eigen::Vector3i k = cell_of(c);
+    for (int dx = -ring; dx <= ring; ++dx)
+      for (int dy = -ring; dy <= ring; ++dy)
+        for (int dz = -ring; dz <= ring; ++dz) visit_cell(k + Eigen::Vector3i(dx, dy, dz), f);
+  }
+
+  template <class F>
+  void visit_cell(const Eigen::Vector3i& k, F&& f) const {
+    if ((k.array() < 0).any() || (k.array() >= (1 << 21)).any()) return;
+    const uint64_t key = key_of(k);
+    size_t s = mix64(key) & mask_;
+    while (cells_[s].key != kEmpty) {
+      if (cells_[s].key == key) {
+        for (uint32_t t = cells_[s].begin; t < cells_[s].end; ++t) f(pts_[t]);
+        return;
+      }
+      s = (s + 1) & mask_;
+    }
+  }
+
+  double cell() const { return cell_; }
+  const GridPoint* points() const { return pts_.data(); }
+
+  // Index ranges (into points()) of the 27 cells around the cell k: one range per column.
+  int ranges(const Eigen::Vector3i& k, std::pair<uint32_t, uint32_t>* out) const {
+    int count = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int x = k.x() + dx, y = k.y() + dy;
+        if (x < 0 || y < 0 || x >= (1 << 21) || y >= (1 << 21)) continue;
+        const uint64_t ck = (uint64_t(x) << 21) | uint64_t(y);
+        size_t s = mix64(ck) & cmask_;
+        while (cols_[s].key != kEmpty && cols_[s].key != ck) s = (s + 1) & cmask_;
+        if (cols_[s].key == kEmpty) continue;
+        const int32_t* z0 = zc_.data() + cols_[s].begin;
+        const int32_t* z1 = zc_.data() + cols_[s].end;
+        const int32_t* a = std::lower_bound(z0, z1, k.z() - 1);
+        const int32_t* b = std::upper_bound(a, z1, k.z() + 1);
+        if (a != b) out[count++] = {uint32_t(a - zc_.data()), uint32_t(b - zc_.data())};
+      }
+    return count;
+  }
+
+ private:
+  static constexpr uint64_t kEmpty = ~uint64_t(0);
+  static uint64_t key_of(const Eigen::Vector3i& k) {
+    return (uint64_t(uint32_t(k.x()) & 0x1fffff) << 42) | (uint64_t(uint32_t(k.y()) & 0x1fffff) << 21) |
+           uint64_t(uint32_t(k.z()) & 0x1fffff);
+  }
+  double cell_ = 1, inv_ = 1;
+  V3 origin_ = V3::Zero();
+  std::vector<GridPoint> pts_;
+  struct Cell {
+    uint64_t key;
+    uint32_t begin, end;
+  };
+  std::vector<Cell> cells_, cols_;
+  std::vector<int32_t> zc_;
+  size_t cmask_ = 0;
+  size_t mask_ = 0, last_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Edges: the third vertex of the face holding a->b (opp[0], a < b) and of the face holding b->a.
+enum EdgeState : uint8_t { kActive, kBoundary, kInner, kStitch };
+
+struct Edge {
+  int32_t a, b;
+  int32_t opp[2];
+  uint8_t state;
+  uint8_t defers;
+};
+
+class EdgeTable {
+ public:
+  void reserve(size_t n) {
+    edges_.reserve(n);
+    size_t cap = 64;
+    while (cap < 2 * n) cap <<= 1;
+    rehash(cap);
+  }
+  int32_t find(int32_t a, int32_t b) const {
+    if (a > b) std::swap(a, b);
+    size_t s = hash(a, b) & mask_;
+    while (slots_[s]) {
+      const Edge& e = edges_[slots_[s] - 1];
+      if (e.a == a && e.b == b) return int32_t(slots_[s] - 1);
+      s = (s + 1) & mask_;
+    }
+    return -1;
+  }
+  int32_t insert(int32_t a, int32_t b) {  // caller checked it is absent
+    if (a > b) std::swap(a, b);
+    if (2 * (edges_.size() + 1) > slots_.size()) rehash(slots_.size() * 2);
+    edges_.push_back({a, b, {-1, -1}, kActive, 0});
+    place(uint32_t(edges_.size()));
+    return int32_t(edges_.size() - 1);
+  }
+  Edge& operator[](int32_t i) { return edges_[i]; }
+  size_t size() const { return edges_.size(); }
+
+ private:
+  static size_t hash(int32_t a, int32_t b) { return mix64((uint64_t(uint32_t(a)) << 32) | uint32_t(b)); }
+  void place(uint32_t id) {
+    const Edge& e = edges_[id - 1];
+    size_t s = hash(e.a, e.b) & mask_;
+    while (slots_[s]) s = (s + 1) & mask_;
+    slots_[s] = id;
+  }
+  void rehash(size_t cap) {
+    slots_.assign(cap, 0);
+    mask_ = cap - 1;
+    for (size_t i = 0; i < edges_.size(); ++i) place(uint32_t(i + 1));
+  }
+  std::vector<Edge> edges_;
+  std::vector<uint32_t> slots_ = std::vector<uint32_t>(64, 0);
+  size_t mask_ = 63;
+};
+
+struct EdgeRef {
+  int32_t table, idx;
+};
+
+inline bool circumcenter(const V3& a, const V3& b, const V3& c, V3& cc, double& r2) {
+  const V3 ab = b - a, ac = c - a;
+  const V3 n = ab.cross(ac);
+  const double n2 = n.squaredNorm();
+  if (!(n2 > 0)) return false;
+  const V3 off = (ac.squaredNorm() * n.cross(ab) + ab.squaredNorm() * ac.cross(n)) / (2.0 * n2);
+  cc = a + off;
+  r2 = off.squaredNorm();
+  return true;
+}
+
+// Ball of radius rho on the positive side of triangle (a, b, c); false when it does not fit.
+inline bool ball_center(const V3& a, const V3& b, const V3& c, double rho2, V3& center) {
+  V3 cc;
+  double r2;
+  if (!circumcenter(a, b, c, cc, r2) || r2 > rho2) return false;
+  center = cc + std::sqrt(rho2 - r2) * (b - a).cross(c - a).normalized();
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+struct Region {           // one slab (block >= 0) or the stitch step (block == -1)
+  int block = -1;
+  std::vector<EdgeRef> queue;
+  size_t head = 0;
+  std::vector<std::array<int32_t, 3>> faces;
+  std::vector<EdgeRef> deferred;      // fronts whose ball first hits another slab
+  std::vector<int32_t> deferred_seeds;  // seeds that may need another slab's points
+  std::vector<int32_t> pinched;         // vertices where a face touched a fan at a vertex only
+  std::vector<std::pair<double, int32_t>> scratch;
+  // The points of the 27 cells around the last queried cell: successive fronts are close.
+  Eigen::Vector3i cached_cell = Eigen::Vector3i::Constant(-1);
+  const void* cached_grid = nullptr;
+  std::pair<uint32_t, uint32_t> ranges[9];
+  int nranges = 0;
+  std::vector<uint32_t> candidates;
+};
+
+struct Near {
+  const GridPoint* base;
+  const std::pair<uint32_t, uint32_t>* ranges;
+  int count;
+};
+
+std::atomic<long long> dbg[10];
+// The points of the 27 cells around the cell of c (all points within one cell size of c).
+Near gather(Region& rg, const Grid& grid, const V3& c) {
+  const Eigen::Vector3i k = grid.cell_of(c);
+  if (!(rg.cached_grid == &grid && k == rg.cached_cell)) {
+    rg.cached_grid = &grid;
+    rg.cached_cell = k;
+    rg.nranges = grid.ranges(k, rg.ranges);
+  }
+  return {grid.points(), rg.ranges, rg.nranges};
+}
+
+#define RQ_FOR_NEAR(g, near)                                   \
+  for (int rq_r = 0; rq_r < (near).count; ++rq_r)              \
+    for (uint32_t rq_t = (near).ranges[rq_r].first; rq_t < (near).ranges[rq_r].second; ++rq_t) \
+      if (const GridPoint& g = (near).base[rq_t]; true)
+
+enum class Attempt { kAdded, kFailed, kPinch };
+
+class Mesher {
+ public:
+  Mesher(const std::vector<V3>& pos, const std::vector<V3>& nrm, const std::vector<int16_t>& block_of,
+         int blocks, double min_dot)
+      : pos_(pos), nrm_(nrm), block_of_(block_of), tables_(blocks + 1), min_dot_(min_dot),
+        bcount_(pos.size(), 0), used_(pos.size(), 0), tried_(pos.size(), 0) {}
+
+  void set_pass(int pass, double rho, const Grid* grid) {
+    pass_ = pass;
+    rho_ = rho;
+    rho2_ = rho * rho;
+    grid_ = grid;
+  }
+
+  EdgeTable& table(int t) { return tables_[t]; }
+  int stitch_table() const { return int(tables_.size()) - 1; }
+  Edge& edge(EdgeRef r) { return tables_[r.table][r.idx]; }
+
+  // Re-activates the boundary edges of table t whose ball of the current radius fits and is empty.
+  void reopen(Region& rg, int t) {
+    EdgeTable& tab = tables_[t];
+    for (size_t i = 0; i < tab.size(); ++i) {
+      Edge& e = tab[int32_t(i)];
+      if (e.state != kBoundary) continue;
+      const bool fwd = e.opp[0] >= 0;
+      const int32_t a = fwd ? e.a : e.b, b = fwd ? e.b : e.a, o = fwd ? e.opp[0] : e.opp[1];
+      V3 c;
+      if (!ball_center(pos_[a], pos_[b], pos_[o], rho2_, c)) { dbg[5]++; continue; }
+      if (!ball_empty(rg, c, a, b, o, 1e-2)) { dbg[6]++; continue; }
+      dbg[7]++;
+      e.state = kActive;
+      e.defers = 0;
+      rg.queue.push_back({t, int32_t(i)});
+    }
+  }
+
+  // Expands the front of the region until its queue is empty.
+  void expand(Region& rg) {
+    while (rg.head < rg.queue.size()) {
+      const EdgeRef ref = rg.queue[rg.head++];
+      Edge& e = edge(ref);
+      if (e.state != kActive) continue;
+      const bool fwd = e.opp[0] >= 0;
+      const int32_t i = fwd ? e.a : e.b, j = fwd ? e.b : e.a, o = fwd ? e.opp[0] : e.opp[1];
+      const int32_t k = pivot(rg, i, j, o);
+      if (k < 0) {
+        dbg[8]++;
+        if (!close_triangle_hole(rg, i, j, o)) edge(ref).state = kBoundary;
+        continue;
+      }
+      if (rg.block >= 0 && block_of_[k] != rg.block) {
+        e.state = kStitch;
+        rg.deferred.push_back(ref);
+        continue;
+      }
+      const bool allow_pinch = e.defers > 0;
+      const Attempt at = try_face(rg, j, i, k, allow_pinch);
+      if (at == Attempt::kPinch) {
+        Edge& e2 = edge(ref);
+        e2.defers = 1;
+        rg.queue.push_back(ref);
+      } else if (at == Attempt::kFailed) {
+        if (!close_triangle_hole(rg, i, j, o)) edge(ref).state = kBoundary;
+      }
+    }
+    rg.queue.clear();
+    rg.head = 0;
+  }
+
+  // Seeds from free point p, then expands. True when a seed triangle was found.
+  bool seed(Region& rg, int32_t p) {
+    if (used_[p] || tried_[p] == pass_ + 1) return false;
+    tried_[p] = uint8_t(pass_ + 1);
+    const V3& pp = pos_[p];
+    const double reach2 = 4.0 * rho2_;
+    const double tiny2 = 1e-12 * rho2_;
+    bool outside = false;
+    std::vector<std::pair<double, int32_t>>& nb = rg.scratch;
+    nb.clear();
+    const Near near = gather(rg, *grid_, pp);
+    RQ_FOR_NEAR(g, near) {
+      if (g.idx == p) continue;
+      const double d2 = (V3(g.x, g.y, g.z) - pp).squaredNorm();
+      if (d2 > reach2 || d2 < tiny2) continue;
+      if (rg.block >= 0 && block_of_[g.idx] != rg.block) {
+        outside = true;
+        continue;
+      }
+      if (used_[g.idx]) continue;
+      nb.push_back({d2, g.idx});
+    }
+    std::sort(nb.begin(), nb.end());
+    const size_t K = std::min<size_t>(nb.size(), 16);
+    for (size_t s = 0; s < K; ++s)
+      for (size_t t = s + 1; t < K; ++t) {
+        int32_t q = nb[s].second, r = nb[t].second;
+        V3 n = (pos_[q] - pp).cross(pos_[r] - pp);
+        if (n.norm() < 1e-9 * rho2_) continue;
+        if (n.dot(nrm_[p]) < 0) {
+          std::swap(q, r);
+          n = -n;
+        }
+        if (!normals_agree(n, p, q, r)) continue;
+        V3 c;
+        if (!ball_center(pp, pos_[q], pos_[r], rho2_, c)) continue;
+        if (!ball_empty(rg, c, p, q, r, 1e-6)) continue;
+        add_face(rg, p, q, r);
+        expand(rg);
+        return true;
+      }
+    if (outside && rg.block >= 0) {
+      tried_[p] = 0;
+      rg.deferred_seeds.push_back(p);
+    }
+    return false;
+  }
+
+  const std::vector<uint8_t>& used() const { return used_; }
+
+ private:
+  bool normals_agree(const V3& n, int32_t a, int32_t b, int32_t c) const {
+    const double len = n.norm();
+    const double lim = min_dot_ * len;
+    return n.dot(nrm_[a]) > lim && n.dot(nrm_[b]) > lim && n.dot(nrm_[c]) > lim;
+  }
+
+  bool ball_empty(Region& rg, const V3& c, int32_t a, int32_t b, int32_t d, double rel_tol) const {
+    const double lim = rho2_ * (1.0 - rel_tol) * (1.0 - rel_tol);
+    const Near near = gather(rg, *grid_, c);
+    RQ_FOR_NEAR(g, near) {
+      if (g.idx == a || g.idx == b || g.idx == d) continue;
+      if ((V3(g.x, g.y, g.z) - c).squaredNorm() < lim) return false;
+    }
+    return true;
+  }
+
+  // First point hit by the ball rotating about edge i->j of face (i, j, o), away from o; -1 if none.
+  int32_t pivot(Region& rg, int32_t i, int32_t j, int32_t o) const {
+    rg.candidates.clear();
+    const V3 &pi = pos_[i], &pj = pos_[j], &po = pos_[o];
+    const V3 m = 0.5 * (pi + pj);
+    const V3 e = pj - pi;
+    const double l2 = e.squaredNorm();
+    const double rp2 = rho2_ - 0.25 * l2;
+    if (!(rp2 > 0)) return -1;
+    const double rp = std::sqrt(rp2);
+    V3 cc;
+    double r2;
+    if (!circumcenter(pi, pj, po, cc, r2)) return -1;
+    const V3 n0 = e.cross(po - pi).normalized();
+    const V3 c0 = cc + std::sqrt(std::max(0.0, rho2_ - r2)) * n0;
+    const V3 eh = e / std::sqrt(l2);
+    V3 u = c0 - m;
+    u -= u.dot(eh) * eh;
+    if (!(u.squaredNorm() > 0)) return -1;
+    u.normalize();
+    const V3 w = eh.cross(u);  // the direction away from o (see the header comment of pivot)
+    const double reach2 = 4.0 * rho2_;
+    const double tiny2 = 1e-12 * rho2_;
+    double best = 1e300;
+    int32_t best_k = -1;
+    const float mx = float(m.x()), my = float(m.y()), mz = float(m.z());
+    const float reach2f = float(reach2) * 1.001f;  // float prefilter, exact test below
+    const Near near = gather(rg, *grid_, m);
+    // Branch-free compaction of the points within reach (about a third of those scanned).
+    std::vector<uint32_t>& cand = rg.candidates;
+    size_t total = 0;
+    for (int r = 0; r < near.count; ++r) total += near.ranges[r].second - near.ranges[r].first;
+    cand.resize(total + 1);
+    size_t nc = 0;
+    for (int r = 0; r < near.count; ++r)
+      for (uint32_t t = near.ranges[r].first; t < near.ranges[r].second; ++t) {
+        const GridPoint& g = near.base[t];
+        const float fx = g.x - mx, fy = g.y - my, fz = g.z - mz;
+        cand[nc] = t;
+        nc += (fx * fx + fy * fy + fz * fz <= reach2f);
+      }
+    cand.resize(nc);
+    for (size_t c = 0; c < nc; ++c) {
+      const GridPoint& g = near.base[cand[c]];
+      const int32_t k = g.idx;
+      if (k == i || k == j || k == o) continue;
+      const V3 pk(g.x, g.y, g.z);
+      const V3 d = pk - m;
+      const double dd = d.squaredNorm();
+      if (dd > reach2) continue;
+      const double du = d.dot(u), dw = d.dot(w);
+      const double A2 = du * du + dw * dw;
+      const double q = (dd + rp2 - rho2_) / (2.0 * rp);
+      const double S2 = A2 - q * q;
+      if (!(A2 > 0) || S2 < 0) continue;  // the ball never touches k
+      if ((pk - pi).squaredNorm() < tiny2 || (pk - pj).squaredNorm() < tiny2) continue;
+      // Entering contact at phi = alpha - beta (alpha = atan2(dw, du), cos beta = q / A), compared
+      // by a pseudo-angle monotone in phi.
+      const double S = std::sqrt(S2);
+      const double cp = (du * q + dw * S) / A2, sp = (dw * q - du * S) / A2;
+      double phi = sp >= 0 ? 1.0 - cp : 3.0 + cp;
+      if (sp < 0 && sp > -1e-9 && cp > 0) phi = 0;  // rounding just below zero
+      if (phi < best || (phi == best && k < best_k)) {
+        // Skip points collinear with the edge: they make no triangle.
+        if (e.cross(pk - pi).norm() < 1e-9 * rho2_) continue;
+        best = phi;
+        best_k = k;
+      }
+    }
+    return best_k;
+  }
+
+  // Adds face (a, b, c) = (j, i, k) for front edge i->j when it keeps the mesh manifold.
+  Attempt try_face(Region& rg, int32_t a, int32_t b, int32_t c, bool allow_pinch) {
+    const V3 n = (pos_[b] - pos_[a]).cross(pos_[c] - pos_[a]);
+    if (!normals_agree(n, a, b, c)) { dbg[0]++; return Attempt::kFailed; }
+    V3 center;
+    if (!ball_center(pos_[a], pos_[b], pos_[c], rho2_ * (1 + 1e-9), center)) { dbg[1]++; return Attempt::kFailed; }
+    if (used_[c] && bcount_[c] == 0) { dbg[2]++; return Attempt::kFailed; }  // c's fan is closed
+    const EdgeRef bc = find(b, c), ca = find(c, a);
+    if (bc.idx >= 0 && edge(bc).opp[slot(edge(bc), b)] >= 0) { dbg[3]++; return Attempt::kFailed; }
+    if (ca.idx >= 0 && edge(ca).opp[slot(edge(ca), c)] >= 0) { dbg[4]++; return Attempt::kFailed; }
+    if (used_[c] && bc.idx < 0 && ca.idx < 0) {
+      if (!allow_pinch) return Attempt::kPinch;
+      rg.pinched.push_back(c);
+    }
+    add_face(rg, a, b, c);
+    return Attempt::kAdded;
+  }
+
+  static int slot(const Edge& e, int32_t from) { return from == e.a ? 0 : 1; }
+
+  // When the ball cannot close a three-edge hole j->i->k (its first hit lies elsewhere, e.g. a
+  // non-Delaunay neighbour pokes into it), close it directly: it adds no vertex and no new edge.
+  // Candidates are the points pivot() found within reach (rg.candidates).
+  bool close_triangle_hole(Region& rg, int32_t i, int32_t j, int32_t o) {
+    const GridPoint* base = grid_->points();
+    for (uint32_t t : rg.candidates) {
+      const int32_t k = base[t].idx;
+      if (k == i || k == j || k == o || !used_[k] || bcount_[k] < 2) continue;
+      if (rg.block >= 0 && block_of_[k] != rg.block) continue;
+      const EdgeRef ik = find(i, k), kj = find(k, j);
+      if (ik.idx < 0 || kj.idx < 0) continue;
+      const Edge &eik = edge(ik), &ekj = edge(kj);
+      if (eik.opp[slot(eik, i)] >= 0 || eik.opp[slot(eik, k)] < 0) continue;  // need a face with k->i
+      if (ekj.opp[slot(ekj, k)] >= 0 || ekj.opp[slot(ekj, j)] < 0) continue;  // need a face with j->k
+      if (eik.opp[slot(eik, k)] == j) continue;  // that would duplicate face (k, i, j)
+      const V3 n = (pos_[i] - pos_[j]).cross(pos_[k] - pos_[j]);
+      if (!normals_agree(n, j, i, k)) continue;
+      add_face(rg, j, i, k);
+      return true;
+    }
+    return false;
+  }
+
+  int table_of(int32_t a, int32_t b) const {
+    return block_of_[a] == block_of_[b] ? block_of_[a] : stitch_table();
+  }
+
+  EdgeRef find(int32_t a, int32_t b) const {
+    const int t = table_of(a, b);
+    return {t, tables_[t].find(a, b)};
+  }
+
+  void add_face(Region& rg, int32_t a, int32_t b, int32_t c) {
+    const int32_t v[3] = {a, b, c};
+    for (int s = 0; s < 3; ++s) {
+      const int32_t from = v[s], to = v[(s + 1) % 3], third = v[(s + 2) % 3];
+      const int t = table_of(from, to);
+      EdgeTable& tab = tables_[t];
+      int32_t id = tab.find(from, to);
+      if (id < 0) {
+        id = tab.insert(from, to);
+        Edge& e = tab[id];
+        e.opp[slot(e, from)] = third;
+        ++bcount_[from];
+        ++bcount_[to];
+        rg.queue.push_back({t, id});
+      } else {
+        Edge& e = tab[id];
+        e.opp[slot(e, from)] = third;
+        e.state = kInner;
+        --bcount_[from];
+        --bcount_[to];
+      }
+    }
+    used_[a] = used_[b] = used_[c] = 1;
+    rg.faces.push_back({a, b, c});
+  }
+
+  const std::vector<V3>& pos_;
+  const std::vector<V3>& nrm_;
+  const std::vector<int16_t>& block_of_;
+  std::vector<EdgeTable> tables_;
+  double min_dot_;
+  std::vector<int32_t> bcount_;
+  std::vector<uint8_t> used_;
+  std::vector<uint8_t> tried_;
+  int pass_ = 0;
+  double rho_ = 0, rho2_ = 0;
+  const Grid* grid_ = nullptr;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Clean-up on the final face list: split pinched vertices, drop small components, count.
+struct VertexFaces {
+  std::vector<int64_t> start;
+  std::vector<int32_t> faces;
+  void build(const std::vector<std::array<int32_t, 3>>& F, const std::vector<uint8_t>& alive, size_t nv) {
+    start.assign(nv + 1, 0);
+    for (size_t f = 0; f < F.size(); ++f)
+      if (alive[f])
+        for (int s = 0; s < 3; ++s) ++start[F[f][s] + 1];
+    for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    faces.resize(start[nv]);
+    std::vector<int64_t> fill(start.begin(), start.end() - 1);
+    for (size_t f = 0; f < F.size(); ++f)
+      if (alive[f])
+        for (int s = 0; s < 3; ++s) faces[fill[F[f][s]]++] = int32_t(f);
+  }
+};
+
+inline int corner(const std::array<int32_t, 3>& f, int32_t v) { return f[0] == v ? 0 : (f[1] == v ? 1 : 2); }
+
+// Removes faces until each vertex in `check` (and each vertex of a removed face) has its faces in
+// one fan: the largest is kept (ties: the one with the first face). `vf` is left describing the
+// remaining faces. Returns the number removed.
+long long split_pinched_vertices(const std::vector<std::array<int32_t, 3>>& F, std::vector<uint8_t>& alive,
+                                 size_t nv, VertexFaces& vf, std::vector<int32_t> check) {
+  long long removed = 0;
+  vf.build(F, alive, nv);
+  std::vector<int> parent, size;
+  std::vector<int32_t> kill;
+  for (int iter = 0; iter < 64 && !check.empty(); ++iter) {
+    std::sort(check.begin(), check.end());
+    check.erase(std::unique(check.begin(), check.end()), check.end());
+    kill.clear();
+    for (int32_t v : check) {
+      const int64_t s0 = vf.start[v], s1 = vf.start[v + 1];
+      const int deg = int(s1 - s0);
+      if (deg <= 1) continue;
+      parent.resize(deg);
+      std::iota(parent.begin(), parent.end(), 0);
+      auto root = [&](int x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      for (int x = 0; x < deg; ++x) {
+        const auto& f = F[vf.faces[s0 + x]];
+        const int32_t next = f[(corner(f, v) + 1) % 3];  // f holds v->next
+        for (int y = 0; y < deg; ++y) {
+          if (y == x) continue;
+          const auto& g = F[vf.faces[s0 + y]];
+          if (g[(corner(g, v) + 2) % 3] == next) parent[root(x)] = root(y);  // g holds next->v
+        }
+      }
+      size.assign(deg, 0);
+      int fans = 0;
+      for (int x = 0; x < deg; ++x)
+        if (size[root(x)]++ == 0) ++fans;
+      if (fans <= 1) continue;
+      int keep = -1;
+      for (int x = 0; x < deg; ++x)
+        if (keep < 0 || size[root(x)] > size[keep]) keep = root(x);
+      for (int x = 0; x < deg; ++x)
+        if (root(x) != keep) kill.push_back(vf.faces[s0 + x]);
+    }
+    check.clear();
+    for (int32_t f : kill)
+      if (alive[f]) {
+        alive[f] = 0;
+        ++removed;
+        for (int s = 0; s < 3; ++s) check.push_back(F[f][s]);
+      }
+    if (!kill.empty()) vf.build(F, alive, nv);
+  }
+  return removed;
+}
+
+// Index of the alive face other than f holding directed edge a->b, or -1.
+inline int32_t face_with(const VertexFaces& vf, const std::vector<std::array<int32_t, 3>>& F, int32_t a, int32_t b,
+                         int32_t not_f) {
+  for (int64_t t = vf.start[a]; t < vf.start[a + 1]; ++t) {
+    const int32_t g = vf.faces[t];
+    if (g == not_f) continue;
+    const auto& fg = F[g];
+    if (fg[(corner(fg, a) + 1) % 3] == b) return g;
+  }
+  return -1;
+}
+
+}  // namespace
+
+// -----------------------------------------------------------------------------------------------
+namespace {
+
+double mean_spacing_of(const std::vector<V3>& pos, const std::vector<int32_t>& all, long long max_queries) {
+  const long long n = (long long)all.size();
+  V3 lo = pos[all[0]], hi = pos[all[0]];
+  for (int32_t i : all) {
+    lo = lo.cwiseMin(pos[i]);
+    hi = hi.cwiseMax(pos[i]);
+  }
+  const double diag = (hi - lo).norm();
+  if (!(diag > 0)) throw std::invalid_argument("mean_spacing: all points coincide");
+  // Cell size from the volume per point, with thin extents clamped (flat or linear clouds).
+  const V3 ext = (hi - lo).cwiseMax(V3::Constant(diag * 1e-3));
+  double cell = std::cbrt(ext.prod() / double(n));
+  cell = std::max(cell, diag * 2e-6);
+  Grid grid;
+  grid.build(pos, all, cell, lo);
+  const long long queries = std::min<long long>(n, std::max<long long>(1, max_queries));
+  const double stride = double(n) / double(queries);
+  const double tiny2 = (diag * 1e-9) * (diag * 1e-9);
+  std::vector<double> dist(queries, -1.0);
+  tbb::parallel_for(0LL, queries, [&](long long q) {
+    const int32_t i = all[size_t(std::min<double>(double(n - 1), std::floor(q * stride)))];
+    double best = 1e300;
+    for (int ring = 1; ring <= 24; ++ring) {
+      const Eigen::Vector3i k = grid.cell_of(pos[i]);
+      // Only the new shell of cells at Chebyshev distance `ring` (the inner cube was visited).
+      for (int dx = -ring; dx <= ring; ++dx)
+        for (int dy = -ring; dy <= ring; ++dy)
+          for (int dz = -ring; dz <= ring; ++dz) {
+            if (ring > 1 && std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != ring) continue;
+            grid.visit_cell(k + Eigen::Vector3i(dx, dy, dz), [&](const GridPoint& g) {
+              const double d2 = (V3(g.x, g.y, g.z) - pos[i]).squaredNorm();
+              if (d2 > tiny2 && d2 < best) best = d2;
+            });
+          }
+      if (best <= (ring * cell) * (ring * cell)) break;
+    }
+    if (best < 1e299) dist[q] = std::sqrt(best);
+  });
+  double sum = 0;
+  long long count = 0;
+  for (double d : dist)
+    if (d >= 0) {
+      sum += d;
+      ++count;
+    }
+  if (count == 0) throw std::invalid_argument("mean_spacing: no point has a distinct neighbour");
+  return sum / double(count);
+}
+
+}  // namespace
+
+double mean_spacing(const Eigen::Ref<const RowMatX3f>& P, long long max_queries) {
+  const Eigen::Index n = P.rows();
+  if (n < 2) throw std::invalid_argument("mean_spacing: expected at least 2 points, got " + std::to_string(n));
+  if (!P.allFinite()) throw std::invalid_argument("mean_spacing: positions contain NaN or inf");
+  std::vector<V3> pos(n);
+  for (Eigen::Index i = 0; i < n; ++i) pos[i] = P.row(i).cast<double>().transpose();
+  std::vector<int32_t> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  return mean_spacing_of(pos, all, max_queries);
+}
+
+BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3f>& N,
+                                 const BallPivotingOptions& options) {
+  const Eigen::Index n = P.rows();
+  if (n < 3) throw std::invalid_argument("ball_pivoting: expected at least 3 points, got " + std::to_string(n));
+  if (n > std::numeric_limits<int32_t>::max() / 2)
+    throw std::invalid_argument("ball_pivoting: too many points (" + std::to_string(n) + ")");
+  if (N.rows() != n)
+    throw std::invalid_argument("ball_pivoting: expected " + std::to_string(n) + " normals (one per point), got " +
+                                std::to_string(N.rows()));
+  if (!P.allFinite()) throw std::invalid_argument("ball_pivoting: positions contain NaN or inf");
+  if (options.min_normal_dot < 0 || options.min_normal_dot >= 1)
+    throw std::invalid_argument("ball_pivoting: min_normal_dot must be in [0, 1), got " + fmt(options.min_normal_dot));
+  report_progress(options.progress, 0.f);
+  PhaseTimer timer;
+
+  BallPivotingResult result;
+  BallPivotingReport& rep = result.report;
+  std::vector<V3> pos(n), nrm(n);
+  std::vector<int32_t> usable;
+  usable.reserve(n);
+  V3 lo = V3::Constant(1e300), hi = V3::Constant(-1e300);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    pos[i] = P.row(i).cast<double>().transpose();
+    const V3 nn = N.row(i).cast<double>().transpose();
+    const double len = nn.norm();
+    if (std::isfinite(len) && len > 1e-12) {
+      nrm[i] = nn / len;
+      usable.push_back(int32_t(i));
+      lo = lo.cwiseMin(pos[i]);
+      hi = hi.cwiseMax(pos[i]);
+    } else {
+      nrm[i] = V3::Zero();
+    }
+  }
+  rep.unusable_normals = n - (long long)usable.size();
+  if (usable.size() < 3)
+    throw std::invalid_argument("ball_pivoting: only " + std::to_string(usable.size()) + " of " + std::to_string(n) +
+                                " points have a usable (finite, non-zero) normal; at least 3 are needed");
+  const double diag = (hi - lo).norm();
+  if (!(diag > 0)) throw std::invalid_argument("ball_pivoting: all points coincide");
+  {  // Collinear points make no triangle: say so rather than return nothing.
+    V3 mean = V3::Zero();
+    for (int32_t i : usable) mean += pos[i];
+    mean /= double(usable.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (int32_t i : usable) cov += (pos[i] - mean) * (pos[i] - mean).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+    const V3 ev = es.eigenvalues();  // ascending
+    if (!(ev(1) > 1e-12 * ev(2)))
+      throw std::invalid_argument("ball_pivoting: the points are collinear (no surface to mesh)");
+  }
+
+  // Radii.
+  std::vector<double> radii;
+  if (!options.radii_abs.empty()) {
+    radii = options.radii_abs;
+  } else {
+    if (options.radii.empty()) throw std::invalid_argument("ball_pivoting: expected at least one radius, got none");
+    for (double k : options.radii)
+      if (!(std::isfinite(k) && k > 0))
+        throw std::invalid_argument("ball_pivoting: radii (multiples of the mean spacing) must be > 0, got " + fmt(k));
+  }
+  timer.lap("setup");
+  rep.mean_spacing = mean_spacing_of(pos, usable, 20000);
+  timer.lap("mean spacing");
+  if (radii.empty())
+    for (double k : options.radii) radii.push_back(k * rep.mean_spacing);
+  for (size_t p = 0; p < radii.size(); ++p) {
+    const double r = radii[p];
+    if (!(std::isfinite(r) && r > 0))
+      throw std::invalid_argument("ball_pivoting: radii must be > 0, got " + fmt(r));
+    if (p > 0 && !(r > radii[p - 1]))
+      throw std::invalid_argument("ball_pivoting: radii must be strictly increasing, got " + fmt(radii[p - 1]) +
+                                  " then " + fmt(r));
+    if (r > diag)
+      throw std::invalid_argument("ball_pivoting: radius " + fmt(r) + " is larger than the bounding box diagonal " +
+                                  fmt(diag));
+    if (r < 1e-6 * diag)
+      throw std::invalid_argument("ball_pivoting: radius " + fmt(r) + " is below 1e-6 of the bounding box diagonal " +
+                                  fmt(diag) + " (float precision)");
+    if (r > 100.0 * rep.mean_spacing)
+      throw std::invalid_argument("ball_pivoting: radius " + fmt(r) + " is " + fmt(r / rep.mean_spacing) +
+                                  " times the mean spacing r = " + fmt(rep.mean_spacing) +
+                                  "; at most 100r is supported (downsample the cloud instead)");
+  }
+  if (radii.size() > 32)
+    throw std::invalid_argument("ball_pivoting: at most 32 radii (passes), got " + std::to_string(radii.size()));
+  rep.radii = radii;
+  if (options.min_component_faces < 0)
+    throw std::invalid_argument("ball_pivoting: min_component_faces must be >= 0, got " +
+                                std::to_string(options.min_component_faces));
+
+  // Slabs along the longest axis at quantiles of the points, at least 4 * the largest radius wide.
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  std::vector<double> cuts;
+  if (options.points_per_block > 0) {
+    const long long want = std::clamp<long long>((long long)usable.size() / options.points_per_block, 1, 512);
+    const size_t samples = std::min<size_t>(usable.size(), 100000);
+    std::vector<double> coord(samples);
+    for (size_t s = 0; s < samples; ++s) coord[s] = pos[usable[s * usable.size() / samples]][axis];
+    std::sort(coord.begin(), coord.end());
+    const double min_width = 4.0 * radii.back();
+    double last = lo[axis];
+    for (long long b = 1; b < want; ++b) {
+      const double c = coord[size_t(b * samples / want)];
+      if (c - last >= min_width && hi[axis] - c >= min_width) {
+        cuts.push_back(c);
+        last = c;
+      }
+    }
+  }
+  const int blocks = int(cuts.size()) + 1;
+  rep.blocks = blocks;
+  // Internal numbering: usable points by slab, then in Morton order of cells of the first ball's
+  // size, so the per-point arrays are read with spatial locality (the input order may be random).
+  const size_t nu = usable.size();
+  struct Ordered {
+    int32_t block;
+    uint64_t morton;
+    int32_t idx;
+    bool operator<(const Ordered& o) const {
+      return block != o.block ? block < o.block : (morton != o.morton ? morton < o.morton : idx < o.idx);
+    }
+  };
+  std::vector<Ordered> ord(nu);
+  {
+    const double inv = 1.0 / (2.0 * radii.front());
+    tbb::parallel_for(size_t(0), nu, [&](size_t t) {
+      const int32_t i = usable[t];
+      uint64_t m = 0;
+      for (int a = 0; a < 3; ++a) {
+        uint64_t c = uint64_t(std::clamp((pos[i][a] - lo[a]) * inv, 0.0, double((1 << 21) - 1)));
+        for (int bit = 0; bit < 21; ++bit) m |= ((c >> bit) & 1ull) << (3 * bit + a);
+      }
+      const int b = int(std::upper_bound(cuts.begin(), cuts.end(), pos[i][axis]) - cuts.begin());
+      ord[t] = {b, m, i};
+    });
+    tbb::parallel_sort(ord.begin(), ord.end());
+  }
+  std::vector<int32_t> original(nu);
+  std::vector<V3> ipos(nu), inrm(nu);
+  std::vector<int16_t> block_of(nu);
+  std::vector<std::pair<int32_t, int32_t>> block_range(blocks, {0, 0});
+  for (size_t t = 0; t < nu; ++t) {
+    original[t] = ord[t].idx;
+    ipos[t] = pos[ord[t].idx];
+    inrm[t] = nrm[ord[t].idx];
+    block_of[t] = int16_t(ord[t].block);
+    if (t == 0 || ord[t].block != ord[t - 1].block) block_range[ord[t].block].first = int32_t(t);
+    block_range[ord[t].block].second = int32_t(t + 1);
+  }
+  std::vector<Ordered>().swap(ord);
+  std::vector<V3>().swap(pos);
+  std::vector<V3>().swap(nrm);
+  std::vector<int32_t> all(nu);
+  std::iota(all.begin(), all.end(), 0);
+
+  Mesher mesher(ipos, inrm, block_of, blocks, options.min_normal_dot);
+  for (int b = 0; b < blocks; ++b)
+    mesher.table(b).reserve(size_t(block_range[b].second - block_range[b].first) * 3 + 16);
+  std::vector<std::array<int32_t, 3>> faces;
+  std::vector<int32_t> pinched;
+  const int passes = int(radii.size());
+  const int wave = std::max(2, 2 * tbb::this_task_arena::max_concurrency());
+  for (int pass = 0; pass < passes; ++pass) {
+    const double rho = radii[pass];
+    Grid grid;
+    grid.build(ipos, all, 2.0 * rho, lo);
+    mesher.set_pass(pass, rho, &grid);
+    timer.lap("grid");
+    const size_t before = faces.size();
+    std::vector<Region> regions(blocks);
+    // Slabs in parallel: each touches only its own points and edges, so the result does not
+    // depend on the schedule. Waves let progress be reported on this thread.
+    for (int b0 = 0; b0 < blocks; b0 += wave) {
+      const int b1 = std::min(blocks, b0 + wave);
+      tbb::parallel_for(b0, b1, [&](int b) {
+        Region& rg = regions[b];
+        rg.block = blocks > 1 ? b : -1;
+        if (pass > 0) {
+          mesher.reopen(rg, b);
+          mesher.expand(rg);
+        }
+        for (int32_t p = block_range[b].first; p < block_range[b].second; ++p) mesher.seed(rg, p);
+      }, tbb::simple_partitioner());
+      report_progress(options.progress, (pass + 0.85f * float(b1) / float(blocks)) / float(passes));
+    }
+    for (Region& rg : regions) {
+      faces.insert(faces.end(), rg.faces.begin(), rg.faces.end());
+      pinched.insert(pinched.end(), rg.pinched.begin(), rg.pinched.end());
+    }
+    timer.lap("slabs");
+    if (blocks > 1) {
+      // Stitch: the fronts the slabs left at their borders, in slab order, then their seeds.
+      Region st;
+      st.block = -1;
+      if (pass > 0) mesher.reopen(st, mesher.stitch_table());
+      for (Region& rg : regions)
+        for (EdgeRef r : rg.deferred) {
+          Edge& e = mesher.edge(r);
+          if (e.state == kStitch) {
+            e.state = kActive;
+            st.queue.push_back(r);
+          }
+        }
+      mesher.expand(st);
+      for (Region& rg : regions)
+        for (int32_t p : rg.deferred_seeds) mesher.seed(st, p);
+      faces.insert(faces.end(), st.faces.begin(), st.faces.end());
+      pinched.insert(pinched.end(), st.pinched.begin(), st.pinched.end());
+    }
+    timer.lap("stitch");
+    if (timer.on) { for (auto& d : dbg) fprintf(stderr, " %lld", d.exchange(0)); fprintf(stderr, "\n"); }
+    rep.faces_per_pass.push_back((long long)(faces.size() - before));
+    report_progress(options.progress, (pass + 0.95f) / float(passes));
+  }
+  rep.passes = passes;
+
+  // Clean-up: pinched vertices, small components; then boundary count.
+  std::vector<uint8_t> alive(faces.size(), 1);
+  VertexFaces vf;
+  rep.nonmanifold_faces_removed = split_pinched_vertices(faces, alive, nu, vf, std::move(pinched));
+  timer.lap("pinched vertices");
+  const size_t nf = faces.size();
+  std::vector<int32_t> adj(3 * nf, -1);  // face across each edge (a->b is answered by b->a)
+  tbb::parallel_for(size_t(0), nf, [&](size_t f) {
+    if (!alive[f]) return;
+    for (int s = 0; s < 3; ++s)
+      adj[3 * f + s] = face_with(vf, faces, faces[f][(s + 1) % 3], faces[f][s], int32_t(f));
+  });
+  if (options.min_component_faces > 1) {
+    std::vector<int32_t> comp(nf, -1);
+    std::vector<int32_t> stack;
+    std::vector<int32_t> members;
+    for (size_t f0 = 0; f0 < nf; ++f0) {
+      if (!alive[f0] || comp[f0] >= 0) continue;
+      members.clear();
+      stack.push_back(int32_t(f0));
+      comp[f0] = int32_t(f0);
+      while (!stack.empty()) {
+        const int32_t f = stack.back();
+        stack.pop_back();
+        members.push_back(f);
+        for (int s = 0; s < 3; ++s) {
+          const int32_t g = adj[3 * f + s];
+          if (g >= 0 && comp[g] < 0) {
+            comp[g] = int32_t(f0);
+            stack.push_back(g);
+          }
+        }
+      }
+      if ((long long)members.size() < options.min_component_faces) {
+        ++rep.dropped_components;
+        rep.dropped_component_faces += (long long)members.size();
+        for (int32_t f : members) alive[f] = 0;
+      }
+    }
+  }
+  long long boundary = 0, kept = 0;
+  for (size_t f = 0; f < nf; ++f) {
+    if (!alive[f]) continue;
+    ++kept;
+    for (int s = 0; s < 3; ++s) {
+      const int32_t g = adj[3 * f + s];
+      if (g < 0 || !alive[g]) ++boundary;
+    }
+  }
+  rep.boundary_edges = boundary;
+  timer.lap("components, boundary");
+  rep.faces = kept;
+  result.faces.resize(kept, 3);
+  std::vector<uint8_t> vused(n, 0);
+  Eigen::Index row = 0;
+  for (size_t f = 0; f < nf; ++f)
+    if (alive[f]) {
+      for (int s = 0; s < 3; ++s) {
+        const int32_t v = original[faces[f][s]];
+        result.faces(row, s) = v;
+        vused[v] = 1;
+      }
+      ++row;
+    }
+  rep.unused_points = n - (long long)std::count(vused.begin(), vused.end(), uint8_t(1));
+  if (kept == 0) {
+    rep.message = "no triangle found: the smallest ball (radius " + fmt(radii.front()) +
+                  ") fits no three points with agreeing normals; mean spacing r = " + fmt(rep.mean_spacing) +
+                  " (try larger radii)";
+  } else if (rep.unused_points > n / 2) {
+    rep.message = "more than half of the points are not meshed; the radii may be too small for the point spacing";
+  }
+  report_progress(options.progress, 1.f);
+  return result;
+}
+
+}  // namespace rq

@@ -1,0 +1,91 @@
+"""Ball pivoting: Reliquary vs Open3D's create_from_point_cloud_ball_pivoting, same radii, same run.
+
+Input: N points sampled uniformly (by area) on a torus (R = 1, r = 0.35) with analytic normals.
+Prints times, the ratio, and non-manifold / boundary edges of both meshes.
+
+    /usr/bin/python3 tests/bench/bench_bpa.py [--points 1000000] [--radii 2,4] [--skip-open3d]
+"""
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "addon"))
+from reliquary import native  # noqa: E402
+
+
+def torus(n, seed=0, R=1.0, r=0.35):
+    rng = np.random.default_rng(seed)
+    out_p, out_n, have = [], [], 0
+    while have < n:
+        m = 2 * (n - have) + 1000
+        a = rng.uniform(0, 2 * np.pi, m)
+        b = rng.uniform(0, 2 * np.pi, m)
+        keep = rng.uniform(0, 1, m) < (R + r * np.cos(b)) / (R + r)
+        a, b = a[keep], b[keep]
+        nn = np.stack([np.cos(a) * np.cos(b), np.sin(a) * np.cos(b), np.sin(b)], axis=1)
+        p = np.stack([np.cos(a) * R, np.sin(a) * R, np.zeros_like(a)], axis=1) + r * nn
+        out_p.append(p)
+        out_n.append(nn)
+        have += len(a)
+    return (np.concatenate(out_p)[:n].astype(np.float32),
+            np.concatenate(out_n)[:n].astype(np.float32))
+
+
+def edge_counts(faces):
+    """(non-manifold edges, boundary edges, edges with inconsistent orientation)."""
+    f = np.asarray(faces, dtype=np.int64)
+    if len(f) == 0:
+        return 0, 0, 0
+    a = f.reshape(-1)
+    b = f[:, [1, 2, 0]].reshape(-1)
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    key = lo * (int(f.max()) + 1) + hi
+    _, counts = np.unique(key, return_counts=True)
+    dkey = a * (int(f.max()) + 1) + b
+    _, dcounts = np.unique(dkey, return_counts=True)
+    return int((counts > 2).sum()), int((counts == 1).sum()), int((dcounts > 1).sum())
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--points", type=int, default=1_000_000)
+    ap.add_argument("--radii", default="2,4", help="multiples of the mean spacing r")
+    ap.add_argument("--skip-open3d", action="store_true")
+    args = ap.parse_args()
+    mult = [float(x) for x in args.radii.split(",")]
+    P, N = torus(args.points)
+    nat = native.load()
+
+    t = time.perf_counter()
+    ours = nat.ball_pivoting(P, N, radii=mult)
+    t_ours = time.perf_counter() - t
+    rep = ours["report"]
+    radii = rep["radii"]
+    nm, bd, inc = edge_counts(ours["faces"])
+    print("points %d, mean spacing r = %.6g, radii %s (= %s r)" % (len(P), rep["mean_spacing"],
+                                                                  ", ".join("%.6g" % x for x in radii), args.radii))
+    print("reliquary: %.2f s, %d faces, %d non-manifold edges, %d boundary edges, %d inconsistent edges, "
+          "%d blocks, faces per pass %s" % (t_ours, len(ours["faces"]), nm, bd, inc, rep["blocks"],
+                                           rep["faces_per_pass"]))
+    if args.skip_open3d:
+        return
+    import open3d as o3d
+    pc = o3d.geometry.PointCloud()
+    pc.points = o3d.utility.Vector3dVector(P.astype(np.float64))
+    pc.normals = o3d.utility.Vector3dVector(N.astype(np.float64))
+    t = time.perf_counter()
+    mesh = o3d.geometry.TriangleMesh.create_from_point_cloud_ball_pivoting(
+        pc, o3d.utility.DoubleVector(radii))
+    t_o3d = time.perf_counter() - t
+    tri = np.asarray(mesh.triangles)
+    nm3, bd3, inc3 = edge_counts(tri)
+    print("open3d:    %.2f s, %d faces, %d non-manifold edges, %d boundary edges, %d inconsistent edges" % (
+        t_o3d, len(tri), nm3, bd3, inc3))
+    print("ratio open3d / reliquary: %.1fx" % (t_o3d / t_ours))
+
+
+if __name__ == "__main__":
+    main()
