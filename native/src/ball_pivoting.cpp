@@ -293,7 +293,6 @@ struct Near {
   int count;
 };
 
-std::atomic<long long> dbg[10];
 // The points of the 27 cells around the cell of c (all points within one cell size of c).
 Near gather(Region& rg, const Grid& grid, const V3& c) {
   const Eigen::Vector3i k = grid.cell_of(c);
@@ -339,9 +338,8 @@ class Mesher {
       const bool fwd = e.opp[0] >= 0;
       const int32_t a = fwd ? e.a : e.b, b = fwd ? e.b : e.a, o = fwd ? e.opp[0] : e.opp[1];
       V3 c;
-      if (!ball_center(pos_[a], pos_[b], pos_[o], rho2_, c)) { dbg[5]++; continue; }
-      if (!ball_empty(rg, c, a, b, o, 1e-2)) { dbg[6]++; continue; }
-      dbg[7]++;
+      if (!ball_center(pos_[a], pos_[b], pos_[o], rho2_, c)) continue;
+      if (!ball_empty(rg, c, a, b, o, 1e-2)) continue;
       e.state = kActive;
       e.defers = 0;
       rg.queue.push_back({t, int32_t(i)});
@@ -358,7 +356,6 @@ class Mesher {
       const int32_t i = fwd ? e.a : e.b, j = fwd ? e.b : e.a, o = fwd ? e.opp[0] : e.opp[1];
       const int32_t k = pivot(rg, i, j, o);
       if (k < 0) {
-        dbg[8]++;
         if (!close_triangle_hole(rg, i, j, o)) edge(ref).state = kBoundary;
         continue;
       }
@@ -523,13 +520,13 @@ class Mesher {
   // Adds face (a, b, c) = (j, i, k) for front edge i->j when it keeps the mesh manifold.
   Attempt try_face(Region& rg, int32_t a, int32_t b, int32_t c, bool allow_pinch) {
     const V3 n = (pos_[b] - pos_[a]).cross(pos_[c] - pos_[a]);
-    if (!normals_agree(n, a, b, c)) { dbg[0]++; return Attempt::kFailed; }
+    if (!normals_agree(n, a, b, c)) return Attempt::kFailed;
     V3 center;
-    if (!ball_center(pos_[a], pos_[b], pos_[c], rho2_ * (1 + 1e-9), center)) { dbg[1]++; return Attempt::kFailed; }
-    if (used_[c] && bcount_[c] == 0) { dbg[2]++; return Attempt::kFailed; }  // c's fan is closed
+    if (!ball_center(pos_[a], pos_[b], pos_[c], rho2_ * (1 + 1e-9), center)) return Attempt::kFailed;
+    if (used_[c] && bcount_[c] == 0) return Attempt::kFailed;  // c's fan is closed
     const EdgeRef bc = find(b, c), ca = find(c, a);
-    if (bc.idx >= 0 && edge(bc).opp[slot(edge(bc), b)] >= 0) { dbg[3]++; return Attempt::kFailed; }
-    if (ca.idx >= 0 && edge(ca).opp[slot(edge(ca), c)] >= 0) { dbg[4]++; return Attempt::kFailed; }
+    if (bc.idx >= 0 && edge(bc).opp[slot(edge(bc), b)] >= 0) return Attempt::kFailed;
+    if (ca.idx >= 0 && edge(ca).opp[slot(edge(ca), c)] >= 0) return Attempt::kFailed;
     if (used_[c] && bc.idx < 0 && ca.idx < 0) {
       if (!allow_pinch) return Attempt::kPinch;
       rg.pinched.push_back(c);
@@ -979,7 +976,6 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       pinched.insert(pinched.end(), st.pinched.begin(), st.pinched.end());
     }
     timer.lap("stitch");
-    if (timer.on) { for (auto& d : dbg) fprintf(stderr, " %lld", d.exchange(0)); fprintf(stderr, "\n"); }
     rep.faces_per_pass.push_back((long long)(faces.size() - before));
     report_progress(options.progress, (pass + 0.95f) / float(passes));
   }

@@ -1,0 +1,63 @@
+"""`mesh`: ball pivoting of an oriented point cloud into a PLY mesh (paper section 3.3)."""
+from .. import cloud as cloud_io
+from .. import native
+from ..progress import TerminalProgress
+
+
+def _floats(text, name):
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise ValueError("%s: expected comma-separated numbers, got %r" % (name, text))
+    if not values:
+        raise ValueError("%s: expected at least one number" % name)
+    return values
+
+
+def register(subparsers):
+    p = subparsers.add_parser(
+        "mesh", help="mesh an oriented point cloud by ball pivoting (writes a PLY mesh)",
+        description="Ball pivoting (Bernardini et al. 1999): one pass per radius, a larger ball "
+                    "bridges the holes a smaller one left. The input must have normals.")
+    p.add_argument("input", help="point cloud with normals (.ply, .pts, ...)")
+    p.add_argument("output", help="output mesh (.ply)")
+    p.add_argument("--radii", default=None,
+                   help="ball radii as multiples of the mean point spacing r, e.g. 2,4 (default) "
+                        "or 10,25 as in the paper")
+    p.add_argument("--radius-abs", default=None,
+                   help="ball radii as lengths in the cloud's units (metres), e.g. 0.01,0.02; "
+                        "overrides --radii")
+    p.add_argument("--min-component", type=int, default=0,
+                   help="drop connected pieces with fewer faces than this (default 0: keep all)")
+    p.set_defaults(func=mesh)
+
+
+def mesh(args):
+    if not str(args.output).lower().endswith(".ply"):
+        raise ValueError("%s: the mesh is written as .ply" % args.output)
+    radii = _floats(args.radii, "--radii") if args.radii else None
+    radii_abs = _floats(args.radius_abs, "--radius-abs") if args.radius_abs else None
+    with TerminalProgress("reading " + str(args.input)) as progress:
+        c = cloud_io.read(args.input, progress=progress)
+    nat = native.load()
+    if c.normals is None:
+        raise ValueError("%s has no normals: run `python3 -m reliquary normals` first "
+                         "(ball pivoting needs oriented normals)" % args.input)
+    with TerminalProgress("ball pivoting") as progress:
+        r = nat.ball_pivoting(c.positions, c.normals, radii=radii, radii_abs=radii_abs,
+                              min_component=args.min_component, progress=progress)
+    rep = r["report"]
+    c.faces = r["faces"]
+    with TerminalProgress("writing " + str(args.output)) as progress:
+        cloud_io.write(args.output, c, progress=progress)
+    print("wrote %s: %d faces on %d points (r = %.6g, radii %s, faces per pass %s, "
+          "%d boundary edges, %d unused points)" % (
+              args.output, len(c.faces), len(c), rep["mean_spacing"],
+              ", ".join("%.6g" % x for x in rep["radii"]), rep["faces_per_pass"],
+              rep["boundary_edges"], rep["unused_points"]))
+    if rep["dropped_components"]:
+        print("dropped %d components (%d faces) below %d faces" % (
+            rep["dropped_components"], rep["dropped_component_faces"], args.min_component))
+    if rep["message"]:
+        print("note: " + rep["message"])
+    return 0
