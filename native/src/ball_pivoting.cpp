@@ -63,8 +63,8 @@ struct GridPoint {
 
 class Grid {
  public:
-  void build(const std::vector<V3>& pos, const std::vector<int32_t>& subset, double cell,
-             const V3& lo) {
+  template <class Pos>  // std::vector of Eigen 3-vectors
+  void build(const Pos& pos, const std::vector<int32_t>& subset, double cell, const V3& lo) {
     cell_ = cell;
     inv_ = 1.0 / cell;
     origin_ = lo - V3::Constant(2.0 * cell);
@@ -72,7 +72,7 @@ class Grid {
     std::vector<std::pair<uint64_t, int32_t>> keyed(n);
     tbb::parallel_for(size_t(0), n, [&](size_t t) {
       const int32_t i = subset[t];
-      keyed[t] = {key_of(cell_of(pos[i])), i};
+      keyed[t] = {key_of(cell_of(pos[i].template cast<double>())), i};
     });
     tbb::parallel_sort(keyed.begin(), keyed.end());
     pts_.resize(n);
@@ -313,7 +313,8 @@ enum class Attempt { kAdded, kFailed, kPinch };
 
 class Mesher {
  public:
-  Mesher(const std::vector<V3>& pos, const std::vector<V3>& nrm, const std::vector<int16_t>& block_of,
+  Mesher(const std::vector<Eigen::Vector3f>& pos, const std::vector<Eigen::Vector3f>& nrm,
+         const std::vector<int16_t>& block_of,
          int blocks, double min_dot)
       : pos_(pos), nrm_(nrm), block_of_(block_of), tables_(blocks + 1), min_dot_(min_dot),
         bcount_(pos.size(), 0), used_(pos.size(), 0), tried_(pos.size(), 0) {}
@@ -338,7 +339,7 @@ class Mesher {
       const bool fwd = e.opp[0] >= 0;
       const int32_t a = fwd ? e.a : e.b, b = fwd ? e.b : e.a, o = fwd ? e.opp[0] : e.opp[1];
       V3 c;
-      if (!ball_center(pos_[a], pos_[b], pos_[o], rho2_, c)) continue;
+      if (!ball_center(at(a), at(b), at(o), rho2_, c)) continue;
       if (!ball_empty(rg, c, a, b, o, 1e-2)) continue;
       e.state = kActive;
       e.defers = 0;
@@ -382,7 +383,7 @@ class Mesher {
   bool seed(Region& rg, int32_t p) {
     if (used_[p] || tried_[p] == pass_ + 1) return false;
     tried_[p] = uint8_t(pass_ + 1);
-    const V3& pp = pos_[p];
+    const V3 pp = at(p);
     const double reach2 = 4.0 * rho2_;
     const double tiny2 = 1e-12 * rho2_;
     bool outside = false;
@@ -405,15 +406,15 @@ class Mesher {
     for (size_t s = 0; s < K; ++s)
       for (size_t t = s + 1; t < K; ++t) {
         int32_t q = nb[s].second, r = nb[t].second;
-        V3 n = (pos_[q] - pp).cross(pos_[r] - pp);
+        V3 n = (at(q) - pp).cross(at(r) - pp);
         if (n.norm() < 1e-9 * rho2_) continue;
-        if (n.dot(nrm_[p]) < 0) {
+        if (n.dot(nrm_[p].cast<double>()) < 0) {
           std::swap(q, r);
           n = -n;
         }
         if (!normals_agree(n, p, q, r)) continue;
         V3 c;
-        if (!ball_center(pp, pos_[q], pos_[r], rho2_, c)) continue;
+        if (!ball_center(pp, at(q), at(r), rho2_, c)) continue;
         if (!ball_empty(rg, c, p, q, r, 1e-6)) continue;
         add_face(rg, p, q, r);
         expand(rg);
@@ -432,7 +433,7 @@ class Mesher {
   bool normals_agree(const V3& n, int32_t a, int32_t b, int32_t c) const {
     const double len = n.norm();
     const double lim = min_dot_ * len;
-    return n.dot(nrm_[a]) > lim && n.dot(nrm_[b]) > lim && n.dot(nrm_[c]) > lim;
+    return n.dot(nrm_[a].cast<double>()) > lim && n.dot(nrm_[b].cast<double>()) > lim && n.dot(nrm_[c].cast<double>()) > lim;
   }
 
   bool ball_empty(Region& rg, const V3& c, int32_t a, int32_t b, int32_t d, double rel_tol) const {
@@ -448,7 +449,7 @@ class Mesher {
   // First point hit by the ball rotating about edge i->j of face (i, j, o), away from o; -1 if none.
   int32_t pivot(Region& rg, int32_t i, int32_t j, int32_t o) const {
     rg.candidates.clear();
-    const V3 &pi = pos_[i], &pj = pos_[j], &po = pos_[o];
+    const V3 pi = at(i), pj = at(j), po = at(o);
     const V3 m = 0.5 * (pi + pj);
     const V3 e = pj - pi;
     const double l2 = e.squaredNorm();
@@ -519,10 +520,10 @@ class Mesher {
 
   // Adds face (a, b, c) = (j, i, k) for front edge i->j when it keeps the mesh manifold.
   Attempt try_face(Region& rg, int32_t a, int32_t b, int32_t c, bool allow_pinch) {
-    const V3 n = (pos_[b] - pos_[a]).cross(pos_[c] - pos_[a]);
+    const V3 n = (at(b) - at(a)).cross(at(c) - at(a));
     if (!normals_agree(n, a, b, c)) return Attempt::kFailed;
     V3 center;
-    if (!ball_center(pos_[a], pos_[b], pos_[c], rho2_ * (1 + 1e-9), center)) return Attempt::kFailed;
+    if (!ball_center(at(a), at(b), at(c), rho2_ * (1 + 1e-9), center)) return Attempt::kFailed;
     if (used_[c] && bcount_[c] == 0) return Attempt::kFailed;  // c's fan is closed
     const EdgeRef bc = find(b, c), ca = find(c, a);
     if (bc.idx >= 0 && edge(bc).opp[slot(edge(bc), b)] >= 0) return Attempt::kFailed;
@@ -552,7 +553,7 @@ class Mesher {
       if (eik.opp[slot(eik, i)] >= 0 || eik.opp[slot(eik, k)] < 0) continue;  // need a face with k->i
       if (ekj.opp[slot(ekj, k)] >= 0 || ekj.opp[slot(ekj, j)] < 0) continue;  // need a face with j->k
       if (eik.opp[slot(eik, k)] == j) continue;  // that would duplicate face (k, i, j)
-      const V3 n = (pos_[i] - pos_[j]).cross(pos_[k] - pos_[j]);
+      const V3 n = (at(i) - at(j)).cross(at(k) - at(j));
       if (!normals_agree(n, j, i, k)) continue;
       add_face(rg, j, i, k);
       return true;
@@ -595,8 +596,9 @@ class Mesher {
     rg.faces.push_back({a, b, c});
   }
 
-  const std::vector<V3>& pos_;
-  const std::vector<V3>& nrm_;
+  V3 at(int32_t i) const { return pos_[i].cast<double>(); }
+  const std::vector<Eigen::Vector3f>& pos_;
+  const std::vector<Eigen::Vector3f>& nrm_;
   const std::vector<int16_t>& block_of_;
   std::vector<EdgeTable> tables_;
   double min_dot_;
@@ -701,12 +703,13 @@ inline int32_t face_with(const VertexFaces& vf, const std::vector<std::array<int
 // -----------------------------------------------------------------------------------------------
 namespace {
 
-double mean_spacing_of(const std::vector<V3>& pos, const std::vector<int32_t>& all, long long max_queries) {
+template <class Pos>
+double mean_spacing_of(const Pos& pos, const std::vector<int32_t>& all, long long max_queries) {
   const long long n = (long long)all.size();
-  V3 lo = pos[all[0]], hi = pos[all[0]];
+  V3 lo = pos[all[0]].template cast<double>(), hi = lo;
   for (int32_t i : all) {
-    lo = lo.cwiseMin(pos[i]);
-    hi = hi.cwiseMax(pos[i]);
+    lo = lo.cwiseMin(pos[i].template cast<double>());
+    hi = hi.cwiseMax(pos[i].template cast<double>());
   }
   const double diag = (hi - lo).norm();
   if (!(diag > 0)) throw std::invalid_argument("mean_spacing: all points coincide");
@@ -724,14 +727,15 @@ double mean_spacing_of(const std::vector<V3>& pos, const std::vector<int32_t>& a
     const int32_t i = all[size_t(std::min<double>(double(n - 1), std::floor(q * stride)))];
     double best = 1e300;
     for (int ring = 1; ring <= 24; ++ring) {
-      const Eigen::Vector3i k = grid.cell_of(pos[i]);
+      const V3 pi = pos[i].template cast<double>();
+      const Eigen::Vector3i k = grid.cell_of(pi);
       // Only the new shell of cells at Chebyshev distance `ring` (the inner cube was visited).
       for (int dx = -ring; dx <= ring; ++dx)
         for (int dy = -ring; dy <= ring; ++dy)
           for (int dz = -ring; dz <= ring; ++dz) {
             if (ring > 1 && std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != ring) continue;
             grid.visit_cell(k + Eigen::Vector3i(dx, dy, dz), [&](const GridPoint& g) {
-              const double d2 = (V3(g.x, g.y, g.z) - pos[i]).squaredNorm();
+              const double d2 = (V3(g.x, g.y, g.z) - pi).squaredNorm();
               if (d2 > tiny2 && d2 < best) best = d2;
             });
           }
@@ -756,8 +760,8 @@ double mean_spacing(const Eigen::Ref<const RowMatX3f>& P, long long max_queries)
   const Eigen::Index n = P.rows();
   if (n < 2) throw std::invalid_argument("mean_spacing: expected at least 2 points, got " + std::to_string(n));
   if (!P.allFinite()) throw std::invalid_argument("mean_spacing: positions contain NaN or inf");
-  std::vector<V3> pos(n);
-  for (Eigen::Index i = 0; i < n; ++i) pos[i] = P.row(i).cast<double>().transpose();
+  std::vector<Eigen::Vector3f> pos(n);
+  for (Eigen::Index i = 0; i < n; ++i) pos[i] = P.row(i).transpose();
   std::vector<int32_t> all(n);
   std::iota(all.begin(), all.end(), 0);
   return mean_spacing_of(pos, all, max_queries);
@@ -780,21 +784,21 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
 
   BallPivotingResult result;
   BallPivotingReport& rep = result.report;
-  std::vector<V3> pos(n), nrm(n);
+  std::vector<Eigen::Vector3f> pos(n), nrm(n);
   std::vector<int32_t> usable;
   usable.reserve(n);
   V3 lo = V3::Constant(1e300), hi = V3::Constant(-1e300);
   for (Eigen::Index i = 0; i < n; ++i) {
-    pos[i] = P.row(i).cast<double>().transpose();
-    const V3 nn = N.row(i).cast<double>().transpose();
-    const double len = nn.norm();
-    if (std::isfinite(len) && len > 1e-12) {
+    pos[i] = P.row(i).transpose();
+    const Eigen::Vector3f nn = N.row(i).transpose();
+    const float len = nn.norm();
+    if (std::isfinite(len) && len > 1e-12f) {
       nrm[i] = nn / len;
       usable.push_back(int32_t(i));
-      lo = lo.cwiseMin(pos[i]);
-      hi = hi.cwiseMax(pos[i]);
+      lo = lo.cwiseMin(pos[i].cast<double>());
+      hi = hi.cwiseMax(pos[i].cast<double>());
     } else {
-      nrm[i] = V3::Zero();
+      nrm[i].setZero();
     }
   }
   rep.unusable_normals = n - (long long)usable.size();
@@ -805,10 +809,13 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   if (!(diag > 0)) throw std::invalid_argument("ball_pivoting: all points coincide");
   {  // Collinear points make no triangle: say so rather than return nothing.
     V3 mean = V3::Zero();
-    for (int32_t i : usable) mean += pos[i];
+    for (int32_t i : usable) mean += pos[i].cast<double>();
     mean /= double(usable.size());
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (int32_t i : usable) cov += (pos[i] - mean) * (pos[i] - mean).transpose();
+    for (int32_t i : usable) {
+      const V3 d = pos[i].cast<double>() - mean;
+      cov += d * d.transpose();
+    }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     const V3 ev = es.eigenvalues();  // ascending
     if (!(ev(1) > 1e-12 * ev(2)))
@@ -904,7 +911,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
     tbb::parallel_sort(ord.begin(), ord.end());
   }
   std::vector<int32_t> original(nu);
-  std::vector<V3> ipos(nu), inrm(nu);
+  std::vector<Eigen::Vector3f> ipos(nu), inrm(nu);
   std::vector<int16_t> block_of(nu);
   std::vector<std::pair<int32_t, int32_t>> block_range(blocks, {0, 0});
   for (size_t t = 0; t < nu; ++t) {
@@ -916,8 +923,8 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
     block_range[ord[t].block].second = int32_t(t + 1);
   }
   std::vector<Ordered>().swap(ord);
-  std::vector<V3>().swap(pos);
-  std::vector<V3>().swap(nrm);
+  std::vector<Eigen::Vector3f>().swap(pos);
+  std::vector<Eigen::Vector3f>().swap(nrm);
   std::vector<int32_t> all(nu);
   std::iota(all.begin(), all.end(), 0);
 
@@ -927,7 +934,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   std::vector<std::array<int32_t, 3>> faces;
   std::vector<int32_t> pinched;
   const int passes = int(radii.size());
-  const int wave = std::max(2, 2 * tbb::this_task_arena::max_concurrency());
+  const int wave = std::max(8, 8 * tbb::this_task_arena::max_concurrency());
   for (int pass = 0; pass < passes; ++pass) {
     const double rho = radii[pass];
     Grid grid;
