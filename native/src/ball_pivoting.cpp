@@ -522,8 +522,7 @@ class Mesher {
   Attempt try_face(Region& rg, int32_t a, int32_t b, int32_t c, bool allow_pinch) {
     const V3 n = (at(b) - at(a)).cross(at(c) - at(a));
     if (!normals_agree(n, a, b, c)) return Attempt::kFailed;
-    V3 center;
-    if (!ball_center(at(a), at(b), at(c), rho2_ * (1 + 1e-9), center)) return Attempt::kFailed;
+    // (The ball of radius rho touches a, b, c: pivot() found c by that contact.)
     if (used_[c] && bcount_[c] == 0) return Attempt::kFailed;  // c's fan is closed
     const EdgeRef bc = find(b, c), ca = find(c, a);
     if (bc.idx >= 0 && edge(bc).opp[slot(edge(bc), b)] >= 0) return Attempt::kFailed;
@@ -950,6 +949,9 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       tbb::parallel_for(b0, b1, [&](int b) {
         Region& rg = regions[b];
         rg.block = blocks > 1 ? b : -1;
+        const size_t pts = size_t(block_range[b].second - block_range[b].first);
+        rg.faces.reserve(pass == 0 ? 2 * pts + 64 : pts / 4 + 64);
+        rg.queue.reserve(pass == 0 ? 3 * pts + 64 : pts / 2 + 64);
         if (pass > 0) {
           mesher.reopen(rg, b);
           mesher.expand(rg);
@@ -958,8 +960,12 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       }, tbb::simple_partitioner());
       report_progress(options.progress, (pass + 0.85f * float(b1) / float(blocks)) / float(passes));
     }
+    size_t total = faces.size();
+    for (Region& rg : regions) total += rg.faces.size();
+    faces.reserve(total + total / 16);
     for (Region& rg : regions) {
       faces.insert(faces.end(), rg.faces.begin(), rg.faces.end());
+      std::vector<std::array<int32_t, 3>>().swap(rg.faces);
       pinched.insert(pinched.end(), rg.pinched.begin(), rg.pinched.end());
     }
     timer.lap("slabs");
