@@ -101,12 +101,31 @@ class Grid {
       zc_[t] = int32_t(keyed[t].first & 0x1fffff);
       if (t == 0 || (keyed[t].first >> 21) != (keyed[t - 1].first >> 21)) ++columns;
     }
+    // A dense (x, y) table of columns when it is small (compact clouds), else a hash table.
+    uint64_t max_x = 0, max_y = 0;
+    for (size_t t = 0; t < n; ++t) {
+      max_x = std::max(max_x, keyed[t].first >> 42);
+      max_y = std::max(max_y, (keyed[t].first >> 21) & 0x1fffff);
+    }
+    ny_ = max_y + 2;
+    nx_ = max_x + 2;
+    dense_.clear();
+    if (nx_ * ny_ <= 4 * n + 4096) {
+      dense_.assign(nx_ * ny_, {0, 0});
+      for (size_t t = 0; t < n; ++t) {
+        const uint64_t x = keyed[t].first >> 42, y = (keyed[t].first >> 21) & 0x1fffff;
+        auto& c = dense_[x * ny_ + y];
+        if (t == 0 || (keyed[t].first >> 21) != (keyed[t - 1].first >> 21)) c.first = uint32_t(t);
+        c.second = uint32_t(t + 1);
+      }
+    }
     cap = 16;
     while (cap < 2 * columns + 2) cap <<= 1;
     cmask_ = cap - 1;
-    cols_.assign(cap, Cell{kEmpty, 0, 0});
+    cols_.assign(dense_.empty() ? cap : 1, Cell{kEmpty, 0, 0});
+    if (!dense_.empty()) cmask_ = 0;
     size_t lastc = 0;
-    for (size_t t = 0; t < n; ++t) {
+    for (size_t t = 0; t < n && dense_.empty(); ++t) {
       const uint64_t ck = keyed[t].first >> 21;
       if (t == 0 || ck != (keyed[t - 1].first >> 21)) {
         size_t s = mix64(ck) & cmask_;
@@ -156,12 +175,22 @@ class Grid {
       for (int dy = -1; dy <= 1; ++dy) {
         const int x = k.x() + dx, y = k.y() + dy;
         if (x < 0 || y < 0 || x >= (1 << 21) || y >= (1 << 21)) continue;
-        const uint64_t ck = (uint64_t(x) << 21) | uint64_t(y);
-        size_t s = mix64(ck) & cmask_;
-        while (cols_[s].key != kEmpty && cols_[s].key != ck) s = (s + 1) & cmask_;
-        if (cols_[s].key == kEmpty) continue;
-        const int32_t* z0 = zc_.data() + cols_[s].begin;
-        const int32_t* z1 = zc_.data() + cols_[s].end;
+        uint32_t b0, b1;
+        if (!dense_.empty()) {
+          if (uint64_t(x) >= nx_ || uint64_t(y) >= ny_) continue;
+          b0 = dense_[uint64_t(x) * ny_ + uint64_t(y)].first;
+          b1 = dense_[uint64_t(x) * ny_ + uint64_t(y)].second;
+          if (b0 == b1) continue;
+        } else {
+          const uint64_t ck = (uint64_t(x) << 21) | uint64_t(y);
+          size_t s = mix64(ck) & cmask_;
+          while (cols_[s].key != kEmpty && cols_[s].key != ck) s = (s + 1) & cmask_;
+          if (cols_[s].key == kEmpty) continue;
+          b0 = cols_[s].begin;
+          b1 = cols_[s].end;
+        }
+        const int32_t* z0 = zc_.data() + b0;
+        const int32_t* z1 = zc_.data() + b1;
         const int32_t* a = std::lower_bound(z0, z1, k.z() - 1);
         const int32_t* b = std::upper_bound(a, z1, k.z() + 1);
         if (a != b) out[count++] = {uint32_t(a - zc_.data()), uint32_t(b - zc_.data())};
@@ -184,6 +213,8 @@ class Grid {
   };
   std::vector<Cell> cells_, cols_;
   std::vector<int32_t> zc_;
+  std::vector<std::pair<uint32_t, uint32_t>> dense_;
+  uint64_t nx_ = 0, ny_ = 0;
   size_t cmask_ = 0;
   size_t mask_ = 0, last_ = 0;
 };

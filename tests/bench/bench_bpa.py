@@ -59,16 +59,16 @@ def main():
     P, N = torus(args.points)
     nat = native.load()
 
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     ours = nat.ball_pivoting(P, N, radii=mult)
-    t_ours = time.perf_counter() - t
+    t_ours, c_ours = time.perf_counter() - t, time.process_time() - c
     rep = ours["report"]
     radii = rep["radii"]
     nm, bd, inc = edge_counts(ours["faces"])
     print("points %d, mean spacing r = %.6g, radii %s (= %s r)" % (len(P), rep["mean_spacing"],
                                                                   ", ".join("%.6g" % x for x in radii), args.radii))
-    print("reliquary: %.2f s, %d faces, %d non-manifold edges, %d boundary edges, %d inconsistent edges, "
-          "%d blocks, faces per pass %s" % (t_ours, len(ours["faces"]), nm, bd, inc, rep["blocks"],
+    print("reliquary: %.2f s (cpu %.2f s), %d faces, %d non-manifold edges, %d boundary edges, %d inconsistent edges, "
+          "%d blocks, faces per pass %s" % (t_ours, c_ours, len(ours["faces"]), nm, bd, inc, rep["blocks"],
                                            rep["faces_per_pass"]))
     if args.skip_open3d:
         return
@@ -76,15 +76,16 @@ def main():
     pc = o3d.geometry.PointCloud()
     pc.points = o3d.utility.Vector3dVector(P.astype(np.float64))
     pc.normals = o3d.utility.Vector3dVector(N.astype(np.float64))
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     mesh = o3d.geometry.TriangleMesh.create_from_point_cloud_ball_pivoting(
         pc, o3d.utility.DoubleVector(radii))
-    t_o3d = time.perf_counter() - t
+    t_o3d, c_o3d = time.perf_counter() - t, time.process_time() - c
     tri = np.asarray(mesh.triangles)
     nm3, bd3, inc3 = edge_counts(tri)
-    print("open3d:    %.2f s, %d faces, %d non-manifold edges, %d boundary edges, %d inconsistent edges" % (
-        t_o3d, len(tri), nm3, bd3, inc3))
-    print("ratio open3d / reliquary: %.1fx" % (t_o3d / t_ours))
+    print("open3d:    %.2f s (cpu %.2f s), %d faces, %d non-manifold edges, %d boundary edges, "
+          "%d inconsistent edges" % (t_o3d, c_o3d, len(tri), nm3, bd3, inc3))
+    print("ratio open3d / reliquary: %.1fx wall, %.1fx cpu time (load average %.1f on %d cores)" % (
+        t_o3d / t_ours, c_o3d / c_ours, os.getloadavg()[0], os.cpu_count()))
 
 
 if __name__ == "__main__":
