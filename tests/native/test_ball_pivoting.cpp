@@ -411,26 +411,3 @@ TEST(BallPivoting, ProgressIsMonotoneAndCancels) {
   o.progress = [&](float) { return ++calls < 2; };
   EXPECT_THROW(rq::ball_pivoting(c.P, c.N, o), rq::Cancelled);
 }
-
-TEST(BallPivotingBench, Torus) {  // RQ_BPA_TORUS=1000000 for profiling; skipped otherwise
-  const char* env = std::getenv("RQ_BPA_TORUS");
-  if (!env) GTEST_SKIP();
-  const Cloud c = torus(std::atoi(env), 0);
-  const auto r = run(c, {2.0, 4.0});
-  printf("faces %lld boundary %lld removed %lld\n", r.report.faces, r.report.boundary_edges,
-         r.report.nonmanifold_faces_removed);
-}
-
-
-TEST(BallPivotingDebug, TorusHoles) {
-  if (!std::getenv("RQ_BPA_DEBUG")) GTEST_SKIP();
-  const Cloud c = torus(30000, 7);
-  for (auto radii : std::vector<std::vector<double>>{{2, 4, 8}, {8}, {4, 8}, {2, 4, 8, 12}}) {
-    const auto r = run(c, radii, 0);
-    const MeshStats s = stats(r.faces, 30000);
-    printf("passes %zu: faces %lld boundary %lld loops %lld removed %lld unused %lld per-pass", radii.size(), s.faces,
-           s.boundary_edges, s.boundary_loops, r.report.nonmanifold_faces_removed, r.report.unused_points);
-    for (auto f : r.report.faces_per_pass) printf(" %lld", f);
-    printf("\n");
-  }
-}
