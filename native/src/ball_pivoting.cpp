@@ -310,12 +310,14 @@ struct Region {           // one slab (block >= 0) or the stitch step (block == 
   std::vector<int32_t> deferred_seeds;  // seeds that may need another slab's points
   std::vector<int32_t> pinched;         // vertices where a face touched a fan at a vertex only
   std::vector<std::pair<double, int32_t>> scratch;
+  std::vector<GridPoint> around;
   // The points of the 27 cells around the last queried cell: successive fronts are close.
   Eigen::Vector3i cached_cell = Eigen::Vector3i::Constant(-1);
   const void* cached_grid = nullptr;
   std::pair<uint32_t, uint32_t> ranges[9];
   int nranges = 0;
-  std::vector<uint32_t> candidates;
+  std::vector<uint32_t> candidates;  // pivot(): indices into the grid of the points within reach
+  size_t ncand = 0;
 };
 
 struct Near {
@@ -419,12 +421,16 @@ class Mesher {
     const double tiny2 = 1e-12 * rho2_;
     bool outside = false;
     std::vector<std::pair<double, int32_t>>& nb = rg.scratch;
+    std::vector<GridPoint>& around = rg.around;  // every point within 2 rho: a touching ball's content
     nb.clear();
+    around.clear();
     const Near near = gather(rg, *grid_, pp);
     RQ_FOR_NEAR(g, near) {
       if (g.idx == p) continue;
       const double d2 = (V3(g.x, g.y, g.z) - pp).squaredNorm();
-      if (d2 > reach2 || d2 < tiny2) continue;
+      if (d2 > reach2) continue;
+      around.push_back(g);
+      if (d2 < tiny2) continue;
       if (rg.block >= 0 && block_of_[g.idx] != rg.block) {
         outside = true;
         continue;
@@ -432,10 +438,14 @@ class Mesher {
       if (used_[g.idx]) continue;
       nb.push_back({d2, g.idx});
     }
-    std::sort(nb.begin(), nb.end());
-    const size_t K = std::min<size_t>(nb.size(), 16);
-    for (size_t s = 0; s < K; ++s)
-      for (size_t t = s + 1; t < K; ++t) {
+    // The nearest free neighbours, and a bounded number of emptiness tests: a point that seeds
+    // nothing (under a noisy surface, an outlier) must stay cheap.
+    const size_t K = std::min<size_t>(nb.size(), 10);
+    std::partial_sort(nb.begin(), nb.begin() + K, nb.end());
+    const double lim = rho2_ * (1.0 - 1e-6) * (1.0 - 1e-6);
+    int budget = 12;
+    for (size_t s = 0; s < K && budget > 0; ++s)
+      for (size_t t = s + 1; t < K && budget > 0; ++t) {
         int32_t q = nb[s].second, r = nb[t].second;
         V3 n = (at(q) - pp).cross(at(r) - pp);
         if (n.norm() < 1e-9 * rho2_) continue;
@@ -446,7 +456,14 @@ class Mesher {
         if (!normals_agree(n, p, q, r)) continue;
         V3 c;
         if (!ball_center(pp, at(q), at(r), rho2_, c)) continue;
-        if (!ball_empty(rg, c, p, q, r, 1e-6)) continue;
+        --budget;
+        bool empty = true;
+        for (const GridPoint& g : around)
+          if (g.idx != q && g.idx != r && (V3(g.x, g.y, g.z) - c).squaredNorm() < lim) {
+            empty = false;
+            break;
+          }
+        if (!empty) continue;
         add_face(rg, p, q, r);
         expand(rg);
         return true;
@@ -479,7 +496,7 @@ class Mesher {
 
   // First point hit by the ball rotating about edge i->j of face (i, j, o), away from o; -1 if none.
   int32_t pivot(Region& rg, int32_t i, int32_t j, int32_t o) const {
-    rg.candidates.clear();
+    rg.ncand = 0;
     const V3 pi = at(i), pj = at(j), po = at(o);
     const V3 m = 0.5 * (pi + pj);
     const V3 e = pj - pi;
@@ -509,7 +526,7 @@ class Mesher {
     std::vector<uint32_t>& cand = rg.candidates;
     size_t total = 0;
     for (int r = 0; r < near.count; ++r) total += near.ranges[r].second - near.ranges[r].first;
-    cand.resize(total + 1);
+    if (cand.size() < total + 1) cand.resize(2 * total + 64);
     size_t nc = 0;
     for (int r = 0; r < near.count; ++r)
       for (uint32_t t = near.ranges[r].first; t < near.ranges[r].second; ++t) {
@@ -518,7 +535,7 @@ class Mesher {
         cand[nc] = t;
         nc += (fx * fx + fy * fy + fz * fz <= reach2f);
       }
-    cand.resize(nc);
+    rg.ncand = nc;
     for (size_t c = 0; c < nc; ++c) {
       const GridPoint& g = near.base[cand[c]];
       const int32_t k = g.idx;
@@ -573,8 +590,8 @@ class Mesher {
   // Candidates are the points pivot() found within reach (rg.candidates).
   bool close_triangle_hole(Region& rg, int32_t i, int32_t j, int32_t o) {
     const GridPoint* base = grid_->points();
-    for (uint32_t t : rg.candidates) {
-      const int32_t k = base[t].idx;
+    for (size_t c = 0; c < rg.ncand; ++c) {
+      const int32_t k = base[rg.candidates[c]].idx;
       if (k == i || k == j || k == o || !used_[k] || bcount_[k] < 2) continue;
       if (rg.block >= 0 && block_of_[k] != rg.block) continue;
       const EdgeRef ik = find(i, k), kj = find(k, j);
@@ -1095,7 +1112,9 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
                   ") fits no three points with agreeing normals; mean spacing r = " + fmt(rep.mean_spacing) +
                   " (try larger radii)";
   } else if (rep.unused_points > n / 2) {
-    rep.message = "more than half of the points are not meshed; the radii may be too small for the point spacing";
+    rep.message = "more than half of the points are no vertex of the mesh: compare the radii with the mean "
+                  "spacing r = " + fmt(rep.mean_spacing) + " (a ball much larger than the spacing rests on the "
+                  "outermost noisy points only; one smaller than the gaps falls through them)";
   }
   report_progress(options.progress, 1.f);
   return result;
