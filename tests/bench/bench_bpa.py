@@ -1,9 +1,11 @@
 """Ball pivoting: Reliquary vs Open3D's create_from_point_cloud_ball_pivoting, same radii, same run.
 
-Input: N points sampled uniformly (by area) on a torus (R = 1, r = 0.35) with analytic normals.
+Input: N points sampled uniformly (by area) on a torus (R = 1, r = 0.35) with analytic normals,
+or (--scene wall) a noisy TLS-like wall with uneven density and mixed pixels.
 Prints times, the ratio, and non-manifold / boundary edges of both meshes.
 
-    /usr/bin/python3 tests/bench/bench_bpa.py [--points 1000000] [--radii 2,4] [--skip-open3d]
+    /usr/bin/python3 tests/bench/bench_bpa.py [--points 1000000] [--radii 2,4] [--scene torus|wall]
+                                              [--skip-open3d]
 """
 import argparse
 import os
@@ -34,6 +36,21 @@ def torus(n, seed=0, R=1.0, r=0.35):
             np.concatenate(out_n)[:n].astype(np.float32))
 
 
+def noisy_wall(n, seed=1):
+    """A TLS-like wall (y = 0, 8 m x 3 m) seen from (0, -2, 1.5): density varying about 30x along
+    x, 5 mm range noise, 2% mixed pixels 5-50 cm behind the wall along the beam; normals -y."""
+    rng = np.random.default_rng(seed)
+    u = rng.uniform(0, 1, n)
+    x = np.sign(rng.uniform(-1, 1, n)) * (u ** 2) * 4
+    P = np.stack([x, np.zeros(n), rng.uniform(0, 3, n)], 1)
+    d = P - np.array([0, -2, 1.5])
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    P += d * rng.normal(0, 0.005, (n, 1))
+    mix = rng.uniform(0, 1, n) < 0.02
+    P[mix] += d[mix] * rng.uniform(0.05, 0.5, (mix.sum(), 1))
+    return P.astype(np.float32), np.tile(np.float32([0, -1, 0]), (n, 1))
+
+
 def edge_counts(faces):
     """(non-manifold edges, boundary edges, edges with inconsistent orientation)."""
     f = np.asarray(faces, dtype=np.int64)
@@ -53,10 +70,11 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--points", type=int, default=1_000_000)
     ap.add_argument("--radii", default="2,4", help="multiples of the mean spacing r")
+    ap.add_argument("--scene", choices=("torus", "wall"), default="torus")
     ap.add_argument("--skip-open3d", action="store_true")
     args = ap.parse_args()
     mult = [float(x) for x in args.radii.split(",")]
-    P, N = torus(args.points)
+    P, N = (torus if args.scene == "torus" else noisy_wall)(args.points)
     nat = native.load()
 
     t, c = time.perf_counter(), time.process_time()

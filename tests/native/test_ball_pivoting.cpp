@@ -11,8 +11,6 @@
 #include <map>
 #include <random>
 #include <set>
-#include <cstring>
-#include <cstdio>
 
 #include "reliquary/ball_pivoting.h"
 
@@ -412,25 +410,4 @@ TEST(BallPivoting, ProgressIsMonotoneAndCancels) {
   int calls = 0;
   o.progress = [&](float) { return ++calls < 2; };
   EXPECT_THROW(rq::ball_pivoting(c.P, c.N, o), rq::Cancelled);
-}
-
-TEST(BallPivotingProfile, Npy) {  // RQ_BPA_NPY=prefix: profile on prefixP.npy / prefixN.npy (float32)
-  const char* env = std::getenv("RQ_BPA_NPY");
-  if (!env) GTEST_SKIP();
-  auto load = [](const std::string& path) {
-    FILE* f = std::fopen(path.c_str(), "rb");
-    std::vector<char> buf(1 << 26);
-    size_t n = std::fread(buf.data(), 1, buf.size(), f);
-    std::fclose(f);
-    const uint16_t hl = *reinterpret_cast<uint16_t*>(&buf[8]);
-    const size_t off = 10 + hl, rows = (n - off) / 12;
-    RowMatX3f m(rows, 3);
-    std::memcpy(m.data(), buf.data() + off, rows * 12);
-    return m;
-  };
-  const RowMatX3f P = load(std::string(env) + "P.npy"), N = load(std::string(env) + "N.npy");
-  rq::BallPivotingOptions o;
-  o.radii = {2.0, 4.0};
-  const auto r = rq::ball_pivoting(P, N, o);
-  printf("faces %lld\n", r.report.faces);
 }
