@@ -13,6 +13,7 @@ void bind_geometry(py::module_& m);
 void bind_mesh_index(py::module_& m);
 void bind_tls_simulator(py::module_& m);
 void bind_evaluate(py::module_& m);
+void bind_ball_pivoting(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -36,4 +37,5 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_mesh_index(m);
   rq::py_bind::bind_tls_simulator(m);
   rq::py_bind::bind_evaluate(m);
+  rq::py_bind::bind_ball_pivoting(m);
 }
