@@ -12,6 +12,7 @@ void bind_normals(py::module_& m);
 void bind_mesh_index(py::module_& m);
 void bind_tls_simulator(py::module_& m);
 void bind_evaluate(py::module_& m);
+void bind_hole_filling(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -34,4 +35,5 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_mesh_index(m);
   rq::py_bind::bind_tls_simulator(m);
   rq::py_bind::bind_evaluate(m);
+  rq::py_bind::bind_hole_filling(m);
 }

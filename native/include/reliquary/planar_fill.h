@@ -1,0 +1,88 @@
+// Filling planar missing regions from a bounding plane (paper, section 3.4, Figure 9):
+// oriented bounding box of a component -> one of its six faces -> a dense plane mesh ->
+// rigid ICP to the component points near it -> projection of the points within a threshold ->
+// 2D convex hull -> inserted triangle mesh, coloured from nearby points. Beyond the paper:
+// a `holes` mode that inserts only where the component's mesh has no surface, colour diffused
+// over the plane (Laplacian, seen vertices as Dirichlet constraints) inside big holes, and the
+// gap to the original mesh closed by CSRBF (csrbf.h).
+#pragma once
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "reliquary/types.h"
+
+namespace rq {
+
+// An oriented box: centre + axes (columns, right-handed, unit) * half extents.
+struct OrientedBox {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
+};
+
+// PCA-oriented bounding box of #P by 3 points (#P >= 1; non-finite rows are an error).
+OrientedBox oriented_bounding_box(const Eigen::Ref<const RowMatX3f>& P);
+
+// Face f in 0..5 of a box: axis f / 2, side -1 for even f, +1 for odd f; a plane of two
+// triangles. corners 4 by 3 (counter-clockwise seen from outside), normal outward.
+struct BoxFace {
+  Eigen::Matrix<double, 4, 3, Eigen::RowMajor> corners;
+  Eigen::Vector3d normal, centre;
+};
+BoxFace box_face(const OrientedBox& box, int face);
+
+// Indices (into P) of the 2D convex hull of #P by 2 points, counter-clockwise (Andrew's
+// monotone chain); collinear points on the hull are dropped.
+std::vector<int32_t> convex_hull_2d(const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>& P);
+
+enum class PlanarFillMode {
+  hull,   // the paper: the whole convex hull of the projected points
+  holes,  // only where the component's mesh has no surface within coverage_tolerance
+};
+
+struct PlanarFillOptions {
+  int face = -1;                 // 0..5, or -1 = auto: the face with most points within near_distance
+  PlanarFillMode mode = PlanarFillMode::holes;
+  double spacing = 0;            // grid spacing of the plane mesh; 0 = mean point spacing
+  double near_distance = 0;      // points this close to the face plane register it; 0 = 2% of
+                                 // the box diagonal
+  double project_distance = 0;   // after ICP, points this close are projected; 0 = 3 * spacing
+  double coverage_tolerance = 0; // holes mode: the mesh covers a cell within this; 0 = 2 * spacing
+  double colour_radius = 0;      // points this close colour a vertex; 0 = 2 * spacing
+  bool diffuse_colour = true;    // fill the other vertices' colour by Laplacian diffusion
+  int icp_iterations = 30;
+  float icp_trim = 0.1f;         // trimmed fraction in the plane's ICP
+  bool csrbf = true;             // close the gap to the mesh (holes mode, needs a mesh)
+  double csrbf_support = 0;      // 0 = 6 * spacing
+  double csrbf_max_distance = 0; // 0 = 2 * spacing
+};
+
+// The inserted mesh and what led to it.
+struct PlanarFillResult {
+  RowMatX3f vertices;            // #V by 3
+  RowMatX3i faces;               // #F by 3 (normal = plane_normal)
+  RowMatX3u8 colors;             // #V by 3 (empty when the points had no colours)
+  int face = -1;                 // the box face used
+  Eigen::Vector3d plane_point = Eigen::Vector3d::Zero(), plane_normal = Eigen::Vector3d::Zero();
+  Eigen::Matrix4d icp_transform = Eigen::Matrix4d::Identity();
+  double icp_rmse = 0;
+  int near_points = 0;           // points that registered the plane
+  int projected_points = 0;      // points projected onto it
+  int hull_vertices = 0;
+  int diffused_vertices = 0;     // vertices coloured by diffusion
+  int csrbf_constraints = 0;
+  std::array<int, 6> face_counts{};  // points near each box face
+};
+
+// Fills the planar missing region of a component.
+//   P   #P by 3 component points;  C  #P by 3 colours or empty
+//   MV, MF  the component's mesh (holes mode and CSRBF; may be empty in hull mode)
+// Throws std::invalid_argument when the plane sees no points (fewer than 3 near it), when
+// holes mode gets no mesh, or on malformed input.
+PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3u8>& C,
+                             const Eigen::Ref<const RowMatX3f>& MV, const Eigen::Ref<const RowMatX3i>& MF,
+                             const PlanarFillOptions& options = {}, const ProgressCallback& progress = {});
+
+}  // namespace rq

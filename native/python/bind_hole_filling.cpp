@@ -1,0 +1,321 @@
+// Bindings for icp.h, csrbf.h, mesh_holes.h, planar_fill.h, patch_fill.h (paper section 3.4).
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "common.h"
+#include "reliquary/csrbf.h"
+#include "reliquary/icp.h"
+#include "reliquary/mesh_holes.h"
+#include "reliquary/patch_fill.h"
+#include "reliquary/planar_fill.h"
+
+namespace rq::py_bind {
+
+namespace {
+
+using Map3f = Eigen::Map<const RowMatX3f>;
+using Map3i = Eigen::Map<const RowMatX3i>;
+using Map3u8 = Eigen::Map<const RowMatX3u8>;
+
+struct Mat3f {
+  py::array_t<float, py::array::c_style> a;
+  Map3f map() const { return {a.data(), Eigen::Index(a.shape(0)), 3}; }
+};
+struct Mat3i {
+  py::array_t<int32_t, py::array::c_style> a;
+  Map3i map() const { return {a.data(), Eigen::Index(a.shape(0)), 3}; }
+};
+Mat3f f3(py::handle h, const char* name) { return {as_matrix<float>(h, name, -1, 3)}; }
+Mat3i i3(py::handle h, const char* name) {
+  if (h.is_none()) return {py::array_t<int32_t, py::array::c_style>(std::vector<py::ssize_t>{0, 3})};
+  return {as_matrix<int32_t>(h, name, -1, 3)};
+}
+
+IcpMethod parse_method(const std::string& s) {
+  if (s == "point_to_point") return IcpMethod::point_to_point;
+  if (s == "point_to_plane") return IcpMethod::point_to_plane;
+  throw py::value_error("method: expected 'point_to_point' or 'point_to_plane', got '" + s + "'");
+}
+
+py::dict icp_dict(const IcpResult& r) {
+  py::dict d;
+  d["transform"] = Eigen::Matrix4d(r.transform);
+  d["rmse"] = r.rmse;
+  d["fitness"] = r.fitness;
+  d["correspondences"] = r.correspondences;
+  d["iterations"] = r.iterations;
+  d["converged"] = r.converged;
+  return d;
+}
+
+const char* class_name(HoleClass c) {
+  switch (c) {
+    case HoleClass::small: return "small";
+    case HoleClass::planar: return "planar";
+    case HoleClass::curved: return "curved";
+    case HoleClass::outer: return "outer";
+  }
+  return "?";
+}
+
+Eigen::Matrix4d as_transform(py::handle h) {
+  if (h.is_none()) return Eigen::Matrix4d::Identity();
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
+  if (!a || a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+    throw py::value_error("initial: expected a (4, 4) matrix");
+  Eigen::Matrix4d M;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) M(i, j) = a.at(i, j);
+  return M;
+}
+
+}  // namespace
+
+void bind_hole_filling(py::module_& m) {
+  m.def(
+      "icp",
+      [](py::handle source, py::handle target, py::handle target_faces, const std::string& method,
+         int max_iterations, float max_distance, float trim, py::handle initial, py::object progress) {
+        auto S = f3(source, "source");
+        auto T = f3(target, "target");
+        auto TF = i3(target_faces, "target_faces");
+        IcpOptions o;
+        o.method = parse_method(method);
+        o.max_iterations = max_iterations;
+        o.max_correspondence_distance = max_distance;
+        o.trim_fraction = trim;
+        Eigen::Matrix4d init = as_transform(initial);
+        IcpResult r = run_released(progress, [&](ProgressCallback cb) { return icp(S.map(), T.map(), TF.map(), o, init, cb); });
+        return icp_dict(r);
+      },
+      py::arg("source"), py::arg("target"), py::arg("target_faces") = py::none(),
+      py::arg("method") = "point_to_point", py::arg("max_iterations") = 50,
+      py::arg("max_distance") = std::numeric_limits<float>::infinity(), py::arg("trim") = 0.0f,
+      py::arg("initial") = py::none(), py::arg("progress") = py::none(),
+      "Rigid ICP of source (N, 3) onto a target cloud (M, 3), or a mesh when target_faces (F, 3) is given.\n"
+      "Returns dict(transform (4, 4) source->target, rmse, fitness, correspondences, iterations, converged).");
+
+  m.def("transform_points",
+        [](py::handle points, py::handle transform) {
+          auto P = f3(points, "points");
+          return to_numpy(transform_points(P.map(), as_transform(transform)));
+        },
+        py::arg("points"), py::arg("transform"), "Applies a (4, 4) rigid transform to (N, 3) points.");
+
+  m.def("wendland_c2", &wendland_c2, py::arg("r"), py::arg("support"),
+        "Wendland's phi(r) = (1 - r/R)^4_+ (4 r/R + 1).");
+
+  m.def(
+      "csrbf_interpolate",
+      [](py::handle centres, py::handle displacements, py::handle queries, double support, double regularization) {
+        auto C = f3(centres, "centres");
+        auto D = f3(displacements, "displacements");
+        auto Q = f3(queries, "queries");
+        CsrbfOptions o;
+        o.support = support;
+        o.regularization = regularization;
+        py::gil_scoped_release release;
+        RowMatX3f out = csrbf_evaluate(csrbf_fit(C.map(), D.map(), o), Q.map());
+        py::gil_scoped_acquire acquire;
+        return to_numpy(std::move(out));
+      },
+      py::arg("centres"), py::arg("displacements"), py::arg("queries"), py::arg("support"),
+      py::arg("regularization") = 0.0,
+      "Fits the CSRBF field d(centres) = displacements (support R) and returns d(queries) (Q, 3).");
+
+  m.def(
+      "csrbf_deform",
+      [](py::handle vertices, py::handle faces, py::handle target_vertices, py::handle target_faces,
+         double support, double max_distance, double regularization, bool boundary_only,
+         double max_normal_angle, py::object progress) {
+        auto Vi = f3(vertices, "vertices");
+        auto Fi = i3(faces, "faces");
+        auto Vo = f3(target_vertices, "target_vertices");
+        auto Fo = i3(target_faces, "target_faces");
+        CsrbfDeformOptions o;
+        o.support = support;
+        o.max_distance = max_distance;
+        o.regularization = regularization;
+        o.boundary_only = boundary_only;
+        o.max_normal_angle = max_normal_angle;
+        CsrbfDeformResult r = run_released(progress, [&](ProgressCallback cb) {
+          return csrbf_deform(Vi.map(), Fi.map(), Vo.map(), Fo.map(), o, cb);
+        });
+        py::dict d;
+        d["vertices"] = to_numpy(std::move(r.vertices));
+        d["constraints"] = r.constraints;
+        d["gap_before"] = to_numpy(std::move(r.gap_before));
+        d["gap_after"] = to_numpy(std::move(r.gap_after));
+        return d;
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("target_vertices"), py::arg("target_faces"),
+      py::arg("support") = 0.1, py::arg("max_distance") = 0.05, py::arg("regularization") = 1e-6,
+      py::arg("boundary_only") = false, py::arg("max_normal_angle") = 45.0, py::arg("progress") = py::none(),
+      "Local non-rigid registration (paper Fig. 11) of an insert onto a mesh: dict(vertices, constraints,\n"
+      "gap_before, gap_after (inf = no surface within 4 * max_distance)).");
+
+  m.def(
+      "find_holes",
+      [](py::handle vertices, py::handle faces, int max_small_edges, double max_planarity) {
+        auto V = f3(vertices, "vertices");
+        auto F = i3(faces, "faces");
+        HoleOptions o;
+        o.max_small_edges = max_small_edges;
+        o.max_planarity = max_planarity;
+        std::vector<Hole> holes = find_holes(V.map(), F.map(), o);
+        py::list out;
+        for (const Hole& h : holes) {
+          py::dict d;
+          d["loop"] = py::array_t<int32_t>(py::ssize_t(h.loop.size()), h.loop.data());
+          d["edges"] = h.edges;
+          d["perimeter"] = h.perimeter;
+          d["area"] = h.area;
+          d["planarity"] = h.planarity;
+          d["centroid"] = Eigen::Vector3d(h.centroid);
+          d["normal"] = Eigen::Vector3d(h.normal);
+          d["class"] = class_name(h.type);
+          out.append(d);
+        }
+        return out;
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("max_small_edges") = 60, py::arg("max_planarity") = 0.05,
+      "Boundary loops, longest first: list of dict(loop, edges, perimeter, area, planarity, centroid, normal,\n"
+      "class in 'small', 'planar', 'curved', 'outer').");
+
+  m.def(
+      "close_holes",
+      [](py::handle vertices, py::handle faces, int max_edges, bool refine, bool fair, bool keep_outer,
+         py::object progress) {
+        auto V = f3(vertices, "vertices");
+        auto F = i3(faces, "faces");
+        CloseHolesOptions o;
+        o.max_edges = max_edges;
+        o.refine = refine;
+        o.fair = fair;
+        o.keep_outer = keep_outer;
+        CloseHolesResult r = run_released(progress, [&](ProgressCallback cb) { return close_holes(V.map(), F.map(), o, cb); });
+        py::dict d;
+        d["vertices"] = to_numpy(std::move(r.vertices));
+        d["faces"] = to_numpy(std::move(r.faces));
+        d["closed"] = r.closed;
+        d["skipped"] = r.skipped;
+        d["new_vertices"] = r.new_vertices;
+        d["new_faces"] = r.new_faces;
+        return d;
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("max_edges") = 60, py::arg("refine") = true,
+      py::arg("fair") = true, py::arg("keep_outer") = true, py::arg("progress") = py::none(),
+      "Closes holes of at most max_edges edges (Liepa 2003); the originals come first in the result.");
+
+  m.def(
+      "oriented_bounding_box",
+      [](py::handle points) {
+        auto P = f3(points, "points");
+        OrientedBox b = oriented_bounding_box(P.map());
+        py::dict d;
+        d["centre"] = Eigen::Vector3d(b.centre);
+        d["axes"] = Eigen::Matrix3d(b.axes);
+        d["half_extents"] = Eigen::Vector3d(b.half_extents);
+        py::list faces;
+        for (int f = 0; f < 6; ++f) {
+          BoxFace bf = box_face(b, f);
+          py::dict fd;
+          fd["corners"] = Eigen::Matrix<double, 4, 3, Eigen::RowMajor>(bf.corners);
+          fd["normal"] = Eigen::Vector3d(bf.normal);
+          fd["centre"] = Eigen::Vector3d(bf.centre);
+          faces.append(fd);
+        }
+        d["faces"] = faces;
+        return d;
+      },
+      py::arg("points"), "PCA-oriented bounding box: dict(centre, axes (columns), half_extents, faces[6]).");
+
+  m.def(
+      "planar_fill",
+      [](py::handle points, py::handle colors, py::handle mesh_vertices, py::handle mesh_faces, int face,
+         const std::string& mode, double spacing, double near_distance, double project_distance,
+         double coverage_tolerance, bool diffuse_colour, bool csrbf, double csrbf_support, py::object progress) {
+        auto P = f3(points, "points");
+        py::array_t<uint8_t, py::array::c_style> C(std::vector<py::ssize_t>{0, 3});
+        if (!colors.is_none()) C = as_matrix<uint8_t>(colors, "colors", P.a.shape(0), 3);
+        Mat3f MV = mesh_vertices.is_none() ? Mat3f{py::array_t<float, py::array::c_style>(std::vector<py::ssize_t>{0, 3})}
+                                          : f3(mesh_vertices, "mesh_vertices");
+        auto MF = i3(mesh_faces, "mesh_faces");
+        PlanarFillOptions o;
+        o.face = face;
+        if (mode == "holes") o.mode = PlanarFillMode::holes;
+        else if (mode == "hull") o.mode = PlanarFillMode::hull;
+        else throw py::value_error("mode: expected 'holes' or 'hull', got '" + mode + "'");
+        o.spacing = spacing;
+        o.near_distance = near_distance;
+        o.project_distance = project_distance;
+        o.coverage_tolerance = coverage_tolerance;
+        o.diffuse_colour = diffuse_colour;
+        o.csrbf = csrbf;
+        o.csrbf_support = csrbf_support;
+        Map3u8 Cm(C.data(), Eigen::Index(C.shape(0)), 3);
+        PlanarFillResult r = run_released(progress, [&](ProgressCallback cb) {
+          return planar_fill(P.map(), Cm, MV.map(), MF.map(), o, cb);
+        });
+        py::dict d;
+        d["vertices"] = to_numpy(std::move(r.vertices));
+        d["faces"] = to_numpy(std::move(r.faces));
+        d["colors"] = to_numpy(std::move(r.colors));
+        d["face"] = r.face;
+        d["plane_point"] = Eigen::Vector3d(r.plane_point);
+        d["plane_normal"] = Eigen::Vector3d(r.plane_normal);
+        d["icp_transform"] = Eigen::Matrix4d(r.icp_transform);
+        d["icp_rmse"] = r.icp_rmse;
+        d["near_points"] = r.near_points;
+        d["projected_points"] = r.projected_points;
+        d["hull_vertices"] = r.hull_vertices;
+        d["diffused_vertices"] = r.diffused_vertices;
+        d["csrbf_constraints"] = r.csrbf_constraints;
+        d["face_counts"] = std::vector<int>(r.face_counts.begin(), r.face_counts.end());
+        return d;
+      },
+      py::arg("points"), py::arg("colors") = py::none(), py::arg("mesh_vertices") = py::none(),
+      py::arg("mesh_faces") = py::none(), py::arg("face") = -1, py::arg("mode") = "holes", py::arg("spacing") = 0.0,
+      py::arg("near_distance") = 0.0, py::arg("project_distance") = 0.0, py::arg("coverage_tolerance") = 0.0,
+      py::arg("diffuse_colour") = true, py::arg("csrbf") = true, py::arg("csrbf_support") = 0.0,
+      py::arg("progress") = py::none(),
+      "Bounding-plane fill of a component (paper Fig. 9). face -1 = auto, 0..5 = box face; mode 'holes' (only where\n"
+      "the mesh has no surface) or 'hull' (the paper). 0 = default for the distances (see planar_fill.h).\n"
+      "Returns dict(vertices, faces, colors, face, plane_point, plane_normal, icp_transform, ...).");
+
+  m.def(
+      "fit_patch",
+      [](py::handle patch_vertices, py::handle patch_faces, py::handle mesh_vertices, py::handle mesh_faces,
+         float max_distance, float trim, double support, double csrbf_max_distance, bool rigid, bool deform,
+         py::object progress) {
+        auto PV = f3(patch_vertices, "patch_vertices");
+        auto PF = i3(patch_faces, "patch_faces");
+        auto MV = f3(mesh_vertices, "mesh_vertices");
+        auto MF = i3(mesh_faces, "mesh_faces");
+        PatchFillOptions o;
+        o.max_correspondence_distance = max_distance;
+        o.trim_fraction = trim;
+        o.csrbf.support = support;
+        o.csrbf.max_distance = csrbf_max_distance;
+        o.rigid = rigid;
+        o.deform = deform;
+        PatchFillResult r = run_released(progress, [&](ProgressCallback cb) {
+          return fit_patch(PV.map(), PF.map(), MV.map(), MF.map(), o, cb);
+        });
+        py::dict d;
+        d["vertices"] = to_numpy(std::move(r.vertices));
+        d["transform"] = Eigen::Matrix4d(r.transform);
+        d["icp"] = icp_dict(r.icp);
+        d["constraints"] = r.constraints;
+        d["gap_rigid"] = to_numpy(std::move(r.gap_rigid));
+        d["gap_after"] = to_numpy(std::move(r.gap_after));
+        return d;
+      },
+      py::arg("patch_vertices"), py::arg("patch_faces"), py::arg("mesh_vertices"), py::arg("mesh_faces"),
+      py::arg("max_distance") = 0.1f, py::arg("trim") = 0.3f, py::arg("support") = 0.1,
+      py::arg("csrbf_max_distance") = 0.05, py::arg("rigid") = true, py::arg("deform") = true,
+      py::arg("progress") = py::none(),
+      "Curved missing region (paper Fig. 10): trimmed ICP of a patch onto the mesh, then CSRBF.");
+}
+
+}  // namespace rq::py_bind

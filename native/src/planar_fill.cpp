@@ -1,0 +1,378 @@
+// Bounding-plane insertion (paper Fig. 9) with coverage-aware inserts and diffused colour.
+#include "reliquary/planar_fill.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include "reliquary/csrbf.h"
+#include "reliquary/icp.h"
+#include "reliquary/mesh_index.h"
+#include "reliquary/point_index.h"
+#include "reliquary/spacing.h"
+
+namespace rq {
+
+OrientedBox oriented_bounding_box(const Eigen::Ref<const RowMatX3f>& P) {
+  if (P.rows() == 0) throw std::invalid_argument("oriented_bounding_box: no points (expected #P >= 1)");
+  if (!P.allFinite()) throw std::invalid_argument("oriented_bounding_box: the points are not all finite");
+  Eigen::Vector3d mean = P.cast<double>().colwise().mean().transpose();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    Eigen::Vector3d d = P.row(i).transpose().cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  Eigen::Matrix3d A;
+  A.col(0) = es.eigenvectors().col(2);  // largest first
+  A.col(1) = es.eigenvectors().col(1);
+  A.col(2) = A.col(0).cross(A.col(1)).normalized();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    Eigen::Vector3d q = A.transpose() * (P.row(i).transpose().cast<double>() - mean);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  OrientedBox b;
+  b.axes = A;
+  b.centre = mean + A * (0.5 * (lo + hi));
+  b.half_extents = 0.5 * (hi - lo);
+  return b;
+}
+
+BoxFace box_face(const OrientedBox& box, int face) {
+  if (face < 0 || face > 5) throw std::invalid_argument("box_face: face must be 0..5, got " + std::to_string(face));
+  const int a = face / 2, u = (a + 1) % 3, v = (a + 2) % 3;
+  const double side = face % 2 == 0 ? -1.0 : 1.0;
+  BoxFace f;
+  f.normal = side * box.axes.col(a);
+  f.centre = box.centre + f.normal * box.half_extents(a);
+  Eigen::Vector3d eu = box.axes.col(u) * box.half_extents(u), ev = box.axes.col(v) * box.half_extents(v);
+  if (side < 0) std::swap(eu, ev);  // keep counter-clockwise seen from outside
+  f.corners.row(0) = (f.centre - eu - ev).transpose();
+  f.corners.row(1) = (f.centre + eu - ev).transpose();
+  f.corners.row(2) = (f.centre + eu + ev).transpose();
+  f.corners.row(3) = (f.centre - eu + ev).transpose();
+  return f;
+}
+
+std::vector<int32_t> convex_hull_2d(const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>& P) {
+  std::vector<int32_t> idx(P.rows());
+  for (Eigen::Index i = 0; i < P.rows(); ++i) idx[i] = int32_t(i);
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+    return P(a, 0) < P(b, 0) || (P(a, 0) == P(b, 0) && P(a, 1) < P(b, 1));
+  });
+  if (idx.size() < 3) return idx;
+  auto cross = [&](int o, int a, int b) {
+    return (P(a, 0) - P(o, 0)) * (P(b, 1) - P(o, 1)) - (P(a, 1) - P(o, 1)) * (P(b, 0) - P(o, 0));
+  };
+  std::vector<int32_t> h(2 * idx.size());
+  size_t k = 0;
+  for (size_t i = 0; i < idx.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], idx[i]) <= 0) --k;
+    h[k++] = idx[i];
+  }
+  for (size_t i = idx.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], idx[i]) <= 0) --k;
+    h[k++] = idx[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+namespace {
+
+Eigen::Vector3d row3(const Eigen::Ref<const RowMatX3f>& P, Eigen::Index i) { return P.row(i).transpose().cast<double>(); }
+
+}  // namespace
+
+PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3u8>& C,
+                             const Eigen::Ref<const RowMatX3f>& MV, const Eigen::Ref<const RowMatX3i>& MF,
+                             const PlanarFillOptions& o, const ProgressCallback& progress) {
+  if (P.rows() < 3) throw std::invalid_argument("planar_fill: expected at least 3 component points, got " + std::to_string(P.rows()));
+  if (!P.allFinite()) throw std::invalid_argument("planar_fill: the component points are not all finite");
+  if (C.rows() != 0 && C.rows() != P.rows())
+    throw std::invalid_argument("planar_fill: " + std::to_string(C.rows()) + " colours for " + std::to_string(P.rows()) + " points");
+  if (o.face < -1 || o.face > 5) throw std::invalid_argument("planar_fill: face must be -1 (auto) or 0..5, got " + std::to_string(o.face));
+  for (Eigen::Index f = 0; f < MF.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (MF(f, k) < 0 || MF(f, k) >= MV.rows())
+        throw std::invalid_argument("planar_fill: mesh face " + std::to_string(f) + " has an index out of range");
+  const bool has_mesh = MV.rows() > 0 && MF.rows() > 0;
+  if (o.mode == PlanarFillMode::holes && !has_mesh)
+    throw std::invalid_argument("planar_fill: holes mode needs the component's mesh (got an empty mesh); use hull mode");
+
+  PlanarFillResult res;
+  const double spacing = o.spacing > 0 ? o.spacing : double(mean_spacing(P));
+  if (!(spacing > 0)) throw std::invalid_argument("planar_fill: the point spacing is zero (coincident points?)");
+  const OrientedBox box = oriented_bounding_box(P);
+  const double diagonal = 2 * box.half_extents.norm();
+  const double near = o.near_distance > 0 ? o.near_distance : 0.02 * diagonal;
+  const double project = o.project_distance > 0 ? o.project_distance : 3 * spacing;
+  const double coverage = o.coverage_tolerance > 0 ? o.coverage_tolerance : 2 * spacing;
+  const double colour_radius = o.colour_radius > 0 ? o.colour_radius : 2 * spacing;
+  report_progress(progress, 0.05f);
+
+  // Points near each face.
+  for (int f = 0; f < 6; ++f) {
+    BoxFace bf = box_face(box, f);
+    int n = 0;
+    for (Eigen::Index i = 0; i < P.rows(); ++i)
+      if (std::abs((row3(P, i) - bf.centre).dot(bf.normal)) <= near) ++n;
+    res.face_counts[f] = n;
+  }
+  res.face = o.face >= 0 ? o.face
+                         : int(std::max_element(res.face_counts.begin(), res.face_counts.end()) - res.face_counts.begin());
+  const BoxFace bf = box_face(box, res.face);
+  std::vector<int> near_idx;
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    if (std::abs((row3(P, i) - bf.centre).dot(bf.normal)) <= near) near_idx.push_back(int(i));
+  res.near_points = int(near_idx.size());
+  if (near_idx.size() < 3)
+    throw std::invalid_argument("planar_fill: box face " + std::to_string(res.face) + " sees " +
+                                std::to_string(near_idx.size()) + " points within " + std::to_string(near) +
+                                " (need at least 3): choose another face or a larger near_distance");
+
+  // The face as a dense plane mesh (the paper's subdivision), spacing capped to ~1e6 cells.
+  const Eigen::Vector3d c0 = bf.corners.row(0).transpose(), eu = bf.corners.row(1).transpose() - c0,
+                        ev = bf.corners.row(3).transpose() - c0;
+  double gs = spacing;
+  while ((eu.norm() / gs) * (ev.norm() / gs) > 1e6) gs *= 1.5;
+  const int nu = std::max(1, int(std::ceil(eu.norm() / gs))), nv = std::max(1, int(std::ceil(ev.norm() / gs)));
+  RowMatX3f GV((nu + 1) * (nv + 1), 3);
+  RowMatX3i GF(2 * nu * nv, 3);
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i)
+      GV.row(j * (nu + 1) + i) = (c0 + eu * (double(i) / nu) + ev * (double(j) / nv)).cast<float>().transpose();
+  for (int j = 0, t = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      int a = j * (nu + 1) + i, b = a + 1, c = a + nu + 2, d = a + nu + 1;
+      GF.row(t++) << a, b, c;
+      GF.row(t++) << a, c, d;
+    }
+  // Rigid ICP of the near points onto the plane mesh (trimmed: shelf edges are outliers); the
+  // plane follows with the inverse motion.
+  RowMatX3f NP(near_idx.size(), 3);
+  for (size_t k = 0; k < near_idx.size(); ++k) NP.row(k) = P.row(near_idx[k]);
+  IcpOptions io;
+  io.method = IcpMethod::point_to_plane;
+  io.max_iterations = o.icp_iterations;
+  io.trim_fraction = o.icp_trim;
+  io.max_correspondence_distance = float(2 * near);
+  IcpResult ir = icp(NP, GV, GF, io);
+  report_progress(progress, 0.3f);
+  const Eigen::Matrix4d inv = ir.transform.inverse();
+  res.icp_transform = inv;
+  res.icp_rmse = ir.rmse;
+  const Eigen::Matrix3d R = inv.topLeftCorner<3, 3>();
+  const Eigen::Vector3d n = (R * bf.normal).normalized();
+  const Eigen::Vector3d origin = R * bf.centre + inv.topRightCorner<3, 1>();
+  const Eigen::Vector3d u = (R * eu).normalized(), v = n.cross(u).normalized();
+  res.plane_point = origin;
+  res.plane_normal = n;
+
+  // Project the points within the threshold; their 2D convex hull bounds the insert.
+  std::vector<int> proj_idx;
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    if (std::abs((row3(P, i) - origin).dot(n)) <= project) proj_idx.push_back(int(i));
+  res.projected_points = int(proj_idx.size());
+  if (proj_idx.size() < 3)
+    throw std::invalid_argument("planar_fill: fewer than 3 points lie within " + std::to_string(project) +
+                                " of the registered plane");
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> uv(proj_idx.size(), 2);
+  for (size_t k = 0; k < proj_idx.size(); ++k) {
+    Eigen::Vector3d d = row3(P, proj_idx[k]) - origin;
+    uv(k, 0) = d.dot(u);
+    uv(k, 1) = d.dot(v);
+  }
+  std::vector<int32_t> hull = convex_hull_2d(uv);
+  res.hull_vertices = int(hull.size());
+  if (hull.size() < 3) throw std::invalid_argument("planar_fill: the projected points are collinear (no area to fill)");
+  auto inside = [&](double x, double y) {
+    for (size_t k = 0; k < hull.size(); ++k) {
+      const auto a = uv.row(hull[k]), b = uv.row(hull[(k + 1) % hull.size()]);
+      if ((b(0) - a(0)) * (y - a(1)) - (b(1) - a(1)) * (x - a(0)) < 0) return false;
+    }
+    return true;
+  };
+  Eigen::Vector2d lo = uv.colwise().minCoeff().transpose(), hi = uv.colwise().maxCoeff().transpose();
+  double cs = spacing;
+  while (((hi - lo).x() / cs) * ((hi - lo).y() / cs) > 4e6) cs *= 1.5;
+  const int cu = std::max(1, int(std::ceil((hi - lo).x() / cs))), cv = std::max(1, int(std::ceil((hi - lo).y() / cs)));
+  auto to3 = [&](double x, double y) { return Eigen::Vector3d(origin + u * x + v * y); };
+  std::vector<uint8_t> keep(size_t(cu) * cv, 0);
+  RowMatX3f centres(Eigen::Index(cu) * cv, 3);
+  for (int j = 0; j < cv; ++j)
+    for (int i = 0; i < cu; ++i) {
+      const double x = lo.x() + (i + 0.5) * cs, y = lo.y() + (j + 0.5) * cs;
+      keep[size_t(j) * cu + i] = inside(x, y);
+      centres.row(Eigen::Index(j) * cu + i) = to3(x, y).cast<float>().transpose();
+    }
+  std::unique_ptr<MeshIndex> mesh;
+  if (has_mesh) mesh = std::make_unique<MeshIndex>(MV, MF);
+  if (o.mode == PlanarFillMode::holes) {
+    ClosestPointOptions co;
+    co.max_distance = float(coverage);
+    ClosestPoints cp = mesh->closest_points(centres, co);
+    std::vector<uint8_t> open(keep.size(), 0);
+    for (size_t c = 0; c < keep.size(); ++c) open[c] = keep[c] && cp.triangles(Eigen::Index(c)) < 0;
+    // One cell of overlap with the existing surface: the insert's rim lies on the mesh, where
+    // CSRBF can pull it tight.
+    for (int j = 0; j < cv; ++j)
+      for (int i = 0; i < cu; ++i) {
+        bool any = false;
+        for (int dj = -1; dj <= 1 && !any; ++dj)
+          for (int di = -1; di <= 1 && !any; ++di) {
+            int a = i + di, b = j + dj;
+            any = a >= 0 && b >= 0 && a < cu && b < cv && open[size_t(b) * cu + a];
+          }
+        keep[size_t(j) * cu + i] = keep[size_t(j) * cu + i] && any;
+      }
+  }
+  report_progress(progress, 0.5f);
+  std::vector<int> vid(size_t(cu + 1) * (cv + 1), -1);
+  std::vector<Eigen::Vector3d> verts;
+  std::vector<std::array<int, 3>> tris;
+  auto vertex = [&](int i, int j) {
+    int& id = vid[size_t(j) * (cu + 1) + i];
+    if (id < 0) { id = int(verts.size()); verts.push_back(to3(lo.x() + i * cs, lo.y() + j * cs)); }
+    return id;
+  };
+  for (int j = 0; j < cv; ++j)
+    for (int i = 0; i < cu; ++i)
+      if (keep[size_t(j) * cu + i]) {
+        int a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1), d = vertex(i, j + 1);
+        tris.push_back({a, b, c});
+        tris.push_back({a, c, d});
+      }
+  if (tris.empty()) {
+    res.vertices.resize(0, 3);
+    res.faces.resize(0, 3);
+    res.colors.resize(0, 3);
+    report_progress(progress, 1.f);
+    return res;  // nothing missing
+  }
+  // (u, v, n) is right-handed, so (a, b, c) faces +n; face the insert like the mesh near it
+  // (else towards the box inside, where the scanners stood).
+  double facing = -bf.normal.dot(n) >= 0 ? 1 : -1;
+  if (has_mesh) {
+    ClosestPointOptions co;
+    co.max_distance = float(coverage);
+    ClosestPoints cp = mesh->closest_points(centres, co);
+    double sum = 0;
+    for (Eigen::Index c = 0; c < cp.triangles.size(); ++c) {
+      int t = cp.triangles(c);
+      if (t < 0) continue;
+      Eigen::Vector3d a = row3(MV, MF(t, 0)), b = row3(MV, MF(t, 1)), cc = row3(MV, MF(t, 2));
+      Eigen::Vector3d m = (b - a).cross(cc - a);
+      double l = m.norm();
+      if (l > 0 && std::abs(m.dot(n)) / l > 0.7) sum += m.dot(n) / l;
+    }
+    if (sum != 0) facing = sum > 0 ? 1 : -1;
+  }
+  res.vertices.resize(Eigen::Index(verts.size()), 3);
+  for (size_t k = 0; k < verts.size(); ++k) res.vertices.row(Eigen::Index(k)) = verts[k].cast<float>().transpose();
+  res.faces.resize(Eigen::Index(tris.size()), 3);
+  for (size_t k = 0; k < tris.size(); ++k) {
+    if (facing > 0) res.faces.row(Eigen::Index(k)) << tris[k][0], tris[k][1], tris[k][2];
+    else res.faces.row(Eigen::Index(k)) << tris[k][0], tris[k][2], tris[k][1];
+  }
+  report_progress(progress, 0.6f);
+
+  // Colour: inverse-distance mean of the projected points within colour_radius (the paper);
+  // the rest by diffusion over the insert from the coloured vertices (Dirichlet constraints).
+  if (C.rows() == P.rows()) {
+    RowMatX3f PP(proj_idx.size(), 3);
+    for (size_t k = 0; k < proj_idx.size(); ++k) PP.row(k) = P.row(proj_idx[k]);
+    PointIndex index(PP);
+    const Eigen::Index nvtx = res.vertices.rows();
+    Eigen::MatrixXd col(nvtx, 3);
+    std::vector<uint8_t> known(nvtx, 0);
+    const int k = std::min<int>(8, int(PP.rows()));
+    std::vector<int32_t> ids(k);
+    std::vector<float> ds(k);
+    for (Eigen::Index i = 0; i < nvtx; ++i) {
+      int got = index.knn(res.vertices.row(i).transpose(), k, ids.data(), ds.data());
+      Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+      double wsum = 0;
+      for (int q = 0; q < got; ++q) {
+        if (ds[q] > colour_radius) break;
+        double w = 1.0 / (ds[q] + 0.1 * spacing);
+        acc += w * C.row(proj_idx[ids[q]]).transpose().cast<double>();
+        wsum += w;
+      }
+      if (wsum > 0) { col.row(i) = (acc / wsum).transpose(); known[i] = 1; }
+    }
+    int n_known = int(std::count(known.begin(), known.end(), 1));
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < nvtx; ++i) if (known[i]) mean += col.row(i).transpose();
+    if (n_known > 0) mean /= n_known;
+    else for (size_t q = 0; q < proj_idx.size(); ++q) mean += C.row(proj_idx[q]).transpose().cast<double>() / double(proj_idx.size());
+    const int n_unknown = int(nvtx) - n_known;
+    if (n_unknown > 0 && o.diffuse_colour && n_known > 0) {
+      std::vector<int> slot(nvtx, -1);
+      int s = 0;
+      for (Eigen::Index i = 0; i < nvtx; ++i) if (!known[i]) slot[i] = s++;
+      std::vector<std::vector<int>> nb(nvtx);
+      for (Eigen::Index f = 0; f < res.faces.rows(); ++f)
+        for (int e = 0; e < 3; ++e) {
+          int a = res.faces(f, e), b = res.faces(f, (e + 1) % 3);
+          nb[a].push_back(b);
+          nb[b].push_back(a);
+        }
+      // Graph Laplacian (unit weights, each undirected edge listed by its triangles) + a tiny
+      // pull to the mean, so an unknown island with no coloured vertex is still defined.
+      const double eps = 1e-6;
+      std::vector<Eigen::Triplet<double>> trip;
+      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n_unknown, 3);
+      for (Eigen::Index i = 0; i < nvtx; ++i) {
+        if (known[i]) continue;
+        std::sort(nb[i].begin(), nb[i].end());
+        nb[i].erase(std::unique(nb[i].begin(), nb[i].end()), nb[i].end());
+        double diag = eps;
+        for (int j : nb[i]) {
+          diag += 1;
+          if (known[j]) rhs.row(slot[i]) += col.row(j);
+          else if (slot[j] < slot[i]) trip.emplace_back(slot[i], slot[j], -1.0);
+        }
+        trip.emplace_back(slot[i], slot[i], diag);
+        rhs.row(slot[i]) += eps * mean.transpose();
+      }
+      Eigen::SparseMatrix<double> A(n_unknown, n_unknown);
+      A.setFromTriplets(trip.begin(), trip.end());
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(A);
+      Eigen::MatrixXd x = ldlt.info() == Eigen::Success ? Eigen::MatrixXd(ldlt.solve(rhs)) : Eigen::MatrixXd();
+      for (Eigen::Index i = 0; i < nvtx; ++i)
+        if (!known[i]) col.row(i) = (x.size() && x.allFinite()) ? Eigen::RowVector3d(x.row(slot[i])) : mean.transpose();
+      res.diffused_vertices = n_unknown;
+    } else {
+      for (Eigen::Index i = 0; i < nvtx; ++i) if (!known[i]) col.row(i) = mean.transpose();
+    }
+    res.colors.resize(nvtx, 3);
+    for (Eigen::Index i = 0; i < nvtx; ++i)
+      for (int c = 0; c < 3; ++c) res.colors(i, c) = uint8_t(std::clamp(std::lround(col(i, c)), 0L, 255L));
+  }
+  report_progress(progress, 0.8f);
+
+  if (o.csrbf && has_mesh) {
+    CsrbfDeformOptions d;
+    d.support = o.csrbf_support > 0 ? o.csrbf_support : 6 * spacing;
+    d.max_distance = o.csrbf_max_distance > 0 ? o.csrbf_max_distance : 2 * spacing;
+    try {
+      CsrbfDeformResult dr = csrbf_deform(res.vertices, res.faces, MV, MF, d);
+      res.vertices = dr.vertices;
+      res.csrbf_constraints = dr.constraints;
+    } catch (const std::invalid_argument&) {
+      res.csrbf_constraints = 0;  // no vertex near the mesh (hull mode far from it): nothing to close
+    }
+  }
+  report_progress(progress, 1.f);
+  return res;
+}
+
+}  // namespace rq
