@@ -87,7 +87,7 @@ def fmt(d, key="seconds"):
 
 
 def best_of(fn, repeat=3):
-    """Best wall time of `repeat` runs (seconds) and the last result."""
+    """Best wall time of `repeat` in-process runs (seconds) and the last result."""
     best, result = float("inf"), None
     for _ in range(repeat):
         t = time.perf_counter()
