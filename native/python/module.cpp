@@ -14,6 +14,7 @@ void bind_tls_simulator(py::module_& m);
 void bind_evaluate(py::module_& m);
 void bind_hole_filling(py::module_& m);
 void bind_geometry(py::module_& m);
+void bind_ball_pivoting(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -38,4 +39,5 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_evaluate(m);
   rq::py_bind::bind_hole_filling(m);
   rq::py_bind::bind_geometry(m);
+  rq::py_bind::bind_ball_pivoting(m);
 }
