@@ -150,7 +150,7 @@ void bind_hole_filling(py::module_& m) {
       },
       py::arg("vertices"), py::arg("faces"), py::arg("target_vertices"), py::arg("target_faces"),
       py::arg("support") = 0.1, py::arg("max_distance") = 0.05, py::arg("regularization") = 1e-6,
-      py::arg("boundary_only") = false, py::arg("max_normal_angle") = 45.0, py::arg("progress") = py::none(),
+      py::arg("boundary_only") = false, py::arg("max_normal_angle") = 30.0, py::arg("progress") = py::none(),
       "Local non-rigid registration (paper Fig. 11) of an insert onto a mesh: dict(vertices, constraints,\n"
       "gap_before, gap_after (inf = no surface within 4 * max_distance)).");
 

@@ -136,6 +136,21 @@ CsrbfDeformResult csrbf_deform(const Eigen::Ref<const RowMatX3f>& Vi, const Eige
       Eigen::RowVector3f n = (b - a).cross(c - a);
       for (int k = 0; k < 3; ++k) N.row(Fi(f, k)) += n;
     }
+  // The insert may be oriented either way against the mesh: take the orientation most nearby
+  // pairs agree on, then reject pairs facing the other way (the back of an object near a wall).
+  int sign = 1;
+  if (check_normals) {
+    double vote = 0;
+    for (Eigen::Index i = 0; i < Vi.rows(); ++i) {
+      const int t = cp.triangles(i);
+      if (t < 0 || !(cp.distances(i) <= o.max_distance)) continue;
+      Eigen::Vector3f a = Vo.row(Fo(t, 0)), b = Vo.row(Fo(t, 1)), c = Vo.row(Fo(t, 2));
+      Eigen::Vector3f m = (b - a).cross(c - a);
+      Eigen::Vector3f nn = N.row(i);
+      if (m.norm() > 0 && nn.norm() > 0) vote += m.normalized().dot(nn.normalized());
+    }
+    sign = vote >= 0 ? 1 : -1;
+  }
   auto compatible = [&](Eigen::Index i) {
     if (!check_normals) return true;
     const int t = cp.triangles(i);
@@ -143,7 +158,7 @@ CsrbfDeformResult csrbf_deform(const Eigen::Ref<const RowMatX3f>& Vi, const Eige
     Eigen::Vector3f m = (b - a).cross(c - a);
     Eigen::Vector3f n = N.row(i);
     if (m.norm() == 0 || n.norm() == 0) return true;  // undefined: do not reject on it
-    return std::abs(double(m.normalized().dot(n.normalized()))) >= cos_max;
+    return double(sign) * double(m.normalized().dot(n.normalized())) >= cos_max;
   };
   // Pairs sorted by distance; rejected beyond the threshold; thinned on a hash grid.
   std::vector<int> order;

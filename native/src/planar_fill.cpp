@@ -165,6 +165,13 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
   io.trim_fraction = o.icp_trim;
   io.max_correspondence_distance = float(2 * near);
   IcpResult ir = icp(NP, GV, GF, io);
+  // Refine with a tight band (the projection threshold): objects standing near the wall (crania
+  // against it) no longer pull the plane. Kept only if enough points remain.
+  io.max_correspondence_distance = float(std::max(project, 1e-6));
+  try {
+    ir = icp(NP, GV, GF, io, ir.transform);
+  } catch (const std::invalid_argument&) {
+  }
   report_progress(progress, 0.3f);
   const Eigen::Matrix4d inv = ir.transform.inverse();
   res.icp_transform = inv;
@@ -219,8 +226,21 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
     ClosestPointOptions co;
     co.max_distance = float(coverage);
     ClosestPoints cp = mesh->closest_points(centres, co);
+    // Covered only by surface lying along the plane: a cranium or a shelf board in front of the
+    // wall does not cover the wall behind it.
+    const double cos_max = std::cos(30.0 * M_PI / 180.0);
     std::vector<uint8_t> open(keep.size(), 0);
-    for (size_t c = 0; c < keep.size(); ++c) open[c] = keep[c] && cp.triangles(Eigen::Index(c)) < 0;
+    for (size_t c = 0; c < keep.size(); ++c) {
+      const int t = cp.triangles(Eigen::Index(c));
+      bool covered = false;
+      if (t >= 0) {
+        Eigen::Vector3d a = row3(MV, MF(t, 0)), b = row3(MV, MF(t, 1)), cc = row3(MV, MF(t, 2));
+        Eigen::Vector3d m = (b - a).cross(cc - a);
+        const double along = std::abs((cp.points.row(Eigen::Index(c)).transpose().cast<double>() - origin).dot(n));
+        covered = m.norm() > 0 && std::abs(m.normalized().dot(n)) >= cos_max && along <= coverage;
+      }
+      open[c] = keep[c] && !covered;
+    }
     // One cell of overlap with the existing surface: the insert's rim lies on the mesh, where
     // CSRBF can pull it tight.
     for (int j = 0; j < cv; ++j)
@@ -287,6 +307,14 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
   // Colour: inverse-distance mean of the projected points within colour_radius (the paper);
   // the rest by diffusion over the insert from the coloured vertices (Dirichlet constraints).
   if (C.rows() == P.rows()) {
+    // Colour sources: points on the plane (a tighter band than the projection's, so objects
+    // standing against the wall do not tint it).
+    std::vector<int> col_idx;
+    const double band = o.colour_band > 0 ? o.colour_band : 1.5 * spacing;
+    for (int i : proj_idx)
+      if (std::abs((row3(P, i) - origin).dot(n)) <= band) col_idx.push_back(i);
+    if (col_idx.size() < 1) col_idx = proj_idx;
+    proj_idx.swap(col_idx);
     RowMatX3f PP(proj_idx.size(), 3);
     for (size_t k = 0; k < proj_idx.size(); ++k) PP.row(k) = P.row(proj_idx[k]);
     PointIndex index(PP);

@@ -44,9 +44,10 @@ struct CsrbfDeformOptions {
   // near-duplicate centres make the system ill-conditioned. 0 = support / 8.
   double min_centre_spacing = 0;
   bool boundary_only = false;    // constraints from the insert's boundary vertices only
-  // Pairs whose original triangle turns more than this from the insert's vertex normal are
-  // rejected (a wall insert must not be pulled onto a shelf board meeting it); degrees, 180 = off.
-  double max_normal_angle = 45;
+  // Pairs whose original triangle turns more than this from the insert's vertex normal (in the
+  // orientation most pairs agree on) are rejected: a wall insert must not be pulled onto a shelf
+  // board meeting it, or onto the back of a cranium against it. Degrees; >= 180 = off.
+  double max_normal_angle = 30;
 };
 
 // Result of deforming an insert onto the original surface.

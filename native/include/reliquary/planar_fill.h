@@ -49,8 +49,10 @@ struct PlanarFillOptions {
   double near_distance = 0;      // points this close to the face plane register it; 0 = 2% of
                                  // the box diagonal
   double project_distance = 0;   // after ICP, points this close are projected; 0 = 3 * spacing
-  double coverage_tolerance = 0; // holes mode: the mesh covers a cell within this; 0 = 2 * spacing
+  double coverage_tolerance = 0; // holes mode: mesh within this of a cell, turned less than 30
+                                 // degrees from the plane, covers it; 0 = 2 * spacing
   double colour_radius = 0;      // points this close colour a vertex; 0 = 2 * spacing
+  double colour_band = 0;        // only points this close to the plane give colour; 0 = 1.5 * spacing
   bool diffuse_colour = true;    // fill the other vertices' colour by Laplacian diffusion
   int icp_iterations = 30;
   float icp_trim = 0.1f;         // trimmed fraction in the plane's ICP

@@ -1,0 +1,188 @@
+"""Hole filling on a simulated wall-and-shelf component (paper section 3.4, Figs. 9, 11).
+
+Simulates the charnel chapel, takes component wall-shelf-2 (north wall behind shelves of
+crania), meshes it (voxel 1 cm, station-oriented normals, ball pivoting), fills the wall behind
+the shelves from the bounding plane, and scores before/after with the evaluator:
+  recall of the true *wall* (stone, behind the shelves) within tau, precision of the whole mesh
+  against the component's truth, the 95th percentile of the gap between the insert's boundary and
+  the original mesh (rigid only vs after CSRBF), and the inserted colour against the true wall
+  colour (diffusion vs the paper's nearest-point colour). Peer: Open3D has no bounding-plane
+  fill; its nearest comparable step is not run here (see docs/benchmarks.md).
+
+  /usr/bin/python3 tests/bench/bench_hole_filling.py [--points 3000000] [--tau 0.01] [--out DIR]
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+
+import _common  # noqa: E402,F401  (puts the add-on on sys.path)
+
+from reliquary import cloud as cloud_io  # noqa: E402
+from reliquary import native  # noqa: E402
+
+WALL_PART = 4        # wall-shelf-2
+STONE, PLASTER = 0, 1
+
+
+def boundary_vertices(F):
+    e = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    u, c = np.unique(e, axis=0, return_counts=True)
+    return np.unique(u[c == 1])
+
+
+def icp_peer(rq, P):
+    """ICP of the component cloud moved by 2 deg / 3 cm back onto itself: ours vs Open3D."""
+    import open3d as o3d
+
+    a = np.radians(2.0)
+    axis = np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8])
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    M = np.eye(4)
+    M[:3, :3] = np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K
+    M[:3, 3] = (0.03, -0.02, 0.01)
+    Minv = np.linalg.inv(M)
+    S = (P.astype(np.float64) @ Minv[:3, :3].T + Minv[:3, 3]).astype(np.float32)
+
+    def err(T):
+        dR = T[:3, :3] @ M[:3, :3].T
+        return (float(np.degrees(np.arccos(np.clip((np.trace(dR) - 1) / 2, -1, 1)))),
+                float(np.linalg.norm(T[:3, 3] - M[:3, 3])))
+
+    out = {}
+    for method in ("point_to_point", "point_to_plane"):
+        t = time.perf_counter()
+        r = rq.icp(S, P, None, method=method, max_iterations=100, max_distance=0.1)
+        ours = time.perf_counter() - t
+        src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(S.astype(np.float64)))
+        tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(P.astype(np.float64)))
+        t = time.perf_counter()
+        if method == "point_to_plane":
+            tgt.estimate_normals(o3d.geometry.KDTreeSearchParamKNN(16))
+            est = o3d.pipelines.registration.TransformationEstimationPointToPlane()
+        else:
+            est = o3d.pipelines.registration.TransformationEstimationPointToPoint()
+        o = o3d.pipelines.registration.registration_icp(
+            src, tgt, 0.1, np.eye(4), est, o3d.pipelines.registration.ICPConvergenceCriteria(
+                relative_fitness=1e-9, relative_rmse=1e-9, max_iteration=100))
+        theirs = time.perf_counter() - t
+        out[method] = {"ours_s": ours, "open3d_s": theirs, "ratio": theirs / ours,
+                       "ours_err_deg_m": err(np.asarray(r["transform"])), "ours_iterations": r["iterations"],
+                       "open3d_err_deg_m": err(np.asarray(o.transformation))}
+        print("icp", method, json.dumps(out[method]))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--points", type=int, default=3000000)
+    ap.add_argument("--tau", type=float, default=0.01)
+    ap.add_argument("--voxel", type=float, default=0.01)
+    ap.add_argument("--out", default="/tmp/reliquary_bench_holes")
+    ap.add_argument("--samples", type=int, default=400000)
+    args = ap.parse_args()
+    rq = native.load()
+    os.makedirs(args.out, exist_ok=True)
+    sim = os.path.join(args.out, "sim")
+    t = time.perf_counter()
+    if not os.path.exists(os.path.join(sim, "truth.ply")):
+        rq.simulate_chapel(sim, points=args.points, scan_pts=False, station_files=False)
+    print("simulate %.1f s" % (time.perf_counter() - t))
+    scan = cloud_io.read(os.path.join(sim, "scan.ply"))
+    truth = rq.generate_chapel(seed=1)  # the scene simulate_chapel scanned (same default seed)
+    origin = scan.offset
+    TV = (truth["vertices"].astype(np.float64) - origin).astype(np.float32)
+    fpart, fmat = truth["face_part"], truth["face_material"]
+    comp_f = truth["faces"][fpart == WALL_PART]
+    wall_f = truth["faces"][(fpart == WALL_PART) & ((fmat == STONE) | (fmat == PLASTER))]
+
+    sel = scan.labels["part"] == WALL_PART
+    P_full = scan.positions[sel]
+    stations = np.array([s["position"] for s in scan.stations], np.float32) - origin.astype(np.float32)
+    t = time.perf_counter()
+    N_full = rq.estimate_normals(P_full, k=16, station=scan.station[sel], station_positions=stations,
+                                 orientation="stations")
+    d = rq.voxel_downsample(P_full, args.voxel, colors=scan.colors[sel], normals=N_full)
+    P, C, N = d["positions"], d["colors"], d["normals"]
+    bp = rq.ball_pivoting(P, N)
+    F = bp["faces"]
+    print("component: %d scan points -> %d after voxel %.3f m; ball pivoting %d faces (%.1f s, r = %.4f m)" % (
+        len(P_full), len(P), args.voxel, len(F), time.perf_counter() - t, bp["report"]["mean_spacing"]))
+
+    def score(V, Fm):
+        prec = rq.evaluate(V, Fm, TV, comp_f, tau=args.tau, samples=args.samples)["precision"]
+        rec = rq.evaluate(V, Fm, TV, wall_f, tau=args.tau, samples=args.samples)["recall"]
+        return prec, rec
+
+    res = {"points": args.points, "tau": args.tau, "component_points": int(len(P_full)),
+           "mesh_vertices": int(len(P)), "mesh_faces": int(len(F))}
+    res["before"] = score(P, F)
+    holes = rq.find_holes(P, F, max_small_edges=60)
+    res["holes"] = {k: sum(1 for h in holes if h["class"] == k) for k in ("small", "planar", "curved", "outer")}
+
+    runs = {}
+    for name, kw in (("holes_rigid", dict(mode="holes", csrbf=False)),
+                     ("holes", dict(mode="holes", csrbf=True)),
+                     ("hull", dict(mode="hull", csrbf=False))):
+        t = time.perf_counter()
+        r = rq.planar_fill(P, C, P, F, **kw)
+        secs = time.perf_counter() - t
+        iv, if_ = r["vertices"], r["faces"]
+        V2 = np.concatenate([P, iv]).astype(np.float32)
+        F2 = np.concatenate([F, if_ + len(P)]).astype(np.int32)
+        prec, rec = score(V2, F2)
+        b = boundary_vertices(if_)
+        gap = rq.MeshIndex(P, F).closest_points(iv[b])["distances"]
+        runs[name] = {"seconds": secs, "face": r["face"], "face_counts": r["face_counts"],
+                      "plane_normal": list(map(float, r["plane_normal"])), "inserted_faces": int(len(if_)),
+                      "precision": prec, "recall": rec, "gap_p95": float(np.percentile(gap, 95)),
+                      "gap_max": float(gap.max()), "csrbf_constraints": r["csrbf_constraints"],
+                      "diffused_vertices": r["diffused_vertices"]}
+        if name == "holes":
+            keep = r
+            np.save(os.path.join(args.out, "insert_v.npy"), iv)
+            cloud_io.write(os.path.join(args.out, "filled.ply"),
+                           cloud_io.PointCloud(positions=V2, offset=origin, faces=F2,
+                                               colors=np.concatenate([C, r["colors"]])))
+            cloud_io.write(os.path.join(args.out, "before.ply"),
+                           cloud_io.PointCloud(positions=P, offset=origin, faces=F, colors=C))
+            # the wall slab only (faces within 6 cm of the plane), for pictures head-on
+            n, p0 = np.asarray(r["plane_normal"]), np.asarray(r["plane_point"])
+            for tag, (VV, FF, CC) in (("before", (P, F, C)), ("filled", (V2, F2, np.concatenate([C, r["colors"]])))):
+                near = np.abs((VV.astype(np.float64) - p0) @ n) < 0.06
+                FS = FF[near[FF].all(axis=1)]
+                cloud_io.write(os.path.join(args.out, "%s_wall.ply" % tag),
+                               cloud_io.PointCloud(positions=VV, faces=FS, colors=CC))
+        print(name, json.dumps(runs[name]))
+    res["runs"] = runs
+
+    # Colour of the insert against the true wall colour at the same place (inside the hole:
+    # vertices farther than 3 cm from any scan point).
+    iv, ic = keep["vertices"], keep["colors"].astype(float)
+    far = rq.PointIndex(P).nearest(iv)[1] > 0.03
+    cp = rq.MeshIndex(TV, wall_f).closest_points(iv[far])
+    tri = wall_f[cp["triangles"]]
+    w = cp["barycentrics"]
+    tc = truth["colors"].astype(float)
+    true_col = (tc[tri[:, 0]] * w[:, :1] + tc[tri[:, 1]] * w[:, 1:2] + tc[tri[:, 2]] * w[:, 2:3])
+    # the paper's colour: the nearest projected point (the plane's points within 3 spacings)
+    n = np.asarray(keep["plane_normal"])
+    onplane = np.abs((P - np.asarray(keep["plane_point"], np.float32)) @ n) < 3 * bp["report"]["mean_spacing"]
+    nearest = rq.PointIndex(P[onplane]).nearest(iv[far])[0]
+    paper_col = C[onplane][nearest].astype(float)
+    res["colour"] = {"vertices_in_hole": int(far.sum()),
+                     "diffused_mae": float(np.abs(ic[far] - true_col).mean()),
+                     "nearest_point_mae": float(np.abs(paper_col - true_col).mean()),
+                     "true_mean": true_col.mean(axis=0).tolist(), "diffused_mean": ic[far].mean(axis=0).tolist(),
+                     "true_std": float(true_col.std(axis=0).mean())}
+    res["icp_vs_open3d"] = icp_peer(rq, P)
+    print(json.dumps(res, indent=1))
+    with open(os.path.join(args.out, "result.json"), "w") as f:
+        json.dump(res, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()
