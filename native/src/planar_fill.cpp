@@ -313,6 +313,25 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
     const double band = o.colour_band > 0 ? o.colour_band : 1.5 * spacing;
     for (int i : proj_idx)
       if (std::abs((row3(P, i) - origin).dot(n)) <= band) col_idx.push_back(i);
+    // With a mesh, only points on surface along the plane: the ends of shelf boards and the
+    // crania touching the wall lie in the band too.
+    if (has_mesh && !col_idx.empty()) {
+      RowMatX3f Q(col_idx.size(), 3);
+      for (size_t k = 0; k < col_idx.size(); ++k) Q.row(k) = P.row(col_idx[k]);
+      ClosestPointOptions co;
+      co.max_distance = float(spacing);
+      ClosestPoints cq = mesh->closest_points(Q, co);
+      const double cos_max = std::cos(30.0 * M_PI / 180.0);
+      std::vector<int> flat;
+      for (size_t k = 0; k < col_idx.size(); ++k) {
+        const int t = cq.triangles(Eigen::Index(k));
+        if (t < 0) continue;
+        Eigen::Vector3d a = row3(MV, MF(t, 0)), b = row3(MV, MF(t, 1)), cc = row3(MV, MF(t, 2));
+        Eigen::Vector3d m = (b - a).cross(cc - a);
+        if (m.norm() > 0 && std::abs(m.normalized().dot(n)) >= cos_max) flat.push_back(col_idx[k]);
+      }
+      if (!flat.empty()) col_idx.swap(flat);
+    }
     if (col_idx.size() < 1) col_idx = proj_idx;
     proj_idx.swap(col_idx);
     RowMatX3f PP(proj_idx.size(), 3);

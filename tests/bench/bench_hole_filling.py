@@ -173,6 +173,15 @@ def main():
     onplane = np.abs((P - np.asarray(keep["plane_point"], np.float32)) @ n) < 3 * bp["report"]["mean_spacing"]
     nearest = rq.PointIndex(P[onplane]).nearest(iv[far])[0]
     paper_col = C[onplane][nearest].astype(float)
+    # the floor: seen wall points' scan colour against the true colour where they lie (the
+    # simulated scanner shades colour by incidence and range, so even seen colour differs)
+    sw = P[onplane]
+    cs = rq.MeshIndex(TV, wall_f).closest_points(sw)
+    ok = cs["distances"] < 0.01
+    st = wall_f[cs["triangles"][ok]]
+    sb = cs["barycentrics"][ok]
+    seen_true = tc[st[:, 0]] * sb[:, :1] + tc[st[:, 1]] * sb[:, 1:2] + tc[st[:, 2]] * sb[:, 2:3]
+    res["colour_seen_wall_mae"] = float(np.abs(C[onplane][ok].astype(float) - seen_true).mean())
     res["colour"] = {"vertices_in_hole": int(far.sum()),
                      "diffused_mae": float(np.abs(ic[far] - true_col).mean()),
                      "nearest_point_mae": float(np.abs(paper_col - true_col).mean()),
