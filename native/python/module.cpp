@@ -9,10 +9,11 @@ namespace rq::py_bind {
 void bind_scan_io(py::module_& m);
 void bind_point_index(py::module_& m);
 void bind_normals(py::module_& m);
-void bind_geometry(py::module_& m);
 void bind_mesh_index(py::module_& m);
 void bind_tls_simulator(py::module_& m);
 void bind_evaluate(py::module_& m);
+void bind_hole_filling(py::module_& m);
+void bind_geometry(py::module_& m);
 void bind_ball_pivoting(py::module_& m);
 }
 
@@ -33,9 +34,10 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_scan_io(m);
   rq::py_bind::bind_point_index(m);
   rq::py_bind::bind_normals(m);
-  rq::py_bind::bind_geometry(m);
   rq::py_bind::bind_mesh_index(m);
   rq::py_bind::bind_tls_simulator(m);
   rq::py_bind::bind_evaluate(m);
+  rq::py_bind::bind_hole_filling(m);
+  rq::py_bind::bind_geometry(m);
   rq::py_bind::bind_ball_pivoting(m);
 }

@@ -94,3 +94,9 @@ def best_of(fn, repeat=3):
         result = fn()
         best = min(best, time.perf_counter() - t)
     return best, result
+
+
+def peak_rss_mb():
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
