@@ -27,3 +27,13 @@ for name, n in r["components"].items():
     print("demo:   %-14s %10d" % (name, n))
 print("demo: wrote %s" % r["blend"])
 PY
+
+# The surface steps on the chapel sample, from the command line: normals oriented to the stations,
+# Poisson-disk sampling, ball pivoting, and the mesh scored against the simulator's ground truth.
+if [ -f assets/chapel/scan.ply ]; then
+  /usr/bin/python3 -m reliquary normals assets/chapel/scan.ply "$out/chapel_normals.ply"
+  /usr/bin/python3 -m reliquary sample "$out/chapel_normals.ply" "$out/chapel_sampled.ply" --poisson-radius 0.01 --seed 1
+  /usr/bin/python3 -m reliquary mesh "$out/chapel_sampled.ply" "$out/chapel_mesh.ply" --radii 2,4
+  /usr/bin/python3 -m reliquary evaluate "$out/chapel_mesh.ply" --reference assets/chapel/truth.ply \
+    --tau 0.01 --visible assets/chapel/scan.ply
+fi
