@@ -17,8 +17,17 @@ from _common import SOURCE_DIR, best_of
 from reliquary import cloud as cloud_io
 
 
-def make_pts(path, n, seed=1):
+def make_pts(path, n, seed=1, decimals=6):
     rng = np.random.default_rng(seed)
+    if decimals != 6:  # Leica exports usually carry millimetres: about 42 bytes a line
+        xyz = rng.random((n, 3)) * 30 + np.array([512300.0, 5401200.0, 100.0])
+        with open(path, "w") as f:
+            f.write("%d\n" % n)
+            for s in range(0, n, 1_000_000):
+                e = min(n, s + 1_000_000)
+                cols = np.column_stack([xyz[s:e], rng.integers(-2048, 2047, e - s), rng.integers(0, 255, (e - s, 3))])
+                np.savetxt(f, cols, fmt=["%%.%df" % decimals] * 3 + ["%d"] * 4)
+        return
     c = cloud_io.PointCloud(
         positions=(rng.random((n, 3), dtype=np.float32) * np.float32(30)),
         offset=np.array([512300.0, 5401200.0, 100.0]),
@@ -32,11 +41,14 @@ def main():
     ap.add_argument("--points", type=int, default=10_000_000)
     ap.add_argument("--loadtxt", action="store_true", help="also time numpy.loadtxt (slow)")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--decimals", type=int, default=3,
+                    help="decimals of the coordinates (3: millimetres, ~42 bytes a line, as the issue's 420 MB file)")
     args = ap.parse_args()
 
-    path = os.path.join(tempfile.gettempdir(), "reliquary_bench_%d.pts" % args.points)
+    suffix = "" if args.decimals == 6 else "_d%d" % args.decimals
+    path = os.path.join(tempfile.gettempdir(), "reliquary_bench_%d%s.pts" % (args.points, suffix))
     if not os.path.exists(path):
-        make_pts(path, args.points)
+        make_pts(path, args.points, decimals=args.decimals)
     size_mb = os.path.getsize(path) / 1e6
     print("input: %s, %d points, %.0f MB" % (path, args.points, size_mb))
 

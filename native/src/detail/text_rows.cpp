@@ -46,7 +46,7 @@ inline const char* parse_number(const char* p, const char* end, double& v) {
     total += frac;
   }
   if (total > 0 && total <= 15 && (q == end || is_separator(*q) || *q == '\n')) {
-    v = double(m) / kPow10[frac];
+    v = frac ? double(m) / kPow10[frac] : double(m);  // integers (intensity, colours): no division
     if (negative) v = -v;
     return q;
   }
