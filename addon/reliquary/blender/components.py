@@ -16,12 +16,9 @@ COMPONENTS = "Components"
 
 
 def components_collection(context):
-    coll = bpy.data.collections.get(COMPONENTS)
-    if coll is None:
-        coll = bpy.data.collections.new(COMPONENTS)
-    if coll.name not in context.scene.collection.children:
-        context.scene.collection.children.link(coll)
-    return coll
+    from .scene_cloud import scene_collection
+
+    return scene_collection(context, COMPONENTS)
 
 
 def component_specs(scene):

@@ -63,12 +63,9 @@ def add_scan_objects(context, results, names=None, collection=None):
 
 
 def scans_collection(context):
-    coll = bpy.data.collections.get("Scans")
-    if coll is None:
-        coll = bpy.data.collections.new("Scans")
-    if coll.name not in context.scene.collection.children:
-        context.scene.collection.children.link(coll)
-    return coll
+    from .scene_cloud import scene_collection
+
+    return scene_collection(context, "Scans")
 
 
 class RELIQUARY_OT_import_scan(bpy.types.Operator, ImportHelper, ModalJobMixin):

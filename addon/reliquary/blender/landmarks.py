@@ -12,12 +12,9 @@ LANDMARKS = "Landmarks"
 
 
 def landmarks_collection(context):
-    coll = bpy.data.collections.get(LANDMARKS)
-    if coll is None:
-        coll = bpy.data.collections.new(LANDMARKS)
-    if coll.name not in context.scene.collection.children:
-        context.scene.collection.children.link(coll)
-    return coll
+    from .scene_cloud import scene_collection
+
+    return scene_collection(context, LANDMARKS)
 
 
 def group_collection(context, group, create=True):

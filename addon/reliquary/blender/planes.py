@@ -14,12 +14,9 @@ PLANE_MATERIAL = "Reliquary Cutting Plane"
 
 
 def planes_collection(context):
-    coll = bpy.data.collections.get(PLANES)
-    if coll is None:
-        coll = bpy.data.collections.new(PLANES)
-    if coll.name not in context.scene.collection.children:
-        context.scene.collection.children.link(coll)
-    return coll
+    from .scene_cloud import scene_collection
+
+    return scene_collection(context, PLANES)
 
 
 def plane_objects(scene):

@@ -7,6 +7,16 @@ turns it into points with the scan material for renders.
 import bpy
 import numpy as np
 
+def scene_collection(context, name):
+    """The collection `name` linked under the scene's root, created when missing."""
+    coll = bpy.data.collections.get(name)
+    if coll is None:
+        coll = bpy.data.collections.new(name)
+    if coll.name not in context.scene.collection.children:
+        context.scene.collection.children.link(coll)
+    return coll
+
+
 PREVIEW_GROUP = "Reliquary Points"
 PREVIEW_MATERIAL = "Reliquary Scan Colours"
 COLOR_ATTRIBUTE = "Col"
