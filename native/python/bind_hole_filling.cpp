@@ -127,7 +127,7 @@ void bind_hole_filling(py::module_& m) {
       "csrbf_deform",
       [](py::handle vertices, py::handle faces, py::handle target_vertices, py::handle target_faces,
          double support, double max_distance, double regularization, bool boundary_only,
-         double max_normal_angle, py::object progress) {
+         double max_normal_angle, py::object progress, bool reject_boundary, double rim_tolerance) {
         auto Vi = f3(vertices, "vertices");
         auto Fi = i3(faces, "faces");
         auto Vo = f3(target_vertices, "target_vertices");
@@ -138,6 +138,8 @@ void bind_hole_filling(py::module_& m) {
         o.regularization = regularization;
         o.boundary_only = boundary_only;
         o.max_normal_angle = max_normal_angle;
+        o.reject_boundary = reject_boundary;
+        o.rim_tolerance = rim_tolerance;
         CsrbfDeformResult r = run_released(progress, [&](ProgressCallback cb) {
           return csrbf_deform(Vi.map(), Fi.map(), Vo.map(), Fo.map(), o, cb);
         });
@@ -150,7 +152,8 @@ void bind_hole_filling(py::module_& m) {
       },
       py::arg("vertices"), py::arg("faces"), py::arg("target_vertices"), py::arg("target_faces"),
       py::arg("support") = 0.1, py::arg("max_distance") = 0.05, py::arg("regularization") = 1e-6,
-      py::arg("boundary_only") = false, py::arg("max_normal_angle") = 30.0, py::arg("progress") = py::none(),
+      py::arg("boundary_only") = false, py::arg("max_normal_angle") = 60.0, py::arg("progress") = py::none(),
+      py::arg("reject_boundary") = true, py::arg("rim_tolerance") = 0.0,
       "Local non-rigid registration (paper Fig. 11) of an insert onto a mesh: dict(vertices, constraints,\n"
       "gap_before, gap_after (inf = no surface within 4 * max_distance)).");
 
@@ -234,7 +237,8 @@ void bind_hole_filling(py::module_& m) {
       "planar_fill",
       [](py::handle points, py::handle colors, py::handle mesh_vertices, py::handle mesh_faces, int face,
          const std::string& mode, double spacing, double near_distance, double project_distance,
-         double coverage_tolerance, bool diffuse_colour, bool csrbf, double csrbf_support, py::object progress) {
+         double coverage_tolerance, bool diffuse_colour, bool csrbf, double csrbf_support, py::object progress,
+         bool csrbf_rim_only, double hull_margin) {
         auto P = f3(points, "points");
         py::array_t<uint8_t, py::array::c_style> C(std::vector<py::ssize_t>{0, 3});
         if (!colors.is_none()) C = as_matrix<uint8_t>(colors, "colors", P.a.shape(0), 3);
@@ -253,6 +257,8 @@ void bind_hole_filling(py::module_& m) {
         o.diffuse_colour = diffuse_colour;
         o.csrbf = csrbf;
         o.csrbf_support = csrbf_support;
+        o.csrbf_rim_only = csrbf_rim_only;
+        o.hull_margin = hull_margin;
         Map3u8 Cm(C.data(), Eigen::Index(C.shape(0)), 3);
         PlanarFillResult r = run_released(progress, [&](ProgressCallback cb) {
           return planar_fill(P.map(), Cm, MV.map(), MF.map(), o, cb);
@@ -269,6 +275,7 @@ void bind_hole_filling(py::module_& m) {
         d["near_points"] = r.near_points;
         d["projected_points"] = r.projected_points;
         d["hull_vertices"] = r.hull_vertices;
+        d["hull_margin"] = r.hull_margin;
         d["diffused_vertices"] = r.diffused_vertices;
         d["csrbf_constraints"] = r.csrbf_constraints;
         d["face_counts"] = std::vector<int>(r.face_counts.begin(), r.face_counts.end());
@@ -278,16 +285,18 @@ void bind_hole_filling(py::module_& m) {
       py::arg("mesh_faces") = py::none(), py::arg("face") = -1, py::arg("mode") = "holes", py::arg("spacing") = 0.0,
       py::arg("near_distance") = 0.0, py::arg("project_distance") = 0.0, py::arg("coverage_tolerance") = 0.0,
       py::arg("diffuse_colour") = true, py::arg("csrbf") = true, py::arg("csrbf_support") = 0.0,
-      py::arg("progress") = py::none(),
+      py::arg("progress") = py::none(), py::arg("csrbf_rim_only") = true, py::arg("hull_margin") = -1.0,
       "Bounding-plane fill of a component (paper Fig. 9). face -1 = auto, 0..5 = box face; mode 'holes' (only where\n"
-      "the mesh has no surface) or 'hull' (the paper). 0 = default for the distances (see planar_fill.h).\n"
+      "the mesh has no surface) or 'hull' (the paper). 0 = default for the distances (see planar_fill.h);\n"
+      "csrbf_rim_only: only the insert's boundary pulls onto the mesh; hull_margin: inward clip of the hull\n"
+      "(-1 = auto from the noise, 0 = none).\n"
       "Returns dict(vertices, faces, colors, face, plane_point, plane_normal, icp_transform, ...).");
 
   m.def(
       "fit_patch",
       [](py::handle patch_vertices, py::handle patch_faces, py::handle mesh_vertices, py::handle mesh_faces,
          float max_distance, float trim, double support, double csrbf_max_distance, bool rigid, bool deform,
-         py::object progress) {
+         py::object progress, bool reject_rim, bool boundary_only) {
         auto PV = f3(patch_vertices, "patch_vertices");
         auto PF = i3(patch_faces, "patch_faces");
         auto MV = f3(mesh_vertices, "mesh_vertices");
@@ -299,6 +308,8 @@ void bind_hole_filling(py::module_& m) {
         o.csrbf.max_distance = csrbf_max_distance;
         o.rigid = rigid;
         o.deform = deform;
+        o.reject_rim = reject_rim;
+        o.csrbf.boundary_only = boundary_only;
         PatchFillResult r = run_released(progress, [&](ProgressCallback cb) {
           return fit_patch(PV.map(), PF.map(), MV.map(), MF.map(), o, cb);
         });
@@ -312,10 +323,12 @@ void bind_hole_filling(py::module_& m) {
         return d;
       },
       py::arg("patch_vertices"), py::arg("patch_faces"), py::arg("mesh_vertices"), py::arg("mesh_faces"),
-      py::arg("max_distance") = 0.1f, py::arg("trim") = 0.3f, py::arg("support") = 0.1,
+      py::arg("max_distance") = 0.1f, py::arg("trim") = 0.3f, py::arg("support") = 0.0,
       py::arg("csrbf_max_distance") = 0.05, py::arg("rigid") = true, py::arg("deform") = true,
-      py::arg("progress") = py::none(),
-      "Curved missing region (paper Fig. 10): trimmed ICP of a patch onto the mesh, then CSRBF.");
+      py::arg("progress") = py::none(), py::arg("reject_rim") = true, py::arg("boundary_only") = false,
+      "Curved missing region (paper Fig. 10): trimmed ICP of a patch onto the mesh, then CSRBF.\n"
+      "reject_rim: pairs ending on the mesh's boundary (the hole's rim) are rejected in both steps;\n"
+      "boundary_only: CSRBF constraints from the patch's boundary vertices only.");
 }
 
 }  // namespace rq::py_bind

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -14,6 +15,7 @@
 
 #include "reliquary/mesh_index.h"
 #include "reliquary/point_index.h"
+#include "detail/mesh_rim.h"
 
 namespace rq {
 
@@ -161,14 +163,33 @@ CsrbfDeformResult csrbf_deform(const Eigen::Ref<const RowMatX3f>& Vi, const Eige
     return double(sign) * double(m.normalized().dot(n.normalized())) >= cos_max;
   };
   // Pairs sorted by distance; rejected beyond the threshold; thinned on a hash grid.
+  double mean_edge = 0;
+  for (Eigen::Index f = 0; f < Fi.rows(); ++f)
+    for (int k = 0; k < 3; ++k) mean_edge += (Vi.row(Fi(f, k)) - Vi.row(Fi(f, (k + 1) % 3))).norm();
+  if (Fi.rows() > 0) mean_edge /= 3.0 * Fi.rows();
+  std::unique_ptr<detail::MeshRim> rim;
+  const double rim_tol = o.rim_tolerance > 0 ? o.rim_tolerance : mean_edge;
+  if (o.reject_boundary) rim = std::make_unique<detail::MeshRim>(Fo, Vo.rows());
+  auto off_rim = [&](Eigen::Index i) {
+    const int t = cp.triangles(i);
+    if (!rim || !rim->on_rim(Fo, t, cp.barycentrics.row(i).transpose())) return true;
+    Eigen::Vector3f a = Vo.row(Fo(t, 0)), b = Vo.row(Fo(t, 1)), c = Vo.row(Fo(t, 2));
+    Eigen::Vector3f m = (b - a).cross(c - a);
+    const Eigen::Vector3f d = cp.points.row(i) - Vi.row(i);
+    if (m.norm() == 0) return false;
+    m.normalize();
+    return double((d - d.dot(m) * m).norm()) <= rim_tol;  // sideways offset
+  };
   std::vector<int> order;
   for (Eigen::Index i = 0; i < Vi.rows(); ++i)
-    if (eligible[i] && cp.triangles(i) >= 0 && cp.distances(i) <= o.max_distance && compatible(i)) order.push_back(int(i));
+    if (eligible[i] && cp.triangles(i) >= 0 && cp.distances(i) <= o.max_distance && compatible(i) && off_rim(i))
+      order.push_back(int(i));
   if (order.empty())
     throw std::invalid_argument("csrbf_deform: no insert vertex lies within max_distance " +
                                 std::to_string(o.max_distance) + " of the original mesh (is the patch near the surface?)");
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cp.distances(a) < cp.distances(b); });
-  const double h = o.min_centre_spacing > 0 ? o.min_centre_spacing : o.support / 8;
+  const double h = o.min_centre_spacing > 0 ? o.min_centre_spacing
+                 : mean_edge > 0 ? std::min(o.support / 8, 0.5 * mean_edge) : o.support / 8;
   std::unordered_map<int64_t, std::vector<int>> grid;
   auto key = [&](const Eigen::Vector3f& p, int dx, int dy, int dz) {
     int64_t x = int64_t(std::floor(p.x() / h)) + dx, y = int64_t(std::floor(p.y() / h)) + dy,

@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "reliquary/mesh_index.h"
+#include "detail/mesh_rim.h"
 #include "reliquary/normals.h"
 #include "reliquary/point_index.h"
 
@@ -46,6 +47,10 @@ class Target {
   Target(const Eigen::Ref<const RowMatX3f>& T, const Eigen::Ref<const RowMatX3i>& F, const IcpOptions& o) {
     if (F.rows() > 0) {
       mesh_ = std::make_unique<MeshIndex>(T, F);
+      if (o.reject_boundary) {
+        F_ = F;
+        rim_ = std::make_unique<detail::MeshRim>(F, T.rows());
+      }
       if (o.method == IcpMethod::point_to_plane) {
         N_.resize(F.rows(), 3);
         for (Eigen::Index f = 0; f < F.rows(); ++f) {
@@ -78,6 +83,7 @@ class Target {
       ClosestPoints c = mesh_->closest_points(S, co);
       for (Eigen::Index i = 0; i < S.rows(); ++i) {
         if (c.triangles(i) < 0 || !(c.distances(i) <= max_distance)) continue;
+        if (rim_ && rim_->on_rim(F_, c.triangles(i), c.barycentrics.row(i).transpose())) continue;
         Pair p{int(i), c.points.row(i).transpose(), Eigen::Vector3f::Zero(), c.distances(i)};
         if (normals) p.n = N_.row(c.triangles(i)).transpose();
         if (normals && p.n.squaredNorm() == 0) continue;
@@ -98,6 +104,8 @@ class Target {
 
  private:
   std::unique_ptr<MeshIndex> mesh_;
+  std::unique_ptr<detail::MeshRim> rim_;
+  RowMatX3i F_;
   std::unique_ptr<PointIndex> points_;
   RowMatX3f T_;
   RowMatX3f N_;

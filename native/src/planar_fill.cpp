@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -200,25 +201,81 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
   std::vector<int32_t> hull = convex_hull_2d(uv);
   res.hull_vertices = int(hull.size());
   if (hull.size() < 3) throw std::invalid_argument("planar_fill: the projected points are collinear (no area to fill)");
+  // The hull of noisy points lies outside the true outline by about the noise (its vertices are
+  // the extremes): shrink it by a robust noise estimate so the insert does not overhang the
+  // wall's real edge (into the floor, the vault).
+  double margin = o.hull_margin;
+  if (margin < 0) {
+    std::vector<double> ad(proj_idx.size());
+    for (size_t k = 0; k < proj_idx.size(); ++k) ad[k] = std::abs((row3(P, proj_idx[k]) - origin).dot(n));
+    std::nth_element(ad.begin(), ad.begin() + ad.size() / 2, ad.end());
+    margin = std::min(2 * 1.4826 * ad[ad.size() / 2], spacing);
+  }
+  std::vector<Eigen::Vector2d> poly;
+  for (int32_t h : hull) poly.emplace_back(uv(h, 0), uv(h, 1));
+  if (margin > 0) {
+    // Half-plane clipping (Sutherland-Hodgman) by each hull edge moved inward by the margin:
+    // exact for a convex polygon, also when short edges vanish.
+    std::vector<Eigen::Vector2d> cur = poly;
+    for (size_t k = 0; k < poly.size() && cur.size() >= 3; ++k) {
+      const Eigen::Vector2d a = poly[k], e = poly[(k + 1) % poly.size()] - a;
+      const Eigen::Vector2d in = Eigen::Vector2d(-e.y(), e.x()).normalized();  // CCW: inward
+      auto sd = [&](const Eigen::Vector2d& q) { return (q - a).dot(in) - margin; };
+      std::vector<Eigen::Vector2d> next;
+      for (size_t m = 0; m < cur.size(); ++m) {
+        const Eigen::Vector2d p0 = cur[m], p1 = cur[(m + 1) % cur.size()];
+        const double s0 = sd(p0), s1 = sd(p1);
+        if (s0 >= 0) next.push_back(p0);
+        if ((s0 >= 0) != (s1 >= 0)) next.push_back(p0 + (p1 - p0) * (s0 / (s0 - s1)));
+      }
+      cur.swap(next);
+    }
+    double area2 = 0;
+    for (size_t m = 0; m < cur.size(); ++m) {
+      const Eigen::Vector2d p0 = cur[m], p1 = cur[(m + 1) % cur.size()];
+      area2 += p0.x() * p1.y() - p0.y() * p1.x();
+    }
+    if (cur.size() >= 3 && area2 > 0) poly.swap(cur);
+    else margin = 0;  // thinner than the noise: keep the hull itself
+  }
+  res.hull_margin = margin;
   auto inside = [&](double x, double y) {
-    for (size_t k = 0; k < hull.size(); ++k) {
-      const auto a = uv.row(hull[k]), b = uv.row(hull[(k + 1) % hull.size()]);
-      if ((b(0) - a(0)) * (y - a(1)) - (b(1) - a(1)) * (x - a(0)) < 0) return false;
+    for (size_t k = 0; k < poly.size(); ++k) {
+      const Eigen::Vector2d a = poly[k], b = poly[(k + 1) % poly.size()];
+      if ((b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x()) < 0) return false;
     }
     return true;
+  };
+  // Nearest point of the polygon (the point itself when inside).
+  auto clamp = [&](const Eigen::Vector2d& q) {
+    if (inside(q.x(), q.y())) return q;
+    Eigen::Vector2d best = poly[0];
+    double bd = 1e300;
+    for (size_t k = 0; k < poly.size(); ++k) {
+      const Eigen::Vector2d a = poly[k], e = poly[(k + 1) % poly.size()] - a;
+      const double t = std::clamp((q - a).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+      const Eigen::Vector2d c = a + t * e;
+      if ((q - c).squaredNorm() < bd) { bd = (q - c).squaredNorm(); best = c; }
+    }
+    return best;
   };
   Eigen::Vector2d lo = uv.colwise().minCoeff().transpose(), hi = uv.colwise().maxCoeff().transpose();
   double cs = spacing;
   while (((hi - lo).x() / cs) * ((hi - lo).y() / cs) > 4e6) cs *= 1.5;
   const int cu = std::max(1, int(std::ceil((hi - lo).x() / cs))), cv = std::max(1, int(std::ceil((hi - lo).y() / cs)));
   auto to3 = [&](double x, double y) { return Eigen::Vector3d(origin + u * x + v * y); };
+  // A cell is kept when it meets the polygon (its centre or a corner inside); its vertices
+  // outside are then moved onto the polygon, so the insert ends on the clipped outline.
   std::vector<uint8_t> keep(size_t(cu) * cv, 0);
   RowMatX3f centres(Eigen::Index(cu) * cv, 3);
   for (int j = 0; j < cv; ++j)
     for (int i = 0; i < cu; ++i) {
       const double x = lo.x() + (i + 0.5) * cs, y = lo.y() + (j + 0.5) * cs;
-      keep[size_t(j) * cu + i] = inside(x, y);
-      centres.row(Eigen::Index(j) * cu + i) = to3(x, y).cast<float>().transpose();
+      bool meets = inside(x, y);
+      for (int c = 0; c < 4 && !meets; ++c) meets = inside(x + (c % 2 ? 0.5 : -0.5) * cs, y + (c / 2 ? 0.5 : -0.5) * cs);
+      keep[size_t(j) * cu + i] = meets;
+      const Eigen::Vector2d q = clamp(Eigen::Vector2d(x, y));
+      centres.row(Eigen::Index(j) * cu + i) = to3(q.x(), q.y()).cast<float>().transpose();
     }
   std::unique_ptr<MeshIndex> mesh;
   if (has_mesh) mesh = std::make_unique<MeshIndex>(MV, MF);
@@ -257,19 +314,40 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
   report_progress(progress, 0.5f);
   std::vector<int> vid(size_t(cu + 1) * (cv + 1), -1);
   std::vector<Eigen::Vector3d> verts;
+  std::vector<Eigen::Vector2d> vuv;
   std::vector<std::array<int, 3>> tris;
   auto vertex = [&](int i, int j) {
     int& id = vid[size_t(j) * (cu + 1) + i];
-    if (id < 0) { id = int(verts.size()); verts.push_back(to3(lo.x() + i * cs, lo.y() + j * cs)); }
+    if (id < 0) {
+      id = int(verts.size());
+      const Eigen::Vector2d q = clamp(Eigen::Vector2d(lo.x() + i * cs, lo.y() + j * cs));
+      verts.push_back(to3(q.x(), q.y()));
+      vuv.push_back(q);
+    }
     return id;
+  };
+  // Triangles squashed onto the outline by the clamping are dropped (counter-clockwise in uv).
+  auto add = [&](int a, int b, int c) {
+    const Eigen::Vector2d e1 = vuv[b] - vuv[a], e2 = vuv[c] - vuv[a];
+    if (e1.x() * e2.y() - e1.y() * e2.x() > 1e-6 * cs * cs) tris.push_back({a, b, c});
   };
   for (int j = 0; j < cv; ++j)
     for (int i = 0; i < cu; ++i)
       if (keep[size_t(j) * cu + i]) {
         int a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1), d = vertex(i, j + 1);
-        tris.push_back({a, b, c});
-        tris.push_back({a, c, d});
+        add(a, b, c);
+        add(a, c, d);
       }
+  {  // drop the vertices only squashed triangles used
+    std::vector<int> remap(verts.size(), -1);
+    std::vector<Eigen::Vector3d> used;
+    for (auto& t : tris)
+      for (int& k : t) {
+        if (remap[k] < 0) { remap[k] = int(used.size()); used.push_back(verts[k]); }
+        k = remap[k];
+      }
+    verts.swap(used);
+  }
   if (tris.empty()) {
     res.vertices.resize(0, 3);
     res.faces.resize(0, 3);
@@ -408,8 +486,12 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
 
   if (o.csrbf && has_mesh) {
     CsrbfDeformOptions d;
-    d.support = o.csrbf_support > 0 ? o.csrbf_support : 6 * spacing;
+    d.support = o.csrbf_support > 0 ? o.csrbf_support : (o.csrbf_rim_only ? 3 : 6) * spacing;
     d.max_distance = o.csrbf_max_distance > 0 ? o.csrbf_max_distance : 2 * spacing;
+    d.boundary_only = o.csrbf_rim_only;
+    // The insert's rim lies over covered cells (one cell of overlap): its closest points are on
+    // the mesh, at most across the mesh's own small holes, so none is rejected for ending on a rim.
+    d.reject_boundary = false;
     try {
       CsrbfDeformResult dr = csrbf_deform(res.vertices, res.faces, MV, MF, d);
       res.vertices = dr.vertices;

@@ -54,7 +54,8 @@ def register(subparsers):
     p.add_argument("patch", help="patch mesh (.ply), roughly placed over the hole")
     p.add_argument("mesh", help="mesh with the hole")
     p.add_argument("-o", "--output", required=True, help="the fitted patch (.ply)")
-    p.add_argument("--support", type=float, default=0.1, help="CSRBF support radius R (m)")
+    p.add_argument("--support", type=float, default=0.0,
+                   help="CSRBF support radius R (m; default 0 = 3 x the patch's mean edge length)")
     p.add_argument("--max-distance", type=float, default=0.05,
                    help="CSRBF: pairs farther than this are rejected (m)")
     p.add_argument("--icp-distance", type=float, default=0.1, help="ICP: pairs farther are rejected (m)")

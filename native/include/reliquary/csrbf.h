@@ -41,13 +41,23 @@ struct CsrbfDeformOptions {
   // (their closest points); farther pairs are rejected (the paper's threshold).
   double max_distance = 0.05;
   // Constraints closer together than this are merged (the nearer-to-the-surface one kept):
-  // near-duplicate centres make the system ill-conditioned. 0 = support / 8.
+  // near-duplicate centres make the system ill-conditioned. 0 = support / 8, at most half the
+  // insert's mean edge length (neighbouring vertices stay centres: a thinned rim vertex is only
+  // interpolated and keeps part of its gap).
   double min_centre_spacing = 0;
   bool boundary_only = false;    // constraints from the insert's boundary vertices only
   // Pairs whose original triangle turns more than this from the insert's vertex normal (in the
   // orientation most pairs agree on) are rejected: a wall insert must not be pulled onto a shelf
-  // board meeting it, or onto the back of a cranium against it. Degrees; >= 180 = off.
-  double max_normal_angle = 30;
+  // board meeting it, or onto the back of a cranium against it. Degrees; >= 180 = off. Not
+  // tighter than about 60: the triangles of a scanned mesh (noise ~ a third of the edge) turn
+  // 30 degrees and more from the surface.
+  double max_normal_angle = 60;
+  // Pairs whose closest point lies on the original mesh's boundary more than rim_tolerance
+  // sideways (off the triangle's normal) are rejected (after Turk & Levoy 1994): an insert vertex
+  // over the hole would be pulled sideways onto the hole's rim. The tolerance keeps vertices over
+  // the scanned mesh's tiny holes (about one edge wide), whose partner is just across them.
+  bool reject_boundary = true;
+  double rim_tolerance = 0;      // length unit; 0 = the insert's mean edge length
 };
 
 // Result of deforming an insert onto the original surface.

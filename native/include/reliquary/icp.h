@@ -30,6 +30,9 @@ struct IcpOptions {
   double relative_rmse_tolerance = 1e-9;
   int normal_neighbours = 16;  // PCA neighbours for target-cloud normals (point-to-plane only)
   int min_correspondences = 3;  // fewer pairs is an error (std::invalid_argument)
+  // Mesh target: reject pairs whose closest point lies on the mesh's boundary (Turk & Levoy
+  // 1994). A source spanning a hole otherwise pairs with the hole's rim and is dragged sideways.
+  bool reject_boundary = false;
 };
 
 // transform maps source coordinates into the target frame: x_t = R x_s + t.

@@ -16,7 +16,13 @@ struct PatchFillOptions {
   int icp_iterations = 50;
   bool rigid = true;     // run the ICP step
   bool deform = true;    // run the CSRBF step
-  CsrbfDeformOptions csrbf;  // support R, rejection threshold, regularisation
+  // Both steps reject pairs ending on the mesh's boundary (the hole's rim): the patch's part
+  // over the hole has no true partner, and its closest point on the rim drags it sideways.
+  bool reject_rim = true;
+  // support R, rejection threshold, regularisation. support <= 0 = auto: 3 * the patch's mean
+  // edge length (the patch's rim is zipped to the mesh, its part over the hole stays rigid; a
+  // support of many edges interpolates the mesh's noise across the patch).
+  CsrbfDeformOptions csrbf{0.0};
 };
 
 //   vertices       #V by 3 the fitted patch (faces unchanged)

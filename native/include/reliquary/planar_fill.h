@@ -57,8 +57,18 @@ struct PlanarFillOptions {
   int icp_iterations = 30;
   float icp_trim = 0.1f;         // trimmed fraction in the plane's ICP
   bool csrbf = true;             // close the gap to the mesh (holes mode, needs a mesh)
-  double csrbf_support = 0;      // 0 = 6 * spacing
+  // Constraints from the insert's boundary vertices only: the rim is pulled onto the mesh and,
+  // the support being compact, the insert farther than csrbf_support from its boundary stays
+  // exactly on the plane. false = every insert vertex near the mesh pulls (the interior then
+  // takes on the mesh's noise near the hole's rim).
+  bool csrbf_rim_only = true;
+  double csrbf_support = 0;      // 0 = 3 * spacing (rim only), 6 * spacing (all vertices)
   double csrbf_max_distance = 0; // 0 = 2 * spacing
+  // The convex hull of noisy points overshoots the true outline by about the noise: the insert
+  // is clipped to the hull shrunk inward by this much. < 0 = auto: twice the robust spread
+  // (1.4826 * median absolute distance) of the projected points about the plane, at most one
+  // spacing; 0 = the hull itself.
+  double hull_margin = -1;
 };
 
 // The inserted mesh and what led to it.
@@ -73,6 +83,7 @@ struct PlanarFillResult {
   int near_points = 0;           // points that registered the plane
   int projected_points = 0;      // points projected onto it
   int hull_vertices = 0;
+  double hull_margin = 0;        // the inward offset used
   int diffused_vertices = 0;     // vertices coloured by diffusion
   int csrbf_constraints = 0;
   std::array<int, 6> face_counts{};  // points near each box face
