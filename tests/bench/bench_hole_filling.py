@@ -124,8 +124,17 @@ def main():
     res["holes"] = {k: sum(1 for h in holes if h["class"] == k) for k in ("small", "planar", "curved", "outer")}
 
     runs = {}
+    def area(V, Fm):
+        V = V.astype(np.float64)
+        return float(0.5 * np.linalg.norm(np.cross(V[Fm[:, 1]] - V[Fm[:, 0]], V[Fm[:, 2]] - V[Fm[:, 0]]), axis=1).sum())
+
+    mesh_area = area(P, F)
     for name, kw in (("holes_rigid", dict(mode="holes", csrbf=False)),
                      ("holes", dict(mode="holes", csrbf=True)),
+                     # as before the rim-only CSRBF and the hull clipping: every insert vertex near
+                     # the mesh pulls (support 6 spacings), cells kept whole at the raw hull
+                     ("holes_all_vertices_unclipped", dict(mode="holes", csrbf=True, csrbf_rim_only=False,
+                                                           hull_margin=0.0)),
                      ("hull", dict(mode="hull", csrbf=False))):
         t = time.perf_counter()
         r = rq.planar_fill(P, C, P, F, **kw)
@@ -134,11 +143,18 @@ def main():
         V2 = np.concatenate([P, iv]).astype(np.float32)
         F2 = np.concatenate([F, if_ + len(P)]).astype(np.int32)
         prec, rec = score(V2, F2)
+        # the insert alone, and the union's precision if the insert were exact (the mesh's own
+        # imprecision bounds what any insert can reach)
+        ins_prec = rq.evaluate(iv, if_, TV, comp_f, tau=args.tau, samples=args.samples)["precision"]
+        ins_area = area(iv, if_)
+        ceiling = (mesh_area * res["before"][0] + ins_area) / (mesh_area + ins_area)
         b = boundary_vertices(if_)
         gap = rq.MeshIndex(P, F).closest_points(iv[b])["distances"]
         runs[name] = {"seconds": secs, "face": r["face"], "face_counts": r["face_counts"],
                       "plane_normal": list(map(float, r["plane_normal"])), "inserted_faces": int(len(if_)),
-                      "precision": prec, "recall": rec, "gap_p95": float(np.percentile(gap, 95)),
+                      "precision": prec, "recall": rec, "insert_precision": ins_prec, "insert_area": ins_area,
+                      "mesh_area": mesh_area, "precision_if_insert_exact": ceiling,
+                      "hull_margin": r["hull_margin"], "gap_p95": float(np.percentile(gap, 95)),
                       "gap_max": float(gap.max()), "csrbf_constraints": r["csrbf_constraints"],
                       "diffused_vertices": r["diffused_vertices"]}
         if name == "holes":

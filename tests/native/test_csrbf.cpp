@@ -92,4 +92,72 @@ TEST(Csrbf, DeformPullsInsertOntoTheSurface) {
   EXPECT_THROW(rq::csrbf_deform(Vi, Fi, RowMatX3f(0, 3), RowMatX3i(0, 3), o), std::invalid_argument);
 }
 
+TEST(Csrbf, PairsEndingOnTheHolesRimAreRejected) {
+  // Original: a 1 m plane at z = 0 with a 0.4 m square hole in the middle. Insert: a flat patch
+  // over the hole and its rim, 5 mm above. Every true partner is straight below, so the field
+  // must move vertices along z only; the closest point of a vertex over the hole is the hole's
+  // rim, sideways, and would drag the patch in x and y if kept.
+  RowMatX3f Vo, Vi;
+  RowMatX3i Fo, Fi, Fh;
+  grid(50, 0.02f, 0.f, Vo, Fo);
+  std::vector<int> kept;
+  for (Eigen::Index f = 0; f < Fo.rows(); ++f) {
+    Eigen::Vector3f c = (Vo.row(Fo(f, 0)) + Vo.row(Fo(f, 1)) + Vo.row(Fo(f, 2))).transpose() / 3.f;
+    if (!(c.x() > 0.3f && c.x() < 0.7f && c.y() > 0.3f && c.y() < 0.7f)) kept.push_back(int(f));
+  }
+  Fh.resize(Eigen::Index(kept.size()), 3);
+  for (size_t k = 0; k < kept.size(); ++k) Fh.row(Eigen::Index(k)) = Fo.row(kept[k]);
+  grid(30, 0.02f, 0.005f, Vi, Fi);  // x, y in [0.2, 0.8]
+  Vi.col(0).array() += 0.2f;
+  Vi.col(1).array() += 0.2f;
+  rq::CsrbfDeformOptions o;
+  o.support = 0.06;
+  o.max_distance = 0.05;  // reaches 5 cm into the hole
+  o.rim_tolerance = 0.001;  // the insert's edges are as long as the hole is wide here
+  rq::CsrbfDeformResult r = rq::csrbf_deform(Vi, Fi, Vo, Fh, o);
+  const RowMatX3f moved = r.vertices - Vi;
+  EXPECT_LT(moved.leftCols(2).cwiseAbs().maxCoeff(), 1e-5f);
+  EXPECT_GT(moved.col(2).cwiseAbs().maxCoeff(), 0.004f);  // the rim came down onto the plane
+  // off: vertices over the hole near its rim are pulled sideways onto it
+  o.reject_boundary = false;
+  rq::CsrbfDeformResult bad = rq::csrbf_deform(Vi, Fi, Vo, Fh, o);
+  EXPECT_GT((bad.vertices - Vi).leftCols(2).cwiseAbs().maxCoeff(), 0.005f);
+}
+
+TEST(Csrbf, RimOnlyLeavesTheInteriorUnmoved) {
+  // boundary_only: vertices farther than the support from the insert's boundary keep their place.
+  RowMatX3f Vo, Vi;
+  RowMatX3i Fo, Fi;
+  grid(50, 0.02f, 0.f, Vo, Fo);
+  grid(20, 0.02f, 0.f, Vi, Fi);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> noise(0.f, 0.002f);
+  for (Eigen::Index i = 0; i < Vo.rows(); ++i) Vo(i, 2) = noise(rng);  // a noisy scanned surface
+  Vi.col(0).array() += 0.3f;
+  Vi.col(1).array() += 0.3f;
+  rq::CsrbfDeformOptions o;
+  o.support = 0.05;
+  o.max_distance = 0.02;
+  o.boundary_only = true;
+  rq::CsrbfDeformResult r = rq::csrbf_deform(Vi, Fi, Vo, Fo, o);
+  int interior = 0, rim_closed = 0, rim = 0;
+  for (Eigen::Index i = 0; i < Vi.rows(); ++i) {
+    const float x = Vi(i, 0) - 0.3f, y = Vi(i, 1) - 0.3f;
+    const float to_edge = std::min(std::min(x, 0.4f - x), std::min(y, 0.4f - y));
+    if (to_edge > 0.05f + 1e-4f) {
+      ++interior;
+      ASSERT_EQ(r.vertices(i, 2), 0.f) << i;
+    } else if (to_edge < 1e-4f) {
+      ++rim;
+      rim_closed += r.gap_after(i) < 1e-4f;
+    }
+  }
+  EXPECT_GT(interior, 50);
+  EXPECT_GT(rim_closed, rim * 9 / 10);  // the noisy surface met at (nearly) every rim vertex
+  // all vertices pulling: the interior takes on the surface's noise
+  o.boundary_only = false;
+  rq::CsrbfDeformResult all = rq::csrbf_deform(Vi, Fi, Vo, Fo, o);
+  EXPECT_GT(all.vertices.col(2).cwiseAbs().maxCoeff(), 0.002f);
+}
+
 }  // namespace

@@ -2,6 +2,8 @@
 // coloured like the wall; OBB faces and the 2D hull on known shapes; clear errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
 #include <random>
 #include <set>
 
@@ -97,6 +99,37 @@ TEST(PlanarFill, FillsTheHoleBehindABoxCoplanar) {
   // faces the room like the wall mesh (-y)
   Eigen::Vector3f a = r.vertices.row(r.faces(0, 0)), b = r.vertices.row(r.faces(0, 1)), c = r.vertices.row(r.faces(0, 2));
   EXPECT_LT((b - a).cross(c - a).y(), 0.f);
+  // CSRBF pulled only the rim: vertices farther than its support (3 spacings) from the insert's
+  // boundary are exactly on the fitted plane, the boundary is on the mesh
+  {
+    std::map<std::pair<int, int>, int> edges;
+    for (Eigen::Index f = 0; f < r.faces.rows(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        int p = r.faces(f, k), q = r.faces(f, (k + 1) % 3);
+        edges[{std::min(p, q), std::max(p, q)}]++;
+      }
+    std::set<int> rim;
+    for (auto& [e, c] : edges)
+      if (c == 1) rim.insert(e.first), rim.insert(e.second);
+    RowMatX3f B(Eigen::Index(rim.size()), 3);
+    int k = 0;
+    for (int i : rim) B.row(k++) = r.vertices.row(i);
+    EXPECT_GT(r.csrbf_constraints, 0);
+    int far = 0;
+    for (Eigen::Index i = 0; i < r.vertices.rows(); ++i) {
+      const float to_rim = (B.rowwise() - r.vertices.row(i)).rowwise().norm().minCoeff();
+      if (to_rim < 0.035f) continue;  // support 3 * ~1 cm
+      ++far;
+      const double off = (r.vertices.row(i).transpose().cast<double>() - r.plane_point).dot(r.plane_normal);
+      ASSERT_LT(std::abs(off), 1e-6) << i;
+    }
+    EXPECT_GT(far, 100);
+    rq::MeshIndex original(s.MV, s.MF);
+    auto g = original.closest_points(B);
+    std::vector<float> gd(g.distances.data(), g.distances.data() + g.distances.size());
+    std::sort(gd.begin(), gd.end());
+    EXPECT_LT(gd[gd.size() * 95 / 100], 1e-4f);
+  }
   // wall colour inside the hole, not the box's
   ASSERT_EQ(r.colors.rows(), r.vertices.rows());
   EXPECT_GT(r.diffused_vertices, 0);
@@ -117,8 +150,26 @@ TEST(PlanarFill, HullModeCoversTheWholeWall) {
     Eigen::Vector3f a = r.vertices.row(r.faces(f, 0)), b = r.vertices.row(r.faces(f, 1)), c = r.vertices.row(r.faces(f, 2));
     area += 0.5 * (b - a).cross(c - a).norm();
   }
-  EXPECT_NEAR(area, 3.0, 0.06);  // 2 m x 1.5 m, within the cell outline
+  EXPECT_NEAR(area, 3.0, 0.01);  // 2 m x 1.5 m
   EXPECT_EQ(r.csrbf_constraints, 0);
+  // clipped to the hull shrunk by the noise (0.3 mm here): no cell overhangs the wall's edge
+  EXPECT_GT(r.hull_margin, 0.0002);
+  EXPECT_LT(r.hull_margin, 0.002);
+  EXPECT_GT(r.vertices.col(0).minCoeff(), 0.f);
+  EXPECT_LT(r.vertices.col(0).maxCoeff(), 2.f);
+  EXPECT_GT(r.vertices.col(2).minCoeff(), 0.f);
+  EXPECT_LT(r.vertices.col(2).maxCoeff(), 1.5f);
+  // no vertex left unused by the clipping
+  std::vector<int> used(r.vertices.rows(), 0);
+  for (Eigen::Index f = 0; f < r.faces.rows(); ++f)
+    for (int k = 0; k < 3; ++k) used[r.faces(f, k)] = 1;
+  EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0);
+  // margin 0: the hull itself, still no overhang beyond the points
+  o.hull_margin = 0;
+  r = rq::planar_fill(s.P, s.C, RowMatX3f(0, 3), RowMatX3i(0, 3), o);
+  EXPECT_EQ(r.hull_margin, 0.0);
+  EXPECT_LT(r.vertices.col(0).maxCoeff(), 2.f + 1e-5f);
+  EXPECT_LT(r.vertices.col(2).maxCoeff(), 1.5f + 1e-5f);
 }
 
 TEST(PlanarFill, ClearErrors) {
