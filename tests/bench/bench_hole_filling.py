@@ -34,6 +34,16 @@ def boundary_vertices(F):
     return np.unique(u[c == 1])
 
 
+def error_colours(d):
+    """Distance to the truth as colour: grey < 2.5 mm, yellow < 5 mm, orange < 10 mm, red beyond."""
+    c = np.empty((len(d), 3), np.uint8)
+    c[:] = (190, 190, 190)
+    c[d >= 0.0025] = (235, 200, 40)
+    c[d >= 0.005] = (240, 120, 20)
+    c[d >= 0.01] = (210, 20, 20)
+    return c
+
+
 def icp_peer(rq, P):
     """ICP of the component cloud moved by 2 deg / 3 cm back onto itself: ours vs Open3D."""
     import open3d as o3d
@@ -157,6 +167,10 @@ def main():
                       "hull_margin": r["hull_margin"], "gap_p95": float(np.percentile(gap, 95)),
                       "gap_max": float(gap.max()), "csrbf_constraints": r["csrbf_constraints"],
                       "diffused_vertices": r["diffused_vertices"]}
+        if name in ("holes", "holes_all_vertices_unclipped"):  # the insert coloured by its error
+            err = rq.MeshIndex(TV, comp_f).closest_points(iv)["distances"]
+            cloud_io.write(os.path.join(args.out, "error_%s.ply" % name),
+                           cloud_io.PointCloud(positions=iv, faces=if_, colors=error_colours(err)))
         if name == "holes":
             keep = r
             np.save(os.path.join(args.out, "insert_v.npy"), iv)

@@ -72,6 +72,16 @@ def vault_scene(rq):
                 mesh_faces=len(F), spacing=bp["report"]["mean_spacing"], closed=ch["closed"])
 
 
+def error_colours(d):
+    """Distance to the truth as colour: green < 5 mm, yellow < 10 mm, orange < 20 mm, red beyond."""
+    c = np.empty((len(d), 3), np.uint8)
+    c[:] = (60, 170, 80)
+    c[d >= 0.005] = (235, 200, 40)
+    c[d >= 0.01] = (240, 120, 20)
+    c[d >= 0.02] = (210, 20, 20)
+    return c
+
+
 def place(PV, deg, axis, offset):
     """The user's rough placement: a rotation about the patch's centre and an offset."""
     c = PV.mean(axis=0)
@@ -148,10 +158,14 @@ def main():
             for tag, VV in (("placed", PVx), ("fitted", full["vertices"])):
                 V2 = np.concatenate([sc["V"], VV]).astype(np.float32)
                 F2 = np.concatenate([sc["MF"], sc["PF"] + len(sc["V"])]).astype(np.int32)
-                C2 = np.concatenate([np.full((len(sc["V"]), 3), 200, np.uint8),
-                                     np.tile(np.array([[230, 120, 40]], np.uint8), (len(VV), 1))])
+                F2 = F2[np.linalg.norm(V2[F2].mean(axis=1)[:, :2] - HOLE_C, axis=1) < 0.45]  # near the hole
+                err = rq.MeshIndex(sc["TV"], sc["roof_f"]).closest_points(VV)["distances"]
+                C2 = np.concatenate([np.full((len(sc["V"]), 3), 120, np.uint8), error_colours(err)])
+                keep = np.unique(F2)  # drop the vertices far from the hole (framing of the picture)
+                remap = -np.ones(len(V2), np.int64)
+                remap[keep] = np.arange(len(keep))
                 cloud_io.write(os.path.join(args.out, "vault_%s.ply" % tag),
-                               cloud_io.PointCloud(positions=V2, faces=F2, colors=C2))
+                               cloud_io.PointCloud(positions=V2[keep], faces=remap[F2].astype(np.int32), colors=C2[keep]))
     summary = {}
     for name in ("placed", "open3d_icp", "icp", "icp_csrbf", "no_rim_rejection"):
         summary[name] = {str(tau): {m: float(np.mean([r[name][tau][m] for r in rows]))
