@@ -148,6 +148,10 @@ def test_cli_holes_fill_close(cli, tmp_path):
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert d["inserted_faces"] > 0
+    assert 0 <= d["hull_margin"] <= 0.02  # clipped by the (tiny) noise, at most one spacing
+    r = cli("fill", pts, mesh, "-o", out, "--json", "--hull-margin", "0", "--csrbf-all")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["hull_margin"] == 0
     filled = cloud_io.read(str(out))
     assert len(filled.faces) == len(F) + d["inserted_faces"]
     assert filled.colors is not None

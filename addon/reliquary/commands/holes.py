@@ -45,6 +45,10 @@ def register(subparsers):
     p.add_argument("--project", type=float, default=0.0, help="points this near the plane are projected (m)")
     p.add_argument("--coverage", type=float, default=0.0, help="holes mode: mesh within this covers (m)")
     p.add_argument("--no-csrbf", action="store_true", help="skip closing the gap by CSRBF")
+    p.add_argument("--csrbf-all", action="store_true",
+                   help="CSRBF from every insert vertex near the mesh (default: the insert's rim only)")
+    p.add_argument("--hull-margin", type=float, default=-1.0,
+                   help="clip the hull inward by this (m; default -1 = from the noise, 0 = the hull itself)")
     p.add_argument("--no-diffusion", action="store_true", help="colour far vertices by the mean, not diffusion")
     p.add_argument("--insert-only", action="store_true", help="write only the inserted mesh")
     p.add_argument("--json", action="store_true")
@@ -160,6 +164,7 @@ def run_fill(args):
                                       spacing=args.spacing, near_distance=args.near,
                                       project_distance=args.project, coverage_tolerance=args.coverage,
                                       diffuse_colour=not args.no_diffusion, csrbf=not args.no_csrbf,
+                                      csrbf_rim_only=not args.csrbf_all, hull_margin=args.hull_margin,
                                       progress=progress)
     iv, if_, ic = r["vertices"], r["faces"], r["colors"]
     has_colors = ic is not None and len(ic) == len(iv) and len(iv) > 0
@@ -179,7 +184,7 @@ def run_fill(args):
            "plane_point": (np.asarray(r["plane_point"]) + origin).tolist(),
            "plane_normal": np.asarray(r["plane_normal"]).tolist(), "icp_rmse": r["icp_rmse"],
            "near_points": r["near_points"], "projected_points": r["projected_points"],
-           "hull_vertices": r["hull_vertices"], "inserted_vertices": int(len(iv)),
+           "hull_vertices": r["hull_vertices"], "hull_margin": r["hull_margin"], "inserted_vertices": int(len(iv)),
            "inserted_faces": int(len(if_)), "diffused_vertices": r["diffused_vertices"],
            "csrbf_constraints": r["csrbf_constraints"]}
     _print(out, args.json, [
