@@ -1,10 +1,11 @@
 """Everything that imports bpy: operators, panels, properties, scene <-> numpy."""
 import bpy
 
-from . import (cache, components, import_scan, landmarks, panels, planes, point_draw, pose, props,
-               scene_project)
+from . import (cache, components, finish, holes, import_scan, landmarks, meshes, panels, planes, point_draw, pose,
+               props, scene_project)
 
-_modules = (props, cache, import_scan, pose, landmarks, planes, components, scene_project, panels, point_draw)
+_modules = (props, cache, import_scan, pose, landmarks, planes, components, meshes, holes, finish, scene_project,
+            panels, point_draw)
 
 
 def register():

@@ -1,4 +1,4 @@
-"""The Reliquary tab in the 3D view's sidebar (N panel): Workflow I top to bottom."""
+"""The Reliquary tab in the 3D view's sidebar (N panel): Workflow I then Workflow II, top to bottom."""
 import bpy
 
 
@@ -183,5 +183,171 @@ class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
                       icon="OUTLINER_OB_POINTCLOUD")
 
 
+def _target_row(layout, context):
+    """Which component the mesh and holes panels work on; returns (name, settings) or (None, None)."""
+    from .meshes import target
+
+    settings = context.scene.reliquary
+    row = layout.row(align=True)
+    try:
+        name, ms, _ = target(context)
+    except ValueError:
+        name, ms = None, None
+    row.label(text=name or "no component", icon="OUTLINER_OB_POINTCLOUD")
+    row.prop(settings, "edit_remainder", text="Remainder", toggle=True)
+    return name, ms
+
+
+class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
+    bl_label = "5 Meshes"
+
+    def draw(self, context):
+        from .. import native
+        from .meshes import component_object, mesh_object, object_report
+
+        layout = self.layout
+        if not native.available():
+            layout.label(text="needs the native module", icon="ERROR")
+            return
+        settings = context.scene.reliquary
+        name, ms = _target_row(layout, context)
+        if ms is not None:
+            col = layout.column(align=True)
+            col.prop(ms, "sampling", text="Sampling")
+            if ms.sampling != "none":
+                row = col.row(align=True)
+                row.prop(ms, "by", expand=True)
+                col.prop(ms, "size" if ms.by == "radius" else "count",
+                         text=("Radius" if ms.sampling == "poisson" else "Voxel") if ms.by == "radius" else "Points")
+            col.prop(ms, "normals_k")
+            col.prop(ms, "radii", text="Radii (x r)")
+            col.prop(ms, "min_component")
+            if settings.edit_remainder:
+                layout.prop(settings, "mesh_remainder")
+            has_points = component_object(context.scene, name) is not None
+            row = layout.row(align=True)
+            row.enabled = has_points
+            row.operator("reliquary.reconstruct", icon="MESH_ICOSPHERE")
+            obj = mesh_object(context.scene, name)
+            if obj is not None:
+                r = object_report(obj)
+                box = layout.box()
+                box.label(text="%s: %s triangles" % (obj.name, "{:,}".format(obj.get("reliquary_faces", 0))),
+                          icon="MESH_DATA")
+                if r:
+                    box.label(text="%s -> %s points, r %.1f mm" % (
+                        _count(r.get("points_in", 0)), _count(r.get("points_sampled", 0)),
+                        1000 * float(r.get("mean_spacing", 0.0))))
+                    box.label(text="boundary edges %s, non-manifold %s" % (
+                        "{:,}".format(r.get("boundary_edges", 0)), "{:,}".format(r.get("nonmanifold_edges", 0))))
+            elif not has_points:
+                layout.label(text="Segment first", icon="INFO")
+        layout.separator()
+        layout.operator("reliquary.reconstruct_all", icon="MOD_REMESH")
+
+
+class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
+    bl_label = "6 Holes"
+
+    def draw(self, context):
+        from .. import native
+        from .meshes import mesh_object, objects_of
+
+        layout = self.layout
+        if not native.available():
+            layout.label(text="needs the native module", icon="ERROR")
+            return
+        settings = context.scene.reliquary
+        name, ms = _target_row(layout, context)
+        if ms is None:
+            return
+        obj = mesh_object(context.scene, name)
+        if obj is None:
+            layout.label(text="Reconstruct first", icon="INFO")
+            return
+        layout.operator("reliquary.find_holes", icon="VIEWZOOM")
+        if settings.holes_object == obj.name and len(settings.holes):
+            layout.template_list("RELIQUARY_UL_holes", "", settings, "holes", settings, "active_hole", rows=4)
+            if 0 <= settings.active_hole < len(settings.holes):
+                h = settings.holes[settings.active_hole]
+                layout.label(text="%s: %d edges, %.2f m around, radius %.2f m" % (
+                    h.kind, h.edges, h.perimeter, h.radius))
+        col = layout.column(align=True)
+        row = col.row(align=True)
+        row.prop(ms, "close_max_edges", text="Edges")
+        row.operator("reliquary.close_holes", text="Close Small", icon="MOD_TRIANGULATE")
+        col = layout.column(align=True)
+        row = col.row(align=True)
+        row.operator("reliquary.show_box_faces", text="Box Faces", icon="CUBE")
+        row.operator("reliquary.show_box_faces", text="", icon="X").hide = True
+        ob = context.active_object
+        face = "selected face %d" % ob["reliquary_box_face"] if (
+            ob is not None and ob.get("reliquary_kind") == "box_face" and ob.get("reliquary_component") == name
+            and ob.select_get()) else "auto"
+        col.operator("reliquary.fill_plane", icon="MESH_PLANE", text="Fill from Plane (%s)" % face)
+        if len(ms.fills):
+            box = layout.box()
+            box.label(text="Fills (Reconstruct all / headless):")
+            for i, f in enumerate(ms.fills):
+                r = box.row(align=True)
+                r.prop(f, "face", text="")
+                r.prop(f, "mode", text="")
+                r.operator("reliquary.fill_add", text="", icon="X").index = i
+        col = layout.column(align=True)
+        patch = context.active_object
+        ok = patch is not None and patch.type == "MESH" and patch.get("reliquary_kind") in (None, "patch")
+        row = col.row()
+        row.enabled = ok
+        row.operator("reliquary.fit_patch", icon="MOD_SHRINKWRAP",
+                     text="Fit Patch (%s)" % patch.name if ok else "Fit Patch (select a patch mesh)")
+        inserts = objects_of(context.scene, ("insert",), component=name)
+        if inserts:
+            box = layout.box()
+            for o in inserts:
+                box.label(text="%s: %s triangles" % (o.name, "{:,}".format(o.get("reliquary_faces", 0))),
+                          icon="MOD_BUILD")
+            box.operator("reliquary.remove_inserts", icon="TRASH")
+
+
+class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
+    bl_label = "7 Finish"
+
+    def draw(self, context):
+        from .. import native
+        from .finish import model_object
+        from .meshes import object_report, objects_of
+
+        layout = self.layout
+        if not native.available():
+            layout.label(text="needs the native module", icon="ERROR")
+            return
+        fin = context.scene.reliquary.finish
+        n_mesh = len(objects_of(context.scene, ("mesh",)))
+        n_ins = len(objects_of(context.scene, ("insert",)))
+        layout.label(text="%d meshes, %d inserts" % (n_mesh, n_ins), icon="MESH_DATA")
+        row = layout.row(align=True)
+        row.prop(fin, "weld")
+        row.operator("reliquary.merge", icon="AUTOMERGE_ON")
+        model = model_object(context.scene, web=False)
+        if model is not None:
+            r = object_report(model)
+            layout.label(text="Model: %s triangles, %s non-manifold" % (
+                "{:,}".format(len(model.data.polygons)), r.get("nonmanifold_edges", "?")), icon="CHECKMARK")
+        row = layout.row(align=True)
+        row.prop(fin, "simplify_faces")
+        row.operator("reliquary.simplify", icon="MOD_DECIM", text="Simplify")
+        web = objects_of(context.scene, ("web",))
+        if web:
+            layout.label(text="Web model: %s triangles" % "{:,}".format(len(web[0].data.polygons)), icon="WORLD")
+        col = layout.column(align=True)
+        col.prop(fin, "glb_path", text="")
+        col.operator("reliquary.export_web", icon="EXPORT")
+        layout.operator("reliquary.add_camera", icon="VIEW_CAMERA")
+        cam = context.scene.camera
+        if cam is not None and cam.get("reliquary_kind") == "camera":
+            layout.label(text="Walk: Shift+` in the camera view", icon="MOD_DYNAMICPAINT")
+
+
 classes = (VIEW3D_PT_reliquary_scans, VIEW3D_PT_reliquary_pose, VIEW3D_PT_reliquary_landmarks,
-           VIEW3D_PT_reliquary_components)
+           VIEW3D_PT_reliquary_components, VIEW3D_PT_reliquary_meshes, VIEW3D_PT_reliquary_holes,
+           VIEW3D_PT_reliquary_finish)

@@ -1,7 +1,8 @@
-"""Scene properties of Workflow I: landmark groups, components (planes + sides + offsets)."""
+"""Scene properties: Workflow I (landmark groups, components: planes + sides + offsets) and
+Workflow II (per-component mesh and hole settings, the holes list, finishing settings)."""
 import bpy
-from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty, IntProperty,
-                       PointerProperty, StringProperty)
+from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty, FloatVectorProperty,
+                       IntProperty, PointerProperty, StringProperty)
 
 KEEP_ITEMS = (
     ("positive", "Positive", "Keep the side the plane's normal (arrow) points to"),
@@ -30,8 +31,81 @@ class ReliquaryComponentPlane(bpy.types.PropertyGroup):
                           description="Move the plane along its normal for this component only")
 
 
+SAMPLING_ITEMS = (
+    ("poisson", "Poisson disk", "Poisson-disk sampling: no two points closer than the radius"),
+    ("voxel", "Voxel", "One point per voxel (uniform grid)"),
+    ("none", "None", "Mesh every point"),
+)
+BY_ITEMS = (
+    ("radius", "Size", "Poisson radius or voxel edge in metres"),
+    ("count", "Count", "Aim for a number of points"),
+)
+FACE_ITEMS = (("auto", "Auto", "The box face the most points lie near"),) + tuple(
+    (str(i), "Face %d" % i, "Face %d of the component's oriented bounding box" % i) for i in range(6))
+FILL_MODE_ITEMS = (
+    ("holes", "Holes", "Insert only where the mesh has no surface"),
+    ("hull", "Hull", "The paper's whole hull of the projected points"),
+)
+
+
+class ReliquaryFill(bpy.types.PropertyGroup):
+    face: EnumProperty(items=FACE_ITEMS, name="Face", default="auto")
+    mode: EnumProperty(items=FILL_MODE_ITEMS, name="Mode", default="holes")
+
+
+class ReliquaryPatch(bpy.types.PropertyGroup):
+    path: StringProperty(name="Patch", subtype="FILE_PATH", description="A patch mesh (.ply) placed over a hole")
+    support: FloatProperty(name="Support", default=0.1, min=0.001, subtype="DISTANCE", unit="LENGTH")
+
+
+class ReliquaryMeshSettings(bpy.types.PropertyGroup):
+    """Sampling + ball pivoting + holes for one component (see reconstruction.mesh_settings)."""
+
+    sampling: EnumProperty(items=SAMPLING_ITEMS, name="Sampling", default="poisson")
+    by: EnumProperty(items=BY_ITEMS, name="By", default="radius")
+    size: FloatProperty(name="Size", default=0.01, min=1e-4, max=10.0, precision=4, subtype="DISTANCE",
+                        unit="LENGTH", description="Poisson-disk radius or voxel edge")
+    count: IntProperty(name="Count", default=200000, min=100, description="Target point count")
+    normals_k: IntProperty(name="Normals k", default=16, min=3, max=200,
+                           description="Neighbours for the PCA normals")
+    radii: StringProperty(name="Radii", default="2,4",
+                          description="Ball radii as multiples of the mean spacing r, comma separated")
+    min_component: IntProperty(name="Min piece", default=100, min=0,
+                               description="Drop mesh pieces with fewer faces (0 keeps all)")
+    close_max_edges: IntProperty(name="Close up to", default=60, min=0,
+                                 description="Close holes with at most this many edges (0: do not close)")
+    fills: CollectionProperty(type=ReliquaryFill)
+    patches: CollectionProperty(type=ReliquaryPatch)
+
+
+class ReliquaryHole(bpy.types.PropertyGroup):
+    name: StringProperty()
+    loop: IntProperty(description="Index among the mesh's boundary loops (longest first)")
+    edges: IntProperty()
+    perimeter: FloatProperty(subtype="DISTANCE", unit="LENGTH")
+    radius: FloatProperty(subtype="DISTANCE", unit="LENGTH")
+    area: FloatProperty()
+    planarity: FloatProperty()
+    kind: StringProperty(description="small, planar, curved or outer")
+    centroid: FloatVectorProperty(size=3, subtype="TRANSLATION")
+    normal: FloatVectorProperty(size=3, subtype="DIRECTION")
+
+
+class ReliquaryFinish(bpy.types.PropertyGroup):
+    weld: FloatProperty(name="Weld", default=0.0, min=0.0, subtype="DISTANCE", unit="LENGTH",
+                        description="Weld seam vertices closer than this (0: automatic from the edge lengths)")
+    simplify_faces: IntProperty(name="Triangles", default=100000, min=0,
+                                description="Target triangle count of the web model (0: no decimation)")
+    camera: BoolProperty(name="Walkthrough camera", default=True)
+    truth: StringProperty(name="Truth", subtype="FILE_PATH",
+                          description="A ground-truth mesh for the evaluator (simulations)")
+    tau: FloatProperty(name="Tau", default=0.01, min=1e-4, subtype="DISTANCE", unit="LENGTH")
+    glb_path: StringProperty(name="Web model", subtype="FILE_PATH", default="//model.glb")
+
+
 class ReliquaryComponent(bpy.types.PropertyGroup):
     name: StringProperty(name="Name", default="component")
+    mesh: PointerProperty(type=ReliquaryMeshSettings)
     planes: CollectionProperty(type=ReliquaryComponentPlane)
     active_plane: IntProperty(default=0)
     manual: EnumProperty(items=MANUAL_ITEMS, name="Manual selection", default="none")
@@ -40,7 +114,7 @@ class ReliquaryComponent(bpy.types.PropertyGroup):
 
 class ReliquarySettings(bpy.types.PropertyGroup):
     components: CollectionProperty(type=ReliquaryComponent)
-    active_component: IntProperty(default=0)
+    active_component: IntProperty(default=0, update=lambda self, context: _component_clicked(self))
     landmark_group: StringProperty(name="Plane", default="plane-1",
                                    description="The landmark group (one per cutting plane) new landmarks go to")
     fit_method: EnumProperty(items=METHOD_ITEMS, name="Fit", default="orthogonal")
@@ -54,9 +128,31 @@ class ReliquarySettings(bpy.types.PropertyGroup):
     remainder_points: IntProperty(default=-1)
     pose: StringProperty(default="none", description="Last pose applied: none, pca or upright")
     hide_scans_after_segment: BoolProperty(name="Hide scans after segmenting", default=True)
+    # Workflow II
+    remainder_mesh: PointerProperty(type=ReliquaryMeshSettings)
+    mesh_remainder: BoolProperty(name="Mesh the remainder", default=False,
+                                 description="Reconstruct all also meshes the remainder")
+    edit_remainder: BoolProperty(name="Remainder", default=False,
+                                 description="The mesh and holes panels work on the remainder, not the active component")
+    holes: CollectionProperty(type=ReliquaryHole)
+    active_hole: IntProperty(default=-1, update=lambda self, context: _frame_hole(self, context))
+    holes_object: StringProperty(description="The mesh object the holes list belongs to")
+    finish: PointerProperty(type=ReliquaryFinish)
 
 
-classes = (ReliquaryComponentPlane, ReliquaryComponent, ReliquarySettings)
+def _component_clicked(settings):
+    if settings.edit_remainder:  # choosing a component in the list leaves the remainder
+        settings.edit_remainder = False
+
+
+def _frame_hole(settings, context):
+    from .holes import frame_active_hole
+
+    frame_active_hole(context)
+
+
+classes = (ReliquaryComponentPlane, ReliquaryFill, ReliquaryPatch, ReliquaryMeshSettings, ReliquaryHole,
+           ReliquaryFinish, ReliquaryComponent, ReliquarySettings)
 
 
 def register_extra():

@@ -10,8 +10,9 @@ from .jobs import ModalJobMixin, run_sync
 
 
 def export_project(context, name=None):
-    """The scene's Workflow I state as a project dict (see reliquary.project)."""
+    """The scene's Workflow I and II state as a project dict (see reliquary.project)."""
     from .cache import scene_offset
+    from .meshes import holes_settings_dict, mesh_settings_dict
     from .landmarks import landmark_groups
     from .planes import plane_objects
     from .scene_cloud import object_matrix, read_selection, scan_objects
@@ -58,7 +59,17 @@ def export_project(context, name=None):
                 if s is not None and s.any():
                     sel[obj.name] = np.flatnonzero(s).tolist()
             c["manual"] = {"mode": comp.manual, "selection": sel}
+        c["mesh"] = mesh_settings_dict(comp.mesh, comp.name + ".mesh")
+        c["holes"] = holes_settings_dict(comp.mesh)
         components.append(c)
+    fin = settings.finish
+    finish = {"weld": float(fin.weld), "simplify_faces": int(fin.simplify_faces), "camera": bool(fin.camera),
+              "tau": float(fin.tau)}
+    if fin.truth:
+        finish["truth"] = bpy.path.abspath(fin.truth)
+    extra = {"finish": finish}
+    if settings.mesh_remainder:
+        extra["remainder_mesh"] = mesh_settings_dict(settings.remainder_mesh, "remainder_mesh")
     return {
         "version": 1,
         "name": name or (os.path.splitext(os.path.basename(bpy.data.filepath))[0] or "reliquary"),
@@ -71,6 +82,7 @@ def export_project(context, name=None):
         "components": components,
         "remainder": settings.remainder_name,
         "settings": {"pick_tolerance": float(settings.pick_tolerance), "fit_method": settings.fit_method},
+        **extra,
     }
 
 
@@ -87,8 +99,22 @@ def clear_workflow(context):
             if isinstance(data, bpy.types.Mesh) and data.users == 0:
                 bpy.data.meshes.remove(data)
     context.scene.reliquary.components.clear()
+    context.scene.reliquary.holes.clear()
+    context.scene.reliquary.holes_object = ""
     if "reliquary_offset" in context.scene:
         del context.scene["reliquary_offset"]
+
+
+def _project_path(path, project):
+    """A path of the project file, absolute (relative paths are relative to the project's folder)."""
+    base = os.path.dirname(project.get("path", "")) or os.getcwd()
+    return os.path.normpath(os.path.join(base, os.path.expanduser(path)))
+
+
+def _with_abs_patches(holes, project):
+    if not holes or not holes.get("patches"):
+        return holes
+    return dict(holes, patches=[dict(p, path=_project_path(p["path"], project)) for p in holes["patches"]])
 
 
 def read_project_scans(project, directory):
@@ -112,6 +138,7 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
     from .cache import set_scene_offset
     from .import_scan import add_scan_objects
     from .landmarks import new_landmark
+    from .meshes import set_mesh_settings
     from .planes import create_plane_object, make_landmark_plane, scene_centre_and_size
     from .scene_cloud import set_object_matrix, write_selection
 
@@ -171,6 +198,16 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
                                      % (c["name"], idx.max(), scan_name, len(sel)))
                 sel[idx] = True
                 write_selection(obj, c["name"], sel)
+        set_mesh_settings(comp.mesh, c.get("mesh"), _with_abs_patches(c.get("holes"), project))
+    settings.mesh_remainder = project.get("remainder_mesh") is not None
+    if settings.mesh_remainder:
+        set_mesh_settings(settings.remainder_mesh, project["remainder_mesh"])
+    fin, finish = settings.finish, project.get("finish") or {}
+    fin.weld = float(finish.get("weld", 0.0))
+    fin.simplify_faces = int(finish.get("simplify_faces", 0))
+    fin.camera = bool(finish.get("camera", True))
+    fin.tau = float(finish.get("tau", 0.01))
+    fin.truth = _project_path(finish["truth"], project) if finish.get("truth") else ""
     return dict(scans=objs, planes=plane_objs, fits=fits)
 
 
