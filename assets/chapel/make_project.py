@@ -64,6 +64,17 @@ COMPONENTS = [
 ]
 REMAINDER = "roof"  # the vault and the two plain end walls
 
+# Workflow II (paper sections 3.3-3.4): Poisson-disk sampling, ball pivoting with radii in
+# multiples of the sampled spacing r, small holes closed; the wall shelves' fronts and the
+# boxes' tops are planar and partly hidden from every station, so they are also filled from
+# their bounding box's best-supported face. Tuned on this sample (see docs/user-guide.md).
+MESH = {"sampling": "poisson", "by": "radius", "size": 0.012, "normals_k": 16, "radii": [2.0, 4.0],
+        "min_component": 50}
+HOLES = {"close_max_edges": 60, "fill": [], "patches": []}
+FILLED = {"close_max_edges": 60, "fill": [{"face": "auto", "mode": "holes"}], "patches": []}
+FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3", "wall-shelf-4", "wall-shelf-5")
+FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "truth": "truth.ply", "tau": 0.01}
+
 
 def snap(world, spots):
     """The scan point nearest each spot (what Place landmarks does), and how far it moved."""
@@ -108,8 +119,11 @@ def main():
             s = 1.0 if np.dot(np.asarray(ref, dtype=np.float64) - c.offset - q, n) >= 0 else -1.0
             chosen.append({"plane": plane, "keep": "positive" if s > 0 else "negative",
                            "offset": round(-margin * s, 6)})
-        components.append({"name": name, "planes": chosen})
+        components.append({"name": name, "planes": chosen, "mesh": dict(MESH),
+                           "holes": dict(FILLED if name in FILL else HOLES)})
     draft["components"] = components
+    draft["remainder_mesh"] = dict(MESH)
+    draft["finish"] = dict(FINISH)
     path = project_io.save(out, draft)
     for name, f in fits.items():
         print("%-10s %d landmarks, RMS %.1f mm" % (name, len(f["residuals"]), 1000 * f["rms"]))

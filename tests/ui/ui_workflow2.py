@@ -1,0 +1,271 @@
+"""UI test: Workflow II in a real Blender window (needs a display: run scripts/ui_screenshots2.sh).
+
+    xvfb-run -s "-screen 0 1600x1000x24" blender --factory-startup --enable-event-simulate \
+        -P tests/ui/ui_workflow2.py -- [PROJECT.json] --out DIR
+
+Loads the project (modal), segments it (modal), then goes through the sidebar's panels 5-7:
+the active component's mesh settings, Reconstruct all (modal, worker thread), Find holes and
+framing a hole picked in the list, the six box faces and Fill from bounding plane with the
+selected face, Close small holes, Merge, Simplify for web, Export web model, Add walkthrough
+camera; a screenshot at each stage. Exits 0 when every step worked, 1 otherwise.
+"""
+import os
+import sys
+import time
+import traceback
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(SOURCE, "addon"))
+
+import bpy  # noqa: E402
+import numpy as np  # noqa: E402
+
+argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+OUT = os.path.abspath(argv[argv.index("--out") + 1]) if "--out" in argv else os.path.join(SOURCE, "out", "ui2")
+rest = [a for i, a in enumerate(argv) if a != "--out" and (i == 0 or argv[i - 1] != "--out")]
+PROJECT = os.path.abspath(rest[0]) if rest else os.path.join(SOURCE, "assets", "chapel", "project.json")
+FOCUS = rest[1] if len(rest) > 1 else None  # the component the holes steps show
+os.makedirs(OUT, exist_ok=True)
+drawn = {}
+
+
+def log(msg):
+    print("ui_workflow2:", msg, flush=True)
+
+
+def view3d():
+    win = bpy.context.window_manager.windows[0]
+    area = max((a for a in win.screen.areas if a.type == "VIEW_3D"), key=lambda a: a.width * a.height)
+    region = [r for r in area.regions if r.type == "WINDOW"][0]
+    return win, area, region
+
+
+def override():
+    win, area, region = view3d()
+    return bpy.context.temp_override(window=win, area=area, region=region, screen=win.screen)
+
+
+def screenshot(name):
+    path = os.path.join(OUT, name + ".png")
+    win, area, region = view3d()
+    with bpy.context.temp_override(window=win, area=area, screen=win.screen):
+        bpy.ops.screen.screenshot(filepath=path)
+    log("screenshot " + path)
+
+
+def click(x, y, button="LEFTMOUSE"):
+    win, _, _ = view3d()
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=int(x), y=int(y))
+    win.event_simulate(type=button, value="PRESS", x=int(x), y=int(y))
+    win.event_simulate(type=button, value="RELEASE", x=int(x), y=int(y))
+
+
+def look(centre, eye, lens=24.0):
+    from mathutils import Vector
+
+    _, area, _ = view3d()
+    rv3d = area.spaces.active.region_3d
+    rv3d.view_perspective = "PERSP"
+    centre, eye = np.asarray(centre, dtype=float), np.asarray(eye, dtype=float)
+    rv3d.view_location = Vector(centre)
+    rv3d.view_rotation = Vector(centre - eye).to_track_quat("-Z", "Y")
+    rv3d.view_distance = float(np.linalg.norm(centre - eye))
+    area.spaces.active.lens = lens
+    area.spaces.active.clip_start = 0.02
+
+
+def overview():
+    """From above the south-west corner, looking at the room's centre."""
+    from reliquary.blender.planes import scene_centre_and_size
+
+    centre, size = scene_centre_and_size(bpy.context)
+    if centre is None:
+        return
+    look(centre, np.asarray(centre) + size * np.array([-0.35, -0.75, 0.55]), lens=30.0)
+
+
+def wait_for(pred, timeout=600.0):
+    t0 = time.monotonic()
+    while not pred():
+        if time.monotonic() - t0 > timeout:
+            raise AssertionError("timed out waiting")
+        yield 0.3
+
+
+def shading(kind, color_type="ATTRIBUTE"):
+    _, area, _ = view3d()
+    sh = area.spaces.active.shading
+    sh.type = kind
+    if kind == "SOLID":
+        sh.color_type = color_type
+        sh.light = "FLAT" if color_type == "ATTRIBUTE" else "STUDIO"
+
+
+def modal(op, **kw):
+    with override():
+        r = op("EXEC_DEFAULT", **kw)
+    assert r == {"RUNNING_MODAL"}, (op, r)
+
+
+def workflow():
+    import reliquary
+    from reliquary.blender import meshes, panels
+
+    # Workflow I panels start closed, so panels 5-7 are in view
+    for cls in panels.classes:
+        orig = cls.draw
+
+        def draw(self, context, _orig=orig, _name=cls.__name__):
+            drawn[_name] = time.monotonic()
+            return _orig(self, context)
+        cls.draw = draw
+        if cls.bl_label[0] in "1234":
+            cls.bl_options = {"DEFAULT_CLOSED"}
+    reliquary.register()
+    yield 1.0
+    win, area, region = view3d()
+    for o in list(bpy.data.objects):
+        bpy.data.objects.remove(o)
+    space = area.spaces.active
+    space.show_region_ui = True
+    space.overlay.show_floor = False
+    space.overlay.show_axis_x = space.overlay.show_axis_y = False
+    yield 0.5
+    ui = [r for r in area.regions if r.type == "UI"][0]
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=area.x + 20, y=area.y + 20)
+    win.event_simulate(type="ESC", value="PRESS", x=area.x + 20, y=area.y + 20)
+    win.event_simulate(type="ESC", value="RELEASE", x=area.x + 20, y=area.y + 20)
+    yield 0.5
+    y = ui.y + ui.height // 2
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=ui.x + 1, y=y)
+    yield 0.2
+    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=ui.x + 1, y=y)
+    yield 0.2
+    for step in range(1, 13):
+        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=ui.x + 1 - 15 * step, y=y)
+        yield 0.05
+    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=ui.x + 1 - 180, y=y)
+    yield 0.5
+    ui = [r for r in area.regions if r.type == "UI"][0]
+    for dy in range(15, 400, 15):
+        if "VIEW3D_PT_reliquary_scans" in drawn:
+            break
+        click(ui.x + ui.width - 8, ui.y + ui.height - dy)
+        yield 0.3
+    assert "VIEW3D_PT_reliquary_scans" in drawn, "the Reliquary tab never drew"
+    log("sidebar width %d" % ui.width)
+
+    # Workflow I from the project: load (modal), segment (modal)
+    modal(bpy.ops.reliquary.load_project, filepath=PROJECT)
+    yield from wait_for(lambda: any(o.get("reliquary_kind") == "scan" for o in bpy.data.objects))
+    yield 0.5
+    scene = bpy.context.scene
+    settings = scene.reliquary
+    modal(bpy.ops.reliquary.segment)
+    yield from wait_for(lambda: any(o.get("reliquary_kind") == "component" for o in bpy.data.objects))
+    for o in scene.objects:
+        if o.get("reliquary_plane") or o.get("reliquary_plane_arrow") or o.get("reliquary_landmark_group"):
+            o.hide_set(True)
+    names = [c.name for c in settings.components]
+    focus = FOCUS if FOCUS in names else ("wall-shelf-2" if "wall-shelf-2" in names else names[0])
+    settings.active_component = names.index(focus)
+    overview()
+    shading("SOLID", "MATERIAL")
+    yield 1.0
+    screenshot("w2-01-mesh-settings")
+
+    # Reconstruct all (worker thread; progress in the status bar)
+    expected = len([n for n in names + [settings.remainder_name]
+                    if meshes.component_object(scene, n) is not None
+                    and (n != settings.remainder_name or settings.mesh_remainder)])
+    modal(bpy.ops.reliquary.reconstruct_all)
+    yield 2.0
+    screenshot("w2-02-reconstructing")
+    yield from wait_for(lambda: len(meshes.objects_of(scene, ("mesh",))) >= expected, 900)
+    log("meshes: %s" % {o.name: len(o.data.polygons) for o in meshes.objects_of(scene, ("mesh",))})
+    shading("MATERIAL")
+    yield 3.0
+    screenshot("w2-03-meshes-material-preview")
+
+    # Holes of the focus component: list, pick the biggest non-outer one -> framed
+    with override():
+        assert bpy.ops.reliquary.find_holes() == {"FINISHED"}
+    holes = list(settings.holes)
+    log("holes of %s: %d (%s)" % (focus, len(holes), sorted({h.kind for h in holes})))
+    assert holes, "no holes found"
+    for o in scene.objects:
+        if o.get("reliquary_kind") == "mesh" and o.get("reliquary_component") != focus:
+            o.hide_set(True)
+    pick = [h for h in holes if h.kind in ("planar", "curved")] or holes
+    shading("SOLID", "ATTRIBUTE")
+    settings.active_hole = pick[0].loop
+    yield 1.0
+    screenshot("w2-04-hole-framed")
+
+    # Box faces: select the best-supported one, fill from it
+    with override():
+        assert bpy.ops.reliquary.show_box_faces() == {"FINISHED"}
+    faces = [o for o in scene.objects if o.get("reliquary_kind") == "box_face"]
+    best = max(faces, key=lambda o: o["reliquary_points_near"])
+    for o in scene.objects:
+        o.select_set(False)
+    best.select_set(True)
+    bpy.context.view_layer.objects.active = best
+    obj = meshes.mesh_object(scene, focus)
+    c = np.mean([list(v) for v in obj.bound_box], axis=0)
+    look(c, c + np.array([1.5, -3.5, 1.2]))
+    yield 1.0
+    screenshot("w2-05-box-faces")
+    n_ins = len(meshes.objects_of(scene, ("insert",), component=focus))
+    modal(bpy.ops.reliquary.fill_plane)
+    yield from wait_for(lambda: len(meshes.objects_of(scene, ("insert",), component=focus)) > n_ins, 300)
+    with override():
+        bpy.ops.reliquary.show_box_faces(hide=True)
+    modal(bpy.ops.reliquary.close_holes)
+    yield 3.0
+    yield from wait_for(lambda: any(o.get("reliquary_insert") == "close" for o in
+                                    meshes.objects_of(scene, ("insert",), component=focus)), 300)
+    for o in meshes.objects_of(scene, ("insert",), component=focus):
+        o.select_set(True)
+    bpy.context.view_layer.objects.active = meshes.objects_of(scene, ("insert",), component=focus)[0]
+    yield 1.0
+    screenshot("w2-06-filled")
+
+    # Merge, simplify, export, camera
+    modal(bpy.ops.reliquary.merge)
+    yield from wait_for(lambda: any(o.get("reliquary_kind") == "model" for o in scene.objects), 600)
+    for o in scene.objects:
+        o.select_set(False)
+    overview()
+    shading("MATERIAL")
+    yield 3.0
+    screenshot("w2-07-model")
+    with override():
+        assert bpy.ops.reliquary.simplify() == {"FINISHED"}
+        assert bpy.ops.reliquary.export_web(filepath=os.path.join(OUT, "model.glb")) == {"FINISHED"}
+        assert bpy.ops.reliquary.add_camera() == {"FINISHED"}
+    yield 3.0
+    screenshot("w2-08-walkthrough-camera")
+    log("web model %d triangles, glb %d bytes" % (
+        len([o for o in scene.objects if o.get("reliquary_kind") == "web"][0].data.polygons),
+        os.path.getsize(os.path.join(OUT, "model.glb"))))
+
+
+def runner(gen=workflow()):
+    try:
+        return next(gen)
+    except StopIteration:
+        log("OK")
+        os._exit(0)
+    except Exception:
+        traceback.print_exc()
+        try:
+            screenshot("w2-failed")
+        except Exception:
+            pass
+        log("FAILED")
+        os._exit(1)
+
+
+bpy.app.timers.register(runner, first_interval=1.0)
