@@ -20,10 +20,19 @@ to the project file's folder.
       "components": [{"name": "wall-shelf-1",
                       "planes": [{"plane": "wall-1", "keep": "positive", "offset": 0.0}],
                       "manual": {"mode": "add" | "subtract",
-                                 "selection": {"scan": [preview vertex indices]}}}],
+                                 "selection": {"scan": [preview vertex indices]}},
+                      "mesh": {"sampling": "poisson", "by": "radius", "size": 0.01, "radii": [2, 4], ...},
+                      "holes": {"close_max_edges": 60, "fill": [{"face": "auto", "mode": "holes"}],
+                                "patches": [{"path": "patch.ply", "support": 0.1}]}}],
       "remainder": "remainder",
+      "remainder_mesh": {mesh settings},   # optional: mesh the remainder too
+      "finish": {"weld": 0.0, "simplify_faces": 0, "camera": true, "truth": "truth.ply", "tau": 0.01},
       "settings": {"pick_tolerance": 0.01}
     }
+
+"mesh", "holes", "remainder_mesh" and "finish" are optional (Workflow II); their keys and
+defaults are reconstruction.DEFAULT_MESH_SETTINGS, DEFAULT_HOLES_SETTINGS and
+DEFAULT_FINISH_SETTINGS. A component without "mesh" is meshed with the defaults.
 
 A fitted plane's normal points towards the centre of the scans unless "flip" is true; its
 positive side is the side the normal points to.
@@ -206,6 +215,9 @@ def validate(data, source="project"):
                     _fail("%s.selection.%s" % (w, scan_name), "expected a list of preview vertex indices")
                 sel[scan_name] = idx
             comp["manual"] = {"mode": _choice(manual, "mode", w, MANUAL_MODES, "add"), "selection": sel}
+        for key, check in (("mesh", _mesh_settings), ("holes", _holes_settings)):
+            if key in c:
+                comp[key] = check(c[key], where + "." + key)
         if not comp["planes"] and not (comp.get("manual") and comp["manual"]["mode"] == "add"):
             _fail(where, "component %r has no cutting plane and no manual selection to add" % comp["name"])
         components.append(comp)
@@ -213,9 +225,42 @@ def validate(data, source="project"):
     out["remainder"] = _get(data, "remainder", source, "str", required=False, default="remainder")
     if out["remainder"] in comp_names:
         _fail(source + ".remainder", "%r is also a component name" % out["remainder"])
+    if "remainder_mesh" in data:
+        out["remainder_mesh"] = _mesh_settings(data["remainder_mesh"], source + ".remainder_mesh")
+    if "finish" in data:
+        out["finish"] = _finish_settings(data["finish"], source + ".finish")
     settings = _get(data, "settings", source, "dict", required=False, default={})
     out["settings"] = dict(settings)
     return out
+
+
+def _checked(name):
+    """A reconstruction settings validator whose ValueError becomes a ProjectError."""
+    def check(value, where):
+        from . import reconstruction
+
+        try:
+            return getattr(reconstruction, name)(value, where)
+        except ProjectError:
+            raise
+        except ValueError as exc:
+            raise ProjectError(str(exc)) from None
+    return check
+
+
+_mesh_settings = _checked("mesh_settings")
+_holes_settings = _checked("holes_settings")
+_finish_settings = _checked("finish_settings")
+
+
+def _project_paths(project, fix):
+    """Applies fix(path) to every file path of the project besides the scans (patches, truth)."""
+    for comp in project.get("components", []):
+        for patch in (comp.get("holes") or {}).get("patches", []):
+            patch["path"] = fix(patch["path"])
+    finish = project.get("finish")
+    if finish and finish.get("truth"):
+        finish["truth"] = fix(finish["truth"])
 
 
 def load(path):
@@ -232,6 +277,7 @@ def load(path):
     base = os.path.dirname(path)
     for scan in project["scans"]:
         scan["path"] = os.path.normpath(os.path.join(base, os.path.expanduser(scan["path"])))
+    _project_paths(project, lambda p: os.path.normpath(os.path.join(base, os.path.expanduser(p))))
     project["path"] = path
     return project
 
@@ -249,6 +295,12 @@ def save(path, project):
         s["path"] = rel if not rel.startswith("..") else p
         scans.append(s)
     data["scans"] = scans
+
+    def relative(p):
+        rel = os.path.relpath(os.path.abspath(p), base)
+        return rel if not rel.startswith("..") else os.path.abspath(p)
+    data = json.loads(json.dumps(data, default=_jsonable))
+    _project_paths(data, relative)
     data = validate(json.loads(json.dumps(data, default=_jsonable)), source=os.path.basename(path))
     tmp = path + ".tmp"
     with open(tmp, "w", encoding="utf-8") as f:
