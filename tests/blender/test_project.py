@@ -87,6 +87,18 @@ assert all(os.path.dirname(o["reliquary_cache"]) == cache_dir for o in scene.obj
 assert bpy.ops.reliquary.segment() == {"FINISHED"}, "the reopened file segments from its caches"
 assert [c.points for c in scene.reliquary.components] == [c[1] for c in before[1]]
 
+# caches replaced by that segmentation survive the save (an undo may bring their objects back),
+# and go when the file is opened again (fresh undo history)
+def cache_files():
+    return sorted(f for f in os.listdir(cache_dir) if f.endswith(".ply"))
+
+referenced = sorted(os.path.basename(o["reliquary_cache"]) for o in bpy.data.objects if o.get("reliquary_cache"))
+bpy.ops.wm.save_mainfile(filepath=blend)
+assert len(cache_files()) > len(referenced), (cache_files(), referenced)
+bpy.ops.wm.open_mainfile(filepath=blend)
+assert cache_files() == referenced, (cache_files(), referenced)
+scene = bpy.context.scene
+
 # bad projects: a clear error naming the key, and the scene is left alone
 objects = sorted(o.name for o in bpy.data.objects)
 for broken, needle in [

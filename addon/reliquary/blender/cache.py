@@ -119,8 +119,8 @@ _resaving = False
 def adopt_caches(blend_path):
     """Moves (temp) or copies (another .blend's) caches into blend_path's cache folder.
 
-    Returns True when an object's cache path changed. Unreferenced .ply files in that folder
-    (results replaced since the last save) are removed.
+    Returns True when an object's cache path changed. Nothing is deleted here: an undo after
+    the save may bring back objects whose caches were replaced (see remove_stale_caches).
     """
     target = blend_cache_dir(blend_path)
     if not target:
@@ -145,13 +145,29 @@ def adopt_caches(blend_path):
         obj["reliquary_cache"] = dst
         referenced.add(os.path.normpath(dst))
         changed = True
-    for f in os.listdir(target):
-        p = os.path.normpath(os.path.join(target, f))
-        if f.endswith(".ply") and p not in referenced:
-            os.remove(p)
     if changed:
         clear_memory()
     return changed
+
+
+def remove_stale_caches(blend_path):
+    """Deletes the .ply caches in blend_path's folder that no object references and that are
+    older than the .blend: results replaced before its last save. Called on load, when the undo
+    history is empty; newer files are kept (an autosave or a crashed session may use them).
+    Returns the removed paths.
+    """
+    folder = blend_cache_dir(blend_path)
+    if not folder or not os.path.isdir(folder) or not os.path.isfile(blend_path):
+        return []
+    saved = os.path.getmtime(blend_path)
+    referenced = {os.path.normpath(bpy.path.abspath(o["reliquary_cache"])) for o in _cache_objects()}
+    removed = []
+    for f in os.listdir(folder):
+        p = os.path.normpath(os.path.join(folder, f))
+        if f.endswith(".ply") and p not in referenced and os.path.getmtime(p) < saved:
+            os.remove(p)
+            removed.append(p)
+    return removed
 
 
 @bpy.app.handlers.persistent
@@ -186,6 +202,8 @@ def _on_load_post(*_args):
         if os.path.isfile(moved):
             obj["reliquary_cache"] = moved
     clear_memory()
+    if bpy.data.filepath:
+        remove_stale_caches(bpy.data.filepath)
 
 
 def register_extra():
