@@ -129,4 +129,16 @@ try:
 except RuntimeError as exc:
     assert "no scan point" in str(exc), exc
 assert len(bpy.data.objects) == n_before
+# the index for snapping is built on a thread (Place Landmarks starts it), once per cache
+from reliquary.blender import cache as cache_mod
+
+cache_mod.clear_memory()
+room = bpy.data.objects["room"]
+path, offset = cache_mod.cache_path(room), cache_mod.scene_offset(bpy.context.scene)
+warm = cache_mod.warm_point_indices([path], offset)
+first = cache_mod.point_index(path, offset)  # waits for the thread instead of building again
+warm.join(30)
+assert not warm.is_alive()
+assert cache_mod.point_index(path, offset)[0] is first[0]
+assert len(cache_mod._indices) == 1 and not cache_mod._building
 print("test_landmarks_planes: OK")

@@ -16,6 +16,7 @@ import numpy as np
 
 _indices = {}  # (path, mtime) -> native PointIndex over the cache's local positions
 _clouds = {}   # (path, mtime, offset) -> PointCloud (the last few, for repeated clicks)
+_building = {}  # key -> Lock held while that index is being built
 _lock = threading.Lock()
 
 
@@ -88,19 +89,44 @@ def read_full(path, offset):
 
 
 def point_index(path, offset):
-    """A native PointIndex over a cache's local positions (built once per file version)."""
+    """A native PointIndex over a cache's local positions (built once per file version).
+
+    Thread-safe: a caller asking while another thread builds the same index waits for it
+    instead of building it twice (see warm_point_indices).
+    """
     from .. import native
 
     key = (path, os.path.getmtime(path), None if offset is None else tuple(offset))
     with _lock:
         hit = _indices.get(key)
-    if hit is not None:
-        return hit
-    c = read_full(path, offset)
-    index = native.load().PointIndex(np.ascontiguousarray(c.positions, dtype=np.float32))
-    with _lock:
-        _indices[key] = (index, c)
+        if hit is not None:
+            return hit
+        building = _building.setdefault(key, threading.Lock())
+    with building:
+        with _lock:
+            hit = _indices.get(key)
+        if hit is not None:
+            return hit
+        c = read_full(path, offset)
+        index = native.load().PointIndex(np.ascontiguousarray(c.positions, dtype=np.float32))
+        with _lock:
+            _indices[key] = (index, c)
+            _building.pop(key, None)
     return index, c
+
+
+def warm_point_indices(paths, offset):
+    """Builds the indices of `paths` on a daemon thread (the GIL is released while the native
+    index builds), so the first landmark click does not freeze the UI. Returns the thread."""
+    def work():
+        for p in paths:
+            try:
+                point_index(p, offset)
+            except Exception:  # a missing or broken cache is reported when it is clicked
+                pass
+    t = threading.Thread(target=work, daemon=True)
+    t.start()
+    return t
 
 
 def clear_memory():

@@ -175,9 +175,22 @@ class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
             self.report({"ERROR"}, "import a scan first")
             return {"CANCELLED"}
         self._added = 0
+        self._warm_indices(context)
         self._header(context)
         context.window_manager.modal_handler_add(self)
         return {"RUNNING_MODAL"}
+
+    def _warm_indices(self, context):
+        """Full-resolution indices for snapping, built while the user aims the first click."""
+        from .cache import cache_path, scene_offset, warm_point_indices
+
+        paths = []
+        for obj in pickable_objects(context):
+            try:
+                paths.append(cache_path(obj))
+            except ValueError:
+                pass
+        warm_point_indices(paths, scene_offset(context.scene))
 
     def _header(self, context):
         context.area.header_text_set("Landmarks for '%s': click on the cloud (%d placed) — "
