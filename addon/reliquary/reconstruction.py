@@ -221,12 +221,14 @@ def sample(cloud, settings, progress=None):
     return cloud.subset(np.asarray(idx))
 
 
-def mesh_component(cloud, settings=None, progress=None):
+def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     """Oriented normals -> sampling -> ball pivoting of one component (paper section 3.3).
 
     Normals are estimated on the full cloud (more neighbours, better PCA) and oriented to the
-    scanner stations when the points know them, else by a minimum spanning tree. Returns a Mesh
-    whose vertices are sampled points with their scan colours.
+    scanner stations when the points know them, else by a minimum spanning tree; the tree's
+    sign is then chosen so most normals face `interior_point` (local; e.g. the centre of the
+    room: faces look at the visitor), since its seed (+z at the highest point) faces out of a
+    vaulted interior. Returns a Mesh whose vertices are sampled points with their scan colours.
     """
     s = mesh_settings(settings)
     nat = native.load()
@@ -247,6 +249,11 @@ def mesh_component(cloud, settings=None, progress=None):
             orientation="stations" if stations is not None else "mst",
             progress=sub_progress(progress, 0.0, 0.35))
         report["orientation"] = "stations" if stations is not None else "mst"
+        if stations is None and interior_point is not None:
+            towards = np.asarray(interior_point, dtype=np.float64).reshape(3) - cloud.positions
+            if np.mean(np.einsum("ij,ij->i", normals, towards) > 0) < 0.5:
+                normals = -np.asarray(normals)
+                report["orientation"] = "mst, flipped towards the interior"
         from dataclasses import replace
 
         cloud = replace(cloud, normals=np.asarray(normals, dtype=np.float32))

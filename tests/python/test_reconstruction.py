@@ -75,6 +75,17 @@ def test_mesh_component_sphere_is_closed_manifold_coloured_and_faces_the_station
     np.testing.assert_array_equal(m.colors[:50], c.colors[idx])
 
 
+def test_mesh_component_without_stations_faces_the_interior_point():
+    c = sphere_cloud(4000)
+    c.station, c.stations = None, []
+    m = R.mesh_component(c, {"size": 0.06}, interior_point=[0, 0, 0])
+    assert m.report["orientation"].startswith("mst")
+    v = m.vertices.astype(np.float64)
+    a, b, cc = v[m.faces[:, 0]], v[m.faces[:, 1]], v[m.faces[:, 2]]
+    inward = np.einsum("ij,ij->i", np.cross(b - a, cc - a), -(a + b + cc) / 3) > 0
+    assert inward.mean() > 0.95
+
+
 def test_mesh_component_by_count_and_voxel():
     c = sphere_cloud(4000)
     m = R.mesh_component(c, {"by": "count", "count": 1500, "radii": [2, 4]})
