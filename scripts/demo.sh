@@ -13,7 +13,8 @@ export PYTHONPATH="$PWD/addon${PYTHONPATH:+:$PYTHONPATH}"
 /usr/bin/python3 -m reliquary info "$out/room.ply"
 echo "demo: wrote $out/room.ply"
 
-# Workflow I on the simulated chapel (or the small room when the chapel sample is absent)
+# Workflows I and II on the simulated chapel (or the small room when the chapel sample is absent):
+# scans -> pose -> planes -> components -> meshes -> holes -> merge -> simplify -> camera -> .glb
 project=assets/chapel/project.json
 [ -f "$project" ] || project=assets/sample/room_project.json
 blender -b --factory-startup -P scripts/reconstruct.py -- "$project" --out "$out/reconstruct"
@@ -21,11 +22,24 @@ blender -b --factory-startup -P scripts/reconstruct.py -- "$project" --out "$out
 import json, sys
 r = json.load(open(sys.argv[1]))
 for s in r["steps"]:
-    print("demo: %-8s %7.2f s  %10d -> %10d %s" % (s["step"], s["time_s"], s["points_in"], s["points_out"],
-                                                 s.get("counts", "points")))
+    extra = ""
+    if "triangles" in s:
+        extra += "  %9d tri" % s["triangles"]
+    if "holes_found" in s:
+        extra += "  holes %d found, %d filled" % (s["holes_found"], s["holes_filled"])
+    mem = "%6.0f MB" % s["peak_mb"] if s.get("peak_mb") is not None else ""
+    print("demo: %-20s %7.2f s %s %10d -> %10d %-10s%s" % (s["step"], s["time_s"], mem, s["points_in"],
+                                                         s["points_out"], s.get("counts", "points"), extra))
 for name, n in r["components"].items():
-    print("demo:   %-14s %10d" % (name, n))
-print("demo: wrote %s" % r["blend"])
+    print("demo:   %-14s %10d points" % (name, n))
+if "model" in r:
+    m = r["model"]
+    print("demo: model %d triangles from %d pieces, %d non-manifold edges, %d holes left" % (
+        m["triangles"], m["pieces"], m["nonmanifold_edges"], m["holes_left"]))
+for name, e in r.get("evaluation", {}).get("figures", {}).items():
+    print("demo:   %-14s precision %.3f recall %.3f F %.3f chamfer %.1f mm" % (
+        name, e["precision"], e["recall"], e["fscore"], 1000 * e["chamfer"]))
+print("demo: wrote %s%s" % (r["blend"], " and " + r["glb"] if "glb" in r else ""))
 PY
 
 # The surface steps on the chapel sample, from the command line: normals oriented to the stations,

@@ -180,11 +180,12 @@ def workflow2(context, project, counts, step, meter, glb):
     if settings.mesh_remainder and counts.get(settings.remainder_name, 0) > 0:
         names.append(settings.remainder_name)
     out = {"meshes": {}, "holes": {}}
+    interior = meshes.interior_point(context)
     for name in names:
         t0 = time.perf_counter()
         jobs = meshes.gather_reconstruct(context, [name])
         with TerminalProgress("mesh " + name) as progress:
-            results = meshes.reconstruct_work(jobs, offset)(progress)
+            results = meshes.reconstruct_work(jobs, offset, interior)(progress)
         meshes.apply_reconstruct(context, results)
         _, mesh, points = results[0]
         r = mesh.report
@@ -199,7 +200,7 @@ def workflow2(context, project, counts, step, meter, glb):
         found = holes.find_holes_into(context, obj, max_small_edges=ms.close_max_edges or 60)
         kinds = {}
         for h in found:
-            kinds[h["class"]] = kinds.get(h["class"], 0) + 1
+            kinds[h["cls"]] = kinds.get(h["cls"], 0) + 1
         base = meshes.object_mesh(obj)
         inserts = []
         with TerminalProgress("holes " + name) as progress:

@@ -117,9 +117,23 @@ for n in names:
     assert o is not None and len(o.data.polygons) > 1000, (n, o)
     assert bpy.data.objects[n].hide_get(), "the cloud is hidden once meshed"
 
-# --- Find holes: the unscanned floor under the plinth is the biggest planar hole ---------------
+# --- Find holes -------------------------------------------------------------------------------
+# the sample's floor is complete: cut a planar hole (under the plinth, as a shadowed floor would be)
+# and a small one (one vertex's fan) out of the ground mesh, as a user editing it could
+import bmesh  # noqa: E402
+
+bm = bmesh.new()
+bm.from_mesh(gm.data)
+bm.verts.ensure_lookup_table()
+fan_centre = min(bm.verts, key=lambda v: (v.co.x - 3.2) ** 2 + (v.co.y - 2.3) ** 2)
+fan = set(fan_centre.link_faces)
+cut = [f for f in bm.faces if f in fan or (1.5 < f.calc_center_median().x < 2.5 and 1.2 < f.calc_center_median().y < 1.8)]
+bmesh.ops.delete(bm, geom=cut, context="FACES_ONLY")
+bm.to_mesh(gm.data)
+bm.free()
+gm.data.update()
 assert bpy.ops.reliquary.find_holes() == {"FINISHED"}
-assert settings.holes_object == gm.name and len(settings.holes) >= 2
+assert settings.holes_object == gm.name and len(settings.holes) >= 3, [(h.kind, h.edges) for h in settings.holes]
 kinds = [h.kind for h in settings.holes]
 plinth_hole = [h for h in settings.holes if 1.3 < h.centroid[0] < 2.7 and 1.0 < h.centroid[1] < 2.0 and h.kind != "small"]
 assert plinth_hole, [(h.kind, tuple(np.round(h.centroid, 2)), h.edges) for h in settings.holes]
@@ -133,6 +147,7 @@ small = sum(1 for h in settings.holes if h.kind == "small")
 expect_cancel(bpy.ops.reliquary.close_holes)
 assert bpy.ops.reliquary.close_holes(max_edges=30) == {"FINISHED"}
 closes = meshes.objects_of(scene, ("insert",), component="ground")
+assert small >= 1, [(h.kind, h.edges) for h in settings.holes]
 if small:
     assert len(closes) == 1 and closes[0].parent == gm and closes[0].users_collection[0].name == "Inserts"
     assert closes[0]["reliquary_insert"] == "close" and len(closes[0].data.polygons) > 0
@@ -147,6 +162,7 @@ assert bpy.ops.reliquary.show_box_faces() == {"FINISHED"}
 box = [o for o in scene.objects if o.get("reliquary_kind") == "box_face"]
 assert len(box) == 6, "showing again replaces"
 best = max(box, key=lambda o: o["reliquary_points_near"])
+best_face = best["reliquary_box_face"]
 best.select_set(True)
 bpy.context.view_layer.objects.active = best
 expect_cancel(bpy.ops.reliquary.fill_plane)
@@ -234,6 +250,12 @@ glb = os.path.join(tmp, "room.glb")
 assert bpy.ops.reliquary.export_web(filepath=glb) == {"FINISHED"}
 assert os.path.getsize(glb) > 10000
 web_colors = meshes.object_mesh(web).colors
+from reliquary.blender.finish import glb_summary  # noqa: E402
+
+summary = glb_summary(glb)
+assert summary["meshes"] == 1 and summary["color_0"] and summary["triangles"] == len(web.data.polygons), summary
+if "bool" not in np.__dict__:
+    np.bool = bool  # Blender 3.4's glTF importer still uses np.bool, gone from Debian's numpy 1.24
 before = set(bpy.data.objects)
 assert bpy.ops.import_scene.gltf(filepath=glb) == {"FINISHED"}
 new = [o for o in bpy.data.objects if o not in before and o.type == "MESH"]
@@ -266,6 +288,6 @@ from reliquary.blender import scene_project  # noqa: E402
 data = scene_project.export_project(bpy.context)
 g = [c for c in data["components"] if c["name"] == "ground"][0]
 assert g["mesh"]["sampling"] == "poisson" and g["mesh"]["radii"] == [2.0, 4.0] and g["mesh"]["size"] == 0.03
-assert g["holes"]["fill"] == [{"face": best["reliquary_box_face"], "mode": "holes"}]
+assert g["holes"]["fill"] == [{"face": best_face, "mode": "holes"}]
 assert data["finish"]["simplify_faces"] == settings.finish.simplify_faces
 print("test_workflow2: OK")

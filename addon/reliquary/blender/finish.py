@@ -184,6 +184,28 @@ def export_glb(context, obj, path):
     return path
 
 
+def glb_summary(path):
+    """What a .glb holds, read from its JSON chunk (bpy-free): meshes, triangles, COLOR_0 present."""
+    import json
+    import struct
+
+    with open(path, "rb") as f:
+        magic, _version, _length = struct.unpack("<4sII", f.read(12))
+        if magic != b"glTF":
+            raise ValueError("%s: not a binary glTF file" % path)
+        chunk_length, chunk_type = struct.unpack("<II", f.read(8))
+        doc = json.loads(f.read(chunk_length))
+    accessors = doc.get("accessors", [])
+    triangles, color = 0, True
+    prims = [p for m in doc.get("meshes", []) for p in m.get("primitives", [])]
+    for p in prims:
+        if "indices" in p:
+            triangles += accessors[p["indices"]]["count"] // 3
+        color = color and "COLOR_0" in p.get("attributes", {})
+    return dict(meshes=len(doc.get("meshes", [])), primitives=len(prims), triangles=triangles,
+                color_0=bool(prims) and color, materials=len(doc.get("materials", [])))
+
+
 class RELIQUARY_OT_export_web(bpy.types.Operator):
     """Export the web model (or the merged model) as .glb with vertex colours, through Blender's glTF exporter"""
 

@@ -103,7 +103,7 @@ def find_holes_into(context, obj, max_small_edges=60):
         item.radius = float(h["radius"])
         item.area = float(h.get("area", 0.0))
         item.planarity = float(h.get("planarity", 0.0))
-        item.kind = str(h["class"])
+        item.kind = str(h["cls"])
         item.centroid = [float(x) for x in h["centroid"]]
         item.normal = [float(x) for x in h["normal"]]
     settings.holes_object = obj.name
@@ -221,7 +221,7 @@ class RELIQUARY_OT_find_holes(bpy.types.Operator):
             return {"CANCELLED"}
         kinds = {}
         for h in holes:
-            kinds[h["class"]] = kinds.get(h["class"], 0) + 1
+            kinds[h["cls"]] = kinds.get(h["cls"], 0) + 1
         self.report({"INFO"}, "%s: %d holes (%s)" % (name, len(holes), ", ".join("%d %s" % (n, k) for k, n in kinds.items())))
         return {"FINISHED"}
 

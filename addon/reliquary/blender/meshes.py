@@ -40,7 +40,7 @@ def format_radii(radii):
 
 def mesh_settings_dict(ms, where="mesh"):
     """A ReliquaryMeshSettings as reconstruction's mesh settings dict (raises ValueError)."""
-    return {"sampling": ms.sampling, "by": ms.by, "size": float(ms.size), "count": int(ms.count),
+    return {"sampling": ms.sampling, "by": ms.by, "size": _f(ms.size), "count": int(ms.count),
             "normals_k": int(ms.normals_k), "radii": parse_radii(ms.radii, where + ".radii"),
             "min_component": int(ms.min_component)}
 
@@ -48,7 +48,12 @@ def mesh_settings_dict(ms, where="mesh"):
 def holes_settings_dict(ms):
     return {"close_max_edges": int(ms.close_max_edges),
             "fill": [{"face": f.face if f.face == "auto" else int(f.face), "mode": f.mode} for f in ms.fills],
-            "patches": [{"path": p.path, "support": float(p.support)} for p in ms.patches]}
+            "patches": [{"path": p.path, "support": _f(p.support)} for p in ms.patches]}
+
+
+def _f(v):
+    """A float property's value without float32 noise (0.03, not 0.029999999329)."""
+    return float("%.7g" % v)
 
 
 def set_mesh_settings(ms, mesh=None, holes=None):
@@ -247,14 +252,25 @@ def object_mesh(obj, offset=None):
 
 def gather_reconstruct(context, names):
     """Main thread: [(name, cache path, mesh settings dict)] (raises ValueError before any work)."""
+    from .. import reconstruction
+
     jobs = []
     for name in names:
         _, ms, _ = target(context, name)
-        jobs.append((name, component_cache(context.scene, name), mesh_settings_dict(ms, name + ".mesh")))
+        settings = reconstruction.mesh_settings(mesh_settings_dict(ms, name + ".mesh"), name + ".mesh")
+        jobs.append((name, component_cache(context.scene, name), settings))
     return jobs
 
 
-def reconstruct_work(jobs, offset):
+def interior_point(context):
+    """The centre of the clouds' bounding box: where unoriented normals are turned to (the room's inside)."""
+    from .planes import scene_centre_and_size
+
+    centre, _ = scene_centre_and_size(context)
+    return None if centre is None else np.asarray(centre, dtype=np.float64)
+
+
+def reconstruct_work(jobs, offset, interior=None):
     """Worker (no bpy): meshes each component in turn; returns [(name, Mesh, points)]."""
     def work(progress):
         from .. import reconstruction
@@ -267,7 +283,8 @@ def reconstruct_work(jobs, offset):
             check_progress(progress, i / n)
             cloud = read_full(path, offset)
             try:
-                mesh = reconstruction.mesh_component(cloud, ms, progress=sub_progress(progress, i / n, (i + 1) / n))
+                mesh = reconstruction.mesh_component(cloud, ms, progress=sub_progress(progress, i / n, (i + 1) / n),
+                                                     interior_point=interior)
             except ValueError as exc:
                 raise ValueError("%s: %s" % (name, exc)) from None
             out.append((name, mesh, len(cloud)))
@@ -311,18 +328,8 @@ def run_job(op, context, work, label):
     return run_sync(op, context, work, label)
 
 
-class RELIQUARY_OT_reconstruct(bpy.types.Operator, ModalJobMixin):
-    """Mesh the component from its full-resolution points: normals, sampling, ball pivoting (worker thread; Esc cancels)"""
-
-    bl_idname = "reliquary.reconstruct"
-    bl_label = "Reconstruct"
-    bl_options = {"REGISTER", "UNDO"}
-
-    component: StringProperty(name="Component", default="", description="Empty: the active component")
+class _Reconstruct(ModalJobMixin):
     cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
-
-    def names(self, context):
-        return [target(context, self.component)[0]]
 
     def execute(self, context):
         from .cache import scene_offset
@@ -335,7 +342,8 @@ class RELIQUARY_OT_reconstruct(bpy.types.Operator, ModalJobMixin):
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
         label = "Reconstructing " + (jobs[0][0] if len(jobs) == 1 else "%d components" % len(jobs))
-        return run_job(self, context, reconstruct_work(jobs, scene_offset(context.scene)), label)
+        work = reconstruct_work(jobs, scene_offset(context.scene), interior_point(context))
+        return run_job(self, context, work, label)
 
     def modal(self, context, event):
         return ModalJobMixin.modal(self, context, event)
@@ -347,11 +355,25 @@ class RELIQUARY_OT_reconstruct(bpy.types.Operator, ModalJobMixin):
         return {"FINISHED"}
 
 
-class RELIQUARY_OT_reconstruct_all(RELIQUARY_OT_reconstruct):
+class RELIQUARY_OT_reconstruct(bpy.types.Operator, _Reconstruct):
+    """Mesh the component from its full-resolution points: normals, sampling, ball pivoting (worker thread; Esc cancels)"""
+
+    bl_idname = "reliquary.reconstruct"
+    bl_label = "Reconstruct"
+    bl_options = {"REGISTER", "UNDO"}
+
+    component: StringProperty(name="Component", default="", description="Empty: the active component")
+
+    def names(self, context):
+        return [target(context, self.component)[0]]
+
+
+class RELIQUARY_OT_reconstruct_all(bpy.types.Operator, _Reconstruct):
     """Mesh every component (and the remainder when "Mesh the remainder" is on) with its own settings"""
 
     bl_idname = "reliquary.reconstruct_all"
     bl_label = "Reconstruct All"
+    bl_options = {"REGISTER", "UNDO"}
 
     def names(self, context):
         settings = context.scene.reliquary
@@ -361,14 +383,6 @@ class RELIQUARY_OT_reconstruct_all(RELIQUARY_OT_reconstruct):
         if not names:
             raise ValueError("nothing to reconstruct: run Segment first")
         return names
-
-    def execute(self, context):
-        try:
-            self.names(context)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
-        return RELIQUARY_OT_reconstruct.execute(self, context)
 
 
 class RELIQUARY_OT_fill_add(bpy.types.Operator):

@@ -12,7 +12,7 @@ from .jobs import ModalJobMixin, run_sync
 def export_project(context, name=None):
     """The scene's Workflow I and II state as a project dict (see reliquary.project)."""
     from .cache import scene_offset
-    from .meshes import holes_settings_dict, mesh_settings_dict
+    from .meshes import _f, holes_settings_dict, mesh_settings_dict
     from .landmarks import landmark_groups
     from .planes import plane_objects
     from .scene_cloud import object_matrix, read_selection, scan_objects
@@ -63,8 +63,8 @@ def export_project(context, name=None):
         c["holes"] = holes_settings_dict(comp.mesh)
         components.append(c)
     fin = settings.finish
-    finish = {"weld": float(fin.weld), "simplify_faces": int(fin.simplify_faces), "camera": bool(fin.camera),
-              "tau": float(fin.tau)}
+    finish = {"weld": _f(fin.weld), "simplify_faces": int(fin.simplify_faces), "camera": bool(fin.camera),
+              "tau": _f(fin.tau)}
     if fin.truth:
         finish["truth"] = bpy.path.abspath(fin.truth)
     extra = {"finish": finish}
