@@ -296,9 +296,11 @@ def save(path, project):
         scans.append(s)
     data["scans"] = scans
 
-    def relative(p):
-        rel = os.path.relpath(os.path.abspath(p), base)
-        return rel if not rel.startswith("..") else os.path.abspath(p)
+    def relative(p):  # a relative path is already relative to the project's folder
+        if not os.path.isabs(p):
+            return p
+        rel = os.path.relpath(p, base)
+        return rel if not rel.startswith("..") else p
     data = json.loads(json.dumps(data, default=_jsonable))
     _project_paths(data, relative)
     data = validate(json.loads(json.dumps(data, default=_jsonable)), source=os.path.basename(path))

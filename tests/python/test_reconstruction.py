@@ -250,6 +250,9 @@ def test_project_round_trips_workflow2_settings(tmp_path):
     assert saved["finish"]["truth"] == str(tmp_path / "truth.ply")  # outside: absolute
     project_io.save(path, p)
     assert json.loads(path.read_text())["components"][0]["holes"]["patches"][0]["path"] == "patch.ply"
+    # a relative path handed to save() is relative to the project's folder, not the working directory
+    project_io.save(path, dict(p, finish=dict(p["finish"], truth="truth.ply")))
+    assert json.loads(path.read_text())["finish"]["truth"] == "truth.ply"
     data["components"][0]["holes"]["fill"] = [{"face": 9}]
     path.write_text(json.dumps(data))
     with pytest.raises(project_io.ProjectError, match=r"components\[0\].holes.fill\[0\].face: expected 'auto' or 0..5, got 9"):
