@@ -21,6 +21,7 @@
 #include <numeric>
 #include <sstream>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 
@@ -28,14 +29,18 @@ namespace rq {
 
 namespace {
 
-struct PhaseTimer {  // RQ_BPA_TIMING=1 prints phase times to stderr (for profiling)
+struct PhaseTimer {  // RQ_BPA_TIMING=1 prints phase wall and process CPU times to stderr (profiling)
   bool on = std::getenv("RQ_BPA_TIMING") != nullptr;
   std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
+  std::clock_t c = std::clock();
   void lap(const char* what) {
     if (!on) return;
     const auto now = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "bpa %-24s %8.3f s\n", what, std::chrono::duration<double>(now - t).count());
+    const std::clock_t cnow = std::clock();
+    std::fprintf(stderr, "bpa %-24s %8.3f s wall %8.3f s cpu\n", what,
+                 std::chrono::duration<double>(now - t).count(), double(cnow - c) / CLOCKS_PER_SEC);
     t = now;
+    c = cnow;
   }
 };
 
@@ -301,13 +306,25 @@ inline bool ball_center(const V3& a, const V3& b, const V3& c, double rho2, V3& 
 }
 
 // ---------------------------------------------------------------------------------------------
-struct Region {           // one slab (block >= 0) or the stitch step (block == -1)
-  int block = -1;
+// Work left for a later phase: a front edge (or a seed point) and the slabs [lo, hi] it needs.
+struct Deferred {
+  EdgeRef ref;
+  int32_t lo, hi;
+};
+struct DeferredSeed {
+  int32_t p;
+  int32_t lo, hi;
+};
+
+// The points a region may use: those of slabs [lo, hi] (lo < 0: all). A slab is [b, b]; a border
+// stitch is [b, b + 1]; the final stitch is unrestricted.
+struct Region {
+  int lo = -1, hi = -1;
   std::vector<EdgeRef> queue;
   size_t head = 0;
   std::vector<std::array<int32_t, 3>> faces;
-  std::vector<EdgeRef> deferred;      // fronts whose ball first hits another slab
-  std::vector<int32_t> deferred_seeds;  // seeds that may need another slab's points
+  std::vector<Deferred> deferred;          // fronts whose ball first hits a point outside
+  std::vector<DeferredSeed> deferred_seeds;  // seeds that may need points outside
   std::vector<int32_t> pinched;         // vertices where a face touched a fan at a vertex only
   std::vector<std::pair<double, int32_t>> scratch;
   std::vector<GridPoint> around;
@@ -349,7 +366,7 @@ class Mesher {
   Mesher(const std::vector<Eigen::Vector3f>& pos, const std::vector<Eigen::Vector3f>& nrm,
          const std::vector<int16_t>& block_of,
          int blocks, double min_dot)
-      : pos_(pos), nrm_(nrm), block_of_(block_of), tables_(blocks + 1), min_dot_(min_dot),
+      : pos_(pos), nrm_(nrm), block_of_(block_of), blocks_(blocks), tables_(2 * blocks), min_dot_(min_dot),
         bcount_(pos.size(), 0), used_(pos.size(), 0), tried_(pos.size(), 0) {}
 
   void set_pass(int pass, double rho, const Grid* grid) {
@@ -360,6 +377,7 @@ class Mesher {
   }
 
   EdgeTable& table(int t) { return tables_[t]; }
+  int border_table(int b) const { return blocks_ + b; }  // edges between slabs b and b + 1
   int stitch_table() const { return int(tables_.size()) - 1; }
   Edge& edge(EdgeRef r) { return tables_[r.table][r.idx]; }
 
@@ -393,9 +411,10 @@ class Mesher {
         if (!close_triangle_hole(rg, i, j, o)) edge(ref).state = kBoundary;
         continue;
       }
-      if (rg.block >= 0 && block_of_[k] != rg.block) {
+      if (!inside(rg, k)) {
         e.state = kStitch;
-        rg.deferred.push_back(ref);
+        const int bi = block_of_[i], bj = block_of_[j], bk = block_of_[k];
+        rg.deferred.push_back({ref, std::min({bi, bj, bk}), std::max({bi, bj, bk})});
         continue;
       }
       const bool allow_pinch = e.defers > 0;
@@ -420,6 +439,7 @@ class Mesher {
     const double reach2 = 4.0 * rho2_;
     const double tiny2 = 1e-12 * rho2_;
     bool outside = false;
+    int span_lo = block_of_[p], span_hi = block_of_[p];
     std::vector<std::pair<double, int32_t>>& nb = rg.scratch;
     std::vector<GridPoint>& around = rg.around;  // every point within 2 rho: a touching ball's content
     nb.clear();
@@ -431,8 +451,10 @@ class Mesher {
       if (d2 > reach2) continue;
       around.push_back(g);
       if (d2 < tiny2) continue;
-      if (rg.block >= 0 && block_of_[g.idx] != rg.block) {
+      if (!inside(rg, g.idx)) {
         outside = true;
+        span_lo = std::min<int>(span_lo, block_of_[g.idx]);
+        span_hi = std::max<int>(span_hi, block_of_[g.idx]);
         continue;
       }
       if (used_[g.idx]) continue;
@@ -468,9 +490,9 @@ class Mesher {
         expand(rg);
         return true;
       }
-    if (outside && rg.block >= 0) {
+    if (outside) {
       tried_[p] = 0;
-      rg.deferred_seeds.push_back(p);
+      rg.deferred_seeds.push_back({p, span_lo, span_hi});
     }
     return false;
   }
@@ -592,8 +614,8 @@ class Mesher {
     const GridPoint* base = grid_->points();
     for (size_t c = 0; c < rg.ncand; ++c) {
       const int32_t k = base[rg.candidates[c]].idx;
-      if (k == i || k == j || k == o || !used_[k] || bcount_[k] < 2) continue;
-      if (rg.block >= 0 && block_of_[k] != rg.block) continue;
+      if (k == i || k == j || k == o || !inside(rg, k)) continue;  // others' state may be changing
+      if (!used_[k] || bcount_[k] < 2) continue;
       const EdgeRef ik = find(i, k), kj = find(k, j);
       if (ik.idx < 0 || kj.idx < 0) continue;
       const Edge &eik = edge(ik), &ekj = edge(kj);
@@ -608,8 +630,17 @@ class Mesher {
     return false;
   }
 
+  bool inside(const Region& rg, int32_t k) const {
+    return rg.lo < 0 || (block_of_[k] >= rg.lo && block_of_[k] <= rg.hi);
+  }
+
+  // Edges within slab b: table b; between slabs b and b + 1: table blocks + b; others (none
+  // while slabs are wider than a ball's diameter): the last table.
   int table_of(int32_t a, int32_t b) const {
-    return block_of_[a] == block_of_[b] ? block_of_[a] : stitch_table();
+    const int ba = block_of_[a], bb = block_of_[b];
+    if (ba == bb) return ba;
+    if (std::abs(ba - bb) == 1) return blocks_ + std::min(ba, bb);
+    return stitch_table();
   }
 
   EdgeRef find(int32_t a, int32_t b) const {
@@ -647,6 +678,7 @@ class Mesher {
   const std::vector<Eigen::Vector3f>& pos_;
   const std::vector<Eigen::Vector3f>& nrm_;
   const std::vector<int16_t>& block_of_;
+  int blocks_;
   std::vector<EdgeTable> tables_;
   double min_dot_;
   std::vector<int32_t> bcount_;
@@ -996,7 +1028,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       const int b1 = std::min(blocks, b0 + wave);
       tbb::parallel_for(b0, b1, [&](int b) {
         Region& rg = regions[b];
-        rg.block = blocks > 1 ? b : -1;
+        rg.lo = rg.hi = blocks > 1 ? b : -1;
         const size_t pts = size_t(block_range[b].second - block_range[b].first);
         rg.faces.reserve(pass == 0 ? 2 * pts + 64 : pts / 4 + 64);
         rg.queue.reserve(pass == 0 ? 3 * pts + 64 : pts / 2 + 64);
@@ -1006,35 +1038,87 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
         }
         for (int32_t p = block_range[b].first; p < block_range[b].second; ++p) mesher.seed(rg, p);
       }, tbb::simple_partitioner());
-      report_progress(options.progress, (pass + 0.85f * float(b1) / float(blocks)) / float(passes));
+      report_progress(options.progress, (pass + 0.8f * float(b1) / float(blocks)) / float(passes));
     }
-    size_t total = faces.size();
-    for (Region& rg : regions) total += rg.faces.size();
-    faces.reserve(total + total / 16);
-    for (Region& rg : regions) {
-      faces.insert(faces.end(), rg.faces.begin(), rg.faces.end());
-      std::vector<std::array<int32_t, 3>>().swap(rg.faces);
-      pinched.insert(pinched.end(), rg.pinched.begin(), rg.pinched.end());
-    }
+    std::vector<Deferred> pending;
+    std::vector<DeferredSeed> pending_seeds;
+    auto collect = [&](std::vector<Region>& done) {
+      size_t total = faces.size();
+      for (Region& rg : done) total += rg.faces.size();
+      faces.reserve(total + total / 16);
+      for (Region& rg : done) {
+        faces.insert(faces.end(), rg.faces.begin(), rg.faces.end());
+        std::vector<std::array<int32_t, 3>>().swap(rg.faces);
+        pinched.insert(pinched.end(), rg.pinched.begin(), rg.pinched.end());
+        pending.insert(pending.end(), rg.deferred.begin(), rg.deferred.end());
+        pending_seeds.insert(pending_seeds.end(), rg.deferred_seeds.begin(), rg.deferred_seeds.end());
+      }
+    };
+    collect(regions);
     timer.lap("slabs");
     if (blocks > 1) {
-      // Stitch: the fronts the slabs left at their borders, in slab order, then their seeds.
-      Region st;
-      st.block = -1;
-      if (pass > 0) mesher.reopen(st, mesher.stitch_table());
-      for (Region& rg : regions)
-        for (EdgeRef r : rg.deferred) {
-          Edge& e = mesher.edge(r);
-          if (e.state == kStitch) {
-            e.state = kActive;
-            st.queue.push_back(r);
+      // Stitch the borders like a checkerboard: border b (slabs b and b + 1) for even b in
+      // parallel, then for odd b. Borders of one parity share no slab, so no point or edge,
+      // and each takes its work from `pending` in a fixed order: the schedule changes nothing.
+      // What needs three slabs is left to a final sequential stitch.
+      for (int parity = 0; parity < 2; ++parity) {
+        std::vector<int> borders;
+        for (int b = parity; b + 1 < blocks; b += 2) borders.push_back(b);
+        std::vector<Region> st(borders.size());
+        std::vector<std::vector<size_t>> take(borders.size()), take_seeds(borders.size());
+        std::vector<uint8_t> handled(pending.size(), 0), handled_seeds(pending_seeds.size(), 0);
+        for (size_t d = 0; d < pending.size(); ++d)
+          if (pending[d].hi == pending[d].lo + 1 && pending[d].lo % 2 == parity) {
+            take[size_t(pending[d].lo / 2)].push_back(d);
+            handled[d] = 1;
           }
+        for (size_t d = 0; d < pending_seeds.size(); ++d)
+          if (pending_seeds[d].hi == pending_seeds[d].lo + 1 && pending_seeds[d].lo % 2 == parity) {
+            take_seeds[size_t(pending_seeds[d].lo / 2)].push_back(d);
+            handled_seeds[d] = 1;
+          }
+        tbb::parallel_for(size_t(0), borders.size(), [&](size_t t) {
+          Region& rg = st[t];
+          rg.lo = borders[t];
+          rg.hi = borders[t] + 1;
+          if (pass > 0) mesher.reopen(rg, mesher.border_table(borders[t]));
+          for (size_t d : take[t]) {
+            Edge& e = mesher.edge(pending[d].ref);
+            if (e.state == kStitch) {
+              e.state = kActive;
+              rg.queue.push_back(pending[d].ref);
+            }
+          }
+          mesher.expand(rg);
+          for (size_t d : take_seeds[t]) mesher.seed(rg, pending_seeds[d].p);
+        }, tbb::simple_partitioner());
+        size_t keep = 0;
+        for (size_t d = 0; d < pending.size(); ++d)
+          if (!handled[d]) pending[keep++] = pending[d];
+        pending.resize(keep);
+        keep = 0;
+        for (size_t d = 0; d < pending_seeds.size(); ++d)
+          if (!handled_seeds[d]) pending_seeds[keep++] = pending_seeds[d];
+        pending_seeds.resize(keep);
+        collect(st);
+        report_progress(options.progress, (pass + 0.8f + 0.05f * float(parity + 1)) / float(passes));
+      }
+      Region last;  // unrestricted
+      if (pass > 0) mesher.reopen(last, mesher.stitch_table());
+      for (const Deferred& d : pending) {
+        Edge& e = mesher.edge(d.ref);
+        if (e.state == kStitch) {
+          e.state = kActive;
+          last.queue.push_back(d.ref);
         }
-      mesher.expand(st);
-      for (Region& rg : regions)
-        for (int32_t p : rg.deferred_seeds) mesher.seed(st, p);
-      faces.insert(faces.end(), st.faces.begin(), st.faces.end());
-      pinched.insert(pinched.end(), st.pinched.begin(), st.pinched.end());
+      }
+      mesher.expand(last);
+      for (const DeferredSeed& d : pending_seeds) mesher.seed(last, d.p);
+      faces.insert(faces.end(), last.faces.begin(), last.faces.end());
+      pinched.insert(pinched.end(), last.pinched.begin(), last.pinched.end());
+      if (std::getenv("RQ_BPA_TIMING"))
+        std::fprintf(stderr, "bpa final stitch: %zu fronts, %zu seeds, %zu faces\n", pending.size(),
+                     pending_seeds.size(), last.faces.size());
     }
     timer.lap("stitch");
     rep.faces_per_pass.push_back((long long)(faces.size() - before));
