@@ -8,6 +8,8 @@
 // the end by removing the smaller fans.
 #include "reliquary/ball_pivoting.h"
 
+#include "reliquary/spacing.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
@@ -60,7 +62,8 @@ std::string fmt(double v) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Uniform grid over a subset of points, sorted by cell; cells found by open addressing.
+// Uniform grid over a subset of points, sorted by cell: columns (x, y) found by a dense table or
+// open addressing, cells within a column by binary search on z.
 struct GridPoint {
   float x, y, z;
   int32_t idx;
@@ -81,24 +84,10 @@ class Grid {
     });
     tbb::parallel_sort(keyed.begin(), keyed.end());
     pts_.resize(n);
-    size_t cells = 0;
-    for (size_t t = 0; t < n; ++t)
-      if (t == 0 || keyed[t].first != keyed[t - 1].first) ++cells;
-    size_t cap = 16;
-    while (cap < 2 * cells + 2) cap <<= 1;
-    mask_ = cap - 1;
-    cells_.assign(cap, Cell{kEmpty, 0, 0});
-    for (size_t t = 0; t < n; ++t) {
+    tbb::parallel_for(size_t(0), n, [&](size_t t) {
       const int32_t i = keyed[t].second;
       pts_[t] = {float(pos[i].x()), float(pos[i].y()), float(pos[i].z()), i};
-      if (t == 0 || keyed[t].first != keyed[t - 1].first) {
-        size_t s = mix64(keyed[t].first) & mask_;
-        while (cells_[s].key != kEmpty) s = (s + 1) & mask_;
-        cells_[s] = Cell{keyed[t].first, uint32_t(t), uint32_t(t)};
-        last_ = s;
-      }
-      cells_[last_].end = uint32_t(t + 1);
-    }
+    });
     // Columns (x, y): their points are contiguous and sorted by z cell.
     zc_.resize(n);
     size_t columns = 0;
@@ -124,7 +113,7 @@ class Grid {
         c.second = uint32_t(t + 1);
       }
     }
-    cap = 16;
+    size_t cap = 16;
     while (cap < 2 * columns + 2) cap <<= 1;
     cmask_ = cap - 1;
     cols_.assign(dense_.empty() ? cap : 1, Cell{kEmpty, 0, 0});
@@ -145,29 +134,6 @@ class Grid {
   Eigen::Vector3i cell_of(const V3& p) const {
     V3 c = (p - origin_) * inv_;
     return Eigen::Vector3i(int(std::floor(c.x())), int(std::floor(c.y())), int(std::floor(c.z())));
-  }
-
-  // Calls f(GridPoint) for every point in the cells within `ring` cells of the cell of c.
-  template <class F>
-  void for_each_near(const V3& c, F&& f, int ring = 1) const {
-    const Eigen::Vector3i k = cell_of(c);
-    for (int dx = -ring; dx <= ring; ++dx)
-      for (int dy = -ring; dy <= ring; ++dy)
-        for (int dz = -ring; dz <= ring; ++dz) visit_cell(k + Eigen::Vector3i(dx, dy, dz), f);
-  }
-
-  template <class F>
-  void visit_cell(const Eigen::Vector3i& k, F&& f) const {
-    if ((k.array() < 0).any() || (k.array() >= (1 << 21)).any()) return;
-    const uint64_t key = key_of(k);
-    size_t s = mix64(key) & mask_;
-    while (cells_[s].key != kEmpty) {
-      if (cells_[s].key == key) {
-        for (uint32_t t = cells_[s].begin; t < cells_[s].end; ++t) f(pts_[t]);
-        return;
-      }
-      s = (s + 1) & mask_;
-    }
   }
 
   double cell() const { return cell_; }
@@ -216,12 +182,11 @@ class Grid {
     uint64_t key;
     uint32_t begin, end;
   };
-  std::vector<Cell> cells_, cols_;
+  std::vector<Cell> cols_;
   std::vector<int32_t> zc_;
   std::vector<std::pair<uint32_t, uint32_t>> dense_;
   uint64_t nx_ = 0, ny_ = 0;
   size_t cmask_ = 0;
-  size_t mask_ = 0, last_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -780,72 +745,6 @@ inline int32_t face_with(const VertexFaces& vf, const std::vector<std::array<int
 }  // namespace
 
 // -----------------------------------------------------------------------------------------------
-namespace {
-
-template <class Pos>
-double mean_spacing_of(const Pos& pos, const std::vector<int32_t>& all, long long max_queries) {
-  const long long n = (long long)all.size();
-  V3 lo = pos[all[0]].template cast<double>(), hi = lo;
-  for (int32_t i : all) {
-    lo = lo.cwiseMin(pos[i].template cast<double>());
-    hi = hi.cwiseMax(pos[i].template cast<double>());
-  }
-  const double diag = (hi - lo).norm();
-  if (!(diag > 0)) throw std::invalid_argument("mean_spacing: all points coincide");
-  // Cell size from the volume per point, with thin extents clamped (flat or linear clouds).
-  const V3 ext = (hi - lo).cwiseMax(V3::Constant(diag * 1e-3));
-  double cell = std::cbrt(ext.prod() / double(n));
-  cell = std::max(cell, diag * 2e-6);
-  Grid grid;
-  grid.build(pos, all, cell, lo);
-  const long long queries = std::min<long long>(n, std::max<long long>(1, max_queries));
-  const double stride = double(n) / double(queries);
-  const double tiny2 = (diag * 1e-9) * (diag * 1e-9);
-  std::vector<double> dist(queries, -1.0);
-  tbb::parallel_for(0LL, queries, [&](long long q) {
-    const int32_t i = all[size_t(std::min<double>(double(n - 1), std::floor(q * stride)))];
-    double best = 1e300;
-    for (int ring = 1; ring <= 24; ++ring) {
-      const V3 pi = pos[i].template cast<double>();
-      const Eigen::Vector3i k = grid.cell_of(pi);
-      // Only the new shell of cells at Chebyshev distance `ring` (the inner cube was visited).
-      for (int dx = -ring; dx <= ring; ++dx)
-        for (int dy = -ring; dy <= ring; ++dy)
-          for (int dz = -ring; dz <= ring; ++dz) {
-            if (ring > 1 && std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != ring) continue;
-            grid.visit_cell(k + Eigen::Vector3i(dx, dy, dz), [&](const GridPoint& g) {
-              const double d2 = (V3(g.x, g.y, g.z) - pi).squaredNorm();
-              if (d2 > tiny2 && d2 < best) best = d2;
-            });
-          }
-      if (best <= (ring * cell) * (ring * cell)) break;
-    }
-    if (best < 1e299) dist[q] = std::sqrt(best);
-  });
-  double sum = 0;
-  long long count = 0;
-  for (double d : dist)
-    if (d >= 0) {
-      sum += d;
-      ++count;
-    }
-  if (count == 0) throw std::invalid_argument("mean_spacing: no point has a distinct neighbour");
-  return sum / double(count);
-}
-
-}  // namespace
-
-double mean_spacing(const Eigen::Ref<const RowMatX3f>& P, long long max_queries) {
-  const Eigen::Index n = P.rows();
-  if (n < 2) throw std::invalid_argument("mean_spacing: expected at least 2 points, got " + std::to_string(n));
-  if (!P.allFinite()) throw std::invalid_argument("mean_spacing: positions contain NaN or inf");
-  std::vector<Eigen::Vector3f> pos(n);
-  for (Eigen::Index i = 0; i < n; ++i) pos[i] = P.row(i).transpose();
-  std::vector<int32_t> all(n);
-  std::iota(all.begin(), all.end(), 0);
-  return mean_spacing_of(pos, all, max_queries);
-}
-
 BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3f>& N,
                                  const BallPivotingOptions& options) {
   const Eigen::Index n = P.rows();
@@ -912,7 +811,18 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
         throw std::invalid_argument("ball_pivoting: radii (multiples of the mean spacing) must be > 0, got " + fmt(k));
   }
   timer.lap("setup");
-  rep.mean_spacing = mean_spacing_of(pos, usable, 20000);
+  {  // r on a subsample (enough for a unit of length), duplicates ignored (they are skipped below)
+    SpacingOptions so;
+    so.max_queries = 20000;
+    so.ignore_duplicates = true;
+    if ((Eigen::Index)usable.size() == n) {
+      rep.mean_spacing = mean_spacing(P, so);
+    } else {
+      RowMatX3f U(usable.size(), 3);
+      for (size_t t = 0; t < usable.size(); ++t) U.row(t) = P.row(usable[t]);
+      rep.mean_spacing = mean_spacing(U, so);
+    }
+  }
   timer.lap("mean spacing");
   if (radii.empty())
     for (double k : options.radii) radii.push_back(k * rep.mean_spacing);

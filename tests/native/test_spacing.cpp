@@ -26,13 +26,59 @@ TEST(MeanSpacing, GridSpacing) {
   EXPECT_FLOAT_EQ(rq::mean_spacing(index, P), rq::mean_spacing(P));
 }
 
+TEST(MeanSpacing, SubsampleAndDuplicates) {
+  const RowMatX3f P = grid(40, 0.25f);
+  const float all = rq::mean_spacing(P);
+  rq::SpacingOptions o;
+  o.max_queries = 100;  // every 16th point: the same grid spacing (border points too have one at h)
+  EXPECT_NEAR(rq::mean_spacing(P, o), 0.25f, 1e-6f);
+  o.max_queries = 1 << 20;  // more than the points: all of them, the exact value
+  EXPECT_NEAR(rq::mean_spacing(P, o), all, 1e-6f);
+  o.k = 4;
+  o.max_queries = 0;
+  o.ignore_duplicates = true;  // the sparse grid over all points agrees with the k-d tree
+  EXPECT_NEAR(rq::mean_spacing(P, o), rq::mean_spacing(P, {4}), 1e-6f);
+  rq::PointIndex index(P);
+  o.max_queries = 50;
+  EXPECT_NEAR(rq::mean_spacing(index, P, o), rq::mean_spacing(P, o), 1e-6f);
+  // Exact duplicates of every other row: counted as neighbours at 0 by default, skipped on request.
+  RowMatX3f D(P.rows() + P.rows() / 2, 3);
+  D.topRows(P.rows()) = P;
+  for (Eigen::Index i = 0; i < P.rows() / 2; ++i) D.row(P.rows() + i) = P.row(2 * i);
+  EXPECT_LT(rq::mean_spacing(D), 0.2f);
+  rq::SpacingOptions d;
+  d.ignore_duplicates = true;
+  EXPECT_NEAR(rq::mean_spacing(D, d), 0.25f, 1e-6f);
+  d.max_queries = 77;
+  EXPECT_NEAR(rq::mean_spacing(D, d), 0.25f, 1e-6f);
+  rq::SpacingOptions plain;
+  plain.max_queries = int(D.rows());  // the sampled path with every row: the same as the tree
+  EXPECT_NEAR(rq::mean_spacing(D, plain), rq::mean_spacing(D), 1e-6f);
+  // Far apart points: their neighbour lies beyond the 27 cells, found by the index fallback.
+  RowMatX3f F(4, 3);
+  F << 0, 0, 0, 10, 0, 0, 0, 1, 0, 10, 3, 0;
+  rq::SpacingOptions f;
+  f.max_queries = 4;
+  EXPECT_NEAR(rq::mean_spacing(F, f), 2.f, 1e-6f);
+  EXPECT_NEAR(rq::mean_spacing(F), 2.f, 1e-6f);
+}
+
 TEST(MeanSpacing, Errors) {
   EXPECT_THROW(rq::mean_spacing(RowMatX3f(1, 3)), std::invalid_argument);
   EXPECT_THROW(rq::mean_spacing(grid(3, 1.f), {0}), std::invalid_argument);
   EXPECT_THROW(rq::mean_spacing(grid(2, 1.f), {4}), std::invalid_argument);  // 4 points, 4 others needed
+  rq::SpacingOptions o;
+  o.max_queries = -1;
+  EXPECT_THROW(rq::mean_spacing(grid(3, 1.f), o), std::invalid_argument);
+  o.max_queries = 5;
+  EXPECT_EQ(rq::mean_spacing(RowMatX3f::Ones(9, 3), o), 0.f);  // coincident points: spacing 0, as the tree says
   RowMatX3f P = grid(5, 1.f);
   P(2, 2) = NAN;
   EXPECT_THROW(rq::mean_spacing(P), std::invalid_argument);
+  EXPECT_THROW(rq::mean_spacing(P, o), std::invalid_argument);
+  rq::SpacingOptions d;
+  d.ignore_duplicates = true;
+  EXPECT_THROW(rq::mean_spacing(RowMatX3f::Ones(9, 3), d), std::invalid_argument);  // all coincide
 }
 
 TEST(OutlierMask, FarPointsAreDropped) {

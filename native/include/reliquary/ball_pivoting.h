@@ -32,7 +32,7 @@ struct BallPivotingOptions {
 };
 
 struct BallPivotingReport {
-  double mean_spacing = 0.0;             // r, the mean nearest-neighbour distance
+  double mean_spacing = 0.0;             // r, the mean nearest-neighbour distance (spacing.h, sampled)
   std::vector<double> radii;             // absolute radius of each pass
   std::vector<long long> faces_per_pass; // faces created by each pass (before clean-up)
   int passes = 0;
@@ -62,9 +62,5 @@ struct BallPivotingResult {
 BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P,
                                  const Eigen::Ref<const RowMatX3f>& N,
                                  const BallPivotingOptions& options = {});
-
-// Mean distance from each point to its nearest other point (duplicates ignored), estimated on
-// a deterministic subsample of at most `max_queries` points. Throws for fewer than 2 points.
-double mean_spacing(const Eigen::Ref<const RowMatX3f>& P, long long max_queries = 50000);
 
 }  // namespace rq
