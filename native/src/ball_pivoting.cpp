@@ -11,6 +11,7 @@
 #include "reliquary/spacing.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
@@ -77,7 +78,8 @@ class Grid {
     inv_ = 1.0 / cell;
     origin_ = lo - V3::Constant(2.0 * cell);
     const size_t n = subset.size();
-    std::vector<std::pair<uint64_t, int32_t>> keyed(n);
+    std::vector<std::pair<uint64_t, int32_t>>& keyed = keyed_;  // reused across passes: no fresh pages
+    keyed.resize(n);
     tbb::parallel_for(size_t(0), n, [&](size_t t) {
       const int32_t i = subset[t];
       keyed[t] = {key_of(cell_of(pos[i].template cast<double>())), i};
@@ -178,6 +180,7 @@ class Grid {
   double cell_ = 1, inv_ = 1;
   V3 origin_ = V3::Zero();
   std::vector<GridPoint> pts_;
+  std::vector<std::pair<uint64_t, int32_t>> keyed_;
   struct Cell {
     uint64_t key;
     uint32_t begin, end;
@@ -660,6 +663,7 @@ struct VertexFaces {
   std::vector<int64_t> start;
   std::vector<int32_t> faces;
   void build(const std::vector<std::array<int32_t, 3>>& F, const std::vector<uint8_t>& alive, size_t nv) {
+    // Sequential: measured faster than atomics plus per-vertex sorts (for a fixed order) here.
     start.assign(nv + 1, 0);
     for (size_t f = 0; f < F.size(); ++f)
       if (alive[f])
@@ -763,22 +767,34 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   BallPivotingResult result;
   BallPivotingReport& rep = result.report;
   std::vector<Eigen::Vector3f> pos(n), nrm(n);
+  std::vector<uint8_t> ok(n);
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1 << 14), [&](const auto& r) {
+    for (Eigen::Index i = r.begin(); i < r.end(); ++i) {
+      pos[i] = P.row(i).transpose();
+      const Eigen::Vector3f nn = N.row(i).transpose();
+      const float len = nn.norm();
+      ok[i] = std::isfinite(len) && len > 1e-12f;
+      nrm[i] = ok[i] ? Eigen::Vector3f(nn / len) : Eigen::Vector3f::Zero();
+    }
+  });
   std::vector<int32_t> usable;
   usable.reserve(n);
-  V3 lo = V3::Constant(1e300), hi = V3::Constant(-1e300);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    pos[i] = P.row(i).transpose();
-    const Eigen::Vector3f nn = N.row(i).transpose();
-    const float len = nn.norm();
-    if (std::isfinite(len) && len > 1e-12f) {
-      nrm[i] = nn / len;
-      usable.push_back(int32_t(i));
-      lo = lo.cwiseMin(pos[i].cast<double>());
-      hi = hi.cwiseMax(pos[i].cast<double>());
-    } else {
-      nrm[i].setZero();
-    }
-  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (ok[i]) usable.push_back(int32_t(i));
+  std::vector<uint8_t>().swap(ok);
+  using Box = std::pair<V3, V3>;
+  const Box box = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, usable.size(), 1 << 14), Box(V3::Constant(1e300), V3::Constant(-1e300)),
+      [&](const tbb::blocked_range<size_t>& r, Box b) {
+        for (size_t t = r.begin(); t < r.end(); ++t) {
+          const V3 p = pos[usable[t]].cast<double>();
+          b.first = b.first.cwiseMin(p);
+          b.second = b.second.cwiseMax(p);
+        }
+        return b;
+      },
+      [](const Box& x, const Box& y) { return Box(x.first.cwiseMin(y.first), x.second.cwiseMax(y.second)); });
+  const V3 lo = box.first, hi = box.second;
   rep.unusable_normals = n - (long long)usable.size();
   if (usable.size() < 3)
     throw std::invalid_argument("ball_pivoting: only " + std::to_string(usable.size()) + " of " + std::to_string(n) +
@@ -786,14 +802,22 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   const double diag = (hi - lo).norm();
   if (!(diag > 0)) throw std::invalid_argument("ball_pivoting: all points coincide");
   {  // Collinear points make no triangle: say so rather than return nothing.
-    V3 mean = V3::Zero();
-    for (int32_t i : usable) mean += pos[i].cast<double>();
-    mean /= double(usable.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (int32_t i : usable) {
-      const V3 d = pos[i].cast<double>() - mean;
-      cov += d * d.transpose();
-    }
+    using Sum = std::pair<V3, Eigen::Matrix3d>;  // about the first point: no cancellation
+    const V3 p0 = pos[usable[0]].cast<double>();
+    const Sum sum = tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<size_t>(0, usable.size(), 1 << 14), Sum(V3::Zero(), Eigen::Matrix3d::Zero()),
+        [&](const tbb::blocked_range<size_t>& r, Sum acc) {
+          for (size_t t = r.begin(); t < r.end(); ++t) {
+            const V3 d = pos[usable[t]].cast<double>() - p0;
+            acc.first += d;
+            acc.second += d * d.transpose();
+          }
+          return acc;
+        },
+        [](const Sum& x, const Sum& y) { return Sum(x.first + y.first, x.second + y.second); });
+    const double m = double(usable.size());
+    const V3 mean = sum.first / m;
+    const Eigen::Matrix3d cov = sum.second - m * mean * mean.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     const V3 ev = es.eigenvalues();  // ascending
     if (!(ev(1) > 1e-12 * ev(2)))
@@ -903,14 +927,14 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   std::vector<Eigen::Vector3f> ipos(nu), inrm(nu);
   std::vector<int16_t> block_of(nu);
   std::vector<std::pair<int32_t, int32_t>> block_range(blocks, {0, 0});
-  for (size_t t = 0; t < nu; ++t) {
+  tbb::parallel_for(size_t(0), nu, [&](size_t t) {
     original[t] = ord[t].idx;
     ipos[t] = pos[ord[t].idx];
     inrm[t] = nrm[ord[t].idx];
     block_of[t] = int16_t(ord[t].block);
     if (t == 0 || ord[t].block != ord[t - 1].block) block_range[ord[t].block].first = int32_t(t);
-    block_range[ord[t].block].second = int32_t(t + 1);
-  }
+    if (t + 1 == nu || ord[t].block != ord[t + 1].block) block_range[ord[t].block].second = int32_t(t + 1);
+  });
   std::vector<Ordered>().swap(ord);
   std::vector<Eigen::Vector3f>().swap(pos);
   std::vector<Eigen::Vector3f>().swap(nrm);
@@ -924,9 +948,10 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   std::vector<int32_t> pinched;
   const int passes = int(radii.size());
   const int wave = std::max(8, 8 * tbb::this_task_arena::max_concurrency());
+  Grid grid;
+  faces.reserve(2 * nu + nu / 8 + 64);  // about 2 per point on a closed surface: no regrowth
   for (int pass = 0; pass < passes; ++pass) {
     const double rho = radii[pass];
-    Grid grid;
     grid.build(ipos, all, 2.0 * rho, lo);
     mesher.set_pass(pass, rho, &grid);
     timer.lap("grid");
@@ -1076,31 +1101,36 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       }
     }
   }
-  long long boundary = 0, kept = 0;
-  for (size_t f = 0; f < nf; ++f) {
-    if (!alive[f]) continue;
-    ++kept;
-    for (int s = 0; s < 3; ++s) {
-      const int32_t g = adj[3 * f + s];
-      if (g < 0 || !alive[g]) ++boundary;
-    }
-  }
+  const long long boundary = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, nf, 1 << 14), 0LL,
+      [&](const tbb::blocked_range<size_t>& r, long long acc) {
+        for (size_t f = r.begin(); f < r.end(); ++f)
+          if (alive[f])
+            for (int s = 0; s < 3; ++s) {
+              const int32_t g = adj[3 * f + s];
+              if (g < 0 || !alive[g]) ++acc;
+            }
+        return acc;
+      },
+      std::plus<long long>());
+  std::vector<int64_t> row_of(nf + 1, 0);  // output row of each alive face
+  for (size_t f = 0; f < nf; ++f) row_of[f + 1] = row_of[f] + alive[f];
+  const long long kept = row_of[nf];
   rep.boundary_edges = boundary;
   timer.lap("components, boundary");
   rep.faces = kept;
   result.faces.resize(kept, 3);
-  std::vector<uint8_t> vused(n, 0);
-  Eigen::Index row = 0;
-  for (size_t f = 0; f < nf; ++f)
-    if (alive[f]) {
-      for (int s = 0; s < 3; ++s) {
-        const int32_t v = original[faces[f][s]];
-        result.faces(row, s) = v;
-        vused[v] = 1;
-      }
-      ++row;
-    }
-  rep.unused_points = n - (long long)std::count(vused.begin(), vused.end(), uint8_t(1));
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1 << 14), [&](const auto& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f)
+      if (alive[f])
+        for (int s = 0; s < 3; ++s) result.faces(row_of[f], s) = original[faces[f][s]];
+  });
+  {  // vf lists the faces left by the vertex split; later drops only remove whole components
+    std::vector<uint8_t> vused(nu, 0);
+    for (size_t f = 0; f < nf; ++f)
+      if (alive[f]) vused[faces[f][0]] = vused[faces[f][1]] = vused[faces[f][2]] = 1;
+    rep.unused_points = n - (long long)std::count(vused.begin(), vused.end(), uint8_t(1));
+  }
   if (kept == 0) {
     rep.message = "no triangle found: the smallest ball (radius " + fmt(radii.front()) +
                   ") fits no three points with agreeing normals; mean spacing r = " + fmt(rep.mean_spacing) +
