@@ -281,13 +281,13 @@ def workflow2(context, project, counts, step, meter, glb):
             f = np.concatenate([p.faces + sum(len(q.vertices) for q in parts[:i]) for i, p in enumerate(parts)])
             scan = read_full(meshes.component_cache(scene, name), offset).positions
             with TerminalProgress("evaluate " + name) as progress:
-                ev[name] = _figures(lib.evaluate(v, f.astype(np.int32), tv, tf, tau=fin.tau, samples=200000,
+                ev[name] = _figures(lib.evaluate(v, f.astype(np.int32), tv, tf, tau=fin.tau, samples=100000,
                                                  scan=np.ascontiguousarray(scan, dtype=np.float32), progress=progress))
         m = meshes.object_mesh(model)
         scan = np.concatenate([read_full(meshes.component_cache(scene, n), offset).positions
                                for n in list(counts) if counts[n] > 0])
         with TerminalProgress("evaluate model") as progress:
-            ev["model"] = _figures(lib.evaluate(m.vertices, m.faces, tv, tf, tau=fin.tau, samples=1000000,
+            ev["model"] = _figures(lib.evaluate(m.vertices, m.faces, tv, tf, tau=fin.tau, samples=300000,
                                                 scan=np.ascontiguousarray(scan, dtype=np.float32), progress=progress))
         out["evaluation"] = {"truth": bpy_abspath(fin.truth), "tau": fin.tau, "figures": ev}
         step("evaluate", t0, len(names) + 1, len(ev), counts="meshes", fscore=ev["model"].get("fscore"))
