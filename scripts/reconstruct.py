@@ -187,7 +187,7 @@ def workflow2(context, project, counts, step, meter, glb):
         with TerminalProgress("mesh " + name) as progress:
             results = meshes.reconstruct_work(jobs, offset, interior)(progress)
         meshes.apply_reconstruct(context, results)
-        _, mesh, points = results[0]
+        _, mesh, points, _ = results[0]
         r = mesh.report
         out["meshes"][name] = {k: r[k] for k in ("points_sampled", "mean_spacing", "radii_abs", "boundary_edges",
                                                    "nonmanifold_edges") if k in r}

@@ -110,8 +110,13 @@ ground.mesh.size = 0.03
 
 # --- Reconstruct all (cancel first) ------------------------------------------------------------
 expect_cancel(bpy.ops.reliquary.reconstruct_all)
+ground.mesh.fills.add()  # Reconstruct all runs the settings' closing and fills too
 assert bpy.ops.reliquary.reconstruct_all() == {"FINISHED"}
 gm = meshes.mesh_object(scene, "ground")
+auto = [o for o in meshes.objects_of(scene, ("insert",), component="ground") if o["reliquary_insert"] == "fill"]
+assert len(auto) == 1 and auto[0]["reliquary_insert_key"] == "auto" and auto[0].parent == gm
+ground.mesh.fills.clear()
+meshes.remove_objects(meshes.objects_of(scene, ("insert",)))
 for n in names:
     o = meshes.mesh_object(scene, n)
     assert o is not None and len(o.data.polygons) > 1000, (n, o)

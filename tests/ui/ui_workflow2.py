@@ -93,13 +93,14 @@ def wait_for(pred, timeout=600.0):
         yield 0.3
 
 
-def shading(kind, color_type="ATTRIBUTE"):
+def shading(kind, color_type="VERTEX"):
+    """SOLID with the colour attribute (VERTEX: Blender 3.4's name for "Attribute") or MATERIAL preview."""
     _, area, _ = view3d()
     sh = area.spaces.active.shading
     sh.type = kind
     if kind == "SOLID":
         sh.color_type = color_type
-        sh.light = "FLAT" if color_type == "ATTRIBUTE" else "STUDIO"
+        sh.light = "STUDIO"
 
 
 def modal(op, **kw):
@@ -113,13 +114,16 @@ def workflow():
     from reliquary.blender import meshes, panels
 
     # Workflow I panels start closed, so panels 5-7 are in view
-    for cls in panels.classes:
+    def wrap(cls):
         orig = cls.draw
 
-        def draw(self, context, _orig=orig, _name=cls.__name__):
-            drawn[_name] = time.monotonic()
-            return _orig(self, context)
+        def draw(self, context):
+            drawn[cls.__name__] = time.monotonic()
+            return orig(self, context)
         cls.draw = draw
+
+    for cls in panels.classes:
+        wrap(cls)
         if cls.bl_label[0] in "1234":
             cls.bl_options = {"DEFAULT_CLOSED"}
     reliquary.register()
@@ -149,11 +153,11 @@ def workflow():
     yield 0.5
     ui = [r for r in area.regions if r.type == "UI"][0]
     for dy in range(15, 400, 15):
-        if "VIEW3D_PT_reliquary_scans" in drawn:
+        if "VIEW3D_PT_reliquary_meshes" in drawn:
             break
         click(ui.x + ui.width - 8, ui.y + ui.height - dy)
         yield 0.3
-    assert "VIEW3D_PT_reliquary_scans" in drawn, "the Reliquary tab never drew"
+    assert "VIEW3D_PT_reliquary_meshes" in drawn, "the Reliquary tab never drew"
     log("sidebar width %d" % ui.width)
 
     # Workflow I from the project: load (modal), segment (modal)
@@ -185,7 +189,7 @@ def workflow():
     yield from wait_for(lambda: len(meshes.objects_of(scene, ("mesh",))) >= expected, 900)
     log("meshes: %s" % {o.name: len(o.data.polygons) for o in meshes.objects_of(scene, ("mesh",))})
     shading("MATERIAL")
-    yield 3.0
+    yield 25.0  # EEVEE compiles its shaders first (software GL under Xvfb is slow)
     screenshot("w2-03-meshes-material-preview")
 
     # Holes of the focus component: list, pick the biggest non-outer one -> framed
@@ -198,7 +202,7 @@ def workflow():
         if o.get("reliquary_kind") == "mesh" and o.get("reliquary_component") != focus:
             o.hide_set(True)
     pick = [h for h in holes if h.kind in ("planar", "curved")] or holes
-    shading("SOLID", "ATTRIBUTE")
+    shading("SOLID")
     settings.active_hole = pick[0].loop
     yield 1.0
     screenshot("w2-04-hole-framed")
@@ -238,14 +242,15 @@ def workflow():
     for o in scene.objects:
         o.select_set(False)
     overview()
-    shading("MATERIAL")
-    yield 3.0
+    shading("SOLID")
+    yield 2.0
     screenshot("w2-07-model")
     with override():
         assert bpy.ops.reliquary.simplify() == {"FINISHED"}
         assert bpy.ops.reliquary.export_web(filepath=os.path.join(OUT, "model.glb")) == {"FINISHED"}
         assert bpy.ops.reliquary.add_camera() == {"FINISHED"}
-    yield 3.0
+    shading("MATERIAL")
+    yield 20.0
     screenshot("w2-08-walkthrough-camera")
     log("web model %d triangles, glb %d bytes" % (
         len([o for o in scene.objects if o.get("reliquary_kind") == "web"][0].data.polygons),

@@ -10,7 +10,7 @@ import json
 
 import bpy
 import numpy as np
-from bpy.props import FloatProperty, StringProperty
+from bpy.props import BoolProperty, FloatProperty, StringProperty
 
 from .jobs import ModalJobMixin, run_sync
 
@@ -250,15 +250,22 @@ def object_mesh(obj, offset=None):
 
 # --- reconstruct ----------------------------------------------------------------------------------
 
-def gather_reconstruct(context, names):
-    """Main thread: [(name, cache path, mesh settings dict)] (raises ValueError before any work)."""
+def gather_reconstruct(context, names, with_holes=False):
+    """Main thread: [(name, cache path, mesh settings, holes or None)] (raises ValueError before any work).
+
+    with_holes: also close the small holes and run the plane fills the component's settings list.
+    """
     from .. import reconstruction
 
     jobs = []
     for name in names:
         _, ms, _ = target(context, name)
         settings = reconstruction.mesh_settings(mesh_settings_dict(ms, name + ".mesh"), name + ".mesh")
-        jobs.append((name, component_cache(context.scene, name), settings))
+        holes = None
+        if with_holes:
+            holes = {"close": int(ms.close_max_edges),
+                     "fills": [(f.face if f.face == "auto" else int(f.face), f.mode) for f in ms.fills]}
+        jobs.append((name, component_cache(context.scene, name), settings, holes))
     return jobs
 
 
@@ -271,7 +278,7 @@ def interior_point(context):
 
 
 def reconstruct_work(jobs, offset, interior=None):
-    """Worker (no bpy): meshes each component in turn; returns [(name, Mesh, points)]."""
+    """Worker (no bpy): meshes each component in turn; returns [(name, Mesh, points, inserts)]."""
     def work(progress):
         from .. import reconstruction
         from ..pipeline import check_progress, sub_progress
@@ -279,15 +286,23 @@ def reconstruct_work(jobs, offset, interior=None):
 
         out = []
         n = len(jobs)
-        for i, (name, path, ms) in enumerate(jobs):
+        for i, (name, path, ms, holes) in enumerate(jobs):
             check_progress(progress, i / n)
             cloud = read_full(path, offset)
+            mid = (i + 0.7) / n if holes else (i + 1) / n
+            inserts = []
             try:
-                mesh = reconstruction.mesh_component(cloud, ms, progress=sub_progress(progress, i / n, (i + 1) / n),
+                mesh = reconstruction.mesh_component(cloud, ms, progress=sub_progress(progress, i / n, mid),
                                                      interior_point=interior)
+                if holes and holes["close"] > 0:
+                    inserts.append(("close", "", reconstruction.close_small_holes(
+                        mesh, max_edges=holes["close"], progress=sub_progress(progress, mid, mid + 0.1 / n))))
+                for face, mode in (holes or {}).get("fills", []):
+                    inserts.append(("fill", str(face), reconstruction.fill_from_plane(
+                        cloud, mesh, face=face, mode=mode, progress=sub_progress(progress, mid + 0.1 / n, (i + 1) / n))))
             except ValueError as exc:
                 raise ValueError("%s: %s" % (name, exc)) from None
-            out.append((name, mesh, len(cloud)))
+            out.append((name, mesh, len(cloud), inserts))
         check_progress(progress, 1.0)
         return out
     return work
@@ -295,9 +310,11 @@ def reconstruct_work(jobs, offset, interior=None):
 
 def apply_reconstruct(context, results):
     """Main thread: replaces each component's mesh (and its inserts) by the new one."""
+    from .holes import apply_inserts
+
     settings = context.scene.reliquary
     objs = {}
-    for name, mesh, _ in results:
+    for name, mesh, _, inserts in results:
         old = objects_of(context.scene, ("mesh", "insert"), component=name)
         if settings.holes_object in {o.name for o in old}:
             settings.holes.clear()
@@ -308,6 +325,7 @@ def apply_reconstruct(context, results):
         if comp_obj is not None:
             comp_obj.hide_set(True)  # the mesh stands for the cloud now
         objs[name] = obj
+        apply_inserts(context, name, inserts)
     return objs
 
 
@@ -337,7 +355,7 @@ class _Reconstruct(ModalJobMixin):
         if not _check_native(self):
             return {"CANCELLED"}
         try:
-            jobs = gather_reconstruct(context, self.names(context))
+            jobs = gather_reconstruct(context, self.names(context), with_holes=self.with_holes)
         except ValueError as exc:
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
@@ -351,7 +369,8 @@ class _Reconstruct(ModalJobMixin):
     def finish_job(self, context, results):
         apply_reconstruct(context, results)
         self.report({"INFO"}, "Reconstructed " + ", ".join(
-            "%s: %d points -> %d triangles" % (n, p, len(m.faces)) for n, m, p in results))
+            "%s: %d points -> %d triangles%s" % (n, p, len(m.faces), " + %d in inserts" % sum(len(i[2].faces) for i in ins)
+                                                 if ins else "") for n, m, p, ins in results))
         return {"FINISHED"}
 
 
@@ -363,6 +382,8 @@ class RELIQUARY_OT_reconstruct(bpy.types.Operator, _Reconstruct):
     bl_options = {"REGISTER", "UNDO"}
 
     component: StringProperty(name="Component", default="", description="Empty: the active component")
+    with_holes: BoolProperty(name="Holes too", default=False,
+                             description="Also close small holes and run the component's plane fills")
 
     def names(self, context):
         return [target(context, self.component)[0]]
@@ -374,6 +395,9 @@ class RELIQUARY_OT_reconstruct_all(bpy.types.Operator, _Reconstruct):
     bl_idname = "reliquary.reconstruct_all"
     bl_label = "Reconstruct All"
     bl_options = {"REGISTER", "UNDO"}
+
+    with_holes: BoolProperty(name="Holes too", default=True,
+                             description="Also close small holes and run each component's plane fills")
 
     def names(self, context):
         settings = context.scene.reliquary

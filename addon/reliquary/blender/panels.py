@@ -188,13 +188,13 @@ def _target_row(layout, context):
     from .meshes import target
 
     settings = context.scene.reliquary
-    row = layout.row(align=True)
     try:
         name, ms, _ = target(context)
     except ValueError:
         name, ms = None, None
-    row.label(text=name or "no component", icon="OUTLINER_OB_POINTCLOUD")
-    row.prop(settings, "edit_remainder", text="Remainder", toggle=True)
+    col = layout.column(align=True)
+    col.label(text=name or "no component", icon="OUTLINER_OB_POINTCLOUD")
+    col.prop(settings, "edit_remainder", text="Remainder (%s)" % settings.remainder_name)
     return name, ms
 
 
@@ -213,15 +213,16 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
         name, ms = _target_row(layout, context)
         if ms is not None:
             col = layout.column(align=True)
-            col.prop(ms, "sampling", text="Sampling")
+            col.prop(ms, "sampling", text="")
             if ms.sampling != "none":
                 row = col.row(align=True)
                 row.prop(ms, "by", expand=True)
                 col.prop(ms, "size" if ms.by == "radius" else "count",
                          text=("Radius" if ms.sampling == "poisson" else "Voxel") if ms.by == "radius" else "Points")
-            col.prop(ms, "normals_k")
-            col.prop(ms, "radii", text="Radii (x r)")
-            col.prop(ms, "min_component")
+            col.prop(ms, "normals_k", text="Normals k")
+            col.label(text="Ball radii, multiples of r:")
+            col.prop(ms, "radii", text="")
+            col.prop(ms, "min_component", text="Min piece")
             if settings.edit_remainder:
                 layout.prop(settings, "mesh_remainder")
             has_points = component_object(context.scene, name) is not None
@@ -232,18 +233,18 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
             if obj is not None:
                 r = object_report(obj)
                 box = layout.box()
-                box.label(text="%s: %s triangles" % (obj.name, "{:,}".format(obj.get("reliquary_faces", 0))),
-                          icon="MESH_DATA")
+                col = box.column(align=True)
+                col.label(text="%s triangles" % "{:,}".format(obj.get("reliquary_faces", 0)), icon="MESH_DATA")
                 if r:
-                    box.label(text="%s -> %s points, r %.1f mm" % (
-                        _count(r.get("points_in", 0)), _count(r.get("points_sampled", 0)),
-                        1000 * float(r.get("mean_spacing", 0.0))))
-                    box.label(text="boundary edges %s, non-manifold %s" % (
-                        "{:,}".format(r.get("boundary_edges", 0)), "{:,}".format(r.get("nonmanifold_edges", 0))))
+                    col.label(text="%s -> %s pts" % (_count(r.get("points_in", 0)), _count(r.get("points_sampled", 0))))
+                    col.label(text="r %.1f mm" % (1000 * float(r.get("mean_spacing", 0.0))))
+                    col.label(text="open edges %s" % _count(r.get("boundary_edges", 0)))
+                    col.label(text="non-manifold %s" % _count(r.get("nonmanifold_edges", 0)))
             elif not has_points:
                 layout.label(text="Segment first", icon="INFO")
         layout.separator()
         layout.operator("reliquary.reconstruct_all", icon="MOD_REMESH")
+        layout.label(text="(meshes, closes and fills all)")
 
 
 class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
@@ -270,8 +271,9 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
             layout.template_list("RELIQUARY_UL_holes", "", settings, "holes", settings, "active_hole", rows=4)
             if 0 <= settings.active_hole < len(settings.holes):
                 h = settings.holes[settings.active_hole]
-                layout.label(text="%s: %d edges, %.2f m around, radius %.2f m" % (
-                    h.kind, h.edges, h.perimeter, h.radius))
+                col = layout.column(align=True)
+                col.label(text="%s, %d edges" % (h.kind, h.edges))
+                col.label(text="%.2f m around, r %.2f m" % (h.perimeter, h.radius))
         col = layout.column(align=True)
         row = col.row(align=True)
         row.prop(ms, "close_max_edges", text="Edges")
@@ -284,10 +286,10 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
         face = "selected face %d" % ob["reliquary_box_face"] if (
             ob is not None and ob.get("reliquary_kind") == "box_face" and ob.get("reliquary_component") == name
             and ob.select_get()) else "auto"
-        col.operator("reliquary.fill_plane", icon="MESH_PLANE", text="Fill from Plane (%s)" % face)
+        col.operator("reliquary.fill_plane", icon="MESH_PLANE", text="Fill (%s)" % face)
         if len(ms.fills):
             box = layout.box()
-            box.label(text="Fills (Reconstruct all / headless):")
+            box.label(text="Fills to redo:")
             for i, f in enumerate(ms.fills):
                 r = box.row(align=True)
                 r.prop(f, "face", text="")
@@ -299,12 +301,12 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
         row = col.row()
         row.enabled = ok
         row.operator("reliquary.fit_patch", icon="MOD_SHRINKWRAP",
-                     text="Fit Patch (%s)" % patch.name if ok else "Fit Patch (select a patch mesh)")
+                     text="Fit %s" % patch.name if ok else "Fit Patch (select one)")
         inserts = objects_of(context.scene, ("insert",), component=name)
         if inserts:
             box = layout.box()
             for o in inserts:
-                box.label(text="%s: %s triangles" % (o.name, "{:,}".format(o.get("reliquary_faces", 0))),
+                box.label(text="%s %s" % (o.get("reliquary_insert", ""), _count(o.get("reliquary_faces", 0))),
                           icon="MOD_BUILD")
             box.operator("reliquary.remove_inserts", icon="TRASH")
 
@@ -331,21 +333,22 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
         model = model_object(context.scene, web=False)
         if model is not None:
             r = object_report(model)
-            layout.label(text="Model: %s triangles, %s non-manifold" % (
-                "{:,}".format(len(model.data.polygons)), r.get("nonmanifold_edges", "?")), icon="CHECKMARK")
-        row = layout.row(align=True)
-        row.prop(fin, "simplify_faces")
-        row.operator("reliquary.simplify", icon="MOD_DECIM", text="Simplify")
+            col = layout.column(align=True)
+            col.label(text="Model %s tri" % _count(len(model.data.polygons)), icon="CHECKMARK")
+            col.label(text="non-manifold edges %s" % r.get("nonmanifold_edges", "?"))
+        col = layout.column(align=True)
+        col.prop(fin, "simplify_faces", text="Web tri")
+        col.operator("reliquary.simplify", icon="MOD_DECIM", text="Simplify for Web")
         web = objects_of(context.scene, ("web",))
         if web:
-            layout.label(text="Web model: %s triangles" % "{:,}".format(len(web[0].data.polygons)), icon="WORLD")
+            layout.label(text="Web model %s tri" % _count(len(web[0].data.polygons)), icon="WORLD")
         col = layout.column(align=True)
         col.prop(fin, "glb_path", text="")
         col.operator("reliquary.export_web", icon="EXPORT")
         layout.operator("reliquary.add_camera", icon="VIEW_CAMERA")
         cam = context.scene.camera
         if cam is not None and cam.get("reliquary_kind") == "camera":
-            layout.label(text="Walk: Shift+` in the camera view", icon="MOD_DYNAMICPAINT")
+            layout.label(text="Walk: Shift+`", icon="MOD_DYNAMICPAINT")
 
 
 classes = (VIEW3D_PT_reliquary_scans, VIEW3D_PT_reliquary_pose, VIEW3D_PT_reliquary_landmarks,
