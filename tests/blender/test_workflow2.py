@@ -146,6 +146,8 @@ settings.active_hole = plinth_hole[0].loop  # frames it; here (no window) it sel
 sel = np.zeros(len(gm.data.vertices), dtype=bool)
 gm.data.vertices.foreach_get("select", sel)
 assert sel.sum() == plinth_hole[0].edges, (sel.sum(), plinth_hole[0].edges)
+outline = bpy.data.objects["Hole outline"]
+assert len(outline.data.edges) == plinth_hole[0].edges and outline.select_get() and outline.show_in_front
 
 # --- Close small holes ------------------------------------------------------------------------
 small = sum(1 for h in settings.holes if h.kind == "small")

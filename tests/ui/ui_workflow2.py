@@ -199,7 +199,7 @@ def workflow():
     log("holes of %s: %d (%s)" % (focus, len(holes), sorted({h.kind for h in holes})))
     assert holes, "no holes found"
     for o in scene.objects:
-        if o.get("reliquary_kind") == "mesh" and o.get("reliquary_component") != focus:
+        if o.get("reliquary_kind") in ("mesh", "insert") and o.get("reliquary_component") != focus:
             o.hide_set(True)
     pick = [h for h in holes if h.kind in ("planar", "curved")] or holes
     shading("SOLID")

@@ -49,7 +49,7 @@ def apply_merge(context, mesh, pieces):
     for p in pieces:
         p.hide_set(True)
     for o in context.scene.objects:
-        if o.get("reliquary_kind") == "box_face":
+        if o.get("reliquary_kind") in ("box_face", "hole_outline"):
             o.hide_set(True)
     return obj
 

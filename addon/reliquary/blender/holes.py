@@ -113,9 +113,30 @@ def find_holes_into(context, obj, max_small_edges=60):
     return holes
 
 
+HOLE_OUTLINE = "Hole outline"
+
+
+def show_hole_outline(context, obj, loop):
+    """The loop as an edge-only object drawn in front (selected: orange), replacing the last one."""
+    from .scene_cloud import scene_collection
+
+    remove_objects([o for o in bpy.data.objects if o.get("reliquary_kind") == "hole_outline"])
+    v = object_mesh(obj).vertices[loop]
+    me = bpy.data.meshes.new(HOLE_OUTLINE)
+    me.from_pydata(v.tolist(), [(i, (i + 1) % len(v)) for i in range(len(v))], [])
+    out = bpy.data.objects.new(HOLE_OUTLINE, me)
+    out["reliquary_kind"] = "hole_outline"
+    out["reliquary_component"] = obj.get("reliquary_component", "")
+    out.show_in_front = True
+    scene_collection(context, INSERTS).objects.link(out)
+    return out
+
+
 def frame_active_hole(context):
-    """Selects the active hole's loop on its mesh and points every 3D view at it."""
+    """Outlines the active hole, selects its loop on the mesh and points every 3D view at it from the room."""
     from mathutils import Vector
+
+    from .meshes import interior_point
 
     settings = context.scene.reliquary
     i = settings.active_hole
@@ -126,19 +147,23 @@ def frame_active_hole(context):
     if obj is not None and context.mode == "OBJECT":
         loops = _loops.get(obj.name)
         if loops is not None and hole.loop < len(loops) and loops[hole.loop].max(initial=-1) < len(obj.data.vertices):
+            loop = loops[hole.loop]
             sel = np.zeros(len(obj.data.vertices), dtype=bool)
-            sel[loops[hole.loop]] = True
-            obj.data.vertices.foreach_set("select", sel)
+            sel[loop] = True
+            obj.data.vertices.foreach_set("select", sel)  # Tab into edit mode: the loop is selected
             obj.data.update()
-        for o in context.view_layer.objects:
-            o.select_set(False)
-        if obj.name in context.view_layer.objects:
+            for o in context.view_layer.objects:
+                o.select_set(False)
             obj.hide_set(False)
-            obj.select_set(True)
-            context.view_layer.objects.active = obj
+            outline = show_hole_outline(context, obj, loop)
+            outline.select_set(True)
+            context.view_layer.objects.active = outline
     centre = Vector(hole.centroid)
     normal = Vector(hole.normal)
-    distance = max(5.0 * hole.radius, 0.6)
+    inside = interior_point(context)
+    if inside is not None and normal.dot(Vector(inside) - centre) < 0:
+        normal = -normal  # look from the room's side
+    distance = max(3.0 * hole.radius, 0.6)
     for window in context.window_manager.windows:
         for area in window.screen.areas:
             if area.type != "VIEW_3D":
@@ -148,7 +173,7 @@ def frame_active_hole(context):
             rv3d.view_distance = distance
             if normal.length > 0.5:
                 # look at the hole face-on from the side its normal points to
-                rv3d.view_rotation = (-normal).to_track_quat("-Z", "Y")
+                rv3d.view_rotation = (-normal).to_track_quat("-Z", "Y")  # eye on the normal's side
             area.tag_redraw()
 
 
@@ -173,7 +198,8 @@ def show_box_faces(context, component, faces):
         obj["reliquary_box_face"] = int(f["index"])
         obj["reliquary_points_near"] = int(f.get("points_near", 0))
         obj.show_name = True
-        obj.show_transparent = True
+        obj.display_type = "WIRE"  # the component stays visible through it; selected: orange
+        obj.show_in_front = True
         coll.objects.link(obj)
         objs.append(obj)
     return objs
@@ -416,10 +442,9 @@ class RELIQUARY_OT_remove_inserts(bpy.types.Operator):
 class RELIQUARY_UL_holes(bpy.types.UIList):
     def draw_item(self, context, layout, data, item, icon, active_data, active_propname, index=0):
         icons = {"small": "DOT", "planar": "MESH_PLANE", "curved": "SPHERECURVE", "outer": "MESH_CIRCLE"}
-        row = layout.row(align=True)
-        row.label(text="%d: %s" % (item.loop, item.kind), icon=icons.get(item.kind, "DOT"))
-        row.label(text="%d edges" % item.edges)
-        row.label(text="%.2f m" % item.perimeter)
+        split = layout.split(factor=0.45, align=True)
+        split.label(text=item.kind, icon=icons.get(item.kind, "DOT"))
+        split.label(text="%d e %.1f m" % (item.edges, item.perimeter))
 
 
 classes = (RELIQUARY_OT_find_holes, RELIQUARY_OT_close_holes, RELIQUARY_OT_show_box_faces, RELIQUARY_OT_fill_plane,

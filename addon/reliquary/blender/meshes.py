@@ -315,7 +315,7 @@ def apply_reconstruct(context, results):
     settings = context.scene.reliquary
     objs = {}
     for name, mesh, _, inserts in results:
-        old = objects_of(context.scene, ("mesh", "insert"), component=name)
+        old = objects_of(context.scene, ("mesh", "insert", "hole_outline"), component=name)
         if settings.holes_object in {o.name for o in old}:
             settings.holes.clear()
             settings.holes_object = ""
