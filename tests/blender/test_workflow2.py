@@ -297,4 +297,16 @@ g = [c for c in data["components"] if c["name"] == "ground"][0]
 assert g["mesh"]["sampling"] == "poisson" and g["mesh"]["radii"] == [2.0, 4.0] and g["mesh"]["size"] == 0.03
 assert g["holes"]["fill"] == [{"face": best_face, "mode": "holes"}]
 assert data["finish"]["simplify_faces"] == settings.finish.simplify_faces
+# ... and through Save Project / Load Project (the loaded scene has the settings, not the meshes)
+settings.mesh_remainder = True
+settings.finish.simplify_faces = 12345
+path = os.path.join(tmp, "room2.json")
+assert bpy.ops.reliquary.save_project(filepath=path) == {"FINISHED"}
+assert bpy.ops.reliquary.load_project(filepath=path) == {"FINISHED"}
+ground = scene.reliquary.components["ground"]
+assert (ground.mesh.sampling, ground.mesh.radii, round(ground.mesh.size, 6)) == ("poisson", "2,4", 0.03)
+assert [(f.face, f.mode) for f in ground.mesh.fills] == [(str(best_face), "holes")]
+assert scene.reliquary.components["wall-west"].mesh.sampling == "voxel"
+assert scene.reliquary.mesh_remainder and scene.reliquary.finish.simplify_faces == 12345
+assert not [o for o in scene.objects if o.get("reliquary_kind") in ("mesh", "insert", "model", "web", "camera")]
 print("test_workflow2: OK")
