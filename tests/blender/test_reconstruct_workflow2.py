@@ -42,11 +42,19 @@ for o, u, v in quads:
 truth = Mesh(np.concatenate(V).astype(np.float32), np.concatenate(F), offset)
 cloud_io.write(os.path.join(tmp, "truth.ply"), truth.to_cloud())
 
+# a user-made patch for the west wall (x = 0): a 1 x 1 m grid 2 cm off it, slightly turned
+pg = g * 1.0
+pv = np.stack([0.02 + 0.02 * pg[:, 0], 1.0 + pg[:, 0], -9.5 + pg[:, 1]], -1)
+i = np.arange(20)[:, None] * 21 + np.arange(20)[None, :]
+pf = np.concatenate([np.stack([i, i + 21, i + 1], -1), np.stack([i + 1, i + 21, i + 22], -1)]).reshape(-1, 3)
+cloud_io.write(os.path.join(tmp, "patch.ply"), Mesh(pv.astype(np.float32), pf, offset).to_cloud())
+
 project["scans"][0]["path"] = os.path.join(os.path.dirname(ROOM), project["scans"][0]["path"])
 for c in project["components"]:
     c["mesh"] = {"sampling": "poisson", "size": 0.03, "radii": [2.0, 4.0], "min_component": 20}
     c["holes"] = {"close_max_edges": 30}
 project["components"][0]["holes"]["fill"] = [{"face": "auto", "mode": "holes"}]
+project["components"][1]["holes"]["patches"] = [{"path": "patch.ply", "support": 0.2}]
 project["remainder_mesh"] = {"sampling": "none", "radii": [1.5, 3.0], "min_component": 10}
 project["finish"] = {"simplify_faces": 20000, "camera": True, "truth": "truth.ply", "tau": 0.01}
 path = os.path.join(tmp, "room2.json")
@@ -67,6 +75,7 @@ for s in report["steps"]:
 mesh_steps = {s["step"]: s for s in report["steps"]}
 assert all(mesh_steps["mesh " + n]["triangles"] > 300 for n in names), mesh_steps
 assert all("holes_found" in mesh_steps["holes " + n] and "holes_filled" in mesh_steps["holes " + n] for n in names)
+assert "wall-west-patch-patch.ply" in report["holes"]["wall-west"]["inserts"], report["holes"]["wall-west"]
 assert report["model"]["nonmanifold_edges"] == 0 and report["model"]["pieces"] >= 6, report["model"]
 assert abs(report["web"]["triangles"] - 20000) < 1000, report["web"]
 ev = report["evaluation"]["figures"]
@@ -84,6 +93,9 @@ for o in scene.objects:
     kinds.setdefault(o.get("reliquary_kind"), []).append(o)
 assert sorted(o["reliquary_component"] for o in kinds["mesh"]) == sorted(names)
 assert any(o.get("reliquary_insert") == "fill" for o in kinds["insert"]), [o.name for o in kinds["insert"]]
+patch = [o for o in kinds["insert"] if o.get("reliquary_insert") == "patch"][0]
+pv_fit = np.array([v.co for v in patch.data.vertices])
+assert np.abs(pv_fit[:, 0]).max() < 0.01, "the patch was fitted onto the wall (x = 0)"
 model = kinds["model"][0]
 assert len(model.data.polygons) == report["model"]["triangles"]
 me = model.data

@@ -187,6 +187,8 @@ wall_faces = sorted((o for o in scene.objects if o.get("reliquary_kind") == "box
                     key=lambda o: o["reliquary_points_near"])
 if wall_faces[0]["reliquary_points_near"] == 0:
     expect_error(bpy.ops.reliquary.fill_plane, "", face=str(wall_faces[0]["reliquary_box_face"]))
+expect_error(bpy.ops.reliquary.fill_plane, "face: expected auto or 0..5", face="7")
+expect_error(bpy.ops.reliquary.close_holes, "closing is off", max_edges=0)
 assert bpy.ops.reliquary.show_box_faces(hide=True) == {"FINISHED"}
 assert not [o for o in scene.objects if o.get("reliquary_kind") == "box_face"]
 
@@ -224,6 +226,8 @@ expect_error(bpy.ops.reliquary.fit_patch, "select a mesh", patch=gm.name)
 
 # --- Merge ------------------------------------------------------------------------------------
 settings.active_component = 0
+expect_error(bpy.ops.reliquary.simplify, "merge the model first")
+expect_error(bpy.ops.reliquary.export_web, "merge the model first", filepath="/tmp/x.glb")
 expect_cancel(bpy.ops.reliquary.merge)
 assert bpy.ops.reliquary.merge() == {"FINISHED"}
 model = [o for o in scene.objects if o.get("reliquary_kind") == "model"]
