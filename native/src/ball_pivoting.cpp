@@ -8,7 +8,10 @@
 // the end by removing the smaller fans.
 #include "reliquary/ball_pivoting.h"
 
+#include "reliquary/spacing.h"
+
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 
@@ -21,6 +24,7 @@
 #include <numeric>
 #include <sstream>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 
@@ -28,14 +32,18 @@ namespace rq {
 
 namespace {
 
-struct PhaseTimer {  // RQ_BPA_TIMING=1 prints phase times to stderr (for profiling)
+struct PhaseTimer {  // RQ_BPA_TIMING=1 prints phase wall and process CPU times to stderr (profiling)
   bool on = std::getenv("RQ_BPA_TIMING") != nullptr;
   std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
+  std::clock_t c = std::clock();
   void lap(const char* what) {
     if (!on) return;
     const auto now = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "bpa %-24s %8.3f s\n", what, std::chrono::duration<double>(now - t).count());
+    const std::clock_t cnow = std::clock();
+    std::fprintf(stderr, "bpa %-24s %8.3f s wall %8.3f s cpu\n", what,
+                 std::chrono::duration<double>(now - t).count(), double(cnow - c) / CLOCKS_PER_SEC);
     t = now;
+    c = cnow;
   }
 };
 
@@ -55,7 +63,8 @@ std::string fmt(double v) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Uniform grid over a subset of points, sorted by cell; cells found by open addressing.
+// Uniform grid over a subset of points, sorted by cell: columns (x, y) found by a dense table or
+// open addressing, cells within a column by binary search on z.
 struct GridPoint {
   float x, y, z;
   int32_t idx;
@@ -69,31 +78,18 @@ class Grid {
     inv_ = 1.0 / cell;
     origin_ = lo - V3::Constant(2.0 * cell);
     const size_t n = subset.size();
-    std::vector<std::pair<uint64_t, int32_t>> keyed(n);
+    std::vector<std::pair<uint64_t, int32_t>>& keyed = keyed_;  // reused across passes: no fresh pages
+    keyed.resize(n);
     tbb::parallel_for(size_t(0), n, [&](size_t t) {
       const int32_t i = subset[t];
       keyed[t] = {key_of(cell_of(pos[i].template cast<double>())), i};
     });
     tbb::parallel_sort(keyed.begin(), keyed.end());
     pts_.resize(n);
-    size_t cells = 0;
-    for (size_t t = 0; t < n; ++t)
-      if (t == 0 || keyed[t].first != keyed[t - 1].first) ++cells;
-    size_t cap = 16;
-    while (cap < 2 * cells + 2) cap <<= 1;
-    mask_ = cap - 1;
-    cells_.assign(cap, Cell{kEmpty, 0, 0});
-    for (size_t t = 0; t < n; ++t) {
+    tbb::parallel_for(size_t(0), n, [&](size_t t) {
       const int32_t i = keyed[t].second;
       pts_[t] = {float(pos[i].x()), float(pos[i].y()), float(pos[i].z()), i};
-      if (t == 0 || keyed[t].first != keyed[t - 1].first) {
-        size_t s = mix64(keyed[t].first) & mask_;
-        while (cells_[s].key != kEmpty) s = (s + 1) & mask_;
-        cells_[s] = Cell{keyed[t].first, uint32_t(t), uint32_t(t)};
-        last_ = s;
-      }
-      cells_[last_].end = uint32_t(t + 1);
-    }
+    });
     // Columns (x, y): their points are contiguous and sorted by z cell.
     zc_.resize(n);
     size_t columns = 0;
@@ -119,7 +115,7 @@ class Grid {
         c.second = uint32_t(t + 1);
       }
     }
-    cap = 16;
+    size_t cap = 16;
     while (cap < 2 * columns + 2) cap <<= 1;
     cmask_ = cap - 1;
     cols_.assign(dense_.empty() ? cap : 1, Cell{kEmpty, 0, 0});
@@ -140,29 +136,6 @@ class Grid {
   Eigen::Vector3i cell_of(const V3& p) const {
     V3 c = (p - origin_) * inv_;
     return Eigen::Vector3i(int(std::floor(c.x())), int(std::floor(c.y())), int(std::floor(c.z())));
-  }
-
-  // Calls f(GridPoint) for every point in the cells within `ring` cells of the cell of c.
-  template <class F>
-  void for_each_near(const V3& c, F&& f, int ring = 1) const {
-    const Eigen::Vector3i k = cell_of(c);
-    for (int dx = -ring; dx <= ring; ++dx)
-      for (int dy = -ring; dy <= ring; ++dy)
-        for (int dz = -ring; dz <= ring; ++dz) visit_cell(k + Eigen::Vector3i(dx, dy, dz), f);
-  }
-
-  template <class F>
-  void visit_cell(const Eigen::Vector3i& k, F&& f) const {
-    if ((k.array() < 0).any() || (k.array() >= (1 << 21)).any()) return;
-    const uint64_t key = key_of(k);
-    size_t s = mix64(key) & mask_;
-    while (cells_[s].key != kEmpty) {
-      if (cells_[s].key == key) {
-        for (uint32_t t = cells_[s].begin; t < cells_[s].end; ++t) f(pts_[t]);
-        return;
-      }
-      s = (s + 1) & mask_;
-    }
   }
 
   double cell() const { return cell_; }
@@ -207,16 +180,16 @@ class Grid {
   double cell_ = 1, inv_ = 1;
   V3 origin_ = V3::Zero();
   std::vector<GridPoint> pts_;
+  std::vector<std::pair<uint64_t, int32_t>> keyed_;
   struct Cell {
     uint64_t key;
     uint32_t begin, end;
   };
-  std::vector<Cell> cells_, cols_;
+  std::vector<Cell> cols_;
   std::vector<int32_t> zc_;
   std::vector<std::pair<uint32_t, uint32_t>> dense_;
   uint64_t nx_ = 0, ny_ = 0;
   size_t cmask_ = 0;
-  size_t mask_ = 0, last_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -301,13 +274,25 @@ inline bool ball_center(const V3& a, const V3& b, const V3& c, double rho2, V3& 
 }
 
 // ---------------------------------------------------------------------------------------------
-struct Region {           // one slab (block >= 0) or the stitch step (block == -1)
-  int block = -1;
+// Work left for a later phase: a front edge (or a seed point) and the slabs [lo, hi] it needs.
+struct Deferred {
+  EdgeRef ref;
+  int32_t lo, hi;
+};
+struct DeferredSeed {
+  int32_t p;
+  int32_t lo, hi;
+};
+
+// The points a region may use: those of slabs [lo, hi] (lo < 0: all). A slab is [b, b]; a border
+// stitch is [b, b + 1]; the final stitch is unrestricted.
+struct Region {
+  int lo = -1, hi = -1;
   std::vector<EdgeRef> queue;
   size_t head = 0;
   std::vector<std::array<int32_t, 3>> faces;
-  std::vector<EdgeRef> deferred;      // fronts whose ball first hits another slab
-  std::vector<int32_t> deferred_seeds;  // seeds that may need another slab's points
+  std::vector<Deferred> deferred;          // fronts whose ball first hits a point outside
+  std::vector<DeferredSeed> deferred_seeds;  // seeds that may need points outside
   std::vector<int32_t> pinched;         // vertices where a face touched a fan at a vertex only
   std::vector<std::pair<double, int32_t>> scratch;
   std::vector<GridPoint> around;
@@ -349,7 +334,7 @@ class Mesher {
   Mesher(const std::vector<Eigen::Vector3f>& pos, const std::vector<Eigen::Vector3f>& nrm,
          const std::vector<int16_t>& block_of,
          int blocks, double min_dot)
-      : pos_(pos), nrm_(nrm), block_of_(block_of), tables_(blocks + 1), min_dot_(min_dot),
+      : pos_(pos), nrm_(nrm), block_of_(block_of), blocks_(blocks), tables_(2 * blocks), min_dot_(min_dot),
         bcount_(pos.size(), 0), used_(pos.size(), 0), tried_(pos.size(), 0) {}
 
   void set_pass(int pass, double rho, const Grid* grid) {
@@ -360,6 +345,7 @@ class Mesher {
   }
 
   EdgeTable& table(int t) { return tables_[t]; }
+  int border_table(int b) const { return blocks_ + b; }  // edges between slabs b and b + 1
   int stitch_table() const { return int(tables_.size()) - 1; }
   Edge& edge(EdgeRef r) { return tables_[r.table][r.idx]; }
 
@@ -393,9 +379,10 @@ class Mesher {
         if (!close_triangle_hole(rg, i, j, o)) edge(ref).state = kBoundary;
         continue;
       }
-      if (rg.block >= 0 && block_of_[k] != rg.block) {
+      if (!inside(rg, k)) {
         e.state = kStitch;
-        rg.deferred.push_back(ref);
+        const int bi = block_of_[i], bj = block_of_[j], bk = block_of_[k];
+        rg.deferred.push_back({ref, std::min({bi, bj, bk}), std::max({bi, bj, bk})});
         continue;
       }
       const bool allow_pinch = e.defers > 0;
@@ -420,6 +407,7 @@ class Mesher {
     const double reach2 = 4.0 * rho2_;
     const double tiny2 = 1e-12 * rho2_;
     bool outside = false;
+    int span_lo = block_of_[p], span_hi = block_of_[p];
     std::vector<std::pair<double, int32_t>>& nb = rg.scratch;
     std::vector<GridPoint>& around = rg.around;  // every point within 2 rho: a touching ball's content
     nb.clear();
@@ -431,8 +419,10 @@ class Mesher {
       if (d2 > reach2) continue;
       around.push_back(g);
       if (d2 < tiny2) continue;
-      if (rg.block >= 0 && block_of_[g.idx] != rg.block) {
+      if (!inside(rg, g.idx)) {
         outside = true;
+        span_lo = std::min<int>(span_lo, block_of_[g.idx]);
+        span_hi = std::max<int>(span_hi, block_of_[g.idx]);
         continue;
       }
       if (used_[g.idx]) continue;
@@ -468,9 +458,9 @@ class Mesher {
         expand(rg);
         return true;
       }
-    if (outside && rg.block >= 0) {
+    if (outside) {
       tried_[p] = 0;
-      rg.deferred_seeds.push_back(p);
+      rg.deferred_seeds.push_back({p, span_lo, span_hi});
     }
     return false;
   }
@@ -592,8 +582,8 @@ class Mesher {
     const GridPoint* base = grid_->points();
     for (size_t c = 0; c < rg.ncand; ++c) {
       const int32_t k = base[rg.candidates[c]].idx;
-      if (k == i || k == j || k == o || !used_[k] || bcount_[k] < 2) continue;
-      if (rg.block >= 0 && block_of_[k] != rg.block) continue;
+      if (k == i || k == j || k == o || !inside(rg, k)) continue;  // others' state may be changing
+      if (!used_[k] || bcount_[k] < 2) continue;
       const EdgeRef ik = find(i, k), kj = find(k, j);
       if (ik.idx < 0 || kj.idx < 0) continue;
       const Edge &eik = edge(ik), &ekj = edge(kj);
@@ -608,8 +598,17 @@ class Mesher {
     return false;
   }
 
+  bool inside(const Region& rg, int32_t k) const {
+    return rg.lo < 0 || (block_of_[k] >= rg.lo && block_of_[k] <= rg.hi);
+  }
+
+  // Edges within slab b: table b; between slabs b and b + 1: table blocks + b; others (none
+  // while slabs are wider than a ball's diameter): the last table.
   int table_of(int32_t a, int32_t b) const {
-    return block_of_[a] == block_of_[b] ? block_of_[a] : stitch_table();
+    const int ba = block_of_[a], bb = block_of_[b];
+    if (ba == bb) return ba;
+    if (std::abs(ba - bb) == 1) return blocks_ + std::min(ba, bb);
+    return stitch_table();
   }
 
   EdgeRef find(int32_t a, int32_t b) const {
@@ -647,6 +646,7 @@ class Mesher {
   const std::vector<Eigen::Vector3f>& pos_;
   const std::vector<Eigen::Vector3f>& nrm_;
   const std::vector<int16_t>& block_of_;
+  int blocks_;
   std::vector<EdgeTable> tables_;
   double min_dot_;
   std::vector<int32_t> bcount_;
@@ -663,6 +663,7 @@ struct VertexFaces {
   std::vector<int64_t> start;
   std::vector<int32_t> faces;
   void build(const std::vector<std::array<int32_t, 3>>& F, const std::vector<uint8_t>& alive, size_t nv) {
+    // Sequential: measured faster than atomics plus per-vertex sorts (for a fixed order) here.
     start.assign(nv + 1, 0);
     for (size_t f = 0; f < F.size(); ++f)
       if (alive[f])
@@ -748,72 +749,6 @@ inline int32_t face_with(const VertexFaces& vf, const std::vector<std::array<int
 }  // namespace
 
 // -----------------------------------------------------------------------------------------------
-namespace {
-
-template <class Pos>
-double mean_spacing_of(const Pos& pos, const std::vector<int32_t>& all, long long max_queries) {
-  const long long n = (long long)all.size();
-  V3 lo = pos[all[0]].template cast<double>(), hi = lo;
-  for (int32_t i : all) {
-    lo = lo.cwiseMin(pos[i].template cast<double>());
-    hi = hi.cwiseMax(pos[i].template cast<double>());
-  }
-  const double diag = (hi - lo).norm();
-  if (!(diag > 0)) throw std::invalid_argument("mean_spacing: all points coincide");
-  // Cell size from the volume per point, with thin extents clamped (flat or linear clouds).
-  const V3 ext = (hi - lo).cwiseMax(V3::Constant(diag * 1e-3));
-  double cell = std::cbrt(ext.prod() / double(n));
-  cell = std::max(cell, diag * 2e-6);
-  Grid grid;
-  grid.build(pos, all, cell, lo);
-  const long long queries = std::min<long long>(n, std::max<long long>(1, max_queries));
-  const double stride = double(n) / double(queries);
-  const double tiny2 = (diag * 1e-9) * (diag * 1e-9);
-  std::vector<double> dist(queries, -1.0);
-  tbb::parallel_for(0LL, queries, [&](long long q) {
-    const int32_t i = all[size_t(std::min<double>(double(n - 1), std::floor(q * stride)))];
-    double best = 1e300;
-    for (int ring = 1; ring <= 24; ++ring) {
-      const V3 pi = pos[i].template cast<double>();
-      const Eigen::Vector3i k = grid.cell_of(pi);
-      // Only the new shell of cells at Chebyshev distance `ring` (the inner cube was visited).
-      for (int dx = -ring; dx <= ring; ++dx)
-        for (int dy = -ring; dy <= ring; ++dy)
-          for (int dz = -ring; dz <= ring; ++dz) {
-            if (ring > 1 && std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != ring) continue;
-            grid.visit_cell(k + Eigen::Vector3i(dx, dy, dz), [&](const GridPoint& g) {
-              const double d2 = (V3(g.x, g.y, g.z) - pi).squaredNorm();
-              if (d2 > tiny2 && d2 < best) best = d2;
-            });
-          }
-      if (best <= (ring * cell) * (ring * cell)) break;
-    }
-    if (best < 1e299) dist[q] = std::sqrt(best);
-  });
-  double sum = 0;
-  long long count = 0;
-  for (double d : dist)
-    if (d >= 0) {
-      sum += d;
-      ++count;
-    }
-  if (count == 0) throw std::invalid_argument("mean_spacing: no point has a distinct neighbour");
-  return sum / double(count);
-}
-
-}  // namespace
-
-double mean_spacing(const Eigen::Ref<const RowMatX3f>& P, long long max_queries) {
-  const Eigen::Index n = P.rows();
-  if (n < 2) throw std::invalid_argument("mean_spacing: expected at least 2 points, got " + std::to_string(n));
-  if (!P.allFinite()) throw std::invalid_argument("mean_spacing: positions contain NaN or inf");
-  std::vector<Eigen::Vector3f> pos(n);
-  for (Eigen::Index i = 0; i < n; ++i) pos[i] = P.row(i).transpose();
-  std::vector<int32_t> all(n);
-  std::iota(all.begin(), all.end(), 0);
-  return mean_spacing_of(pos, all, max_queries);
-}
-
 BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3f>& N,
                                  const BallPivotingOptions& options) {
   const Eigen::Index n = P.rows();
@@ -832,22 +767,34 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   BallPivotingResult result;
   BallPivotingReport& rep = result.report;
   std::vector<Eigen::Vector3f> pos(n), nrm(n);
+  std::vector<uint8_t> ok(n);
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1 << 14), [&](const auto& r) {
+    for (Eigen::Index i = r.begin(); i < r.end(); ++i) {
+      pos[i] = P.row(i).transpose();
+      const Eigen::Vector3f nn = N.row(i).transpose();
+      const float len = nn.norm();
+      ok[i] = std::isfinite(len) && len > 1e-12f;
+      nrm[i] = ok[i] ? Eigen::Vector3f(nn / len) : Eigen::Vector3f::Zero();
+    }
+  });
   std::vector<int32_t> usable;
   usable.reserve(n);
-  V3 lo = V3::Constant(1e300), hi = V3::Constant(-1e300);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    pos[i] = P.row(i).transpose();
-    const Eigen::Vector3f nn = N.row(i).transpose();
-    const float len = nn.norm();
-    if (std::isfinite(len) && len > 1e-12f) {
-      nrm[i] = nn / len;
-      usable.push_back(int32_t(i));
-      lo = lo.cwiseMin(pos[i].cast<double>());
-      hi = hi.cwiseMax(pos[i].cast<double>());
-    } else {
-      nrm[i].setZero();
-    }
-  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (ok[i]) usable.push_back(int32_t(i));
+  std::vector<uint8_t>().swap(ok);
+  using Box = std::pair<V3, V3>;
+  const Box box = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, usable.size(), 1 << 14), Box(V3::Constant(1e300), V3::Constant(-1e300)),
+      [&](const tbb::blocked_range<size_t>& r, Box b) {
+        for (size_t t = r.begin(); t < r.end(); ++t) {
+          const V3 p = pos[usable[t]].cast<double>();
+          b.first = b.first.cwiseMin(p);
+          b.second = b.second.cwiseMax(p);
+        }
+        return b;
+      },
+      [](const Box& x, const Box& y) { return Box(x.first.cwiseMin(y.first), x.second.cwiseMax(y.second)); });
+  const V3 lo = box.first, hi = box.second;
   rep.unusable_normals = n - (long long)usable.size();
   if (usable.size() < 3)
     throw std::invalid_argument("ball_pivoting: only " + std::to_string(usable.size()) + " of " + std::to_string(n) +
@@ -855,14 +802,22 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   const double diag = (hi - lo).norm();
   if (!(diag > 0)) throw std::invalid_argument("ball_pivoting: all points coincide");
   {  // Collinear points make no triangle: say so rather than return nothing.
-    V3 mean = V3::Zero();
-    for (int32_t i : usable) mean += pos[i].cast<double>();
-    mean /= double(usable.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (int32_t i : usable) {
-      const V3 d = pos[i].cast<double>() - mean;
-      cov += d * d.transpose();
-    }
+    using Sum = std::pair<V3, Eigen::Matrix3d>;  // about the first point: no cancellation
+    const V3 p0 = pos[usable[0]].cast<double>();
+    const Sum sum = tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<size_t>(0, usable.size(), 1 << 14), Sum(V3::Zero(), Eigen::Matrix3d::Zero()),
+        [&](const tbb::blocked_range<size_t>& r, Sum acc) {
+          for (size_t t = r.begin(); t < r.end(); ++t) {
+            const V3 d = pos[usable[t]].cast<double>() - p0;
+            acc.first += d;
+            acc.second += d * d.transpose();
+          }
+          return acc;
+        },
+        [](const Sum& x, const Sum& y) { return Sum(x.first + y.first, x.second + y.second); });
+    const double m = double(usable.size());
+    const V3 mean = sum.first / m;
+    const Eigen::Matrix3d cov = sum.second - m * mean * mean.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     const V3 ev = es.eigenvalues();  // ascending
     if (!(ev(1) > 1e-12 * ev(2)))
@@ -880,7 +835,18 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
         throw std::invalid_argument("ball_pivoting: radii (multiples of the mean spacing) must be > 0, got " + fmt(k));
   }
   timer.lap("setup");
-  rep.mean_spacing = mean_spacing_of(pos, usable, 20000);
+  {  // r on a subsample (enough for a unit of length), duplicates ignored (they are skipped below)
+    SpacingOptions so;
+    so.max_queries = 20000;
+    so.ignore_duplicates = true;
+    if ((Eigen::Index)usable.size() == n) {
+      rep.mean_spacing = mean_spacing(P, so);
+    } else {
+      RowMatX3f U(usable.size(), 3);
+      for (size_t t = 0; t < usable.size(); ++t) U.row(t) = P.row(usable[t]);
+      rep.mean_spacing = mean_spacing(U, so);
+    }
+  }
   timer.lap("mean spacing");
   if (radii.empty())
     for (double k : options.radii) radii.push_back(k * rep.mean_spacing);
@@ -961,14 +927,14 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   std::vector<Eigen::Vector3f> ipos(nu), inrm(nu);
   std::vector<int16_t> block_of(nu);
   std::vector<std::pair<int32_t, int32_t>> block_range(blocks, {0, 0});
-  for (size_t t = 0; t < nu; ++t) {
+  tbb::parallel_for(size_t(0), nu, [&](size_t t) {
     original[t] = ord[t].idx;
     ipos[t] = pos[ord[t].idx];
     inrm[t] = nrm[ord[t].idx];
     block_of[t] = int16_t(ord[t].block);
     if (t == 0 || ord[t].block != ord[t - 1].block) block_range[ord[t].block].first = int32_t(t);
-    block_range[ord[t].block].second = int32_t(t + 1);
-  }
+    if (t + 1 == nu || ord[t].block != ord[t + 1].block) block_range[ord[t].block].second = int32_t(t + 1);
+  });
   std::vector<Ordered>().swap(ord);
   std::vector<Eigen::Vector3f>().swap(pos);
   std::vector<Eigen::Vector3f>().swap(nrm);
@@ -982,9 +948,10 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   std::vector<int32_t> pinched;
   const int passes = int(radii.size());
   const int wave = std::max(8, 8 * tbb::this_task_arena::max_concurrency());
+  Grid grid;
+  faces.reserve(2 * nu + nu / 8 + 64);  // about 2 per point on a closed surface: no regrowth
   for (int pass = 0; pass < passes; ++pass) {
     const double rho = radii[pass];
-    Grid grid;
     grid.build(ipos, all, 2.0 * rho, lo);
     mesher.set_pass(pass, rho, &grid);
     timer.lap("grid");
@@ -996,7 +963,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       const int b1 = std::min(blocks, b0 + wave);
       tbb::parallel_for(b0, b1, [&](int b) {
         Region& rg = regions[b];
-        rg.block = blocks > 1 ? b : -1;
+        rg.lo = rg.hi = blocks > 1 ? b : -1;
         const size_t pts = size_t(block_range[b].second - block_range[b].first);
         rg.faces.reserve(pass == 0 ? 2 * pts + 64 : pts / 4 + 64);
         rg.queue.reserve(pass == 0 ? 3 * pts + 64 : pts / 2 + 64);
@@ -1006,35 +973,87 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
         }
         for (int32_t p = block_range[b].first; p < block_range[b].second; ++p) mesher.seed(rg, p);
       }, tbb::simple_partitioner());
-      report_progress(options.progress, (pass + 0.85f * float(b1) / float(blocks)) / float(passes));
+      report_progress(options.progress, (pass + 0.8f * float(b1) / float(blocks)) / float(passes));
     }
-    size_t total = faces.size();
-    for (Region& rg : regions) total += rg.faces.size();
-    faces.reserve(total + total / 16);
-    for (Region& rg : regions) {
-      faces.insert(faces.end(), rg.faces.begin(), rg.faces.end());
-      std::vector<std::array<int32_t, 3>>().swap(rg.faces);
-      pinched.insert(pinched.end(), rg.pinched.begin(), rg.pinched.end());
-    }
+    std::vector<Deferred> pending;
+    std::vector<DeferredSeed> pending_seeds;
+    auto collect = [&](std::vector<Region>& done) {
+      size_t total = faces.size();
+      for (Region& rg : done) total += rg.faces.size();
+      faces.reserve(total + total / 16);
+      for (Region& rg : done) {
+        faces.insert(faces.end(), rg.faces.begin(), rg.faces.end());
+        std::vector<std::array<int32_t, 3>>().swap(rg.faces);
+        pinched.insert(pinched.end(), rg.pinched.begin(), rg.pinched.end());
+        pending.insert(pending.end(), rg.deferred.begin(), rg.deferred.end());
+        pending_seeds.insert(pending_seeds.end(), rg.deferred_seeds.begin(), rg.deferred_seeds.end());
+      }
+    };
+    collect(regions);
     timer.lap("slabs");
     if (blocks > 1) {
-      // Stitch: the fronts the slabs left at their borders, in slab order, then their seeds.
-      Region st;
-      st.block = -1;
-      if (pass > 0) mesher.reopen(st, mesher.stitch_table());
-      for (Region& rg : regions)
-        for (EdgeRef r : rg.deferred) {
-          Edge& e = mesher.edge(r);
-          if (e.state == kStitch) {
-            e.state = kActive;
-            st.queue.push_back(r);
+      // Stitch the borders like a checkerboard: border b (slabs b and b + 1) for even b in
+      // parallel, then for odd b. Borders of one parity share no slab, so no point or edge,
+      // and each takes its work from `pending` in a fixed order: the schedule changes nothing.
+      // What needs three slabs is left to a final sequential stitch.
+      for (int parity = 0; parity < 2; ++parity) {
+        std::vector<int> borders;
+        for (int b = parity; b + 1 < blocks; b += 2) borders.push_back(b);
+        std::vector<Region> st(borders.size());
+        std::vector<std::vector<size_t>> take(borders.size()), take_seeds(borders.size());
+        std::vector<uint8_t> handled(pending.size(), 0), handled_seeds(pending_seeds.size(), 0);
+        for (size_t d = 0; d < pending.size(); ++d)
+          if (pending[d].hi == pending[d].lo + 1 && pending[d].lo % 2 == parity) {
+            take[size_t(pending[d].lo / 2)].push_back(d);
+            handled[d] = 1;
           }
+        for (size_t d = 0; d < pending_seeds.size(); ++d)
+          if (pending_seeds[d].hi == pending_seeds[d].lo + 1 && pending_seeds[d].lo % 2 == parity) {
+            take_seeds[size_t(pending_seeds[d].lo / 2)].push_back(d);
+            handled_seeds[d] = 1;
+          }
+        tbb::parallel_for(size_t(0), borders.size(), [&](size_t t) {
+          Region& rg = st[t];
+          rg.lo = borders[t];
+          rg.hi = borders[t] + 1;
+          if (pass > 0) mesher.reopen(rg, mesher.border_table(borders[t]));
+          for (size_t d : take[t]) {
+            Edge& e = mesher.edge(pending[d].ref);
+            if (e.state == kStitch) {
+              e.state = kActive;
+              rg.queue.push_back(pending[d].ref);
+            }
+          }
+          mesher.expand(rg);
+          for (size_t d : take_seeds[t]) mesher.seed(rg, pending_seeds[d].p);
+        }, tbb::simple_partitioner());
+        size_t keep = 0;
+        for (size_t d = 0; d < pending.size(); ++d)
+          if (!handled[d]) pending[keep++] = pending[d];
+        pending.resize(keep);
+        keep = 0;
+        for (size_t d = 0; d < pending_seeds.size(); ++d)
+          if (!handled_seeds[d]) pending_seeds[keep++] = pending_seeds[d];
+        pending_seeds.resize(keep);
+        collect(st);
+        report_progress(options.progress, (pass + 0.8f + 0.05f * float(parity + 1)) / float(passes));
+      }
+      Region last;  // unrestricted
+      if (pass > 0) mesher.reopen(last, mesher.stitch_table());
+      for (const Deferred& d : pending) {
+        Edge& e = mesher.edge(d.ref);
+        if (e.state == kStitch) {
+          e.state = kActive;
+          last.queue.push_back(d.ref);
         }
-      mesher.expand(st);
-      for (Region& rg : regions)
-        for (int32_t p : rg.deferred_seeds) mesher.seed(st, p);
-      faces.insert(faces.end(), st.faces.begin(), st.faces.end());
-      pinched.insert(pinched.end(), st.pinched.begin(), st.pinched.end());
+      }
+      mesher.expand(last);
+      for (const DeferredSeed& d : pending_seeds) mesher.seed(last, d.p);
+      faces.insert(faces.end(), last.faces.begin(), last.faces.end());
+      pinched.insert(pinched.end(), last.pinched.begin(), last.pinched.end());
+      if (std::getenv("RQ_BPA_TIMING"))
+        std::fprintf(stderr, "bpa final stitch: %zu fronts, %zu seeds, %zu faces\n", pending.size(),
+                     pending_seeds.size(), last.faces.size());
     }
     timer.lap("stitch");
     rep.faces_per_pass.push_back((long long)(faces.size() - before));
@@ -1082,31 +1101,36 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       }
     }
   }
-  long long boundary = 0, kept = 0;
-  for (size_t f = 0; f < nf; ++f) {
-    if (!alive[f]) continue;
-    ++kept;
-    for (int s = 0; s < 3; ++s) {
-      const int32_t g = adj[3 * f + s];
-      if (g < 0 || !alive[g]) ++boundary;
-    }
-  }
+  const long long boundary = tbb::parallel_reduce(
+      tbb::blocked_range<size_t>(0, nf, 1 << 14), 0LL,
+      [&](const tbb::blocked_range<size_t>& r, long long acc) {
+        for (size_t f = r.begin(); f < r.end(); ++f)
+          if (alive[f])
+            for (int s = 0; s < 3; ++s) {
+              const int32_t g = adj[3 * f + s];
+              if (g < 0 || !alive[g]) ++acc;
+            }
+        return acc;
+      },
+      std::plus<long long>());
+  std::vector<int64_t> row_of(nf + 1, 0);  // output row of each alive face
+  for (size_t f = 0; f < nf; ++f) row_of[f + 1] = row_of[f] + alive[f];
+  const long long kept = row_of[nf];
   rep.boundary_edges = boundary;
   timer.lap("components, boundary");
   rep.faces = kept;
   result.faces.resize(kept, 3);
-  std::vector<uint8_t> vused(n, 0);
-  Eigen::Index row = 0;
-  for (size_t f = 0; f < nf; ++f)
-    if (alive[f]) {
-      for (int s = 0; s < 3; ++s) {
-        const int32_t v = original[faces[f][s]];
-        result.faces(row, s) = v;
-        vused[v] = 1;
-      }
-      ++row;
-    }
-  rep.unused_points = n - (long long)std::count(vused.begin(), vused.end(), uint8_t(1));
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1 << 14), [&](const auto& r) {
+    for (size_t f = r.begin(); f < r.end(); ++f)
+      if (alive[f])
+        for (int s = 0; s < 3; ++s) result.faces(row_of[f], s) = original[faces[f][s]];
+  });
+  {  // vf lists the faces left by the vertex split; later drops only remove whole components
+    std::vector<uint8_t> vused(nu, 0);
+    for (size_t f = 0; f < nf; ++f)
+      if (alive[f]) vused[faces[f][0]] = vused[faces[f][1]] = vused[faces[f][2]] = 1;
+    rep.unused_points = n - (long long)std::count(vused.begin(), vused.end(), uint8_t(1));
+  }
   if (kept == 0) {
     rep.message = "no triangle found: the smallest ball (radius " + fmt(radii.front()) +
                   ") fits no three points with agreeing normals; mean spacing r = " + fmt(rep.mean_spacing) +
