@@ -110,8 +110,13 @@ ground.mesh.size = 0.03
 
 # --- Reconstruct all (cancel first) ------------------------------------------------------------
 expect_cancel(bpy.ops.reliquary.reconstruct_all)
+ground.mesh.fills.add()  # Reconstruct all runs the settings' closing and fills too
 assert bpy.ops.reliquary.reconstruct_all() == {"FINISHED"}
 gm = meshes.mesh_object(scene, "ground")
+auto = [o for o in meshes.objects_of(scene, ("insert",), component="ground") if o["reliquary_insert"] == "fill"]
+assert len(auto) == 1 and auto[0]["reliquary_insert_key"] == "auto" and auto[0].parent == gm
+ground.mesh.fills.clear()
+meshes.remove_objects(meshes.objects_of(scene, ("insert",)))
 for n in names:
     o = meshes.mesh_object(scene, n)
     assert o is not None and len(o.data.polygons) > 1000, (n, o)
@@ -141,6 +146,8 @@ settings.active_hole = plinth_hole[0].loop  # frames it; here (no window) it sel
 sel = np.zeros(len(gm.data.vertices), dtype=bool)
 gm.data.vertices.foreach_get("select", sel)
 assert sel.sum() == plinth_hole[0].edges, (sel.sum(), plinth_hole[0].edges)
+outline = bpy.data.objects["Hole outline"]
+assert len(outline.data.edges) == plinth_hole[0].edges and outline.select_get() and outline.show_in_front
 
 # --- Close small holes ------------------------------------------------------------------------
 small = sum(1 for h in settings.holes if h.kind == "small")
@@ -180,6 +187,8 @@ wall_faces = sorted((o for o in scene.objects if o.get("reliquary_kind") == "box
                     key=lambda o: o["reliquary_points_near"])
 if wall_faces[0]["reliquary_points_near"] == 0:
     expect_error(bpy.ops.reliquary.fill_plane, "", face=str(wall_faces[0]["reliquary_box_face"]))
+expect_error(bpy.ops.reliquary.fill_plane, "face: expected auto or 0..5", face="7")
+expect_error(bpy.ops.reliquary.close_holes, "closing is off", max_edges=0)
 assert bpy.ops.reliquary.show_box_faces(hide=True) == {"FINISHED"}
 assert not [o for o in scene.objects if o.get("reliquary_kind") == "box_face"]
 
@@ -217,6 +226,8 @@ expect_error(bpy.ops.reliquary.fit_patch, "select a mesh", patch=gm.name)
 
 # --- Merge ------------------------------------------------------------------------------------
 settings.active_component = 0
+expect_error(bpy.ops.reliquary.simplify, "merge the model first")
+expect_error(bpy.ops.reliquary.export_web, "merge the model first", filepath="/tmp/x.glb")
 expect_cancel(bpy.ops.reliquary.merge)
 assert bpy.ops.reliquary.merge() == {"FINISHED"}
 model = [o for o in scene.objects if o.get("reliquary_kind") == "model"]
@@ -290,4 +301,16 @@ g = [c for c in data["components"] if c["name"] == "ground"][0]
 assert g["mesh"]["sampling"] == "poisson" and g["mesh"]["radii"] == [2.0, 4.0] and g["mesh"]["size"] == 0.03
 assert g["holes"]["fill"] == [{"face": best_face, "mode": "holes"}]
 assert data["finish"]["simplify_faces"] == settings.finish.simplify_faces
+# ... and through Save Project / Load Project (the loaded scene has the settings, not the meshes)
+settings.mesh_remainder = True
+settings.finish.simplify_faces = 12345
+path = os.path.join(tmp, "room2.json")
+assert bpy.ops.reliquary.save_project(filepath=path) == {"FINISHED"}
+assert bpy.ops.reliquary.load_project(filepath=path) == {"FINISHED"}
+ground = scene.reliquary.components["ground"]
+assert (ground.mesh.sampling, ground.mesh.radii, round(ground.mesh.size, 6)) == ("poisson", "2,4", 0.03)
+assert [(f.face, f.mode) for f in ground.mesh.fills] == [(str(best_face), "holes")]
+assert scene.reliquary.components["wall-west"].mesh.sampling == "voxel"
+assert scene.reliquary.mesh_remainder and scene.reliquary.finish.simplify_faces == 12345
+assert not [o for o in scene.objects if o.get("reliquary_kind") in ("mesh", "insert", "model", "web", "camera")]
 print("test_workflow2: OK")
