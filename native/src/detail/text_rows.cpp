@@ -21,40 +21,96 @@ constexpr size_t kChunkBytes = size_t(4) << 20;
 constexpr int kMaxColumns = 32;
 
 inline bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == ';' || c == '\r'; }
-inline bool is_digit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
 
 constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+constexpr uint64_t kPow10Int[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
 
-// Parses one number starting at p (no leading separators); returns its end or nullptr.
-// Fast path for plain decimals ([-]ddd[.ddd], at most 15 digits): the digits form an exact
-// integer m < 2^53 and m / 10^k is then correctly rounded (Clinger's fast path), which is what
-// fast_float would return. Anything else (exponents, long mantissas, nan, inf) goes to fast_float.
-inline const char* parse_number(const char* p, const char* end, double& v) {
+// Byte classes for the line scanner: 1 separator, 2 newline, 0 anything else.
+struct ByteClasses {
+  uint8_t c[256] = {};
+  constexpr ByteClasses() {
+    c[uint8_t(' ')] = c[uint8_t('\t')] = c[uint8_t(',')] = c[uint8_t(';')] = c[uint8_t('\r')] = 1;
+    c[uint8_t('\n')] = 2;
+  }
+};
+constexpr ByteClasses kClass;
+inline int byte_class(char c) { return kClass.c[uint8_t(c)]; }
+
+constexpr uint64_t kZeros = 0x3030303030303030ULL;
+
+inline uint64_t load8(const char* p) {
+  uint64_t x;
+  std::memcpy(&x, p, 8);
+  return x;
+}
+
+// Leading decimal digits in 8 bytes (first byte lowest, little-endian), 0..8, given a = bytes ^ '0'
+// (digits become 0..9; every other byte has a lane value >= 10 or its top bit set).
+inline int digit_run(uint64_t a) {
+  const uint64_t non_digit = (((a & 0x7f7f7f7f7f7f7f7fULL) + 0x7676767676767676ULL) | a) & 0x8080808080808080ULL;
+  return non_digit ? __builtin_ctzll(non_digit) >> 3 : 8;
+}
+
+// Value of the first n (0..8) digits of a (as above): shifted so they are the last of eight digits
+// (the dropped bytes become leading zeros), then the usual SWAR 8-digit conversion.
+inline uint64_t digits_value(uint64_t a, int n) {
+  uint64_t v = n ? a << (64 - 8 * n) : 0;
+  v = v * 10 + (v >> 8);
+  return (((v & 0x000000FF000000FFULL) * (100 + (1000000ULL << 32))) +
+          (((v >> 16) & 0x000000FF000000FFULL) * (1 + (10000ULL << 32)))) >> 32;
+}
+
+// See parse_plain_decimal (inlined into the line loop).
+__attribute__((always_inline)) inline bool plain_decimal(const char*& p, double& v) {
   const char* q = p;
-  bool negative = false;
-  if (*q == '-') negative = true, ++q;
-  else if (*q == '+') ++q;
-  uint64_t m = 0;
-  const char* digits = q;
-  while (q < end && is_digit(*q)) m = m * 10 + uint64_t(*q++ - '0');
-  long total = q - digits;
-  long frac = 0;
-  if (q < end && *q == '.') {
-    const char* f = ++q;
-    while (q < end && is_digit(*q)) m = m * 10 + uint64_t(*q++ - '0');
-    frac = q - f;
-    total += frac;
+  const bool negative = *q == '-';
+  q += negative | (*q == '+');
+  const uint64_t a = load8(q) ^ kZeros;
+  const int whole = digit_run(a);
+  uint64_t m = digits_value(a, whole);
+  q += whole;
+  int frac = 0;
+  if (*q == '.') {
+    const uint64_t b = load8(++q) ^ kZeros;
+    frac = digit_run(b);
+    m = m * kPow10Int[frac] + digits_value(b, frac);
+    q += frac;
   }
-  if (total > 0 && total <= 15 && (q == end || is_separator(*q) || *q == '\n')) {
-    v = frac ? double(m) / kPow10[frac] : double(m);  // integers (intensity, colours): no division
-    if (negative) v = -v;
-    return q;
-  }
+  // A ninth digit, an exponent or any other character ends the fast path, as do no digits at all.
+  // m <= 2^53 and frac <= 8: m and 10^frac are exact doubles, so the quotient is correctly rounded
+  // (Clinger), exactly what fast_float returns.
+  if (whole + frac == 0 || byte_class(*q) == 0 || m > (uint64_t(1) << 53)) return false;
+  double d = double(m);
+  if (frac) d /= kPow10[frac];  // integers (intensity, colours): no division
+  v = negative ? -d : d;
+  p = q;
+  return true;
+}
+
+}  // namespace
+
+bool parse_plain_decimal(const char*& p, double& v) { return plain_decimal(p, v); }
+
+const char* parse_number(const char* p, const char* end, double& v) {
   if (*p == '+') ++p;
   auto r = fast_float::from_chars(p, end, v);
   if (r.ec != std::errc()) return nullptr;
-  if (r.ptr < end && !is_separator(*r.ptr) && *r.ptr != '\n') return nullptr;
+  if (r.ptr < end && byte_class(*r.ptr) == 0) return nullptr;
   return r.ptr;
+}
+
+namespace {
+
+// One line of exactly `columns` numbers of the plain shape, each after optional separators, then
+// optional separators and '\n'. Returns the pointer past the '\n', or nullptr when the line has
+// any other shape (the caller parses it again the general way). Reads only below limit + 32.
+inline const char* parse_plain_line(const char* p, const char* limit, int columns, double* v) {
+  for (int k = 0; k < columns; ++k) {
+    while (p < limit && byte_class(*p) == 1) ++p;
+    if (p >= limit || !plain_decimal(p, v[k])) return nullptr;
+  }
+  while (p < limit && byte_class(*p) == 1) ++p;
+  return p < limit && *p == '\n' ? p + 1 : nullptr;
 }
 
 std::string token_at(const char* p, const char* end) {
@@ -200,6 +256,9 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
   const Eigen::Matrix4d T = opt.transform;
   std::vector<ChunkState> state(chunks);
 
+  // Lines of the plain shape take the fast path; reading up to 32 bytes ahead stays inside [begin, end).
+  const char* plain_limit = end - begin > 64 ? end - 64 : begin;
+  const bool plain_lines = !(opt.allow_count_lines && m.columns == 1);
   auto parse_chunk = [&](size_t c) {
     ChunkState& s = state[c];
     const char* p = cuts[c];
@@ -208,39 +267,44 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
     Eigen::Index w = base + first_line[c];
     double v[kMaxColumns];
     for (; p < chunk_end; ++line) {
-      int n = 0;
-      while (true) {  // the numbers of one line, up to its '\n'
-        while (p < chunk_end && is_separator(*p)) ++p;
-        if (p >= chunk_end || *p == '\n') break;
-        if (n == kMaxColumns) {
-          n = kMaxColumns + 1;
-          break;
+      int n = m.columns;
+      if (const char* next = plain_lines ? parse_plain_line(p, plain_limit, n, v) : nullptr) {
+        p = next;
+      } else {
+        n = 0;
+        while (true) {  // the numbers of one line, up to its '\n'
+          while (p < chunk_end && byte_class(*p) == 1) ++p;
+          if (p >= chunk_end || *p == '\n') break;
+          if (n == kMaxColumns) {
+            n = kMaxColumns + 1;
+            break;
+          }
+          const char* r = parse_number(p, chunk_end, v[n]);
+          if (!r) {
+            const char* eol = static_cast<const char*>(std::memchr(p, '\n', chunk_end - p));
+            set_error(s, line, "column " + std::to_string(n + 1) + ": '" + token_at(p, eol ? eol : chunk_end) +
+                                   "' is not a number");
+            return;
+          }
+          ++n;
+          p = r;
         }
-        const char* r = parse_number(p, chunk_end, v[n]);
-        if (!r) {
+        if (n > kMaxColumns) {
           const char* eol = static_cast<const char*>(std::memchr(p, '\n', chunk_end - p));
-          set_error(s, line, "column " + std::to_string(n + 1) + ": '" + token_at(p, eol ? eol : chunk_end) +
-                                 "' is not a number");
+          p = eol ? eol : chunk_end;
+        }
+        if (p < chunk_end) ++p;  // past the '\n'
+        if (n == 0) continue;  // blank line
+        if (n == 1 && opt.allow_count_lines && v[0] >= 0 && v[0] < 9e15 && v[0] == std::floor(v[0])) {
+          s.counts.push_back({line, static_cast<long long>(v[0]), s.rows, s.kept});
+          continue;
+        }
+        if (n != m.columns) {
+          set_error(s, line, "expected " + std::to_string(m.columns) + " columns, got " +
+                                 (n > kMaxColumns ? "more than " + std::to_string(kMaxColumns)
+                                                  : std::to_string(n)));
           return;
         }
-        ++n;
-        p = r;
-      }
-      if (n > kMaxColumns) {
-        const char* eol = static_cast<const char*>(std::memchr(p, '\n', chunk_end - p));
-        p = eol ? eol : chunk_end;
-      }
-      if (p < chunk_end) ++p;  // past the '\n'
-      if (n == 0) continue;  // blank line
-      if (n == 1 && opt.allow_count_lines && v[0] >= 0 && v[0] < 9e15 && v[0] == std::floor(v[0])) {
-        s.counts.push_back({line, static_cast<long long>(v[0]), s.rows, s.kept});
-        continue;
-      }
-      if (n != m.columns) {
-        set_error(s, line, "expected " + std::to_string(m.columns) + " columns, got " +
-                               (n > kMaxColumns ? "more than " + std::to_string(kMaxColumns)
-                                                : std::to_string(n)));
-        return;
       }
       ++s.rows;
       double x = v[m.x], y = v[m.y], z = v[m.z];

@@ -2,7 +2,8 @@
 //
 // The byte range is cut into chunks at line ends; a first parallel pass counts lines (for line
 // numbers and capacity), a second parses each chunk straight into the output arrays, which are
-// then compacted in place. Numbers are parsed with fast_float.
+// then compacted in place. Lines of plain decimals take a SWAR fast path (parse_plain_decimal);
+// anything else is parsed with fast_float.
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -66,6 +67,16 @@ void split_tokens(const char* begin, const char* end, std::vector<std::pair<cons
 
 // Parses a whole token as a double; false when it is not a number.
 bool parse_double(const char* begin, const char* end, double& value);
+
+// The fast path for plain decimals, [-+]?d*(.d*)? with at most 8 digits before and after the point
+// (at least one digit), ending at a separator or '\n'. On success sets `value` to exactly what
+// fast_float returns (correctly rounded), advances `p` past the number and returns true; otherwise
+// returns false and leaves `p`. Reads up to 20 bytes from `p`: the caller guarantees they exist.
+bool parse_plain_decimal(const char*& p, double& value);
+
+// Any number fast_float reads (a leading '+' allowed), ending at a separator, '\n' or `end`.
+// Returns its end, or nullptr when [p, end) does not start with such a number.
+const char* parse_number(const char* p, const char* end, double& value);
 
 // Pointer past the end of the `count`-th line starting at `begin` (or `end` if fewer).
 const char* skip_lines(const char* begin, const char* end, long long count, long long* counted);
