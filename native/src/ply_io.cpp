@@ -300,7 +300,6 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         opt.colors_unit_range = L.color_scale == 255.0;
         opt.first_line = line;
         opt.mapped_fd = o.mapped_file_descriptor;
-        opt.mapped_offset = p - data;
         opt.name = name;
         opt.progress = o.progress;
         // Offset from the first vertex.

@@ -223,7 +223,6 @@ ReadResult read_ptx(const char* data, size_t size, const std::string& name, cons
       opt.transform = st.transform;
       opt.skip_zero_points = true;
       opt.mapped_fd = o.mapped_file_descriptor;
-      opt.mapped_offset = data_begin - data;
       opt.first_line = line_no;
       opt.name = name;
       opt.progress = o.progress;
@@ -324,7 +323,6 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
   opt.name = name;
   opt.progress = o.progress;
   opt.mapped_fd = o.mapped_file_descriptor;
-  opt.mapped_offset = data_begin - data;
   ReadResult result;
   result.report.format = "xyz";
   result.report.scans = 1;

@@ -3,21 +3,23 @@
 #include "detail/huge_pages.h"
 #include "detail/mapped_file.h"
 
-#include <unistd.h>
-
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <fast_float/fast_float.h>
 
 namespace rq::detail {
 
 namespace {
 
-constexpr size_t kChunkBytes = size_t(4) << 20;
+// 1 MiB chunks, a batch of 4 per thread: a batch's staged rows (~3 MB) stay in cache until copied.
+constexpr size_t kChunkBytes = size_t(1) << 20;
+constexpr size_t kBatchFactor = 4;
 constexpr int kMaxColumns = 32;
 
 inline bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == ';' || c == '\r'; }
@@ -82,7 +84,10 @@ __attribute__((always_inline)) inline bool plain_decimal(const char*& p, double&
   if (whole + frac == 0 || byte_class(*q) == 0 || m > (uint64_t(1) << 53)) return false;
   double d = double(m);
   if (frac) d /= kPow10[frac];  // integers (intensity, colours): no division
-  v = negative ? -d : d;
+  uint64_t bits;  // the sign set without a branch (intensity signs are random)
+  std::memcpy(&bits, &d, 8);
+  bits |= uint64_t(negative) << 63;
+  std::memcpy(&v, &bits, 8);
   p = q;
   return true;
 }
@@ -119,39 +124,9 @@ std::string token_at(const char* p, const char* end) {
   return std::string(p, q);
 }
 
-// Newlines in [p, end): byte lanes compared 32 at a time (vectorises; std::count did not).
-long long count_newlines(const char* p, const char* end) {
-  long long total = 0;
-  while (p < end) {
-    const size_t len = std::min<size_t>(size_t(end - p), 255 * 32);
-    uint8_t lanes[32] = {0};
-    size_t i = 0;
-    for (; i + 32 <= len; i += 32)
-      for (int k = 0; k < 32; ++k) lanes[k] += uint8_t(p[i + k] == '\n');
-    for (int k = 0; k < 32; ++k) total += lanes[k];
-    for (; i < len; ++i) total += p[i] == '\n';
-    p += len;
-  }
-  return total;
-}
-
-// The same count, reading the file (pread into a small buffer) instead of touching the mapping:
-// page faults are expensive on VMs, and this way each page of the mapping is faulted only once,
-// by the parse, which hands it back right after. -1 when reading fails.
-long long count_newlines_by_reading(int fd, long long offset, long long bytes) {
-  thread_local std::vector<char> buffer(size_t(1) << 20);
-  long long total = 0;
-  while (bytes > 0) {
-    const ssize_t got = ::pread(fd, buffer.data(), size_t(std::min<long long>(bytes, buffer.size())), offset);
-    if (got <= 0) return -1;
-    total += count_newlines(buffer.data(), buffer.data() + got);
-    offset += got;
-    bytes -= got;
-  }
-  return total;
-}
-
+// Lines and positions are relative to the chunk until its batch is done.
 struct ChunkState {
+  long long lines = 0;  // lines parsed
   long long kept = 0, rows = 0;
   size_t dropped = 0, no_return = 0;
   std::vector<CountLine> counts;
@@ -213,22 +188,12 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
   cuts.push_back(end);
   const size_t chunks = cuts.size() - 1;
 
-  // Pass 1: lines per chunk (line numbers for messages, capacity for the output).
-  std::vector<long long> lines(chunks);
-  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-    long long n = opt.mapped_fd >= 0
-                      ? count_newlines_by_reading(opt.mapped_fd, opt.mapped_offset + (cuts[c] - begin), cuts[c + 1] - cuts[c])
-                      : count_newlines(cuts[c], cuts[c + 1]);
-    if (n < 0) n = count_newlines(cuts[c], cuts[c + 1]);  // read failed: count in the mapping
-    if (cuts[c + 1] > cuts[c] && cuts[c + 1][-1] != '\n') ++n;
-    lines[c] = n;
-  });
-  std::vector<long long> first_line(chunks + 1, 0);
-  for (size_t c = 0; c < chunks; ++c) first_line[c + 1] = first_line[c] + lines[c];
-  const long long capacity = first_line[chunks];
-
   const Eigen::Index base = out.size();
   const bool want_colors = m.red >= 0, want_intensity = m.intensity >= 0, want_normals = m.nx >= 0;
+  if (base > 0 && (want_colors != out.has_colors() || want_intensity != out.has_intensity() ||
+                   want_normals != out.has_normals()))
+    throw std::invalid_argument(opt.name + ": line " + std::to_string(opt.first_line) +
+                                ": this scan's columns differ from the previous scan's");
   auto grow = [&](Eigen::Index rows) {
     out.positions.conservativeResize(rows, 3);
     if (want_colors) out.colors.conservativeResize(rows, 3);
@@ -236,22 +201,40 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
     if (want_normals) out.normals.conservativeResize(rows, 3);
     for (const auto& [name, col] : m.labels) out.labels[name].conservativeResize(rows);
   };
-  if (base > 0 && (want_colors != out.has_colors() || want_intensity != out.has_intensity() ||
-                   want_normals != out.has_normals()))
-    throw std::invalid_argument(opt.name + ": line " + std::to_string(opt.first_line) +
-                                ": this scan's columns differ from the previous scan's");
-  grow(base + capacity);
-  // Fresh output pages: ask for huge pages before the first touch (4 KiB faults dominate here).
-  advise_huge_pages(out.positions.data(), sizeof(float) * out.positions.size());
-  if (want_colors) advise_huge_pages(out.colors.data(), out.colors.size());
-  if (want_intensity) advise_huge_pages(out.intensity.data(), sizeof(float) * out.intensity.size());
-  if (want_normals) advise_huge_pages(out.normals.data(), sizeof(float) * out.normals.size());
-  float* P = out.positions.data();
-  uint8_t* C = want_colors ? out.colors.data() : nullptr;
-  float* I = want_intensity ? out.intensity.data() : nullptr;
-  float* N = want_normals ? out.normals.data() : nullptr;
-  std::vector<int32_t*> L;
-  for (const auto& [name, col] : m.labels) L.push_back(out.labels[name].data());
+  // Room for `rows` rows (realloc: large blocks grow by remapping, without a copy). Fresh output
+  // pages: huge pages are asked for before the first touch (4 KiB faults dominate here).
+  Eigen::Index capacity = base;
+  auto reserve = [&](Eigen::Index rows) {
+    if (rows <= capacity) return;
+    grow(rows);
+    capacity = rows;
+    advise_huge_pages(out.positions.data(), sizeof(float) * out.positions.size());
+    if (want_colors) advise_huge_pages(out.colors.data(), out.colors.size());
+    if (want_intensity) advise_huge_pages(out.intensity.data(), sizeof(float) * out.intensity.size());
+    if (want_normals) advise_huge_pages(out.normals.data(), sizeof(float) * out.normals.size());
+  };
+
+  // Each chunk of a batch is parsed into its own staging rows (reused, small enough to stay in
+  // cache), counting its lines as it goes; once the batch is done, the rows before each chunk are
+  // known and the staged rows are copied into place. The file is read once.
+  const size_t batch = std::max<size_t>(kBatchFactor, kBatchFactor * tbb::this_task_arena::max_concurrency());
+  size_t max_chunk_bytes = 0;
+  for (size_t c = 0; c < chunks; ++c) max_chunk_bytes = std::max<size_t>(max_chunk_bytes, cuts[c + 1] - cuts[c]);
+  // A data row has `columns` numbers, each of at least one byte and followed by a separator or newline.
+  const size_t max_rows = (max_chunk_bytes + 1) / (2 * size_t(m.columns)) + 1;
+  struct Staging {
+    std::unique_ptr<float[]> P, I, N;
+    std::unique_ptr<uint8_t[]> C;
+    std::vector<std::unique_ptr<int32_t[]>> L;
+  };
+  std::vector<Staging> staging(std::min(batch, chunks));
+  for (Staging& st : staging) {  // uninitialised: only the rows written are touched
+    st.P.reset(new float[3 * max_rows]);
+    if (want_colors) st.C.reset(new uint8_t[3 * max_rows]);
+    if (want_intensity) st.I.reset(new float[max_rows]);
+    if (want_normals) st.N.reset(new float[3 * max_rows]);
+    for (size_t k = 0; k < m.labels.size(); ++k) st.L.emplace_back(new int32_t[max_rows]);
+  }
 
   const Eigen::Matrix4d T = opt.transform;
   std::vector<ChunkState> state(chunks);
@@ -259,13 +242,25 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
   // Lines of the plain shape take the fast path; reading up to 32 bytes ahead stays inside [begin, end).
   const char* plain_limit = end - begin > 64 ? end - 64 : begin;
   const bool plain_lines = !(opt.allow_count_lines && m.columns == 1);
-  auto parse_chunk = [&](size_t c) {
+  auto parse_chunk = [&](size_t c, Staging& st) {
+    float* const P = st.P.get();  // locals: byte stores through C could otherwise alias them
+    uint8_t* const C = st.C.get();
+    float* const I = st.I.get();
+    float* const N = st.N.get();
+    int32_t* L[kMaxColumns];
+    const size_t labels = st.L.size();
+    for (size_t k = 0; k < labels; ++k) L[k] = st.L[k].get();
     ChunkState& s = state[c];
     const char* p = cuts[c];
     const char* chunk_end = cuts[c + 1];
-    long long line = opt.first_line + first_line[c];
-    Eigen::Index w = base + first_line[c];
+    long long line = 0;  // in the chunk; s.lines when done
+    Eigen::Index w = 0;
     double v[kMaxColumns];
+    struct Done {  // the line count, however the chunk ends
+      ChunkState& s;
+      long long& line;
+      ~Done() { s.lines = line; }
+    } done{s, line};
     for (; p < chunk_end; ++line) {
       int n = m.columns;
       if (const char* next = plain_lines ? parse_plain_line(p, plain_limit, n, v) : nullptr) {
@@ -338,7 +333,7 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
         N[3 * w + 1] = static_cast<float>(v[m.ny]);
         N[3 * w + 2] = static_cast<float>(v[m.nz]);
       }
-      for (size_t k = 0; k < L.size(); ++k) {
+      for (size_t k = 0; k < labels; ++k) {
         const double label = v[m.labels[k].second];
         if (!(label >= -2147483648.0 && label <= 2147483647.0 && label == std::floor(label))) {
           set_error(s, line, "'" + m.labels[k].first + "' value " + std::to_string(label) +
@@ -352,18 +347,54 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
     }
   };
 
-  // Pass 2 in batches, so progress and cancel are handled on the calling thread.
-  const size_t batch = std::max<size_t>(8, 4 * tbb::this_task_arena::max_concurrency());
+  // In batches, so progress and cancel are handled on the calling thread.
+  TextRowsResult result;
+  long long lines_before = 0;  // in the range, before the current chunk
   const size_t total_bytes = std::max<size_t>(1, end - begin);
   for (size_t c0 = 0; c0 < chunks; c0 += batch) {
     const size_t c1 = std::min(chunks, c0 + batch);
-    tbb::parallel_for(c0, c1, [&](size_t c) { parse_chunk(c); });
-    for (size_t c = c0; c < c1; ++c)
-      if (state[c].error_line >= 0) {
+    tbb::parallel_for(c0, c1, [&](size_t c) { parse_chunk(c, staging[c - c0]); });
+    std::vector<Eigen::Index> row_of(c1 - c0);  // first output row of each chunk
+    for (size_t c = c0; c < c1; ++c) {
+      const ChunkState& s = state[c];
+      if (s.error_line >= 0) {
         grow(base);
-        throw std::invalid_argument(opt.name + ": line " + std::to_string(state[c].error_line) +
-                                    ": " + state[c].error);
+        throw std::invalid_argument(opt.name + ": line " +
+                                    std::to_string(opt.first_line + lines_before + s.error_line) +
+                                    ": " + s.error);
       }
+      for (const CountLine& cl : s.counts)
+        result.count_lines.push_back({opt.first_line + lines_before + cl.line, cl.declared,
+                                      result.rows + cl.rows_before, result.kept + cl.kept_before});
+      row_of[c - c0] = base + result.kept;
+      lines_before += s.lines;
+      result.rows += s.rows;
+      result.dropped_nonfinite += s.dropped;
+      result.no_return += s.no_return;
+      result.kept += s.kept;
+    }
+    // Rows so far; after the first batch, room for the whole range at its density.
+    Eigen::Index need = base + result.kept;
+    if (c0 == 0 && c1 < chunks)
+      need = std::max<Eigen::Index>(need, base + Eigen::Index(1.02 * double(result.kept) * double(end - begin) /
+                                                              double(cuts[c1] - begin)) + 1024);
+    reserve(need);
+    float* const P = out.positions.data();
+    uint8_t* const C = want_colors ? out.colors.data() : nullptr;
+    float* const I = want_intensity ? out.intensity.data() : nullptr;
+    float* const N = want_normals ? out.normals.data() : nullptr;
+    std::vector<int32_t*> L;
+    for (const auto& [name, col] : m.labels) L.push_back(out.labels[name].data());
+    tbb::parallel_for(c0, c1, [&](size_t c) {
+      const Staging& st = staging[c - c0];
+      const Eigen::Index w = row_of[c - c0], k = state[c].kept;
+      if (k == 0) return;
+      std::memcpy(P + 3 * w, st.P.get(), sizeof(float) * 3 * k);
+      if (C) std::memcpy(C + 3 * w, st.C.get(), 3 * k);
+      if (I) std::memcpy(I + w, st.I.get(), sizeof(float) * k);
+      if (N) std::memcpy(N + 3 * w, st.N.get(), sizeof(float) * 3 * k);
+      for (size_t l = 0; l < L.size(); ++l) std::memcpy(L[l] + w, st.L[l].get(), sizeof(int32_t) * k);
+    });
     if (opt.mapped_fd >= 0) release_pages(cuts[c0], cuts[c1]);
     const float done = float(cuts[c1] - begin) / float(total_bytes);
     try {
@@ -373,30 +404,7 @@ TextRowsResult parse_text_rows(const char* begin, const char* end, const TextRow
       throw;
     }
   }
-
-  // Compact the chunks' rows to be contiguous.
-  TextRowsResult result;
-  Eigen::Index w = base;
-  for (size_t c = 0; c < chunks; ++c) {
-    const ChunkState& s = state[c];
-    for (const CountLine& cl : s.counts)
-      result.count_lines.push_back({cl.line, cl.declared, result.rows + cl.rows_before,
-                                    result.kept + cl.kept_before});
-    const Eigen::Index from = base + first_line[c];
-    if (from != w && s.kept > 0) {
-      std::memmove(P + 3 * w, P + 3 * from, sizeof(float) * 3 * s.kept);
-      if (C) std::memmove(C + 3 * w, C + 3 * from, 3 * s.kept);
-      if (I) std::memmove(I + w, I + from, sizeof(float) * s.kept);
-      if (N) std::memmove(N + 3 * w, N + 3 * from, sizeof(float) * 3 * s.kept);
-      for (int32_t* l : L) std::memmove(l + w, l + from, sizeof(int32_t) * s.kept);
-    }
-    w += s.kept;
-    result.rows += s.rows;
-    result.kept += s.kept;
-    result.dropped_nonfinite += s.dropped;
-    result.no_return += s.no_return;
-  }
-  grow(w);
+  grow(base + result.kept);
   return result;
 }
 

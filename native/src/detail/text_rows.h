@@ -1,8 +1,8 @@
 // Parallel parser for text files of numeric rows (.pts, .ptx, .xyz, ascii .ply vertices).
 //
-// The byte range is cut into chunks at line ends; a first parallel pass counts lines (for line
-// numbers and capacity), a second parses each chunk straight into the output arrays, which are
-// then compacted in place. Lines of plain decimals take a SWAR fast path (parse_plain_decimal);
+// The byte range is cut into chunks at line ends; batches of chunks are parsed in parallel, each
+// into its own staging rows while counting its lines, then copied into place (the file is read
+// once). Lines of plain decimals take a SWAR fast path (parse_plain_decimal);
 // anything else is parsed with fast_float.
 #pragma once
 #include <Eigen/Core>
@@ -32,10 +32,9 @@ struct TextRowsOptions {
   bool allow_count_lines = false;    // pts: a line with one integer starts a scan
   bool colors_unit_range = false;    // colours given as 0..1 floats (ascii ply float colours)
   long long first_line = 1;          // line number of the range's first line, for messages
-  // Memory-mapped files only: the file, and the file offset of `begin`. Lines are then counted by
-  // reading the file, and parsed pages are handed back to the kernel (madvise DONTNEED).
+  // Memory-mapped files only (the file's descriptor): parsed pages are handed back to the kernel
+  // (madvise DONTNEED), so the mapping never holds more than a batch of pages.
   int mapped_fd = -1;
-  long long mapped_offset = 0;
   std::string name;                  // file name, for messages
   ProgressCallback progress;
   float progress_from = 0.f, progress_to = 1.f;
