@@ -83,11 +83,11 @@ __attribute__((always_inline)) inline bool plain_decimal(const char*& p, double&
   // (Clinger), exactly what fast_float returns.
   if (whole + frac == 0 || byte_class(*q) == 0 || m > (uint64_t(1) << 53)) return false;
   double d = double(m);
-  if (frac) d /= kPow10[frac];  // integers (intensity, colours): no division
-  uint64_t bits;  // the sign set without a branch (intensity signs are random)
-  std::memcpy(&bits, &d, 8);
+  uint64_t bits;  // the sign set without a branch (intensity signs are random), before the division:
+  std::memcpy(&bits, &d, 8);  // (-m) / 10^k == -(m / 10^k) exactly, and nothing waits on the quotient
   bits |= uint64_t(negative) << 63;
-  std::memcpy(&v, &bits, 8);
+  std::memcpy(&d, &bits, 8);
+  v = frac ? d / kPow10[frac] : d;  // integers (intensity, colours): no division
   p = q;
   return true;
 }
