@@ -1,18 +1,37 @@
 """Scan import speed: Reliquary's reader against Open3D's read_point_cloud and `wc -l`.
 
 Generates a 7-column Leica .pts (x y z intensity r g b) of --points points, then reads it with
-each tool in the same run (warm page cache for all) and prints times and ratios.
+each tool in the same run (warm page cache for all) and prints times and ratios: wall time, and
+CPU time (user + system, all threads), which other jobs on a shared machine disturb much less.
 
-    /usr/bin/python3 tests/bench/bench_import.py [--points 10000000] [--loadtxt]
+    /usr/bin/python3 tests/bench/bench_import.py [--points 10000000] [--decimals 3] [--loadtxt]
+    taskset -c 0 /usr/bin/python3 tests/bench/bench_import.py   # everything on one core
 """
 import argparse
 import os
+import resource
 import subprocess
 import tempfile
+import time
 
 import numpy as np
 
-from _common import SOURCE_DIR, best_of
+from _common import SOURCE_DIR
+
+def cpu_seconds():
+    s, c = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return s.ru_utime + s.ru_stime + c.ru_utime + c.ru_stime
+
+
+def best_of(fn, repeat):
+    """Best wall and best CPU time of `repeat` runs (seconds), and the last result."""
+    wall, cpu, result = float("inf"), float("inf"), None
+    for _ in range(repeat):
+        result = None  # the previous result is freed outside the timing
+        c, t = cpu_seconds(), time.perf_counter()
+        result = fn()
+        wall, cpu = min(wall, time.perf_counter() - t), min(cpu, cpu_seconds() - c)
+    return (wall, cpu), result
 
 from reliquary import cloud as cloud_io
 
@@ -63,9 +82,10 @@ def main():
     if args.loadtxt:
         t_np, _ = best_of(lambda: np.loadtxt(path, skiprows=1), 1)
         rows.append(("numpy.loadtxt", t_np))
-    for name, t in rows:
-        print("%-26s %7.3f s  %7.0f MB/s" % (name, t, size_mb / t))
-    print("ratio open3d / reliquary: %.1fx" % (t_o3d / t_rq))
+    print("load average (1 min) %.1f on %d cores" % (os.getloadavg()[0], os.cpu_count()))
+    for name, (t, cpu) in rows:
+        print("%-26s %7.3f s  %7.0f MB/s   cpu %7.3f s" % (name, t, size_mb / t, cpu))
+    print("ratio open3d / reliquary: %.1fx (cpu time: %.1fx)" % (t_o3d[0] / t_rq[0], t_o3d[1] / t_rq[1]))
     # Peak memory of `reliquary info` in a fresh process, against the arrays it returns.
     env = dict(os.environ, PYTHONPATH=os.path.join(SOURCE_DIR, "addon"))
     r = subprocess.run(["/usr/bin/time", "-f", "%M", "/usr/bin/python3", "-m", "reliquary", "info", path],
@@ -74,7 +94,7 @@ def main():
     arrays_mb = (c.positions.nbytes + c.colors.nbytes + c.intensity.nbytes) / 2**20
     print("info peak RSS %.0f MB for %.0f MB of arrays (file %.0f MB): %.2fx the arrays" % (
         peak_mb, arrays_mb, size_mb, peak_mb / arrays_mb))
-    print("ratio reliquary / wc -l:  %.2fx" % (t_rq / t_wc))
+    print("ratio reliquary / wc -l:  %.2fx" % (t_rq[0] / t_wc[0]))
 
 
 if __name__ == "__main__":
