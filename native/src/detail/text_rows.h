@@ -1,8 +1,9 @@
 // Parallel parser for text files of numeric rows (.pts, .ptx, .xyz, ascii .ply vertices).
 //
-// The byte range is cut into chunks at line ends; a first parallel pass counts lines (for line
-// numbers and capacity), a second parses each chunk straight into the output arrays, which are
-// then compacted in place. Numbers are parsed with fast_float.
+// The byte range is cut into chunks at line ends; batches of chunks are parsed in parallel, each
+// into its own staging rows while counting its lines, then copied into place (the file is read
+// once). Lines of plain decimals take a SWAR fast path (parse_plain_decimal);
+// anything else is parsed with fast_float.
 #pragma once
 #include <Eigen/Core>
 #include <string>
@@ -31,10 +32,9 @@ struct TextRowsOptions {
   bool allow_count_lines = false;    // pts: a line with one integer starts a scan
   bool colors_unit_range = false;    // colours given as 0..1 floats (ascii ply float colours)
   long long first_line = 1;          // line number of the range's first line, for messages
-  // Memory-mapped files only: the file, and the file offset of `begin`. Lines are then counted by
-  // reading the file, and parsed pages are handed back to the kernel (madvise DONTNEED).
+  // Memory-mapped files only (the file's descriptor): parsed pages are handed back to the kernel
+  // (madvise DONTNEED), so the mapping never holds more than a batch of pages.
   int mapped_fd = -1;
-  long long mapped_offset = 0;
   std::string name;                  // file name, for messages
   ProgressCallback progress;
   float progress_from = 0.f, progress_to = 1.f;
@@ -66,6 +66,16 @@ void split_tokens(const char* begin, const char* end, std::vector<std::pair<cons
 
 // Parses a whole token as a double; false when it is not a number.
 bool parse_double(const char* begin, const char* end, double& value);
+
+// The fast path for plain decimals, [-+]?d*(.d*)? with at most 8 digits before and after the point
+// (at least one digit), ending at a separator or '\n'. On success sets `value` to exactly what
+// fast_float returns (correctly rounded), advances `p` past the number and returns true; otherwise
+// returns false and leaves `p`. Reads up to 20 bytes from `p`: the caller guarantees they exist.
+bool parse_plain_decimal(const char*& p, double& value);
+
+// Any number fast_float reads (a leading '+' allowed), ending at a separator, '\n' or `end`.
+// Returns its end, or nullptr when [p, end) does not start with such a number.
+const char* parse_number(const char* p, const char* end, double& value);
 
 // Pointer past the end of the `count`-th line starting at `begin` (or `end` if fewer).
 const char* skip_lines(const char* begin, const char* end, long long count, long long* counted);
