@@ -26,11 +26,12 @@ to the project file's folder.
                                 "patches": [{"path": "patch.ply", "support": 0.1}]}}],
       "remainder": "remainder",
       "remainder_mesh": {mesh settings},   # optional: mesh the remainder too
+      "remainder_holes": {holes settings}, # optional: and close / fill its holes
       "finish": {"weld": 0.0, "simplify_faces": 0, "camera": true, "truth": "truth.ply", "tau": 0.01},
       "settings": {"pick_tolerance": 0.01}
     }
 
-"mesh", "holes", "remainder_mesh" and "finish" are optional (Workflow II); their keys and
+"mesh", "holes", "remainder_mesh", "remainder_holes" and "finish" are optional (Workflow II); their keys and
 defaults are reconstruction.DEFAULT_MESH_SETTINGS, DEFAULT_HOLES_SETTINGS and
 DEFAULT_FINISH_SETTINGS. A component without "mesh" is meshed with the defaults.
 
@@ -227,6 +228,8 @@ def validate(data, source="project"):
         _fail(source + ".remainder", "%r is also a component name" % out["remainder"])
     if "remainder_mesh" in data:
         out["remainder_mesh"] = _mesh_settings(data["remainder_mesh"], source + ".remainder_mesh")
+    if "remainder_holes" in data:
+        out["remainder_holes"] = _holes_settings(data["remainder_holes"], source + ".remainder_holes")
     if "finish" in data:
         out["finish"] = _finish_settings(data["finish"], source + ".finish")
     settings = _get(data, "settings", source, "dict", required=False, default={})
@@ -255,8 +258,8 @@ _finish_settings = _checked("finish_settings")
 
 def _project_paths(project, fix):
     """Applies fix(path) to every file path of the project besides the scans (patches, truth)."""
-    for comp in project.get("components", []):
-        for patch in (comp.get("holes") or {}).get("patches", []):
+    for holes in [c.get("holes") for c in project.get("components", [])] + [project.get("remainder_holes")]:
+        for patch in (holes or {}).get("patches", []):
             patch["path"] = fix(patch["path"])
     finish = project.get("finish")
     if finish and finish.get("truth"):

@@ -234,6 +234,7 @@ def test_project_round_trips_workflow2_settings(tmp_path):
                             "holes": {"close_max_edges": 40, "fill": [{"face": 3}],
                                       "patches": [{"path": "patch.ply"}]}}],
             "remainder_mesh": {"sampling": "voxel", "size": 0.03},
+            "remainder_holes": {"close_max_edges": 20, "patches": [{"path": "roof-patch.ply"}]},
             "finish": {"truth": "truth.ply", "simplify_faces": 5000}}
     path = tmp_path / "p.json"
     path.write_text(json.dumps(data))
@@ -243,6 +244,8 @@ def test_project_round_trips_workflow2_settings(tmp_path):
     assert comp["holes"]["fill"] == [{"face": 3, "mode": "holes"}]
     assert comp["holes"]["patches"][0]["path"] == str(tmp_path / "patch.ply")
     assert p["finish"]["truth"] == str(tmp_path / "truth.ply") and p["finish"]["camera"] is True
+    assert p["remainder_holes"]["close_max_edges"] == 20
+    assert p["remainder_holes"]["patches"][0]["path"] == str(tmp_path / "roof-patch.ply")
     out = tmp_path / "sub" / "q.json"
     out.parent.mkdir()
     project_io.save(out, p)

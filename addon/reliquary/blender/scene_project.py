@@ -70,6 +70,7 @@ def export_project(context, name=None):
     extra = {"finish": finish}
     if settings.mesh_remainder:
         extra["remainder_mesh"] = mesh_settings_dict(settings.remainder_mesh, "remainder_mesh")
+        extra["remainder_holes"] = holes_settings_dict(settings.remainder_mesh)
     return {
         "version": 1,
         "name": name or (os.path.splitext(os.path.basename(bpy.data.filepath))[0] or "reliquary"),
@@ -201,7 +202,8 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
         set_mesh_settings(comp.mesh, c.get("mesh"), _with_abs_patches(c.get("holes"), project))
     settings.mesh_remainder = project.get("remainder_mesh") is not None
     if settings.mesh_remainder:
-        set_mesh_settings(settings.remainder_mesh, project["remainder_mesh"])
+        set_mesh_settings(settings.remainder_mesh, project["remainder_mesh"],
+                          _with_abs_patches(project.get("remainder_holes"), project))
     fin, finish = settings.finish, project.get("finish") or {}
     fin.weld = float(finish.get("weld", 0.0))
     fin.simplify_faces = int(finish.get("simplify_faces", 0))
