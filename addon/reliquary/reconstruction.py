@@ -27,6 +27,7 @@ DEFAULT_MESH_SETTINGS = {
     "normals_k": 16,         # neighbours for PCA normals
     "radii": [2.0, 4.0],     # ball radii, multiples of the sampled cloud's mean spacing r
     "min_component": 100,    # drop mesh pieces with fewer faces (0 keeps all)
+    "smooth": False,         # project the sampled points onto the local planes of the full cloud (MLS)
 }
 
 
@@ -103,6 +104,8 @@ def mesh_settings(settings=None, where="mesh"):
     if s["normals_k"] < 3 or s["normals_k"] > 256:
         raise ValueError("%s.normals_k: expected 3..256 neighbours, got %d" % (where, s["normals_k"]))
     s["min_component"] = _positive(s["min_component"], where + ".min_component", integer=True, allow_zero=True)
+    if not isinstance(s["smooth"], bool):
+        raise ValueError("%s.smooth: expected true or false, got %r" % (where, s["smooth"]))
     radii = s["radii"]
     if isinstance(radii, str):
         try:
@@ -269,9 +272,19 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         raise ValueError("mesh: sampling left %d points (size %g m is too large for this component?)"
                          % (len(sampled), s["size"]))
     check_progress(progress, 0.45)
+    if s["smooth"]:  # range noise off the sampled points, measured on the full cloud (one MLS step)
+        t0 = time.perf_counter()
+        sm = nat.project_to_local_planes(cloud.positions, sampled.positions, k=24,
+                                         progress=sub_progress(progress, 0.45, 0.5))
+        from dataclasses import replace
+
+        sampled = replace(sampled, positions=sm["positions"])
+        report["smoothed_points"], report["smooth_mean_shift"] = int(sm["moved"]), float(sm["mean_shift"])
+        times["smooth"] = time.perf_counter() - t0
+    check_progress(progress, 0.5)
     t0 = time.perf_counter()
     r = nat.ball_pivoting(sampled.positions, sampled.normals, radii=s["radii"], min_component=s["min_component"],
-                          progress=sub_progress(progress, 0.45, 1.0))
+                          progress=sub_progress(progress, 0.5, 1.0))
     times["ball_pivoting"] = time.perf_counter() - t0
     bp = r["report"]
     mesh = Mesh(sampled.positions, r["faces"], cloud.offset, sampled.colors)

@@ -93,6 +93,9 @@ def main():
     ap.add_argument("--voxel", type=float, default=0.01)
     ap.add_argument("--out", default="/tmp/reliquary_bench_holes")
     ap.add_argument("--samples", type=int, default=400000)
+    ap.add_argument("--smooth", action="store_true",
+                    help="project the voxel centroids onto the scan's local planes before meshing "
+                         "(reconstruction's mesh setting smooth: one MLS step)")
     args = ap.parse_args()
     rq = native.load()
     os.makedirs(args.out, exist_ok=True)
@@ -117,6 +120,8 @@ def main():
                                  orientation="stations")
     d = rq.voxel_downsample(P_full, args.voxel, colors=scan.colors[sel], normals=N_full)
     P, C, N = d["positions"], d["colors"], d["normals"]
+    if args.smooth:
+        P = rq.project_to_local_planes(P_full, P, k=24)["positions"]
     bp = rq.ball_pivoting(P, N)
     F = bp["faces"]
     print("component: %d scan points -> %d after voxel %.3f m; ball pivoting %d faces (%.1f s, r = %.4f m)" % (
