@@ -265,3 +265,18 @@ def test_project_round_trips_workflow2_settings(tmp_path):
     path.write_text(json.dumps(data))
     with pytest.raises(project_io.ProjectError, match=r"finish.tau: expected a positive number"):
         project_io.load(path)
+
+
+def test_smooth_setting_takes_range_noise_off_the_sampled_points():
+    rng = np.random.default_rng(7)
+    g = np.arange(0, 1, 0.005)
+    x, y = np.meshgrid(g, g)
+    p = np.c_[x.ravel(), y.ravel(), rng.normal(scale=0.001, size=x.size)].astype(np.float32)
+    c = PointCloud(positions=p, station=np.zeros(len(p), np.int32), stations=[{"position": [0.5, 0.5, 2.0]}])
+    rough = R.mesh_component(c, {"size": 0.02, "smooth": False})
+    smooth = R.mesh_component(c, {"size": 0.02, "smooth": True})
+    assert smooth.report["smoothed_points"] > 0.5 * smooth.report["points_sampled"]
+    rms = lambda m: float(np.sqrt(np.mean(m.vertices[:, 2].astype(np.float64) ** 2)))
+    assert rms(smooth) < 0.5 * rms(rough)
+    with pytest.raises(ValueError, match="mesh.smooth: expected true or false"):
+        R.mesh_settings({"smooth": "yes"})

@@ -42,7 +42,7 @@ def mesh_settings_dict(ms, where="mesh"):
     """A ReliquaryMeshSettings as reconstruction's mesh settings dict (raises ValueError)."""
     return {"sampling": ms.sampling, "by": ms.by, "size": _f(ms.size), "count": int(ms.count),
             "normals_k": int(ms.normals_k), "radii": parse_radii(ms.radii, where + ".radii"),
-            "min_component": int(ms.min_component)}
+            "min_component": int(ms.min_component), "smooth": bool(ms.smooth)}
 
 
 def holes_settings_dict(ms):
@@ -64,6 +64,8 @@ def set_mesh_settings(ms, mesh=None, holes=None):
             setattr(ms, key, mesh[key])
     if "size" in mesh:
         ms.size = float(mesh["size"])
+    if "smooth" in mesh:
+        ms.smooth = bool(mesh["smooth"])
     for key in ("count", "normals_k", "min_component"):
         if key in mesh:
             setattr(ms, key, int(mesh[key]))

@@ -223,6 +223,7 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
             col.label(text="Ball radii, multiples of r:")
             col.prop(ms, "radii", text="")
             col.prop(ms, "min_component", text="Min piece")
+            col.prop(ms, "smooth", text="Smooth (MLS)")
             if settings.edit_remainder:
                 layout.prop(settings, "mesh_remainder")
             has_points = component_object(context.scene, name) is not None

@@ -72,6 +72,9 @@ class ReliquaryMeshSettings(bpy.types.PropertyGroup):
                           description="Ball radii as multiples of the mean spacing r, comma separated")
     min_component: IntProperty(name="Min piece", default=100, min=0,
                                description="Drop mesh pieces with fewer faces (0 keeps all)")
+    smooth: BoolProperty(name="Smooth", default=False,
+                         description="Move the sampled points onto the scan's local planes before meshing "
+                                     "(one moving-least-squares step; edges and corners stay sharp)")
     close_max_edges: IntProperty(name="Close up to", default=60, min=0,
                                  description="Close holes with at most this many edges (0: do not close)")
     fills: CollectionProperty(type=ReliquaryFill)
