@@ -227,8 +227,10 @@ def sample(cloud, settings, progress=None):
 def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     """Oriented normals -> sampling -> ball pivoting of one component (paper section 3.3).
 
-    Normals are estimated on the full cloud (more neighbours, better PCA) and oriented to the
-    scanner stations when the points know them, else by a minimum spanning tree; the tree's
+    With Poisson-disk sampling (a subset of the points) the normals are estimated on the sample
+    (at 60 M points normals on every point were 65 % of the meshing time, for the same F-score);
+    otherwise on the full cloud. They are oriented to the scanner stations when the points know
+    them, else by a minimum spanning tree; the tree's
     sign is then chosen so most normals face `interior_point` (local; e.g. the centre of the
     room: faces look at the visitor), since its seed (+z at the highest point) faces out of a
     vaulted interior. Returns a Mesh whose vertices are sampled points with their scan colours.
@@ -242,15 +244,27 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         raise ValueError("mesh: the component's positions contain NaN or inf")
     report = dict(points_in=n, settings=s)
     times = {}
+    # Poisson-disk sampling keeps a subset of the points (with their stations): estimate the
+    # normals on that subset only. At 60 M points normals on every point were 65 % of the
+    # meshing time; on the 1 cm sample they cost 27x less for the same F-score (docs/benchmarks.md).
+    presampled = s["sampling"] == "poisson" and (cloud.normals is None or len(cloud.normals) != n)
+    full = cloud  # the scan points: the reference of the smoothing
+    if presampled:
+        t0 = time.perf_counter()
+        cloud = sample(cloud, s, progress=sub_progress(progress, 0.0, 0.1))
+        times["sampling"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    if cloud.normals is None or len(cloud.normals) != n:
+    if len(cloud) < 3:
+        raise ValueError("mesh: sampling left %d points (size %g m is too large for this component?)"
+                         % (len(cloud), s["size"]))
+    if cloud.normals is None or len(cloud.normals) != len(cloud):
         stations = _station_arrays(cloud)
-        k = min(s["normals_k"], n - 1)
+        k = min(s["normals_k"], len(cloud) - 1)
         normals = nat.estimate_normals(
             cloud.positions, k=k, station=None if stations is None else stations[0],
             station_positions=None if stations is None else stations[1],
             orientation="stations" if stations is not None else "mst",
-            progress=sub_progress(progress, 0.0, 0.35))
+            progress=sub_progress(progress, 0.1 if presampled else 0.0, 0.35))
         report["orientation"] = "stations" if stations is not None else "mst"
         if stations is None and interior_point is not None:
             towards = np.asarray(interior_point, dtype=np.float64).reshape(3) - cloud.positions
@@ -264,9 +278,12 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         report["orientation"] = "given"
     times["normals"] = time.perf_counter() - t0
     check_progress(progress, 0.35)
-    t0 = time.perf_counter()
-    sampled = sample(cloud, s, progress=sub_progress(progress, 0.35, 0.45))
-    times["sampling"] = time.perf_counter() - t0
+    if presampled:
+        sampled = cloud
+    else:
+        t0 = time.perf_counter()
+        sampled = sample(cloud, s, progress=sub_progress(progress, 0.35, 0.45))
+        times["sampling"] = time.perf_counter() - t0
     report["points_sampled"] = len(sampled)
     if len(sampled) < 3:
         raise ValueError("mesh: sampling left %d points (size %g m is too large for this component?)"
@@ -274,7 +291,7 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     check_progress(progress, 0.45)
     if s["smooth"]:  # range noise off the sampled points, measured on the full cloud (one MLS step)
         t0 = time.perf_counter()
-        sm = nat.project_to_local_planes(cloud.positions, sampled.positions, k=24,
+        sm = nat.project_to_local_planes(full.positions, sampled.positions, k=24,
                                          progress=sub_progress(progress, 0.45, 0.5))
         from dataclasses import replace
 
@@ -413,8 +430,15 @@ def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
         raise ValueError("fill from plane: the component has %d points" % len(cloud))
     if not np.allclose(cloud.offset, mesh.offset):
         raise ValueError("fill from plane: the points and the mesh have different offsets")
+    # The insert's grid, coverage and colour radii follow the MESH's spacing, not the scan's:
+    # planar_fill's default (the mean spacing of `cloud`) is ~1 mm on a dense scan, which makes
+    # a grid of up to 4e6 cells and a colour-diffusion solve over millions of vertices (measured:
+    # no result after 30 min on one wall-shelf component of the 10 M-point chapel).
+    spacing = float(mesh.report.get("mean_spacing") or 0.0)
+    if not spacing > 0:
+        spacing = float(native.load().mean_spacing(mesh.vertices))
     r = native.load().planar_fill(cloud.positions, cloud.colors, mesh.vertices, mesh.faces, face=face_index,
-                                  mode=mode, progress=progress)
+                                  mode=mode, spacing=spacing, progress=progress)
     report = dict(face=int(r["face"]), mode=mode, face_counts=[int(x) for x in r["face_counts"]],
                   icp_rmse=float(r["icp_rmse"]), near_points=int(r["near_points"]),
                   projected_points=int(r["projected_points"]), hull_vertices=int(r["hull_vertices"]),
