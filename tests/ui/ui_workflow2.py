@@ -93,6 +93,13 @@ def wait_for(pred, timeout=600.0):
         yield 0.3
 
 
+def shaders_compiled(timeout=300.0):
+    """Waits until EEVEE has compiled its shaders (Material Preview is grey until then)."""
+    yield 2.0  # let the viewport start the compilation job
+    yield from wait_for(lambda: not bpy.app.is_job_running("SHADER_COMPILATION"), timeout)
+    yield 2.0  # and draw once more with the compiled shaders
+
+
 def shading(kind, color_type="VERTEX"):
     """SOLID with the colour attribute (VERTEX: Blender 3.4's name for "Attribute") or MATERIAL preview."""
     _, area, _ = view3d()
@@ -189,7 +196,7 @@ def workflow():
     yield from wait_for(lambda: len(meshes.objects_of(scene, ("mesh",))) >= expected, 900)
     log("meshes: %s" % {o.name: len(o.data.polygons) for o in meshes.objects_of(scene, ("mesh",))})
     shading("MATERIAL")
-    yield 25.0  # EEVEE compiles its shaders first (software GL under Xvfb is slow)
+    yield from shaders_compiled()
     screenshot("w2-03-meshes-material-preview")
 
     # Holes of the focus component: list, pick the biggest non-outer one -> framed
@@ -250,7 +257,7 @@ def workflow():
         assert bpy.ops.reliquary.export_web(filepath=os.path.join(OUT, "model.glb")) == {"FINISHED"}
         assert bpy.ops.reliquary.add_camera() == {"FINISHED"}
     shading("MATERIAL")
-    yield 20.0
+    yield from shaders_compiled()
     screenshot("w2-08-walkthrough-camera")
     log("web model %d triangles, glb %d bytes" % (
         len([o for o in scene.objects if o.get("reliquary_kind") == "web"][0].data.polygons),
