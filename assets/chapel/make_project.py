@@ -77,15 +77,15 @@ FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3")
 FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "truth": os.path.join(HERE, "truth.ply"), "tau": 0.01}
 
 
-def snap(world, spots):
-    """The scan point nearest each spot (what Place landmarks does), and how far it moved."""
+def snap(index, positions, spots):
+    """The scan point nearest each spot (what Place landmarks does, through a PointIndex)."""
+    spots = np.asarray(spots, dtype=np.float64)
+    idx, dist = index.nearest(spots.astype(np.float32))
     out = []
-    for s in np.asarray(spots, dtype=np.float64):
-        d = np.linalg.norm(world - s, axis=1)
-        i = int(np.argmin(d))
-        if d[i] > 0.08:
-            raise SystemExit("spot %s: nearest scan point is %.2f m away (not scanned?)" % (s.tolist(), d[i]))
-        out.append(world[i].tolist())
+    for s, i, d in zip(spots, np.asarray(idx), np.asarray(dist)):
+        if d > 0.08:
+            raise SystemExit("spot %s: nearest scan point is %.2f m away (not scanned?)" % (s.tolist(), d))
+        out.append(positions[int(i)].astype(np.float64).tolist())
     return out
 
 
@@ -93,10 +93,12 @@ def main():
     scan = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else SCAN
     out = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else os.path.join(HERE, "project.json")
     c = cloud_io.read(scan)
-    world = c.world_positions() - c.offset  # the scene frame (local to the offset)
+    from reliquary import native
+
+    index = native.load().PointIndex(c.positions)  # positions are the scene frame (local to the offset)
     offset = [float(v) for v in c.offset]
     spots = {k: [np.asarray(s, dtype=np.float64) - c.offset for s in v] for k, v in SPOTS.items()}
-    landmarks = {k: [[round(x, 4) for x in p] for p in snap(world, v)] for k, v in spots.items()}
+    landmarks = {k: [[round(x, 4) for x in p] for p in snap(index, c.positions, v)] for k, v in spots.items()}
     planes = [{"name": k, "landmarks": k, "method": "orthogonal"} for k in SPOTS]
     planes += [{"name": n, "offset_of": src, "distance": d} for n, src, d in OFFSETS]
     draft = {"version": 1, "name": "chapel", "offset": offset, "preview_points": 2_000_000,
