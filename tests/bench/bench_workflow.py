@@ -63,6 +63,27 @@ def dataset(args):
     return scan, truth, project
 
 
+def ply_vertex_property(path, name):
+    """One per-vertex property of a binary little-endian PLY (our reader keeps only `part`)."""
+    types = {"float": "<f4", "double": "<f8", "uchar": "u1", "char": "i1", "int": "<i4", "uint": "<u4",
+             "short": "<i2", "ushort": "<u2"}
+    with open(path, "rb") as f:
+        fields, count, in_vertex = [], 0, False
+        while True:
+            line = f.readline().decode("ascii").strip()
+            if line.startswith("element"):
+                in_vertex = line.split()[1] == "vertex"
+                if in_vertex:
+                    count = int(line.split()[2])
+            elif line.startswith("property") and in_vertex:
+                _, t, n = line.split()
+                fields.append((n, types[t]))
+            elif line == "end_header":
+                break
+        data = np.fromfile(f, dtype=np.dtype(fields), count=count)
+    return np.asarray(data[name])
+
+
 def submesh(vertices, faces, keep_vertex):
     """The faces whose three vertices are kept, with the vertices renumbered."""
     f = faces[keep_vertex[faces].all(axis=1)]
@@ -81,17 +102,20 @@ def stations_of(c):
 
 
 def whole_cloud_sampled(c, meter, settings):
-    """Normals on the whole cloud (stations), then a Poisson-disk sample: (positions, normals)."""
+    """What mesh_component does before ball pivoting, on the whole cloud: normals on every point
+    (PCA, oriented to the stations), then the Poisson-disk sample (same radius, same seed).
+    Returns (positions, normals) of the sample; points with a degenerate (zero) normal dropped."""
     nat = native.load()
     st = stations_of(c)
     with meter.step("normals", points_in=len(c)):
         normals = nat.estimate_normals(c.positions, k=settings["normals_k"],
                                        station=None if st is None else st[0],
-                                       station_positions=None if st is None else st[1])
+                                       station_positions=None if st is None else st[1],
+                                       orientation="stations" if st is not None else "mst")
     with meter.step("sampling", points_in=len(c)) as s:
-        idx = nat.poisson_disk_sample(c.positions, radius=settings["size"])
-        P, N = np.ascontiguousarray(c.positions[idx]), np.ascontiguousarray(normals[idx])
-        ok = np.abs(N).sum(axis=1) > 0  # degenerate neighbourhoods have zero normals
+        idx = nat.poisson_disk_sample(c.positions, radius=settings["size"], seed=1)
+        P, N = c.positions[idx], normals[idx]
+        ok = np.abs(N).sum(axis=1) > 0
         P, N = np.ascontiguousarray(P[ok]), np.ascontiguousarray(N[ok])
         s["points_out"] = len(P)
     return P, N
@@ -109,7 +133,7 @@ def run_ours(c, project_path, meter):
         comps = pipeline.component_clouds([(c, matrix)], labels, len(names) - 1)
     specs = {comp["name"]: comp for comp in project["components"]}
     remainder_settings = project.get("remainder_mesh") or {}
-    pieces, per_component = [], {}
+    pieces, per_component, meshes, inserts = [], {}, [], []
     for name, cc in zip(names, comps):
         if len(cc) == 0:
             continue
@@ -119,6 +143,7 @@ def run_ours(c, project_path, meter):
             m = rc.mesh_component(cc, settings or None)
             s["faces"] = len(m.faces)
         own = [m]
+        meshes.append(m)
         if name.startswith("wall-shelf"):
             with meter.step("fill " + name) as s:
                 try:
@@ -126,6 +151,7 @@ def run_ours(c, project_path, meter):
                     s["faces"] = len(f.faces)
                     if len(f.faces):
                         own.append(f)
+                        inserts.append(f)
                 except ValueError as exc:  # a plane that sees no points: say so, go on
                     s["skipped"] = str(exc)[:120]
         with meter.step("close " + name) as s:
@@ -135,11 +161,21 @@ def run_ours(c, project_path, meter):
         pieces.append(base)
         if len(ins.faces):
             pieces.append(ins)
+            inserts.append(ins)
         per_component[name] = {"points": len(cc), "faces": int(sum(len(p.faces) for p in own) + len(ins.faces))}
     with meter.step("merge", pieces=len(pieces)) as s:
         model = rc.merge(pieces)
         s["faces"] = len(model.faces)
-    return model.vertices, model.faces, {"components": per_component, "merge": model.report}
+    # for the scores of meshing alone and of the inserts alone (concatenated, not welded)
+    extra = {".meshes.ply": meshes, ".inserts.ply": inserts}
+    return model.vertices, model.faces, {"components": per_component, "merge": model.report, "extra": extra}
+
+
+def concatenated(meshes):
+    V = np.concatenate([m.vertices for m in meshes])
+    sizes = np.cumsum([0] + [len(m.vertices) for m in meshes[:-1]])
+    F = np.concatenate([m.faces + o for m, o in zip(meshes, sizes)]).astype(np.int32)
+    return V, F
 
 
 def run_bpa(c, meter):
@@ -152,7 +188,7 @@ def run_bpa(c, meter):
             m = rc.mesh_component(c, None)
             s["faces"] = len(m.faces)
         return m.vertices, m.faces, {"mesh": m.report, "via": "reconstruction.mesh_component"}
-    P, N = whole_cloud_sampled(c, meter, DEFAULTS)
+    P, N = whole_cloud_sampled(c, meter, DEFAULTS)  # the same steps, when reconstruction.py is absent
     with meter.step("ball pivoting", points_in=len(P)) as s:
         r = native.load().ball_pivoting(P, N, radii=DEFAULTS["radii"], min_component=DEFAULTS["min_component"])
         s["faces"] = len(r["faces"])
@@ -192,6 +228,10 @@ def worker(args):
         V, F, info = run_poisson(c, meter, args.poisson_depth, args.poisson_trim)
     cloud_io.write(args.out, cloud_io.PointCloud(positions=np.ascontiguousarray(V, dtype=np.float32),
                                                  offset=c.offset, faces=np.ascontiguousarray(F, dtype=np.int32)))
+    for suffix, meshes in info.pop("extra", {}).items():
+        if meshes:
+            V, F = concatenated(meshes)
+            cloud_io.write(args.out + suffix, cloud_io.PointCloud(positions=V, offset=c.offset, faces=F))
     rep = meter.report()
     rep["info"] = info
     # the method's own time: everything but reading the scan (the same for all three)
@@ -228,12 +268,15 @@ def main():
     ap.add_argument("--scratch", default="/work/scratch/reliquary_bench", help="where simulated chapels go")
     ap.add_argument("--methods", default=",".join(METHODS))
     ap.add_argument("--taus", default="0.01,0.005", help="metres; the first also scores the walls")
-    ap.add_argument("--samples", type=int, default=1_000_000, help="evaluator samples per surface")
+    ap.add_argument("--samples", type=int, default=None,
+                    help="evaluator samples per surface (default 300 k for the sample, 1 M above)")
     ap.add_argument("--visibility-radius", type=float, default=None,
                     help="metres (default 0.03 for the 300 k sample, 0.01 above 5 M points)")
     ap.add_argument("--poisson-depth", type=int, default=None, help="default 9 (sample), 10 (larger)")
     ap.add_argument("--poisson-trim", type=float, default=0.01, help="density quantile trimmed")
     ap.add_argument("--keep", action="store_true", help="keep the meshes (in the scratch folder)")
+    ap.add_argument("--reuse", default="", help="methods whose kept mesh of an earlier run (same size and "
+                    "settings) is scored again instead of recomputed, e.g. poisson")
     ap.add_argument("--worker", choices=METHODS, help=argparse.SUPPRESS)
     ap.add_argument("--scan", help=argparse.SUPPRESS)
     ap.add_argument("--project", help=argparse.SUPPRESS)
@@ -243,6 +286,8 @@ def main():
         args.poisson_depth = 9 if args.size == "sample" else 10
     if args.worker:
         return worker(args)
+    if args.samples is None:
+        args.samples = 300_000 if args.size == "sample" else 1_000_000
 
     scan, truth_path, project = dataset(args)
     taus = [float(t) for t in args.taus.split(",")]
@@ -253,8 +298,18 @@ def main():
     print("uptime load before: %s" % " ".join(load), flush=True)
 
     results = {}
+    reuse = [m for m in args.reuse.split(",") if m]
     for method in methods:
         mesh = os.path.join(out_dir, method + ".ply")
+        key = dict(scan=scan, poisson_depth=args.poisson_depth, poisson_trim=args.poisson_trim)
+        if method in reuse and os.path.exists(mesh) and os.path.exists(mesh + ".json"):
+            rep = json.load(open(mesh + ".json"))
+            if rep.get("key") == key:
+                rep["reused"] = True
+                results[method] = rep
+                print("%s: reused %s (measured earlier: method %.1f s, peak %.0f MB)" % (
+                    method, mesh, rep["method_time_s"], rep["peak_rss_mb"]), flush=True)
+                continue
         t = time.perf_counter()
         r = subprocess.run([sys.executable, os.path.abspath(__file__), "--worker", method, "--scan", scan,
                             "--project", project, "--out", mesh, "--size", args.size,
@@ -268,6 +323,10 @@ def main():
             continue
         rep = json.load(open(mesh + ".json"))
         rep["process_wall_s"] = round(wall, 2)
+        rep["key"] = key
+        rep["load"] = [" ".join(load), open("/proc/loadavg").read().split()[:3]]
+        with open(mesh + ".json", "w") as f:
+            json.dump(rep, f, indent=1)
         results[method] = rep
         print("%s: %.1f s (method %.1f s), peak %.0f MB" % (method, wall, rep["method_time_s"], rep["peak_rss_mb"]),
               flush=True)
@@ -282,7 +341,7 @@ def main():
     scan_pts = (s.positions.astype(np.float64) + (s.offset - t.offset)).astype(np.float32)
     vis = args.visibility_radius or (0.03 if len(s) < 5_000_000 else 0.01)
     truth = {"V": t.positions, "F": t.faces, "offset": t.offset}
-    keep = np.isin(t.labels["part"], WALL_PARTS) & np.isin(t.labels["material"], WALL_MATERIALS)
+    keep = np.isin(t.labels["part"], WALL_PARTS) & np.isin(ply_vertex_property(truth_path, "material"), WALL_MATERIALS)
     wv, wf = submesh(t.positions, t.faces, keep)
     walls = {"V": wv, "F": wf}
     for method in methods:
@@ -291,6 +350,19 @@ def main():
         t0 = time.perf_counter()
         results[method]["eval"] = evaluate_all(os.path.join(out_dir, method + ".ply"), truth, walls, scan_pts,
                                                taus, args.samples, vis)
+        if method == "ours":  # meshing alone, and how much of the inserted surface lies on the truth
+            p = os.path.join(out_dir, "ours.ply.meshes.ply")
+            if os.path.exists(p):
+                results["ours"]["eval_meshes"] = evaluate_all(p, truth, walls, scan_pts, taus, args.samples, vis)
+            p = os.path.join(out_dir, "ours.ply.inserts.ply")
+            if os.path.exists(p):
+                m = cloud_io.read(p)
+                V = (m.positions.astype(np.float64) + (m.offset - t.offset)).astype(np.float32)
+                results["ours"]["inserts"] = {
+                    "faces": len(m.faces), "area": float(native.load().mesh_topology(V, m.faces)["area"]),
+                    "precision": {tau: native.load().evaluate(V, m.faces, truth["V"], truth["F"], tau=tau,
+                                                              samples=args.samples // 4)["precision"]
+                                  for tau in taus}}
         print("scored %s in %.1f s" % (method, time.perf_counter() - t0), flush=True)
 
     # the table
@@ -300,13 +372,20 @@ def main():
     rows = []
     names = {"ours": "components (ours)", "bpa": "ball pivoting, whole cloud",
              "poisson": "Poisson depth %d, trim q%g" % (args.poisson_depth, args.poisson_trim)}
+    cases = []
     for method in methods:
+        cases.append((method, names[method], "eval"))
+        if method == "ours" and "eval_meshes" in results.get("ours", {}):
+            cases.append((method, "components, meshes only (no fills, not merged)", "eval_meshes"))
+    for method, label, key in cases:
         r = results[method]
         if "failed" in r:
-            rows.append([names[method], "failed: " + r["failed"][:60]] + [""] * (len(head) - 2))
+            rows.append([label, "failed: " + r["failed"][:60]] + [""] * (len(head) - 2))
             continue
-        e = r["eval"]
-        row = [names[method], "%.1f" % r["method_time_s"], "%.0f" % r["peak_rss_mb"], "%d" % e["faces"]]
+        e = r[key]
+        secs = r["method_time_s"] if key == "eval" else sum(
+            st["time_s"] for st in r["steps"] if st["step"].startswith("mesh ") or st["step"] == "segment")
+        row = [label, "%.1f" % secs, "%.0f" % r["peak_rss_mb"] if key == "eval" else "", "%d" % e["faces"]]
         row += ["%.4f / %.4f / %.4f" % (e["tau"][tau]["fscore"], e["tau"][tau]["precision"], e["tau"][tau]["recall"])
                 for tau in taus]
         row += ["%.4f" % e["walls"]["seen_recall"],
@@ -321,6 +400,11 @@ def main():
     print("| " + " | ".join("---" for _ in head) + " |")
     for row in rows:
         print("| " + " | ".join(row) + " |")
+    if "inserts" in results.get("ours", {}):
+        ins = results["ours"]["inserts"]
+        print("ours: inserts (plane fills + closed holes) %d faces, %.2f m^2; precision of the inserted surface %s" % (
+            ins["faces"], ins["area"], ", ".join("%.4f @ %g mm" % (p, 1000 * float(tau))
+                                                  for tau, p in ins["precision"].items())))
     if "ours" in results and "bpa" in results and "eval" in results["ours"] and "eval" in results["bpa"]:
         a, b = results["ours"]["eval"], results["bpa"]["eval"]
         print("ours / whole-cloud BPA: F@%gmm %.4f vs %.4f; hidden walls covered %.4f vs %.4f; time %.2fx" % (
@@ -330,9 +414,8 @@ def main():
         json.dump({str(k): v for k, v in results.items()}, f, indent=1, default=str)
     if not args.keep:
         for method in methods:
-            for ext in ("", ".json"):
-                p = os.path.join(out_dir, method + ".ply" + ext)
-                if os.path.exists(p) and ext == "":
+            for p in [os.path.join(out_dir, method + ".ply" + x) for x in ("", ".meshes.ply", ".inserts.ply")]:
+                if os.path.exists(p) and method not in reuse:
                     os.remove(p)
     return 0
 
