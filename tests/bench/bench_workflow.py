@@ -121,7 +121,7 @@ def whole_cloud_sampled(c, meter, settings):
     return P, N
 
 
-def run_ours(c, project_path, meter):
+def run_ours(c, project_path, meter, fill_input="scan"):
     from reliquary import pipeline
     from reliquary import project as project_io
     from reliquary import reconstruction as rc
@@ -147,7 +147,10 @@ def run_ours(c, project_path, meter):
         if name.startswith("wall-shelf"):
             with meter.step("fill " + name) as s:
                 try:
-                    f = rc.fill_from_plane(cc, m, face="auto", mode="holes")
+                    # "sample": the plane fill sees the mesh's own points (the Poisson-disk sample),
+                    # so its grid follows the mesh spacing, not the scan's (see docs/benchmarks.md)
+                    source = cc if fill_input == "scan" else m.to_cloud()
+                    f = rc.fill_from_plane(source, m, face="auto", mode="holes")
                     s["faces"] = len(f.faces)
                     if len(f.faces):
                         own.append(f)
@@ -221,7 +224,7 @@ def worker(args):
         c = cloud_io.read(args.scan)
         s["points"] = len(c)
     if args.worker == "ours":
-        V, F, info = run_ours(c, args.project, meter)
+        V, F, info = run_ours(c, args.project, meter, args.fill_input)
     elif args.worker == "bpa":
         V, F, info = run_bpa(c, meter)
     else:
@@ -274,6 +277,10 @@ def main():
                     help="metres (default 0.03 for the 300 k sample, 0.01 above 5 M points)")
     ap.add_argument("--poisson-depth", type=int, default=None, help="default 9 (sample), 10 (larger)")
     ap.add_argument("--poisson-trim", type=float, default=0.01, help="density quantile trimmed")
+    ap.add_argument("--fill-input", choices=("scan", "sample"), default=None,
+                    help="points given to fill_from_plane: the component's scan points or the mesh's "
+                         "sampled points (default: scan for the 300 k sample, sample above: at 10 M the "
+                         "plane fill on scan points did not finish in 30 min)")
     ap.add_argument("--keep", action="store_true", help="keep the meshes (in the scratch folder)")
     ap.add_argument("--reuse", default="", help="methods whose kept mesh of an earlier run (same size and "
                     "settings) is scored again instead of recomputed, e.g. poisson")
@@ -284,6 +291,8 @@ def main():
     args = ap.parse_args()
     if args.poisson_depth is None:
         args.poisson_depth = 9 if args.size == "sample" else 10
+    if args.fill_input is None:
+        args.fill_input = "scan" if args.size == "sample" else "sample"
     if args.worker:
         return worker(args)
     if args.samples is None:
@@ -301,7 +310,8 @@ def main():
     reuse = [m for m in args.reuse.split(",") if m]
     for method in methods:
         mesh = os.path.join(out_dir, method + ".ply")
-        key = dict(scan=scan, poisson_depth=args.poisson_depth, poisson_trim=args.poisson_trim)
+        key = dict(scan=scan, poisson_depth=args.poisson_depth, poisson_trim=args.poisson_trim,
+                   fill_input=args.fill_input if method == "ours" else None)
         if method in reuse and os.path.exists(mesh) and os.path.exists(mesh + ".json"):
             rep = json.load(open(mesh + ".json"))
             if rep.get("key") == key:
@@ -313,7 +323,8 @@ def main():
         t = time.perf_counter()
         r = subprocess.run([sys.executable, os.path.abspath(__file__), "--worker", method, "--scan", scan,
                             "--project", project, "--out", mesh, "--size", args.size,
-                            "--poisson-depth", str(args.poisson_depth), "--poisson-trim", str(args.poisson_trim)],
+                            "--poisson-depth", str(args.poisson_depth), "--poisson-trim", str(args.poisson_trim),
+                            "--fill-input", args.fill_input],
                            capture_output=True, text=True)
         wall = time.perf_counter() - t
         if r.returncode:
@@ -370,7 +381,7 @@ def main():
     head += ["F / P / R @ %g mm" % (1000 * tau) for tau in taus]
     head += ["walls seen: recall", "walls hidden: covered", "boundary edges", "non-manifold edges"]
     rows = []
-    names = {"ours": "components (ours)", "bpa": "ball pivoting, whole cloud",
+    names = {"ours": "components (ours; fill from %s points)" % args.fill_input, "bpa": "ball pivoting, whole cloud",
              "poisson": "Poisson depth %d, trim q%g" % (args.poisson_depth, args.poisson_trim)}
     cases = []
     for method in methods:
