@@ -17,7 +17,10 @@ counts). How it is measured (`meter.method`):
   a step only shows a peak above all earlier ones. Reported as such.
 
 Nested steps are allowed (the outer peak includes the inner ones). One meter per process at a
-time: the peak counter is process-wide.
+time: the peak counter is process-wide. The reset also resets what the kernel reports as the
+process's maximum RSS (getrusage ru_maxrss, `/usr/bin/time -v`): after a "hwm" meter ran, those
+show only the peak since the last reset. The meter keeps the true one: `process_peak_mb()` and
+report()["process_peak_rss_mb"] (the largest peak it saw since the process started).
 """
 import contextlib
 import os
@@ -150,6 +153,7 @@ class StepMeter:
         self.steps = []
         self._open = []  # running peaks (kB) of the open steps, outermost first
         self._sampler = _Sampler(self.interval) if method == "sampling" else None
+        self._process_peak_kb = 0
         self._t0 = time.perf_counter()
 
     # -- the process-wide peak counter ---------------------------------------------------------
@@ -174,6 +178,7 @@ class StepMeter:
     def _fold(self):
         """Carries the peak since the last reset into every open step, then resets it."""
         peak = self._peak_kb()
+        self._process_peak_kb = max(self._process_peak_kb, peak)
         for i in range(len(self._open)):
             self._open[i] = max(self._open[i], peak)
         self._reset()
@@ -216,11 +221,18 @@ class StepMeter:
         with self.step(name):
             return fn(*args, **kwargs)
 
+    def process_peak_mb(self):
+        """The process's peak RSS since it started, in MB (what ru_maxrss said before the resets)."""
+        self._fold()
+        return round(self._process_peak_kb / 1024.0, 1)
+
     def report(self):
-        """JSON-ready summary: method, steps, total wall time since creation, largest peak."""
+        """JSON-ready summary: method, steps, total wall time since creation, largest step peak,
+        and the process's peak since it started (also outside the steps)."""
         peaks = [s["peak_rss_mb"] for s in self.steps]
         return {"memory_method": self.method, "total_time_s": round(time.perf_counter() - self._t0, 3),
-                "peak_rss_mb": max(peaks) if peaks else None, "steps": list(self.steps)}
+                "peak_rss_mb": max(peaks) if peaks else None, "process_peak_rss_mb": self.process_peak_mb(),
+                "steps": list(self.steps)}
 
     def table(self):
         """The steps as a plain-text table (one line each)."""

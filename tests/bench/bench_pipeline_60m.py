@@ -84,13 +84,18 @@ def blender_run(args, d, project):
     rc, wall, rss, user, sys_ = timed(["blender", "-b", "--factory-startup", "-P",
                                        os.path.join(ROOT, "scripts", "reconstruct.py"), "--", project,
                                        "--out", out], log)
-    print("blender reconstruct.py: exit %d, %.1f s wall, %.0f MB peak RSS (whole process), %.1f s user + "
+    # time -v's maximum RSS is only the peak since the last StepMeter reset when reconstruct.py
+    # measures its steps; report.json's process peak (if written) is the real one
+    print("blender reconstruct.py: exit %d, %.1f s wall, %.0f MB max RSS by time -v (see note), %.1f s user + "
           "%.1f s sys; load %s before, %s after" % (rc, wall, rss, user, sys_, before, load()), flush=True)
     rep_path = os.path.join(out, "report.json")
     if rc or not os.path.exists(rep_path):
         print("\n".join(open(log).read().splitlines()[-15:]))
         return rc or 1
     rep = json.load(open(rep_path))
+    for key in ("process_peak_rss_mb", "peak_rss_mb", "total_time_s"):
+        if key in rep:
+            print("report.json %s: %s" % (key, rep[key]))
     print("| step | time s | cpu s | peak RSS MB | points in | points out |")
     print("| --- | --- | --- | --- | --- | --- |")
     for s in rep.get("steps", []):
@@ -164,7 +169,9 @@ def pieces(args, d, scan, project_path):
     rep["load_after"] = load()
     with open(os.path.join(d, "pieces.json"), "w") as f:
         json.dump(rep, f, indent=1, default=str)
-    print("total %.1f s, peak %.0f MB; load %s" % (rep["total_time_s"], rep["peak_rss_mb"], load()))
+    # not ru_maxrss / time -v: the meter's peak resets reset those too (see reliquary.measure)
+    print("total %.1f s, peak %.0f MB (process since start %.0f MB); load %s" % (
+        rep["total_time_s"], rep["peak_rss_mb"], rep["process_peak_rss_mb"], load()))
     return 0
 
 

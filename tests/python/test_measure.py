@@ -67,6 +67,25 @@ def test_nested_steps_outer_peak_includes_inner():
     assert outer["peak_above_start_mb"] >= 190
 
 
+@pytest.mark.skipif(not LINUX, reason="needs /proc")
+def test_process_peak_survives_the_resets():
+    import resource
+
+    meter = measure.StepMeter(method="hwm")
+    base = measure.rss_mb()
+    _allocate(BIG_MB)  # outside any step, before the first reset
+    with meter.step("small"):
+        pass
+    # the kernel's own lifetime peak was reset with the high-water mark...
+    assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0 < base + 0.5 * BIG_MB
+    # ...the meter kept it
+    assert meter.steps[0]["peak_above_start_mb"] < 40
+    assert meter.report()["process_peak_rss_mb"] >= base + 0.97 * BIG_MB
+    with meter.step("big"):
+        _allocate(BIG_MB + 100)
+    assert meter.process_peak_mb() >= base + 0.97 * (BIG_MB + 100)
+
+
 def test_time_and_cpu_and_json():
     meter = measure.StepMeter()
     with meter.step("sleep"):
@@ -83,6 +102,7 @@ def test_time_and_cpu_and_json():
     assert rep["steps"] == meter.steps and rep["total_time_s"] >= 0.35
     assert rep["peak_rss_mb"] == max(s["peak_rss_mb"] for s in meter.steps)
     assert json.loads(json.dumps(rep)) == rep
+    assert rep["process_peak_rss_mb"] >= rep["peak_rss_mb"]
     assert "sleep" in meter.table() and "spin" in meter.table()
     meter.close()
 
