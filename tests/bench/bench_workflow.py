@@ -277,10 +277,11 @@ def main():
                     help="metres (default 0.03 for the 300 k sample, 0.01 above 5 M points)")
     ap.add_argument("--poisson-depth", type=int, default=None, help="default 9 (sample), 10 (larger)")
     ap.add_argument("--poisson-trim", type=float, default=0.01, help="density quantile trimmed")
-    ap.add_argument("--fill-input", choices=("scan", "sample"), default=None,
-                    help="points given to fill_from_plane: the component's scan points or the mesh's "
-                         "sampled points (default: scan for the 300 k sample, sample above: at 10 M the "
-                         "plane fill on scan points did not finish in 30 min)")
+    ap.add_argument("--fill-input", choices=("scan", "sample"), default="sample",
+                    help="points given to fill_from_plane: the mesh's sampled points (default: the "
+                         "fill then works at the mesh's spacing) or the component's scan points (at 10 M "
+                         "the plane fill on scan points did not finish in 30 min; on the 300 k sample its "
+                         "inserts are less precise, see docs/benchmarks.md)")
     ap.add_argument("--keep", action="store_true", help="keep the meshes (in the scratch folder)")
     ap.add_argument("--reuse", default="", help="methods whose kept mesh of an earlier run (same size and "
                     "settings) is scored again instead of recomputed, e.g. poisson")
@@ -291,8 +292,6 @@ def main():
     args = ap.parse_args()
     if args.poisson_depth is None:
         args.poisson_depth = 9 if args.size == "sample" else 10
-    if args.fill_input is None:
-        args.fill_input = "scan" if args.size == "sample" else "sample"
     if args.worker:
         return worker(args)
     if args.samples is None:
