@@ -64,6 +64,18 @@ COMPONENTS = [
 ]
 REMAINDER = "roof"  # the vault and the two plain end walls
 
+# Workflow II (paper sections 3.3-3.4): Poisson-disk sampling at 1.2 cm, ball pivoting with radii
+# 1.5, 3 and 6 r (on this sample F-score 0.93 on a shelf against 0.88 with 2, 4 r), holes of up
+# to 30 edges closed; the north wall's shelves are also filled from their bounding box's
+# best-supported face (the shelf fronts; on the south wall, cut by the door, the auto face
+# fills the wrong side and lowers precision, so those are not filled).
+MESH = {"sampling": "poisson", "by": "radius", "size": 0.012, "normals_k": 16, "radii": [1.5, 3.0, 6.0],
+        "min_component": 50}
+HOLES = {"close_max_edges": 30, "fill": [], "patches": []}
+FILLED = {"close_max_edges": 30, "fill": [{"face": "auto", "mode": "holes"}], "patches": []}
+FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3")
+FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "truth": os.path.join(HERE, "truth.ply"), "tau": 0.01}
+
 
 def snap(world, spots):
     """The scan point nearest each spot (what Place landmarks does), and how far it moved."""
@@ -108,8 +120,11 @@ def main():
             s = 1.0 if np.dot(np.asarray(ref, dtype=np.float64) - c.offset - q, n) >= 0 else -1.0
             chosen.append({"plane": plane, "keep": "positive" if s > 0 else "negative",
                            "offset": round(-margin * s, 6)})
-        components.append({"name": name, "planes": chosen})
+        components.append({"name": name, "planes": chosen, "mesh": dict(MESH),
+                           "holes": dict(FILLED if name in FILL else HOLES)})
     draft["components"] = components
+    draft["remainder_mesh"] = dict(MESH)
+    draft["finish"] = dict(FINISH)
     path = project_io.save(out, draft)
     for name, f in fits.items():
         print("%-10s %d landmarks, RMS %.1f mm" % (name, len(f["residuals"]), 1000 * f["rms"]))

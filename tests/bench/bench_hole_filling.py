@@ -34,6 +34,16 @@ def boundary_vertices(F):
     return np.unique(u[c == 1])
 
 
+def error_colours(d):
+    """Distance to the truth as colour: grey < 2.5 mm, yellow < 5 mm, orange < 10 mm, red beyond."""
+    c = np.empty((len(d), 3), np.uint8)
+    c[:] = (190, 190, 190)
+    c[d >= 0.0025] = (235, 200, 40)
+    c[d >= 0.005] = (240, 120, 20)
+    c[d >= 0.01] = (210, 20, 20)
+    return c
+
+
 def icp_peer(rq, P):
     """ICP of the component cloud moved by 2 deg / 3 cm back onto itself: ours vs Open3D."""
     import open3d as o3d
@@ -83,6 +93,9 @@ def main():
     ap.add_argument("--voxel", type=float, default=0.01)
     ap.add_argument("--out", default="/tmp/reliquary_bench_holes")
     ap.add_argument("--samples", type=int, default=400000)
+    ap.add_argument("--smooth", action="store_true",
+                    help="project the voxel centroids onto the scan's local planes before meshing "
+                         "(reconstruction's mesh setting smooth: one MLS step)")
     args = ap.parse_args()
     rq = native.load()
     os.makedirs(args.out, exist_ok=True)
@@ -107,6 +120,8 @@ def main():
                                  orientation="stations")
     d = rq.voxel_downsample(P_full, args.voxel, colors=scan.colors[sel], normals=N_full)
     P, C, N = d["positions"], d["colors"], d["normals"]
+    if args.smooth:
+        P = rq.project_to_local_planes(P_full, P, k=24)["positions"]
     bp = rq.ball_pivoting(P, N)
     F = bp["faces"]
     print("component: %d scan points -> %d after voxel %.3f m; ball pivoting %d faces (%.1f s, r = %.4f m)" % (
@@ -124,8 +139,17 @@ def main():
     res["holes"] = {k: sum(1 for h in holes if h["class"] == k) for k in ("small", "planar", "curved", "outer")}
 
     runs = {}
+    def area(V, Fm):
+        V = V.astype(np.float64)
+        return float(0.5 * np.linalg.norm(np.cross(V[Fm[:, 1]] - V[Fm[:, 0]], V[Fm[:, 2]] - V[Fm[:, 0]]), axis=1).sum())
+
+    mesh_area = area(P, F)
     for name, kw in (("holes_rigid", dict(mode="holes", csrbf=False)),
                      ("holes", dict(mode="holes", csrbf=True)),
+                     # as before the rim-only CSRBF and the hull clipping: every insert vertex near
+                     # the mesh pulls (support 6 spacings), cells kept whole at the raw hull
+                     ("holes_all_vertices_unclipped", dict(mode="holes", csrbf=True, csrbf_rim_only=False,
+                                                           hull_margin=0.0)),
                      ("hull", dict(mode="hull", csrbf=False))):
         t = time.perf_counter()
         r = rq.planar_fill(P, C, P, F, **kw)
@@ -134,13 +158,24 @@ def main():
         V2 = np.concatenate([P, iv]).astype(np.float32)
         F2 = np.concatenate([F, if_ + len(P)]).astype(np.int32)
         prec, rec = score(V2, F2)
+        # the insert alone, and the union's precision if the insert were exact (the mesh's own
+        # imprecision bounds what any insert can reach)
+        ins_prec = rq.evaluate(iv, if_, TV, comp_f, tau=args.tau, samples=args.samples)["precision"]
+        ins_area = area(iv, if_)
+        ceiling = (mesh_area * res["before"][0] + ins_area) / (mesh_area + ins_area)
         b = boundary_vertices(if_)
         gap = rq.MeshIndex(P, F).closest_points(iv[b])["distances"]
         runs[name] = {"seconds": secs, "face": r["face"], "face_counts": r["face_counts"],
                       "plane_normal": list(map(float, r["plane_normal"])), "inserted_faces": int(len(if_)),
-                      "precision": prec, "recall": rec, "gap_p95": float(np.percentile(gap, 95)),
+                      "precision": prec, "recall": rec, "insert_precision": ins_prec, "insert_area": ins_area,
+                      "mesh_area": mesh_area, "precision_if_insert_exact": ceiling,
+                      "hull_margin": r["hull_margin"], "gap_p95": float(np.percentile(gap, 95)),
                       "gap_max": float(gap.max()), "csrbf_constraints": r["csrbf_constraints"],
                       "diffused_vertices": r["diffused_vertices"]}
+        if name in ("holes", "holes_all_vertices_unclipped"):  # the insert coloured by its error
+            err = rq.MeshIndex(TV, comp_f).closest_points(iv)["distances"]
+            cloud_io.write(os.path.join(args.out, "error_%s.ply" % name),
+                           cloud_io.PointCloud(positions=iv, faces=if_, colors=error_colours(err)))
         if name == "holes":
             keep = r
             np.save(os.path.join(args.out, "insert_v.npy"), iv)

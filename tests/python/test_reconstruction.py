@@ -234,6 +234,7 @@ def test_project_round_trips_workflow2_settings(tmp_path):
                             "holes": {"close_max_edges": 40, "fill": [{"face": 3}],
                                       "patches": [{"path": "patch.ply"}]}}],
             "remainder_mesh": {"sampling": "voxel", "size": 0.03},
+            "remainder_holes": {"close_max_edges": 20, "patches": [{"path": "roof-patch.ply"}]},
             "finish": {"truth": "truth.ply", "simplify_faces": 5000}}
     path = tmp_path / "p.json"
     path.write_text(json.dumps(data))
@@ -243,6 +244,8 @@ def test_project_round_trips_workflow2_settings(tmp_path):
     assert comp["holes"]["fill"] == [{"face": 3, "mode": "holes"}]
     assert comp["holes"]["patches"][0]["path"] == str(tmp_path / "patch.ply")
     assert p["finish"]["truth"] == str(tmp_path / "truth.ply") and p["finish"]["camera"] is True
+    assert p["remainder_holes"]["close_max_edges"] == 20
+    assert p["remainder_holes"]["patches"][0]["path"] == str(tmp_path / "roof-patch.ply")
     out = tmp_path / "sub" / "q.json"
     out.parent.mkdir()
     project_io.save(out, p)
@@ -250,6 +253,9 @@ def test_project_round_trips_workflow2_settings(tmp_path):
     assert saved["finish"]["truth"] == str(tmp_path / "truth.ply")  # outside: absolute
     project_io.save(path, p)
     assert json.loads(path.read_text())["components"][0]["holes"]["patches"][0]["path"] == "patch.ply"
+    # a relative path handed to save() is relative to the project's folder, not the working directory
+    project_io.save(path, dict(p, finish=dict(p["finish"], truth="truth.ply")))
+    assert json.loads(path.read_text())["finish"]["truth"] == "truth.ply"
     data["components"][0]["holes"]["fill"] = [{"face": 9}]
     path.write_text(json.dumps(data))
     with pytest.raises(project_io.ProjectError, match=r"components\[0\].holes.fill\[0\].face: expected 'auto' or 0..5, got 9"):
@@ -259,3 +265,18 @@ def test_project_round_trips_workflow2_settings(tmp_path):
     path.write_text(json.dumps(data))
     with pytest.raises(project_io.ProjectError, match=r"finish.tau: expected a positive number"):
         project_io.load(path)
+
+
+def test_smooth_setting_takes_range_noise_off_the_sampled_points():
+    rng = np.random.default_rng(7)
+    g = np.arange(0, 1, 0.005)
+    x, y = np.meshgrid(g, g)
+    p = np.c_[x.ravel(), y.ravel(), rng.normal(scale=0.001, size=x.size)].astype(np.float32)
+    c = PointCloud(positions=p, station=np.zeros(len(p), np.int32), stations=[{"position": [0.5, 0.5, 2.0]}])
+    rough = R.mesh_component(c, {"size": 0.02, "smooth": False})
+    smooth = R.mesh_component(c, {"size": 0.02, "smooth": True})
+    assert smooth.report["smoothed_points"] > 0.5 * smooth.report["points_sampled"]
+    rms = lambda m: float(np.sqrt(np.mean(m.vertices[:, 2].astype(np.float64) ** 2)))
+    assert rms(smooth) < 0.5 * rms(rough)
+    with pytest.raises(ValueError, match="mesh.smooth: expected true or false"):
+        R.mesh_settings({"smooth": "yes"})
