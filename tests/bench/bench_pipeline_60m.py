@@ -60,6 +60,8 @@ def prepare(args):
     print("scratch %s: %.1f GB free; load %s" % (d, st.f_bavail * st.f_frsize / 1e9, load()), flush=True)
     data = os.path.join(d, "chapel_%dm" % round(args.points / 1e6))
     scan, project = os.path.join(data, "scan.ply"), os.path.join(data, "project.json")
+    if args.project and os.path.exists(os.path.join(data, args.project)):
+        return d, scan, os.path.join(data, args.project)  # e.g. with Workflow II settings added
     if not os.path.exists(scan):
         rc, wall, rss, user, sys_ = timed([sys.executable, "-m", "reliquary", "simulate", data, "--points",
                                            str(args.points), "--seed", "1", "--no-pts", "--no-station-files"],
@@ -180,6 +182,8 @@ def main():
     ap.add_argument("--scratch", default="/work/scratch/reliquary_60m")
     ap.add_argument("--points", type=int, default=60_000_000)
     ap.add_argument("--blender", action="store_true", help="run scripts/reconstruct.py in blender -b")
+    ap.add_argument("--project", default="", help="another project file in the data folder (e.g. one with "
+                    "the Workflow II keys of assets/chapel/project.json copied in)")
     ap.add_argument("--pieces", action="store_true", help="measure the bpy-free steps in this process")
     ap.add_argument("--components", default="", help="with --pieces: only these (comma-separated)")
     ap.add_argument("--mesh-component", action="store_true", help="with --pieces: reconstruction.mesh_component")
