@@ -102,7 +102,7 @@ def blender_run(args, d, project):
     print("| --- | --- | --- | --- | --- | --- |")
     for s in rep.get("steps", []):
         print("| %s | %s | %s | %s | %s | %s |" % (s.get("step"), s.get("time_s"), s.get("cpu_s", "-"),
-                                                s.get("peak_rss_mb", "-"), s.get("points_in", "-"),
+                                                s.get("peak_rss_mb", s.get("peak_mb", "-")), s.get("points_in", "-"),
                                                 s.get("points_out", "-")))
     return 0
 
