@@ -68,7 +68,9 @@ def run(args):
             label, entry["time_s"], points_in, points_out,
             "  %7.0f MB" % entry["peak_mb"] if entry.get("peak_mb") is not None else ""))
 
-    meter = PeakMemory()
+    from reliquary.measure import StepMeter
+
+    meter = StepMeter()  # per-step peak RSS (Linux high-water mark, reset between steps)
 
     t0 = time.perf_counter()
     with TerminalProgress("import") as progress:
@@ -110,45 +112,13 @@ def run(args):
     if wants_workflow2(project):
         report.update(workflow2(context, project, counts, step, meter, os.path.join(out, name + ".glb")))
     bpy.ops.wm.save_as_mainfile(filepath=blend)
+    report["process_peak_mb"] = meter.process_peak_mb()  # /usr/bin/time -v sees only the last reset's
     with open(os.path.join(out, "report.json"), "w") as f:
         json.dump(report, f, indent=1)
         f.write("\n")
-    print("reconstruct: wrote %s and %s" % (blend, os.path.join(out, "report.json")))
+    print("reconstruct: wrote %s and %s (process peak %.0f MB)" % (blend, os.path.join(out, "report.json"),
+                                                                   report["process_peak_mb"]))
     return 0
-
-
-class PeakMemory:
-    """Per-step peak memory: the process's resident high-water mark, reset between steps.
-
-    This is where reliquary.measure.StepMeter plugs in once it is there; until then Linux's
-    VmHWM from /proc/self/status, reset by writing 5 to /proc/self/clear_refs.
-    """
-
-    def __init__(self):
-        self.reset()
-
-    @staticmethod
-    def _hwm_mb():
-        try:
-            with open("/proc/self/status") as f:
-                for line in f:
-                    if line.startswith("VmHWM:"):
-                        return int(line.split()[1]) / 1024.0
-        except OSError:
-            pass
-        return None
-
-    def reset(self):
-        try:
-            with open("/proc/self/clear_refs", "w") as f:
-                f.write("5")
-        except OSError:
-            pass
-
-    def take(self):
-        peak = self._hwm_mb()
-        self.reset()
-        return {} if peak is None else {"peak_mb": round(peak, 1)}
 
 
 def wants_workflow2(project):

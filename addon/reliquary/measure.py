@@ -216,6 +216,13 @@ class StepMeter:
             entry["memory"] = self.method
             self.steps.append(entry)
 
+    def take(self):
+        """{"peak_mb": peak RSS since the last take (or step boundary)}, then resets the peak: for
+        callers that time their own steps (scripts/reconstruct.py)."""
+        peak = self._peak_kb()
+        self._fold()
+        return {"peak_mb": round(peak / 1024.0, 1)} if peak else {}
+
     def run(self, name, fn, *args, **kwargs):
         """fn(*args, **kwargs) measured as step `name`; returns its result."""
         with self.step(name):

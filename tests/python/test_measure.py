@@ -120,3 +120,21 @@ def test_failed_step_is_recorded_and_raises():
 def test_bad_method():
     with pytest.raises(ValueError, match="method"):
         measure.StepMeter(method="psutil")
+
+
+def test_take_reports_the_peak_since_the_last_take():
+    import numpy as np
+
+    from reliquary.measure import StepMeter, peak_reset_works
+
+    if not peak_reset_works():
+        pytest.skip("the kernel refuses to reset the peak RSS here")
+    meter = StepMeter()
+    meter.take()
+    big = np.ones(200 * 1024 * 1024 // 8)  # 200 MB touched
+    first = meter.take()["peak_mb"]
+    del big
+    meter.take()  # the peak restarts from the resident size at the reset: big was still there
+    second = meter.take()["peak_mb"]
+    assert first - second > 150, (first, second)
+    assert meter.process_peak_mb() >= first
