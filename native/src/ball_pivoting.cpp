@@ -10,6 +10,8 @@
 
 #include "reliquary/spacing.h"
 
+#include "detail/huge_pages.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/parallel_sort.h>
@@ -21,6 +23,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <memory>
+#include <new>
 #include <numeric>
 #include <sstream>
 #include <chrono>
@@ -49,6 +54,75 @@ struct PhaseTimer {  // RQ_BPA_TIMING=1 prints phase wall and process CPU times 
 
 using V3 = Eigen::Vector3d;
 
+// Large buffers get transparent huge pages: on the VMs we run on a 4 KiB first-touch fault costs
+// several microseconds, and a 1 M-point run touches ~400 MB of fresh memory (10% of the CPU time).
+template <class T>
+struct HugeAlloc {
+  using value_type = T;
+  static constexpr size_t kMin = size_t(4) << 20, kAlign = size_t(2) << 20;
+  HugeAlloc() = default;
+  template <class U>
+  HugeAlloc(const HugeAlloc<U>&) {}
+  T* allocate(size_t n) {
+    const size_t bytes = n * sizeof(T);
+    if (bytes < kMin) return static_cast<T*>(::operator new(bytes));
+    void* p = ::operator new(bytes, std::align_val_t(kAlign));
+    detail::advise_huge_pages(p, bytes);
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, size_t n) {
+    if (n * sizeof(T) < kMin) ::operator delete(p);
+    else ::operator delete(p, std::align_val_t(kAlign));
+  }
+  template <class U>
+  bool operator==(const HugeAlloc<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const HugeAlloc<U>&) const { return false; }
+};
+template <class T>
+using Vec = std::vector<T, HugeAlloc<T>>;
+
+// The per-slab tables and lists (about 3 MB a slab) are cut from one huge-page buffer: a bump
+// arena per slab, used by one thread at a time. Freeing inside it is a no-op; what does not fit
+// comes from the heap.
+struct Arena {
+  char* base = nullptr;
+  size_t size = 0, used = 0;
+};
+template <class T>
+struct ArenaAlloc {
+  using value_type = T;
+  using propagate_on_container_move_assignment = std::true_type;
+  using propagate_on_container_copy_assignment = std::true_type;
+  using propagate_on_container_swap = std::true_type;
+  Arena* arena = nullptr;
+  ArenaAlloc() = default;
+  explicit ArenaAlloc(Arena* a) : arena(a) {}
+  template <class U>
+  ArenaAlloc(const ArenaAlloc<U>& o) : arena(o.arena) {}
+  T* allocate(size_t n) {
+    if (arena) {
+      const size_t off = (arena->used + alignof(T) - 1) / alignof(T) * alignof(T);
+      if (off + n * sizeof(T) <= arena->size) {
+        arena->used = off + n * sizeof(T);
+        return reinterpret_cast<T*>(arena->base + off);
+      }
+    }
+    return HugeAlloc<T>().allocate(n);
+  }
+  void deallocate(T* p, size_t n) {
+    const char* c = reinterpret_cast<const char*>(p);
+    if (arena && c >= arena->base && c < arena->base + arena->size) return;
+    HugeAlloc<T>().deallocate(p, n);
+  }
+  template <class U>
+  bool operator==(const ArenaAlloc<U>& o) const { return arena == o.arena; }
+  template <class U>
+  bool operator!=(const ArenaAlloc<U>& o) const { return arena != o.arena; }
+};
+template <class T>
+using AVec = std::vector<T, ArenaAlloc<T>>;
+
 inline uint64_t mix64(uint64_t x) {
   x ^= x >> 30; x *= 0xbf58476d1ce4e5b9ull;
   x ^= x >> 27; x *= 0x94d049bb133111ebull;
@@ -73,12 +147,12 @@ struct GridPoint {
 class Grid {
  public:
   template <class Pos>  // std::vector of Eigen 3-vectors
-  void build(const Pos& pos, const std::vector<int32_t>& subset, double cell, const V3& lo) {
+  void build(const Pos& pos, const Vec<int32_t>& subset, double cell, const V3& lo) {
     cell_ = cell;
     inv_ = 1.0 / cell;
     origin_ = lo - V3::Constant(2.0 * cell);
     const size_t n = subset.size();
-    std::vector<std::pair<uint64_t, int32_t>>& keyed = keyed_;  // reused across passes: no fresh pages
+    Vec<std::pair<uint64_t, int32_t>>& keyed = keyed_;  // reused across passes: no fresh pages
     keyed.resize(n);
     tbb::parallel_for(size_t(0), n, [&](size_t t) {
       const int32_t i = subset[t];
@@ -179,15 +253,15 @@ class Grid {
   }
   double cell_ = 1, inv_ = 1;
   V3 origin_ = V3::Zero();
-  std::vector<GridPoint> pts_;
-  std::vector<std::pair<uint64_t, int32_t>> keyed_;
+  Vec<GridPoint> pts_;
+  Vec<std::pair<uint64_t, int32_t>> keyed_;
   struct Cell {
     uint64_t key;
     uint32_t begin, end;
   };
-  std::vector<Cell> cols_;
-  std::vector<int32_t> zc_;
-  std::vector<std::pair<uint32_t, uint32_t>> dense_;
+  Vec<Cell> cols_;
+  Vec<int32_t> zc_;
+  Vec<std::pair<uint32_t, uint32_t>> dense_;
   uint64_t nx_ = 0, ny_ = 0;
   size_t cmask_ = 0;
 };
@@ -205,11 +279,13 @@ struct Edge {
 
 class EdgeTable {
  public:
-  void reserve(size_t n) {
+  // Bytes reserve(n) takes from an arena.
+  static size_t reserve_bytes(size_t n) { return n * sizeof(Edge) + capacity_for(n) * sizeof(uint32_t) + 64; }
+  void reserve(size_t n, Arena* arena = nullptr) {
+    edges_ = AVec<Edge>(ArenaAlloc<Edge>(arena));
     edges_.reserve(n);
-    size_t cap = 64;
-    while (cap < 2 * n) cap <<= 1;
-    rehash(cap);
+    slots_ = AVec<uint32_t>(ArenaAlloc<uint32_t>(arena));
+    rehash(capacity_for(n));
   }
   int32_t find(int32_t a, int32_t b) const {
     if (a > b) std::swap(a, b);
@@ -232,6 +308,11 @@ class EdgeTable {
   size_t size() const { return edges_.size(); }
 
  private:
+  static size_t capacity_for(size_t n) {
+    size_t cap = 64;
+    while (cap < 2 * n) cap <<= 1;
+    return cap;
+  }
   static size_t hash(int32_t a, int32_t b) { return mix64((uint64_t(uint32_t(a)) << 32) | uint32_t(b)); }
   void place(uint32_t id) {
     const Edge& e = edges_[id - 1];
@@ -244,8 +325,8 @@ class EdgeTable {
     mask_ = cap - 1;
     for (size_t i = 0; i < edges_.size(); ++i) place(uint32_t(i + 1));
   }
-  std::vector<Edge> edges_;
-  std::vector<uint32_t> slots_ = std::vector<uint32_t>(64, 0);
+  AVec<Edge> edges_;
+  AVec<uint32_t> slots_ = AVec<uint32_t>(64, 0);
   size_t mask_ = 63;
 };
 
@@ -288,20 +369,20 @@ struct DeferredSeed {
 // stitch is [b, b + 1]; the final stitch is unrestricted.
 struct Region {
   int lo = -1, hi = -1;
-  std::vector<EdgeRef> queue;
+  AVec<EdgeRef> queue;
   size_t head = 0;
-  std::vector<std::array<int32_t, 3>> faces;
-  std::vector<Deferred> deferred;          // fronts whose ball first hits a point outside
-  std::vector<DeferredSeed> deferred_seeds;  // seeds that may need points outside
-  std::vector<int32_t> pinched;         // vertices where a face touched a fan at a vertex only
-  std::vector<std::pair<double, int32_t>> scratch;
-  std::vector<GridPoint> around;
+  AVec<std::array<int32_t, 3>> faces;
+  Vec<Deferred> deferred;          // fronts whose ball first hits a point outside
+  Vec<DeferredSeed> deferred_seeds;  // seeds that may need points outside
+  Vec<int32_t> pinched;         // vertices where a face touched a fan at a vertex only
+  Vec<std::pair<double, int32_t>> scratch;
+  Vec<GridPoint> around;
   // The points of the 27 cells around the last queried cell: successive fronts are close.
   Eigen::Vector3i cached_cell = Eigen::Vector3i::Constant(-1);
   const void* cached_grid = nullptr;
   std::pair<uint32_t, uint32_t> ranges[9];
   int nranges = 0;
-  std::vector<uint32_t> candidates;  // pivot(): indices into the grid of the points within reach
+  Vec<uint32_t> candidates;  // pivot(): indices into the grid of the points within reach
   size_t ncand = 0;
 };
 
@@ -331,8 +412,8 @@ enum class Attempt { kAdded, kFailed, kPinch };
 
 class Mesher {
  public:
-  Mesher(const std::vector<Eigen::Vector3f>& pos, const std::vector<Eigen::Vector3f>& nrm,
-         const std::vector<int16_t>& block_of,
+  Mesher(const Vec<Eigen::Vector3f>& pos, const Vec<Eigen::Vector3f>& nrm,
+         const Vec<int16_t>& block_of,
          int blocks, double min_dot)
       : pos_(pos), nrm_(nrm), block_of_(block_of), blocks_(blocks), tables_(2 * blocks), min_dot_(min_dot),
         bcount_(pos.size(), 0), used_(pos.size(), 0), tried_(pos.size(), 0) {}
@@ -408,8 +489,8 @@ class Mesher {
     const double tiny2 = 1e-12 * rho2_;
     bool outside = false;
     int span_lo = block_of_[p], span_hi = block_of_[p];
-    std::vector<std::pair<double, int32_t>>& nb = rg.scratch;
-    std::vector<GridPoint>& around = rg.around;  // every point within 2 rho: a touching ball's content
+    Vec<std::pair<double, int32_t>>& nb = rg.scratch;
+    Vec<GridPoint>& around = rg.around;  // every point within 2 rho: a touching ball's content
     nb.clear();
     around.clear();
     const Near near = gather(rg, *grid_, pp);
@@ -465,7 +546,7 @@ class Mesher {
     return false;
   }
 
-  const std::vector<uint8_t>& used() const { return used_; }
+  const Vec<uint8_t>& used() const { return used_; }
 
  private:
   bool normals_agree(const V3& n, int32_t a, int32_t b, int32_t c) const {
@@ -513,7 +594,7 @@ class Mesher {
     const float reach2f = float(reach2) * 1.001f;  // float prefilter, exact test below
     const Near near = gather(rg, *grid_, m);
     // Branch-free compaction of the points within reach (about a third of those scanned).
-    std::vector<uint32_t>& cand = rg.candidates;
+    Vec<uint32_t>& cand = rg.candidates;
     size_t total = 0;
     for (int r = 0; r < near.count; ++r) total += near.ranges[r].second - near.ranges[r].first;
     if (cand.size() < total + 1) cand.resize(2 * total + 64);
@@ -643,15 +724,15 @@ class Mesher {
   }
 
   V3 at(int32_t i) const { return pos_[i].cast<double>(); }
-  const std::vector<Eigen::Vector3f>& pos_;
-  const std::vector<Eigen::Vector3f>& nrm_;
-  const std::vector<int16_t>& block_of_;
+  const Vec<Eigen::Vector3f>& pos_;
+  const Vec<Eigen::Vector3f>& nrm_;
+  const Vec<int16_t>& block_of_;
   int blocks_;
-  std::vector<EdgeTable> tables_;
+  Vec<EdgeTable> tables_;
   double min_dot_;
-  std::vector<int32_t> bcount_;
-  std::vector<uint8_t> used_;
-  std::vector<uint8_t> tried_;
+  Vec<int32_t> bcount_;
+  Vec<uint8_t> used_;
+  Vec<uint8_t> tried_;
   int pass_ = 0;
   double rho_ = 0, rho2_ = 0;
   const Grid* grid_ = nullptr;
@@ -660,9 +741,9 @@ class Mesher {
 // ---------------------------------------------------------------------------------------------
 // Clean-up on the final face list: split pinched vertices, drop small components, count.
 struct VertexFaces {
-  std::vector<int64_t> start;
-  std::vector<int32_t> faces;
-  void build(const std::vector<std::array<int32_t, 3>>& F, const std::vector<uint8_t>& alive, size_t nv) {
+  Vec<int64_t> start;
+  Vec<int32_t> faces;
+  void build(const Vec<std::array<int32_t, 3>>& F, const Vec<uint8_t>& alive, size_t nv) {
     // Sequential: measured faster than atomics plus per-vertex sorts (for a fixed order) here.
     start.assign(nv + 1, 0);
     for (size_t f = 0; f < F.size(); ++f)
@@ -670,7 +751,7 @@ struct VertexFaces {
         for (int s = 0; s < 3; ++s) ++start[F[f][s] + 1];
     for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
     faces.resize(start[nv]);
-    std::vector<int64_t> fill(start.begin(), start.end() - 1);
+    Vec<int64_t> fill(start.begin(), start.end() - 1);
     for (size_t f = 0; f < F.size(); ++f)
       if (alive[f])
         for (int s = 0; s < 3; ++s) faces[fill[F[f][s]]++] = int32_t(f);
@@ -682,12 +763,12 @@ inline int corner(const std::array<int32_t, 3>& f, int32_t v) { return f[0] == v
 // Removes faces until each vertex in `check` (and each vertex of a removed face) has its faces in
 // one fan: the largest is kept (ties: the one with the first face). `vf` is left describing the
 // remaining faces. Returns the number removed.
-long long split_pinched_vertices(const std::vector<std::array<int32_t, 3>>& F, std::vector<uint8_t>& alive,
-                                 size_t nv, VertexFaces& vf, std::vector<int32_t> check) {
+long long split_pinched_vertices(const Vec<std::array<int32_t, 3>>& F, Vec<uint8_t>& alive,
+                                 size_t nv, VertexFaces& vf, Vec<int32_t> check) {
   long long removed = 0;
   vf.build(F, alive, nv);
-  std::vector<int> parent, size;
-  std::vector<int32_t> kill;
+  Vec<int> parent, size;
+  Vec<int32_t> kill;
   for (int iter = 0; iter < 64 && !check.empty(); ++iter) {
     std::sort(check.begin(), check.end());
     check.erase(std::unique(check.begin(), check.end()), check.end());
@@ -735,7 +816,7 @@ long long split_pinched_vertices(const std::vector<std::array<int32_t, 3>>& F, s
 }
 
 // Index of the alive face other than f holding directed edge a->b, or -1.
-inline int32_t face_with(const VertexFaces& vf, const std::vector<std::array<int32_t, 3>>& F, int32_t a, int32_t b,
+inline int32_t face_with(const VertexFaces& vf, const Vec<std::array<int32_t, 3>>& F, int32_t a, int32_t b,
                          int32_t not_f) {
   for (int64_t t = vf.start[a]; t < vf.start[a + 1]; ++t) {
     const int32_t g = vf.faces[t];
@@ -766,8 +847,8 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
 
   BallPivotingResult result;
   BallPivotingReport& rep = result.report;
-  std::vector<Eigen::Vector3f> pos(n), nrm(n);
-  std::vector<uint8_t> ok(n);
+  Vec<Eigen::Vector3f> pos(n), nrm(n);
+  Vec<uint8_t> ok(n);
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 1 << 14), [&](const auto& r) {
     for (Eigen::Index i = r.begin(); i < r.end(); ++i) {
       pos[i] = P.row(i).transpose();
@@ -777,11 +858,11 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       nrm[i] = ok[i] ? Eigen::Vector3f(nn / len) : Eigen::Vector3f::Zero();
     }
   });
-  std::vector<int32_t> usable;
+  Vec<int32_t> usable;
   usable.reserve(n);
   for (Eigen::Index i = 0; i < n; ++i)
     if (ok[i]) usable.push_back(int32_t(i));
-  std::vector<uint8_t>().swap(ok);
+  Vec<uint8_t>().swap(ok);
   using Box = std::pair<V3, V3>;
   const Box box = tbb::parallel_reduce(
       tbb::blocked_range<size_t>(0, usable.size(), 1 << 14), Box(V3::Constant(1e300), V3::Constant(-1e300)),
@@ -878,11 +959,11 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   // Slabs along the longest axis at quantiles of the points, at least 4 * the largest radius wide.
   int axis = 0;
   (hi - lo).maxCoeff(&axis);
-  std::vector<double> cuts;
+  Vec<double> cuts;
   if (options.points_per_block > 0) {
     const long long want = std::clamp<long long>((long long)usable.size() / options.points_per_block, 1, 512);
     const size_t samples = std::min<size_t>(usable.size(), 100000);
-    std::vector<double> coord(samples);
+    Vec<double> coord(samples);
     for (size_t s = 0; s < samples; ++s) coord[s] = pos[usable[s * usable.size() / samples]][axis];
     std::sort(coord.begin(), coord.end());
     const double min_width = 4.0 * radii.back();
@@ -897,6 +978,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   }
   const int blocks = int(cuts.size()) + 1;
   rep.blocks = blocks;
+  timer.lap("slabs cut");
   // Internal numbering: usable points by slab, then in Morton order of cells of the first ball's
   // size, so the per-point arrays are read with spatial locality (the input order may be random).
   const size_t nu = usable.size();
@@ -908,7 +990,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       return block != o.block ? block < o.block : (morton != o.morton ? morton < o.morton : idx < o.idx);
     }
   };
-  std::vector<Ordered> ord(nu);
+  Vec<Ordered> ord(nu);
   {
     const double inv = 1.0 / (2.0 * radii.front());
     tbb::parallel_for(size_t(0), nu, [&](size_t t) {
@@ -923,10 +1005,10 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
     });
     tbb::parallel_sort(ord.begin(), ord.end());
   }
-  std::vector<int32_t> original(nu);
-  std::vector<Eigen::Vector3f> ipos(nu), inrm(nu);
-  std::vector<int16_t> block_of(nu);
-  std::vector<std::pair<int32_t, int32_t>> block_range(blocks, {0, 0});
+  Vec<int32_t> original(nu);
+  Vec<Eigen::Vector3f> ipos(nu), inrm(nu);
+  Vec<int16_t> block_of(nu);
+  Vec<std::pair<int32_t, int32_t>> block_range(blocks, {0, 0});
   tbb::parallel_for(size_t(0), nu, [&](size_t t) {
     original[t] = ord[t].idx;
     ipos[t] = pos[ord[t].idx];
@@ -935,28 +1017,44 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
     if (t == 0 || ord[t].block != ord[t - 1].block) block_range[ord[t].block].first = int32_t(t);
     if (t + 1 == nu || ord[t].block != ord[t + 1].block) block_range[ord[t].block].second = int32_t(t + 1);
   });
-  std::vector<Ordered>().swap(ord);
-  std::vector<Eigen::Vector3f>().swap(pos);
-  std::vector<Eigen::Vector3f>().swap(nrm);
-  std::vector<int32_t> all(nu);
+  Vec<Ordered>().swap(ord);
+  Vec<Eigen::Vector3f>().swap(pos);
+  Vec<Eigen::Vector3f>().swap(nrm);
+  Vec<int32_t> all(nu);
   std::iota(all.begin(), all.end(), 0);
+  timer.lap("reorder");
 
-  Mesher mesher(ipos, inrm, block_of, blocks, options.min_normal_dot);
-  for (int b = 0; b < blocks; ++b)
-    mesher.table(b).reserve(size_t(block_range[b].second - block_range[b].first) * 3 + 16);
-  std::vector<std::array<int32_t, 3>> faces;
-  std::vector<int32_t> pinched;
+  // One arena per slab for its edge table and the first pass's face list and queue.
+  Vec<Arena> arenas(blocks);
+  size_t arena_bytes = 0;
+  auto slab_points = [&](int b) { return size_t(block_range[b].second - block_range[b].first); };
+  for (int b = 0; b < blocks; ++b) {
+    const size_t pts = slab_points(b);
+    arenas[b].size = EdgeTable::reserve_bytes(3 * pts + 16) + (2 * pts + 64) * sizeof(std::array<int32_t, 3>) +
+                     (3 * pts + 64) * sizeof(EdgeRef) + 256;
+    arenas[b].size = (arenas[b].size + 63) / 64 * 64;  // slices stay aligned
+    arena_bytes += arenas[b].size;
+  }
+  HugeAlloc<char> arena_alloc;
+  std::unique_ptr<char, std::function<void(char*)>> arena_mem(
+      arena_alloc.allocate(arena_bytes), [&](char* p) { arena_alloc.deallocate(p, arena_bytes); });
+  for (size_t b = 0, off = 0; b < size_t(blocks); off += arenas[b].size, ++b) arenas[b].base = arena_mem.get() + off;
+  Mesher mesher(ipos, inrm, block_of, blocks, options.min_normal_dot);  // after the arenas: freed first
+  for (int b = 0; b < blocks; ++b) mesher.table(b).reserve(3 * slab_points(b) + 16, &arenas[b]);
+  Vec<std::array<int32_t, 3>> faces;
+  Vec<int32_t> pinched;
   const int passes = int(radii.size());
   const int wave = std::max(8, 8 * tbb::this_task_arena::max_concurrency());
   Grid grid;
   faces.reserve(2 * nu + nu / 8 + 64);  // about 2 per point on a closed surface: no regrowth
+  timer.lap("mesher");
   for (int pass = 0; pass < passes; ++pass) {
     const double rho = radii[pass];
     grid.build(ipos, all, 2.0 * rho, lo);
     mesher.set_pass(pass, rho, &grid);
     timer.lap("grid");
     const size_t before = faces.size();
-    std::vector<Region> regions(blocks);
+    Vec<Region> regions(blocks);
     // Slabs in parallel: each touches only its own points and edges, so the result does not
     // depend on the schedule. Waves let progress be reported on this thread.
     for (int b0 = 0; b0 < blocks; b0 += wave) {
@@ -964,7 +1062,9 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       tbb::parallel_for(b0, b1, [&](int b) {
         Region& rg = regions[b];
         rg.lo = rg.hi = blocks > 1 ? b : -1;
-        const size_t pts = size_t(block_range[b].second - block_range[b].first);
+        const size_t pts = slab_points(b);
+        rg.faces = AVec<std::array<int32_t, 3>>(ArenaAlloc<std::array<int32_t, 3>>(&arenas[b]));
+        rg.queue = AVec<EdgeRef>(ArenaAlloc<EdgeRef>(&arenas[b]));
         rg.faces.reserve(pass == 0 ? 2 * pts + 64 : pts / 4 + 64);
         rg.queue.reserve(pass == 0 ? 3 * pts + 64 : pts / 2 + 64);
         if (pass > 0) {
@@ -975,15 +1075,16 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       }, tbb::simple_partitioner());
       report_progress(options.progress, (pass + 0.8f * float(b1) / float(blocks)) / float(passes));
     }
-    std::vector<Deferred> pending;
-    std::vector<DeferredSeed> pending_seeds;
-    auto collect = [&](std::vector<Region>& done) {
+    Vec<Deferred> pending;
+    Vec<DeferredSeed> pending_seeds;
+    auto collect = [&](Vec<Region>& done) {
       size_t total = faces.size();
       for (Region& rg : done) total += rg.faces.size();
       faces.reserve(total + total / 16);
       for (Region& rg : done) {
         faces.insert(faces.end(), rg.faces.begin(), rg.faces.end());
-        std::vector<std::array<int32_t, 3>>().swap(rg.faces);
+        rg.faces.clear();
+        rg.faces.shrink_to_fit();
         pinched.insert(pinched.end(), rg.pinched.begin(), rg.pinched.end());
         pending.insert(pending.end(), rg.deferred.begin(), rg.deferred.end());
         pending_seeds.insert(pending_seeds.end(), rg.deferred_seeds.begin(), rg.deferred_seeds.end());
@@ -997,11 +1098,11 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
       // and each takes its work from `pending` in a fixed order: the schedule changes nothing.
       // What needs three slabs is left to a final sequential stitch.
       for (int parity = 0; parity < 2; ++parity) {
-        std::vector<int> borders;
+        Vec<int> borders;
         for (int b = parity; b + 1 < blocks; b += 2) borders.push_back(b);
-        std::vector<Region> st(borders.size());
-        std::vector<std::vector<size_t>> take(borders.size()), take_seeds(borders.size());
-        std::vector<uint8_t> handled(pending.size(), 0), handled_seeds(pending_seeds.size(), 0);
+        Vec<Region> st(borders.size());
+        Vec<Vec<size_t>> take(borders.size()), take_seeds(borders.size());
+        Vec<uint8_t> handled(pending.size(), 0), handled_seeds(pending_seeds.size(), 0);
         for (size_t d = 0; d < pending.size(); ++d)
           if (pending[d].hi == pending[d].lo + 1 && pending[d].lo % 2 == parity) {
             take[size_t(pending[d].lo / 2)].push_back(d);
@@ -1062,21 +1163,21 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   rep.passes = passes;
 
   // Clean-up: pinched vertices, small components; then boundary count.
-  std::vector<uint8_t> alive(faces.size(), 1);
+  Vec<uint8_t> alive(faces.size(), 1);
   VertexFaces vf;
   rep.nonmanifold_faces_removed = split_pinched_vertices(faces, alive, nu, vf, std::move(pinched));
   timer.lap("pinched vertices");
   const size_t nf = faces.size();
-  std::vector<int32_t> adj(3 * nf, -1);  // face across each edge (a->b is answered by b->a)
+  Vec<int32_t> adj(3 * nf, -1);  // face across each edge (a->b is answered by b->a)
   tbb::parallel_for(size_t(0), nf, [&](size_t f) {
     if (!alive[f]) return;
     for (int s = 0; s < 3; ++s)
       adj[3 * f + s] = face_with(vf, faces, faces[f][(s + 1) % 3], faces[f][s], int32_t(f));
   });
   if (options.min_component_faces > 1) {
-    std::vector<int32_t> comp(nf, -1);
-    std::vector<int32_t> stack;
-    std::vector<int32_t> members;
+    Vec<int32_t> comp(nf, -1);
+    Vec<int32_t> stack;
+    Vec<int32_t> members;
     for (size_t f0 = 0; f0 < nf; ++f0) {
       if (!alive[f0] || comp[f0] >= 0) continue;
       members.clear();
@@ -1113,20 +1214,21 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
         return acc;
       },
       std::plus<long long>());
-  std::vector<int64_t> row_of(nf + 1, 0);  // output row of each alive face
+  Vec<int64_t> row_of(nf + 1, 0);  // output row of each alive face
   for (size_t f = 0; f < nf; ++f) row_of[f + 1] = row_of[f] + alive[f];
   const long long kept = row_of[nf];
   rep.boundary_edges = boundary;
   timer.lap("components, boundary");
   rep.faces = kept;
   result.faces.resize(kept, 3);
+  detail::advise_huge_pages(result.faces.data(), size_t(kept) * 3 * sizeof(int32_t));
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nf, 1 << 14), [&](const auto& r) {
     for (size_t f = r.begin(); f < r.end(); ++f)
       if (alive[f])
         for (int s = 0; s < 3; ++s) result.faces(row_of[f], s) = original[faces[f][s]];
   });
   {  // vf lists the faces left by the vertex split; later drops only remove whole components
-    std::vector<uint8_t> vused(nu, 0);
+    Vec<uint8_t> vused(nu, 0);
     for (size_t f = 0; f < nf; ++f)
       if (alive[f]) vused[faces[f][0]] = vused[faces[f][1]] = vused[faces[f][2]] = 1;
     rep.unused_points = n - (long long)std::count(vused.begin(), vused.end(), uint8_t(1));
