@@ -367,6 +367,12 @@ struct DeferredSeed {
 
 // The points a region may use: those of slabs [lo, hi] (lo < 0: all). A slab is [b, b]; a border
 // stitch is [b, b + 1]; the final stitch is unrestricted.
+struct Touch {  // pivot(): a point the rotating ball touches, with its contact terms
+  double du, dw, q, S2, A2;
+  int32_t k;
+  uint32_t c;
+};
+
 struct Region {
   int lo = -1, hi = -1;
   AVec<EdgeRef> queue;
@@ -384,6 +390,7 @@ struct Region {
   int nranges = 0;
   Vec<uint32_t> candidates;  // pivot(): indices into the grid of the points within reach
   size_t ncand = 0;
+  Vec<Touch> touch;
 };
 
 struct Near {
@@ -607,23 +614,33 @@ class Mesher {
         nc += (fx * fx + fy * fy + fz * fz <= reach2f);
       }
     rg.ncand = nc;
+    // Which of them the rotating ball touches, branch-free (the test rejects most and is hard to
+    // predict); the same arithmetic as before, so the same points pass.
+    Vec<Touch>& touch = rg.touch;
+    if (touch.size() < nc + 1) touch.resize(2 * nc + 64);
+    size_t nt = 0;
+    const double inv_q = 2.0 * rp;
     for (size_t c = 0; c < nc; ++c) {
       const GridPoint& g = near.base[cand[c]];
-      const int32_t k = g.idx;
-      if (k == i || k == j || k == o) continue;
-      const V3 pk(g.x, g.y, g.z);
-      const V3 d = pk - m;
+      const V3 d = V3(g.x, g.y, g.z) - m;
       const double dd = d.squaredNorm();
-      if (dd > reach2) continue;
       const double du = d.dot(u), dw = d.dot(w);
       const double A2 = du * du + dw * dw;
-      const double q = (dd + rp2 - rho2_) / (2.0 * rp);
+      const double q = (dd + rp2 - rho2_) / inv_q;
       const double S2 = A2 - q * q;
-      if (!(A2 > 0) || S2 < 0) continue;  // the ball never touches k
+      touch[nt] = {du, dw, q, S2, A2, g.idx, uint32_t(c)};
+      nt += (g.idx != i) & (g.idx != j) & (g.idx != o) & (dd <= reach2) & (A2 > 0) & (S2 >= 0);
+    }
+    for (size_t c = 0; c < nt; ++c) {
+      const Touch& h = touch[c];
+      const int32_t k = h.k;
+      const GridPoint& g = near.base[cand[h.c]];
+      const V3 pk(g.x, g.y, g.z);
       if ((pk - pi).squaredNorm() < tiny2 || (pk - pj).squaredNorm() < tiny2) continue;
       // Entering contact at phi = alpha - beta (alpha = atan2(dw, du), cos beta = q / A), compared
       // by a pseudo-angle monotone in phi.
-      const double S = std::sqrt(S2);
+      const double du = h.du, dw = h.dw, q = h.q, A2 = h.A2;
+      const double S = std::sqrt(h.S2);
       const double cp = (du * q + dw * S) / A2, sp = (dw * q - du * S) / A2;
       double phi = sp >= 0 ? 1.0 - cp : 3.0 + cp;
       if (sp < 0 && sp > -1e-9 && cp > 0) phi = 0;  // rounding just below zero
