@@ -164,13 +164,18 @@ class Grid {
       const int32_t i = keyed[t].second;
       pts_[t] = {float(pos[i].x()), float(pos[i].y()), float(pos[i].z()), i};
     });
-    // Columns (x, y): their points are contiguous and sorted by z cell.
-    zc_.resize(n);
-    size_t columns = 0;
-    for (size_t t = 0; t < n; ++t) {
-      zc_[t] = int32_t(keyed[t].first & 0x1fffff);
-      if (t == 0 || (keyed[t].first >> 21) != (keyed[t - 1].first >> 21)) ++columns;
-    }
+    // Cells (contiguous in pts_, one entry each: z and first point) and columns (x, y): a
+    // column's cells are contiguous and sorted by z, so a query searches a few cells per column.
+    cz_.resize(n + 1);
+    cb_.resize(n + 1);
+    size_t cells = 0, columns = 0;
+    for (size_t t = 0; t < n; ++t)
+      if (t == 0 || keyed[t].first != keyed[t - 1].first) {
+        cz_[cells] = int32_t(keyed[t].first & 0x1fffff);
+        cb_[cells++] = uint32_t(t);
+        if (t == 0 || (keyed[t].first >> 21) != (keyed[t - 1].first >> 21)) ++columns;
+      }
+    cb_[cells] = uint32_t(n);
     // A dense (x, y) table of columns when it is small (compact clouds), else a hash table.
     uint64_t max_x = 0, max_y = 0;
     for (size_t t = 0; t < n; ++t) {
@@ -180,30 +185,30 @@ class Grid {
     ny_ = max_y + 2;
     nx_ = max_x + 2;
     dense_.clear();
-    if (nx_ * ny_ <= 4 * n + 4096) {
-      dense_.assign(nx_ * ny_, {0, 0});
-      for (size_t t = 0; t < n; ++t) {
-        const uint64_t x = keyed[t].first >> 42, y = (keyed[t].first >> 21) & 0x1fffff;
-        auto& c = dense_[x * ny_ + y];
-        if (t == 0 || (keyed[t].first >> 21) != (keyed[t - 1].first >> 21)) c.first = uint32_t(t);
-        c.second = uint32_t(t + 1);
-      }
-    }
+    const bool dense = nx_ * ny_ <= 4 * n + 4096;
     size_t cap = 16;
     while (cap < 2 * columns + 2) cap <<= 1;
-    cmask_ = cap - 1;
-    cols_.assign(dense_.empty() ? cap : 1, Cell{kEmpty, 0, 0});
-    if (!dense_.empty()) cmask_ = 0;
+    cmask_ = dense ? 0 : cap - 1;
+    cols_.assign(dense ? 1 : cap, Cell{kEmpty, 0, 0});
+    if (dense) dense_.assign(nx_ * ny_, {0, 0});
     size_t lastc = 0;
-    for (size_t t = 0; t < n && dense_.empty(); ++t) {
+    for (size_t c = 0, t = 0; c < cells; ++c) {
+      t = cb_[c];
       const uint64_t ck = keyed[t].first >> 21;
-      if (t == 0 || ck != (keyed[t - 1].first >> 21)) {
-        size_t s = mix64(ck) & cmask_;
-        while (cols_[s].key != kEmpty) s = (s + 1) & cmask_;
-        cols_[s] = Cell{ck, uint32_t(t), uint32_t(t)};
-        lastc = s;
+      const bool first = c == 0 || ck != (keyed[cb_[c - 1]].first >> 21);
+      if (dense) {
+        auto& d = dense_[(ck >> 21) * ny_ + (ck & 0x1fffff)];
+        if (first) d.first = uint32_t(c);
+        d.second = uint32_t(c + 1);
+      } else {
+        if (first) {
+          size_t s = mix64(ck) & cmask_;
+          while (cols_[s].key != kEmpty) s = (s + 1) & cmask_;
+          cols_[s] = Cell{ck, uint32_t(c), uint32_t(c)};
+          lastc = s;
+        }
+        cols_[lastc].end = uint32_t(c + 1);
       }
-      cols_[lastc].end = uint32_t(t + 1);
     }
   }
 
@@ -236,11 +241,17 @@ class Grid {
           b0 = cols_[s].begin;
           b1 = cols_[s].end;
         }
-        const int32_t* z0 = zc_.data() + b0;
-        const int32_t* z1 = zc_.data() + b1;
-        const int32_t* a = std::lower_bound(z0, z1, k.z() - 1);
-        const int32_t* b = std::upper_bound(a, z1, k.z() + 1);
-        if (a != b) out[count++] = {uint32_t(a - zc_.data()), uint32_t(b - zc_.data())};
+        const int32_t* z0 = cz_.data() + b0;
+        const int32_t* z1 = cz_.data() + b1;
+        const int32_t* a = z0;
+        if (z1 - z0 > 16) {
+          a = std::lower_bound(z0, z1, k.z() - 1);
+        } else {
+          while (a != z1 && *a < k.z() - 1) ++a;  // most columns hold a few cells
+        }
+        const int32_t* b = a;
+        while (b != z1 && *b <= k.z() + 1) ++b;  // at most 3
+        if (a != b) out[count++] = {cb_[a - cz_.data()], cb_[b - cz_.data()]};
       }
     return count;
   }
@@ -260,7 +271,8 @@ class Grid {
     uint32_t begin, end;
   };
   Vec<Cell> cols_;
-  Vec<int32_t> zc_;
+  Vec<int32_t> cz_;   // z of each cell
+  Vec<uint32_t> cb_;  // first point of each cell, then n
   Vec<std::pair<uint32_t, uint32_t>> dense_;
   uint64_t nx_ = 0, ny_ = 0;
   size_t cmask_ = 0;
