@@ -469,6 +469,10 @@ class Mesher {
   // Expands the front of the region until its queue is empty.
   void expand(Region& rg) {
     while (rg.head < rg.queue.size()) {
+      if (rg.head >= 4096 && 2 * rg.head >= rg.queue.size()) {  // drop the processed part: a short live queue
+        rg.queue.erase(rg.queue.begin(), rg.queue.begin() + std::ptrdiff_t(rg.head));
+        rg.head = 0;
+      }
       const EdgeRef ref = rg.queue[rg.head++];
       Edge& e = edge(ref);
       if (e.state != kActive) continue;
@@ -770,8 +774,9 @@ class Mesher {
 // ---------------------------------------------------------------------------------------------
 // Clean-up on the final face list: split pinched vertices, drop small components, count.
 struct VertexFaces {
-  Vec<int64_t> start;
-  Vec<int32_t> faces;
+  explicit VertexFaces(Arena* a = nullptr) : start(ArenaAlloc<int64_t>(a)), faces(ArenaAlloc<int32_t>(a)) {}
+  AVec<int64_t> start;
+  AVec<int32_t> faces;
   void build(const Vec<std::array<int32_t, 3>>& F, const Vec<uint8_t>& alive, size_t nv) {
     // Sequential: measured faster than atomics plus per-vertex sorts (for a fixed order) here.
     start.assign(nv + 1, 0);
@@ -780,7 +785,7 @@ struct VertexFaces {
         for (int s = 0; s < 3; ++s) ++start[F[f][s] + 1];
     for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
     faces.resize(start[nv]);
-    Vec<int64_t> fill(start.begin(), start.end() - 1);
+    AVec<int64_t> fill(start.begin(), start.end() - 1, start.get_allocator());
     for (size_t f = 0; f < F.size(); ++f)
       if (alive[f])
         for (int s = 0; s < 3; ++s) faces[fill[F[f][s]]++] = int32_t(f);
@@ -1060,7 +1065,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   for (int b = 0; b < blocks; ++b) {
     const size_t pts = slab_points(b);
     arenas[b].size = EdgeTable::reserve_bytes(3 * pts + 16) + (2 * pts + 64) * sizeof(std::array<int32_t, 3>) +
-                     (3 * pts + 64) * sizeof(EdgeRef) + 256;
+                     (pts / 4 + 8192) * sizeof(EdgeRef) + 256;
     arenas[b].size = (arenas[b].size + 63) / 64 * 64;  // slices stay aligned
     arena_bytes += arenas[b].size;
   }
@@ -1095,7 +1100,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
         rg.faces = AVec<std::array<int32_t, 3>>(ArenaAlloc<std::array<int32_t, 3>>(&arenas[b]));
         rg.queue = AVec<EdgeRef>(ArenaAlloc<EdgeRef>(&arenas[b]));
         rg.faces.reserve(pass == 0 ? 2 * pts + 64 : pts / 4 + 64);
-        rg.queue.reserve(pass == 0 ? 3 * pts + 64 : pts / 2 + 64);
+        rg.queue.reserve(pass == 0 ? pts / 4 + 8192 : pts / 8 + 1024);
         if (pass > 0) {
           mesher.reopen(rg, b);
           mesher.expand(rg);
@@ -1192,12 +1197,15 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   rep.passes = passes;
 
   // Clean-up: pinched vertices, small components; then boundary count.
+  // The slabs' arena is free now (the edge tables are not read again): the clean-up's buffers
+  // reuse its pages instead of faulting in fresh ones.
+  Arena reuse{arena_mem.get(), arena_bytes, 0};
   Vec<uint8_t> alive(faces.size(), 1);
-  VertexFaces vf;
+  VertexFaces vf(&reuse);
   rep.nonmanifold_faces_removed = split_pinched_vertices(faces, alive, nu, vf, std::move(pinched));
   timer.lap("pinched vertices");
   const size_t nf = faces.size();
-  Vec<int32_t> adj(3 * nf, -1);  // face across each edge (a->b is answered by b->a)
+  AVec<int32_t> adj(3 * nf, -1, ArenaAlloc<int32_t>(&reuse));  // face across each edge (a->b is answered by b->a)
   tbb::parallel_for(size_t(0), nf, [&](size_t f) {
     if (!alive[f]) return;
     for (int s = 0; s < 3; ++s)
@@ -1243,7 +1251,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
         return acc;
       },
       std::plus<long long>());
-  Vec<int64_t> row_of(nf + 1, 0);  // output row of each alive face
+  AVec<int64_t> row_of(nf + 1, 0, ArenaAlloc<int64_t>(&reuse));  // output row of each alive face
   for (size_t f = 0; f < nf; ++f) row_of[f + 1] = row_of[f] + alive[f];
   const long long kept = row_of[nf];
   rep.boundary_edges = boundary;
