@@ -257,6 +257,41 @@ TEST(BallPivoting, PlanePatchIsADisc) {
   }
 }
 
+// A vertical wall: each grid column holds dozens of cells (the searched-column path of the grid),
+// and one slab's front queue outgrows the part it drops once processed.
+TEST(BallPivoting, VerticalWallIsADiscForAnySlabsAndThreads) {
+  Cloud c = plane(120, 4);
+  for (int i = 0; i < c.P.rows(); ++i) {
+    const float x = c.P(i, 0), z = c.P(i, 1);
+    c.P.row(i) << x, 0.f, z;  // the patch in the plane y = 0
+    c.N.row(i) << 0.f, -1.f, 0.f;
+  }
+  rq::BallPivotingResult seq, one, two;
+  seq = run(c, {2.0, 3.0}, 0);
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = run(c, {2.0, 3.0}, 2000);
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = run(c, {2.0, 3.0}, 2000);
+  }
+  EXPECT_EQ(seq.report.blocks, 1);
+  EXPECT_GT(one.report.blocks, 3);
+  EXPECT_TRUE(one.faces == two.faces);
+  for (const auto* r : {&seq, &one}) {
+    const MeshStats s = stats(r->faces, int(c.P.rows()));
+    expect_manifold(s);
+    EXPECT_EQ(s.boundary_loops, 1);
+    EXPECT_EQ(s.euler(), 1);
+    EXPECT_EQ(flipped_faces(c, r->faces), 0);
+    EXPECT_GT(s.vertices, 120 * 120 * 99 / 100);
+    EXPECT_GT(s.boundary_edges, 4 * 80);
+    EXPECT_LT(s.boundary_edges, 4 * 130);
+    EXPECT_EQ(r->report.boundary_edges, s.boundary_edges);
+  }
+}
+
 TEST(BallPivoting, NoisyCubeIsManifold) {
   // 30k points on a 2 m cube, spacing ~1 cm, noise sigma 3 mm, 1% outliers off the surface.
   Cloud c = noisy_cube(30000, 4, 0.003);
