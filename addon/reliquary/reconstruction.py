@@ -414,8 +414,12 @@ def box_faces(cloud, near_distance=0.0):
 def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
     """Planar missing region from a bounding-box face (paper Fig. 9; native planar_fill).
 
-    face: "auto" (the face with most component points near it) or 0..5; mode "holes" (only
-    where the mesh has no surface) or "hull" (the paper). Returns the coloured INSERT.
+    face: "auto" or 0..5; mode "holes" (only where the mesh has no surface) or "hull" (the
+    paper). "auto" is the face with most component points near it among the faces that look
+    away from the scanners (outward normal pointing away from the mean position of the
+    component's stations): the occluded surface is behind what the scanners saw, so the wall
+    behind shelves wins over the shelves' front or an end face. Without station positions,
+    among all six. Returns the coloured INSERT.
     """
     _require_mesh(mesh, "fill from plane")
     if face == "auto" or face == -1:
@@ -430,6 +434,9 @@ def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
         raise ValueError("fill from plane: the component has %d points" % len(cloud))
     if not np.allclose(cloud.offset, mesh.offset):
         raise ValueError("fill from plane: the points and the mesh have different offsets")
+    auto_rule = None
+    if face_index == -1:
+        face_index, auto_rule = _auto_face(cloud)
     # The insert's grid, coverage and colour radii follow the MESH's spacing, not the scan's:
     # planar_fill's default (the mean spacing of `cloud`) is ~1 mm on a dense scan, which makes
     # a grid of up to 4e6 cells and a colour-diffusion solve over millions of vertices (measured:
@@ -439,7 +446,7 @@ def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
         spacing = float(native.load().mean_spacing(mesh.vertices))
     r = native.load().planar_fill(cloud.positions, cloud.colors, mesh.vertices, mesh.faces, face=face_index,
                                   mode=mode, spacing=spacing, progress=progress)
-    report = dict(face=int(r["face"]), mode=mode, face_counts=[int(x) for x in r["face_counts"]],
+    report = dict(face=int(r["face"]), auto_rule=auto_rule, mode=mode, face_counts=[int(x) for x in r["face_counts"]],
                   icp_rmse=float(r["icp_rmse"]), near_points=int(r["near_points"]),
                   projected_points=int(r["projected_points"]), hull_vertices=int(r["hull_vertices"]),
                   inserted_vertices=int(len(r["vertices"])), inserted_faces=int(len(r["faces"])),
@@ -449,6 +456,18 @@ def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
     if colors is None or len(colors) != len(r["vertices"]):
         colors = None
     return Mesh(r["vertices"], r["faces"], mesh.offset, colors, report)
+
+
+def _auto_face(cloud):
+    """(face index, rule) for face="auto" (see fill_from_plane); -1 leaves it to planar_fill."""
+    stations = _station_arrays(cloud)
+    if stations is None:
+        return -1, "most points near"
+    eye = stations[1][np.unique(stations[0])].astype(np.float64).mean(axis=0)
+    away = [f for f in box_faces(cloud) if np.dot(f["normal"], f["centre"] - eye) > 0 and f["points_near"] > 0]
+    if not away:
+        return -1, "most points near"
+    return int(max(away, key=lambda f: f["points_near"])["index"]), "most points near, facing away from the scanners"
 
 
 def _p95(g):

@@ -212,9 +212,9 @@ void bind_hole_filling(py::module_& m) {
 
   m.def(
       "oriented_bounding_box",
-      [](py::handle points) {
+      [](py::handle points, double trim) {
         auto P = f3(points, "points");
-        OrientedBox b = oriented_bounding_box(P.map());
+        OrientedBox b = oriented_bounding_box(P.map(), trim);
         py::dict d;
         d["centre"] = Eigen::Vector3d(b.centre);
         d["axes"] = Eigen::Matrix3d(b.axes);
@@ -231,7 +231,9 @@ void bind_hole_filling(py::module_& m) {
         d["faces"] = faces;
         return d;
       },
-      py::arg("points"), "PCA-oriented bounding box: dict(centre, axes (columns), half_extents, faces[6]).");
+      py::arg("points"), py::arg("trim") = PlanarFillOptions{}.box_trim,
+      "PCA-oriented bounding box: dict(centre, axes (columns), half_extents, faces[6]). trim: the fraction "
+      "of points per side that may lie outside (stray returns); the default is planar_fill's box.");
 
   m.def(
       "planar_fill",

@@ -19,9 +19,11 @@
 
 namespace rq {
 
-OrientedBox oriented_bounding_box(const Eigen::Ref<const RowMatX3f>& P) {
+OrientedBox oriented_bounding_box(const Eigen::Ref<const RowMatX3f>& P, double trim) {
   if (P.rows() == 0) throw std::invalid_argument("oriented_bounding_box: no points (expected #P >= 1)");
   if (!P.allFinite()) throw std::invalid_argument("oriented_bounding_box: the points are not all finite");
+  if (!(trim >= 0 && trim < 0.5))
+    throw std::invalid_argument("oriented_bounding_box: trim must be in [0, 0.5), got " + std::to_string(trim));
   Eigen::Vector3d mean = P.cast<double>().colwise().mean().transpose();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (Eigen::Index i = 0; i < P.rows(); ++i) {
@@ -38,6 +40,21 @@ OrientedBox oriented_bounding_box(const Eigen::Ref<const RowMatX3f>& P) {
     Eigen::Vector3d q = A.transpose() * (P.row(i).transpose().cast<double>() - mean);
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
+  }
+  const Eigen::Index cut = static_cast<Eigen::Index>(trim * static_cast<double>(P.rows()));
+  if (cut > 0) {
+    std::vector<double> t(P.rows());
+    for (int a = 0; a < 3; ++a) {
+      for (Eigen::Index i = 0; i < P.rows(); ++i)
+        t[i] = A.col(a).dot(P.row(i).transpose().cast<double>() - mean);
+      std::nth_element(t.begin(), t.begin() + cut, t.end());
+      const double tlo = t[cut];
+      std::nth_element(t.begin(), t.end() - 1 - cut, t.end());
+      const double thi = t[t.size() - 1 - cut];
+      const double margin = 0.02 * (thi - tlo);
+      lo(a) = std::max(lo(a), tlo - margin);
+      hi(a) = std::min(hi(a), thi + margin);
+    }
   }
   OrientedBox b;
   b.axes = A;
@@ -111,7 +128,7 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
   PlanarFillResult res;
   const double spacing = o.spacing > 0 ? o.spacing : double(mean_spacing(P));
   if (!(spacing > 0)) throw std::invalid_argument("planar_fill: the point spacing is zero (coincident points?)");
-  const OrientedBox box = oriented_bounding_box(P);
+  const OrientedBox box = oriented_bounding_box(P, o.box_trim);
   const double diagonal = 2 * box.half_extents.norm();
   const double near = o.near_distance > 0 ? o.near_distance : 0.02 * diagonal;
   const double project = o.project_distance > 0 ? o.project_distance : 3 * spacing;

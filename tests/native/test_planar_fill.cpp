@@ -180,7 +180,7 @@ TEST(PlanarFill, ClearErrors) {
   P2 << s.P, Eigen::RowVector3f(1.f, -0.5f, 0.7f);
   RowMatX3u8 C2(s.C.rows() + 1, 3);
   C2 << s.C, Eigen::Matrix<uint8_t, 1, 3>(0, 0, 0);
-  rq::OrientedBox box = rq::oriented_bounding_box(P2);
+  rq::OrientedBox box = rq::oriented_bounding_box(P2);  // exact box: its face runs through the point
   int lonely = -1;
   for (int f = 0; f < 6; ++f) {
     rq::BoxFace bf = rq::box_face(box, f);
@@ -188,6 +188,7 @@ TEST(PlanarFill, ClearErrors) {
   }
   ASSERT_GE(lonely, 0);
   o.face = lonely;
+  o.box_trim = 0;  // (the default trim would keep the face on the wall, see StrayPointsDoNotMoveTheBox)
   o.near_distance = 0.01;
   try {
     rq::planar_fill(P2, C2, s.MV, s.MF, o);
@@ -200,6 +201,25 @@ TEST(PlanarFill, ClearErrors) {
   EXPECT_THROW(rq::planar_fill(RowMatX3f(0, 3), RowMatX3u8(0, 3), s.MV, s.MF, o), std::invalid_argument);
   o.face = 9;
   EXPECT_THROW(rq::planar_fill(s.P, s.C, s.MV, s.MF, o), std::invalid_argument);
+}
+
+TEST(PlanarFill, StrayPointsDoNotMoveTheBox) {
+  // a 4 x 2 x 1 block of 20 000 points, and 3 strays 2 m behind its -y face
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  RowMatX3f P(20003, 3);
+  for (int i = 0; i < 20000; ++i) P.row(i) << 4 * u(rng), 2 * u(rng), u(rng);
+  for (int i = 0; i < 3; ++i) P.row(20000 + i) << 1.f + i, -2.f, 0.5f;
+  const rq::OrientedBox exact = rq::oriented_bounding_box(P), trimmed = rq::oriented_bounding_box(P, 0.001);
+  auto min_y = [](const rq::OrientedBox& b) {
+    double y = 1e9;
+    for (int f = 0; f < 6; ++f) y = std::min(y, rq::box_face(b, f).corners.col(1).minCoeff());
+    return y;
+  };
+  EXPECT_NEAR(min_y(exact), -2.0, 0.05);
+  EXPECT_NEAR(min_y(trimmed), 0.0, 0.06);  // on the block's face (within the 2 % margin)
+  EXPECT_NEAR(trimmed.half_extents.x(), 2.0, 0.1);  // the other axes keep their extent
+  EXPECT_THROW(rq::oriented_bounding_box(P, 0.6), std::invalid_argument);
 }
 
 TEST(PlanarFill, BoxAndHull) {

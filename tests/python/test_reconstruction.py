@@ -162,7 +162,9 @@ def test_fill_from_plane_covers_the_shelf_hole_and_welds():
     assert abs(abs(best["normal"][1]) - 1) < 1e-3 and best["points_near"] > 0.9 * len(c)
     ins = R.fill_from_plane(c, m, face="auto", mode="holes")
     assert len(ins.faces) > 0
-    assert ins.report["face"] == best["index"]
+    # a thin wall: both y faces lie on it; auto takes the one looking away from the station (y = 2)
+    chosen = faces[ins.report["face"]]
+    assert abs(abs(chosen["normal"][1]) - 1) < 1e-3 and chosen["normal"][1] < 0
     v = ins.vertices
     assert np.abs(v[:, 1]).max() < 0.01  # in the wall plane
     # it covers the hole's middle, and little of the existing wall
@@ -280,3 +282,29 @@ def test_smooth_setting_takes_range_noise_off_the_sampled_points():
     assert rms(smooth) < 0.5 * rms(rough)
     with pytest.raises(ValueError, match="mesh.smooth: expected true or false"):
         R.mesh_settings({"smooth": "yes"})
+
+
+def test_auto_face_is_the_wall_behind_not_the_busier_front():
+    # the wall (y = 0) with its shelf hole, and in front of it (y = 0.4) a denser "shelf front"
+    # with more points than the wall: the station is in the room (y = 2)
+    c = wall_cloud()
+    rng = np.random.default_rng(9)
+    front = np.c_[rng.uniform(0, 2, 60000), np.full(60000, 0.4), rng.uniform(0, 2, 60000)].astype(np.float32)
+    both = PointCloud(positions=np.concatenate([c.positions, front]),
+                      colors=np.concatenate([c.colors, np.full((len(front), 3), 90, np.uint8)]),
+                      station=np.zeros(len(c) + len(front), np.int32), stations=c.stations)
+    faces = R.box_faces(both)
+    busiest = max(faces, key=lambda f: f["points_near"])
+    assert busiest["centre"][1] > 0.3  # by points alone the front would win
+    wall_only = R.mesh_component(c, {"size": 0.02})
+    ins = R.fill_from_plane(both, wall_only, face="auto")
+    assert ins.report["auto_rule"].endswith("facing away from the scanners")
+    assert np.abs(ins.vertices[:, 1]).max() < 0.02, "the insert must lie on the wall, not the front"
+
+
+def test_a_few_stray_points_do_not_move_the_box_faces():
+    c = wall_cloud()
+    stray = np.array([[1.0, -2.0, 1.0], [1.2, -2.1, 0.8]], np.float32)  # a glimpse through a door
+    c2 = PointCloud(positions=np.concatenate([c.positions, stray]))
+    back = min(f["centre"][1] for f in R.box_faces(c2))
+    assert back > -0.05

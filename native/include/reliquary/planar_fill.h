@@ -23,7 +23,11 @@ struct OrientedBox {
 };
 
 // PCA-oriented bounding box of #P by 3 points (#P >= 1; non-finite rows are an error).
-OrientedBox oriented_bounding_box(const Eigen::Ref<const RowMatX3f>& P);
+// trim: along each axis, up to this fraction of the points on either side may lie outside the
+// box (then the box reaches 2 % of its extent past the trimmed range, never past the points):
+// a few stray returns (mixed pixels, a glimpse through a door) must not move a face off the
+// surface it should lie on. 0 = the exact bounding box.
+OrientedBox oriented_bounding_box(const Eigen::Ref<const RowMatX3f>& P, double trim = 0.0);
 
 // Face f in 0..5 of a box: axis f / 2, side -1 for even f, +1 for odd f; a plane of two
 // triangles. corners 4 by 3 (counter-clockwise seen from outside), normal outward.
@@ -44,6 +48,7 @@ enum class PlanarFillMode {
 
 struct PlanarFillOptions {
   int face = -1;                 // 0..5, or -1 = auto: the face with most points within near_distance
+  double box_trim = 0.001;       // oriented_bounding_box's trim: stray points do not inflate the box
   PlanarFillMode mode = PlanarFillMode::holes;
   double spacing = 0;            // grid spacing of the plane mesh; 0 = mean point spacing
   double near_distance = 0;      // points this close to the face plane register it; 0 = 2% of
