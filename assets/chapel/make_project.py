@@ -66,14 +66,13 @@ REMAINDER = "roof"  # the vault and the two plain end walls
 
 # Workflow II (paper sections 3.3-3.4): Poisson-disk sampling at 1.2 cm, ball pivoting with radii
 # 1.5, 3 and 6 r (on this sample F-score 0.93 on a shelf against 0.88 with 2, 4 r), holes of up
-# to 30 edges closed; the north wall's shelves are also filled from their bounding box's
-# best-supported face (the shelf fronts; on the south wall, cut by the door, the auto face
-# fills the wrong side and lowers precision, so those are not filled).
+# to 30 edges closed; the walls behind all five shelf runs are filled from their bounding box
+# (face auto: the busiest face looking away from the scanners, i.e. the wall).
 MESH = {"sampling": "poisson", "by": "radius", "size": 0.012, "normals_k": 16, "radii": [1.5, 3.0, 6.0],
         "min_component": 50}
 HOLES = {"close_max_edges": 30, "fill": [], "patches": []}
 FILLED = {"close_max_edges": 30, "fill": [{"face": "auto", "mode": "holes"}], "patches": []}
-FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3")
+FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3", "wall-shelf-4", "wall-shelf-5")
 FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "truth": os.path.join(HERE, "truth.ply"), "tau": 0.01}
 
 
