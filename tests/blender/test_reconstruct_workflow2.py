@@ -112,8 +112,7 @@ assert abs(scene.camera.location.z - (_setup.FLOOR_Z + 1.6)) < 0.05
 
 # the .glb through Blender's importer
 bpy.ops.wm.read_factory_settings(use_empty=True)
-if "bool" not in np.__dict__:
-    np.bool = bool  # Blender 3.4's glTF importer still uses np.bool, gone from Debian's numpy 1.24
+assert "bool" in np.__dict__, "the add-on's register() restores np.bool for Blender 3.4's glTF importer"
 assert bpy.ops.import_scene.gltf(filepath=glb) == {"FINISHED"}
 imported = [o for o in bpy.data.objects if o.type == "MESH"]
 assert len(imported) == 1 and len(imported[0].data.polygons) == report["web"]["triangles"]

@@ -265,8 +265,7 @@ from reliquary.blender.finish import glb_summary  # noqa: E402
 
 summary = glb_summary(glb)
 assert summary["meshes"] == 1 and summary["color_0"] and summary["triangles"] == len(web.data.polygons), summary
-if "bool" not in np.__dict__:
-    np.bool = bool  # Blender 3.4's glTF importer still uses np.bool, gone from Debian's numpy 1.24
+assert "bool" in np.__dict__, "the add-on's register() restores np.bool for Blender 3.4's glTF importer"
 before = set(bpy.data.objects)
 assert bpy.ops.import_scene.gltf(filepath=glb) == {"FINISHED"}
 new = [o for o in bpy.data.objects if o not in before and o.type == "MESH"]

@@ -8,7 +8,17 @@ _modules = (props, cache, import_scan, pose, landmarks, planes, components, mesh
             panels, point_draw)
 
 
+def _gltf_numpy_compat():
+    """Blender 3.4's bundled glTF importer still uses np.bool, which Debian 12's numpy 1.24
+    removed (it was an alias of bool): without it, importing our .glb back fails."""
+    import numpy as np
+
+    if "bool" not in np.__dict__:
+        np.bool = bool
+
+
 def register():
+    _gltf_numpy_compat()
     for m in _modules:
         for cls in m.classes:
             bpy.utils.register_class(cls)
