@@ -82,6 +82,14 @@ def _positive(v, where, integer=False, allow_zero=False):
     return int(v) if integer else float(v)
 
 
+def parse_radii(text, where="radii"):
+    """Radii typed as text ("2,4", "1.5; 3 6") -> a list of floats (ValueError names `where`)."""
+    try:
+        return [float(v) for v in str(text).replace(";", ",").replace(" ", ",").split(",") if v]
+    except ValueError:
+        raise ValueError("%s: expected comma-separated multiples of r like 2,4, got %r" % (where, text)) from None
+
+
 def mesh_settings(settings=None, where="mesh"):
     """DEFAULT_MESH_SETTINGS with `settings` on top, validated (ValueError names the key)."""
     s = dict(DEFAULT_MESH_SETTINGS)
@@ -106,12 +114,7 @@ def mesh_settings(settings=None, where="mesh"):
     s["min_component"] = _positive(s["min_component"], where + ".min_component", integer=True, allow_zero=True)
     if not isinstance(s["smooth"], bool):
         raise ValueError("%s.smooth: expected true or false, got %r" % (where, s["smooth"]))
-    radii = s["radii"]
-    if isinstance(radii, str):
-        try:
-            radii = [float(v) for v in radii.replace(" ", "").split(",") if v]
-        except ValueError:
-            raise ValueError("%s.radii: expected comma-separated numbers, got %r" % (where, s["radii"]))
+    radii = parse_radii(s["radii"], where + ".radii") if isinstance(s["radii"], str) else s["radii"]
     if not isinstance(radii, (list, tuple)) or not radii:
         raise ValueError("%s.radii: expected a non-empty list of multiples of r, got %r" % (where, s["radii"]))
     radii = [_positive(r, "%s.radii[%d]" % (where, i)) for i, r in enumerate(radii)]

@@ -12,6 +12,7 @@ import bpy
 import numpy as np
 from bpy.props import BoolProperty, FloatProperty, StringProperty
 
+from ..reconstruction import mesh_settings, parse_radii
 from .jobs import ModalJobMixin, run_sync
 
 MESHES = "Meshes"
@@ -23,17 +24,6 @@ COLOR_ATTRIBUTE = "Col"
 
 # --- settings: scene properties <-> the bpy-free dicts of reconstruction / the project file ----------
 
-def parse_radii(text, where="radii"):
-    parts = [p for p in str(text).replace(";", ",").replace(" ", ",").split(",") if p]
-    try:
-        radii = [float(p) for p in parts]
-    except ValueError:
-        raise ValueError("%s: expected multiples of r like 2,4, got %r" % (where, text)) from None
-    if not radii or not all(np.isfinite(r) and r > 0 for r in radii):
-        raise ValueError("%s: expected positive multiples of r like 2,4, got %r" % (where, text))
-    return radii
-
-
 def format_radii(radii):
     return ",".join("%g" % float(r) for r in radii)
 
@@ -41,7 +31,7 @@ def format_radii(radii):
 def mesh_settings_dict(ms, where="mesh"):
     """A ReliquaryMeshSettings as reconstruction's mesh settings dict (raises ValueError)."""
     return {"sampling": ms.sampling, "by": ms.by, "size": _f(ms.size), "count": int(ms.count),
-            "normals_k": int(ms.normals_k), "radii": parse_radii(ms.radii, where + ".radii"),
+            "normals_k": int(ms.normals_k), "radii": mesh_settings(dict(radii=ms.radii), where)["radii"],
             "min_component": int(ms.min_component), "smooth": bool(ms.smooth)}
 
 
@@ -71,7 +61,7 @@ def set_mesh_settings(ms, mesh=None, holes=None):
             setattr(ms, key, int(mesh[key]))
     if "radii" in mesh:
         r = mesh["radii"]
-        ms.radii = format_radii(r if isinstance(r, (list, tuple)) else parse_radii(r))
+        ms.radii = format_radii(r if isinstance(r, (list, tuple)) else parse_radii(r))  # validated by project.py
     if holes is None:
         return
     if "close_max_edges" in holes:
