@@ -16,6 +16,16 @@ def _native_box(layout):
     return True
 
 
+def _needs_native(layout):
+    """Draws a one-line note and returns True when the native module is missing."""
+    from .. import native
+
+    if native.available():
+        return False
+    layout.label(text="needs the native module", icon="ERROR")
+    return True
+
+
 def _count(n):
     """Short point counts for a narrow sidebar: 35.6k, 2.0M."""
     n = int(n)
@@ -62,11 +72,8 @@ class VIEW3D_PT_reliquary_pose(_Panel, bpy.types.Panel):
     bl_label = "2 Pose"
 
     def draw(self, context):
-        from .. import native
-
         layout = self.layout
-        if not native.available():
-            layout.label(text="needs the native module", icon="ERROR")
+        if _needs_native(layout):
             return
         col = layout.column(align=True)
         col.operator("reliquary.align", text="Align (PCA)", icon="ORIENTATION_GLOBAL").mode = "pca"
@@ -81,13 +88,11 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
     bl_label = "3 Landmarks & planes"
 
     def draw(self, context):
-        from .. import native
         from .landmarks import LANDMARKS, landmark_groups
         from .planes import plane_objects
 
         layout = self.layout
-        if not native.available():
-            layout.label(text="needs the native module", icon="ERROR")
+        if _needs_native(layout):
             return
         settings = context.scene.reliquary
         row = layout.row(align=True)
@@ -141,11 +146,8 @@ class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
     bl_label = "4 Components"
 
     def draw(self, context):
-        from .. import native
-
         layout = self.layout
-        if not native.available():
-            layout.label(text="needs the native module", icon="ERROR")
+        if _needs_native(layout):
             return
         settings = context.scene.reliquary
         row = layout.row()
@@ -202,12 +204,10 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
     bl_label = "5 Meshes"
 
     def draw(self, context):
-        from .. import native
         from .meshes import component_object, mesh_object, object_report
 
         layout = self.layout
-        if not native.available():
-            layout.label(text="needs the native module", icon="ERROR")
+        if _needs_native(layout):
             return
         settings = context.scene.reliquary
         name, ms = _target_row(layout, context)
@@ -252,12 +252,10 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
     bl_label = "6 Holes"
 
     def draw(self, context):
-        from .. import native
         from .meshes import mesh_object, objects_of
 
         layout = self.layout
-        if not native.available():
-            layout.label(text="needs the native module", icon="ERROR")
+        if _needs_native(layout):
             return
         settings = context.scene.reliquary
         name, ms = _target_row(layout, context)
@@ -316,13 +314,11 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
     bl_label = "7 Finish"
 
     def draw(self, context):
-        from .. import native
         from .finish import model_object
         from .meshes import object_report, objects_of
 
         layout = self.layout
-        if not native.available():
-            layout.label(text="needs the native module", icon="ERROR")
+        if _needs_native(layout):
             return
         fin = context.scene.reliquary.finish
         n_mesh = len(objects_of(context.scene, ("mesh",)))
