@@ -245,6 +245,8 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         raise ValueError("mesh: the component has %d points; at least 3 are needed" % n)
     if not np.all(np.isfinite(cloud.positions)):
         raise ValueError("mesh: the component's positions contain NaN or inf")
+    if float(np.ptp(cloud.positions, axis=0).max()) == 0.0:
+        raise ValueError("mesh: all %d points of the component coincide: there is no surface to mesh" % n)
     report = dict(points_in=n, settings=s)
     times = {}
     # Poisson-disk sampling keeps a subset of the points (with their stations): estimate the

@@ -101,6 +101,8 @@ def test_mesh_component_errors():
     bad.positions[3, 1] = np.nan
     with pytest.raises(ValueError, match="NaN"):
         R.mesh_component(bad)
+    with pytest.raises(ValueError, match="all 100 points of the component coincide"):
+        R.mesh_component(PointCloud(positions=np.ones((100, 3), np.float32)))
     with pytest.raises(ValueError, match="too large"):
         R.mesh_component(sphere_cloud(500), {"size": 50.0})
 
