@@ -27,7 +27,9 @@ DEFAULT_MESH_SETTINGS = {
     "normals_k": 16,         # neighbours for PCA normals
     "radii": [2.0, 4.0],     # ball radii, multiples of the sampled cloud's mean spacing r
     "min_component": 100,    # drop mesh pieces with fewer faces (0 keeps all)
-    "smooth": False,         # project the sampled points onto the local planes of the full cloud (MLS)
+    "smooth": True,          # project the sampled points onto the full cloud's robust MLS surface
+    "smooth_radius": 0.04,   # metres: only scan points this close count (fewer than 10: the point
+                             # stays), so a scan too sparse for its detail is not flattened
 }
 
 
@@ -114,6 +116,7 @@ def mesh_settings(settings=None, where="mesh"):
     s["min_component"] = _positive(s["min_component"], where + ".min_component", integer=True, allow_zero=True)
     if not isinstance(s["smooth"], bool):
         raise ValueError("%s.smooth: expected true or false, got %r" % (where, s["smooth"]))
+    s["smooth_radius"] = _positive(s["smooth_radius"], where + ".smooth_radius")
     radii = parse_radii(s["radii"], where + ".radii") if isinstance(s["radii"], str) else s["radii"]
     if not isinstance(radii, (list, tuple)) or not radii:
         raise ValueError("%s.radii: expected a non-empty list of multiples of r, got %r" % (where, s["radii"]))
@@ -294,10 +297,10 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         raise ValueError("mesh: sampling left %d points (size %g m is too large for this component?)"
                          % (len(sampled), s["size"]))
     check_progress(progress, 0.45)
-    if s["smooth"]:  # range noise off the sampled points, measured on the full cloud (one MLS step)
+    if s["smooth"]:  # range noise off the sampled points: robust MLS against the full cloud
         t0 = time.perf_counter()
-        sm = nat.project_to_local_planes(full.positions, sampled.positions, k=24,
-                                         progress=sub_progress(progress, 0.45, 0.5))
+        sm = nat.mls_project(full.positions, sampled.positions, max_radius=s["smooth_radius"],
+                             progress=sub_progress(progress, 0.45, 0.5))
         from dataclasses import replace
 
         sampled = replace(sampled, positions=sm["positions"])

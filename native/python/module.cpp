@@ -16,7 +16,7 @@ void bind_hole_filling(py::module_& m);
 void bind_geometry(py::module_& m);
 void bind_ball_pivoting(py::module_& m);
 void bind_mesh_weld(py::module_& m);
-void bind_plane_projection(py::module_& m);
+void bind_mls_projection(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -43,5 +43,5 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_geometry(m);
   rq::py_bind::bind_ball_pivoting(m);
   rq::py_bind::bind_mesh_weld(m);
-  rq::py_bind::bind_plane_projection(m);
+  rq::py_bind::bind_mls_projection(m);
 }

@@ -5,11 +5,13 @@ crania), meshes it (voxel 1 cm, station-oriented normals, ball pivoting), fills 
 the shelves from the bounding plane, and scores before/after with the evaluator:
   recall of the true *wall* (stone, behind the shelves) within tau, precision of the whole mesh
   against the component's truth, the 95th percentile of the gap between the insert's boundary and
-  the original mesh (rigid only vs after CSRBF), and the inserted colour against the true wall
-  colour (diffusion vs the paper's nearest-point colour). Peer: Open3D has no bounding-plane
+  the original mesh (rigid only vs after CSRBF; all of it, and the rim: where scan data lies
+  within 2 spacings), and the inserted colour against the true wall
+  colour (diffusion vs the paper's nearest-point colour). The voxel centroids are smoothed first
+  (robust MLS, as the mesh setting `smooth`) unless --no-smooth. Peer: Open3D has no bounding-plane
   fill; its nearest comparable step is not run here (see docs/benchmarks.md).
 
-  /usr/bin/python3 tests/bench/bench_hole_filling.py [--points 3000000] [--tau 0.01] [--out DIR]
+  /usr/bin/python3 tests/bench/bench_hole_filling.py [--points 3000000] [--tau 0.01] [--no-smooth] [--out DIR]
 """
 import argparse
 import json
@@ -23,6 +25,7 @@ import _common  # noqa: E402,F401  (puts the add-on on sys.path)
 
 from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native  # noqa: E402
+from reliquary.reconstruction import DEFAULT_MESH_SETTINGS  # noqa: E402
 
 WALL_PART = 4        # wall-shelf-2
 STONE, PLASTER = 0, 1
@@ -93,9 +96,9 @@ def main():
     ap.add_argument("--voxel", type=float, default=0.01)
     ap.add_argument("--out", default="/tmp/reliquary_bench_holes")
     ap.add_argument("--samples", type=int, default=400000)
-    ap.add_argument("--smooth", action="store_true",
-                    help="project the voxel centroids onto the scan's local planes before meshing "
-                         "(reconstruction's mesh setting smooth: one MLS step)")
+    ap.add_argument("--smooth", action=argparse.BooleanOptionalAction, default=True,
+                    help="project the voxel centroids onto the scan's robust MLS surface before meshing, "
+                         "as reconstruction's mesh setting smooth (default on; --no-smooth: the raw centroids)")
     args = ap.parse_args()
     rq = native.load()
     os.makedirs(args.out, exist_ok=True)
@@ -121,7 +124,7 @@ def main():
     d = rq.voxel_downsample(P_full, args.voxel, colors=scan.colors[sel], normals=N_full)
     P, C, N = d["positions"], d["colors"], d["normals"]
     if args.smooth:
-        P = rq.project_to_local_planes(P_full, P, k=24)["positions"]
+        P = rq.mls_project(P_full, P, max_radius=DEFAULT_MESH_SETTINGS["smooth_radius"])["positions"]
     bp = rq.ball_pivoting(P, N)
     F = bp["faces"]
     print("component: %d scan points -> %d after voxel %.3f m; ball pivoting %d faces (%.1f s, r = %.4f m)" % (
@@ -144,6 +147,8 @@ def main():
         return float(0.5 * np.linalg.norm(np.cross(V[Fm[:, 1]] - V[Fm[:, 0]], V[Fm[:, 2]] - V[Fm[:, 0]]), axis=1).sum())
 
     mesh_area = area(P, F)
+    scan_index = rq.PointIndex(P_full)
+    spacing = float(bp["report"]["mean_spacing"])
     for name, kw in (("holes_rigid", dict(mode="holes", csrbf=False)),
                      ("holes", dict(mode="holes", csrbf=True)),
                      # as before the rim-only CSRBF and the hull clipping: every insert vertex near
@@ -165,11 +170,16 @@ def main():
         ceiling = (mesh_area * res["before"][0] + ins_area) / (mesh_area + ins_area)
         b = boundary_vertices(if_)
         gap = rq.MeshIndex(P, F).closest_points(iv[b])["distances"]
+        # the rim: boundary vertices with scan data within 2 spacings (a seam to close); the rest
+        # is the insert's outline where nothing was scanned (the wall's foot behind the lowest
+        # shelf, its top under the vault), with no original surface to meet
+        rim = scan_index.nearest(iv[b])[1] < 2 * spacing
         runs[name] = {"seconds": secs, "face": r["face"], "face_counts": r["face_counts"],
                       "plane_normal": list(map(float, r["plane_normal"])), "inserted_faces": int(len(if_)),
                       "precision": prec, "recall": rec, "insert_precision": ins_prec, "insert_area": ins_area,
                       "mesh_area": mesh_area, "precision_if_insert_exact": ceiling,
                       "hull_margin": r["hull_margin"], "gap_p95": float(np.percentile(gap, 95)),
+                      "rim_gap_p95": float(np.percentile(gap[rim], 95)), "rim_share": float(rim.mean()),
                       "gap_max": float(gap.max()), "csrbf_constraints": r["csrbf_constraints"],
                       "diffused_vertices": r["diffused_vertices"]}
         if name in ("holes", "holes_all_vertices_unclipped"):  # the insert coloured by its error

@@ -282,8 +282,14 @@ def test_smooth_setting_takes_range_noise_off_the_sampled_points():
     assert smooth.report["smoothed_points"] > 0.5 * smooth.report["points_sampled"]
     rms = lambda m: float(np.sqrt(np.mean(m.vertices[:, 2].astype(np.float64) ** 2)))
     assert rms(smooth) < 0.5 * rms(rough)
+    # 5 mm spacing: about 3 scan points within 6 mm, fewer than the 10 a local surface needs
+    sparse = R.mesh_component(c, {"size": 0.02, "smooth": True, "smooth_radius": 0.006})
+    assert sparse.report["smoothed_points"] == 0
+    np.testing.assert_array_equal(sparse.vertices, rough.vertices)
     with pytest.raises(ValueError, match="mesh.smooth: expected true or false"):
         R.mesh_settings({"smooth": "yes"})
+    with pytest.raises(ValueError, match="mesh.smooth_radius: expected a positive number, got -0.01"):
+        R.mesh_settings({"smooth_radius": -0.01})
 
 
 def test_auto_face_is_the_wall_behind_not_the_busier_front():

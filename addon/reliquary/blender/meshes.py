@@ -32,7 +32,8 @@ def mesh_settings_dict(ms, where="mesh"):
     """A ReliquaryMeshSettings as reconstruction's mesh settings dict (raises ValueError)."""
     return {"sampling": ms.sampling, "by": ms.by, "size": _f(ms.size), "count": int(ms.count),
             "normals_k": int(ms.normals_k), "radii": mesh_settings(dict(radii=ms.radii), where)["radii"],
-            "min_component": int(ms.min_component), "smooth": bool(ms.smooth)}
+            "min_component": int(ms.min_component), "smooth": bool(ms.smooth),
+            "smooth_radius": _f(ms.smooth_radius)}
 
 
 def holes_settings_dict(ms):
@@ -56,6 +57,8 @@ def set_mesh_settings(ms, mesh=None, holes=None):
         ms.size = float(mesh["size"])
     if "smooth" in mesh:
         ms.smooth = bool(mesh["smooth"])
+    if "smooth_radius" in mesh:
+        ms.smooth_radius = float(mesh["smooth_radius"])
     for key in ("count", "normals_k", "min_component"):
         if key in mesh:
             setattr(ms, key, int(mesh[key]))

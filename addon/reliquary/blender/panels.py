@@ -223,7 +223,11 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
             col.label(text="Ball radii, multiples of r:")
             col.prop(ms, "radii", text="")
             col.prop(ms, "min_component", text="Min piece")
-            col.prop(ms, "smooth", text="Smooth (MLS)")
+            row = col.row(align=True)
+            row.prop(ms, "smooth", text="Smooth (MLS)")
+            sub = row.row(align=True)
+            sub.active = ms.smooth
+            sub.prop(ms, "smooth_radius", text="")
             if settings.edit_remainder:
                 layout.prop(settings, "mesh_remainder")
             has_points = component_object(context.scene, name) is not None

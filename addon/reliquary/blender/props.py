@@ -72,9 +72,13 @@ class ReliquaryMeshSettings(bpy.types.PropertyGroup):
                           description="Ball radii as multiples of the mean spacing r, comma separated")
     min_component: IntProperty(name="Min piece", default=100, min=0,
                                description="Drop mesh pieces with fewer faces (0 keeps all)")
-    smooth: BoolProperty(name="Smooth", default=False,
-                         description="Move the sampled points onto the scan's local planes before meshing "
-                                     "(one moving-least-squares step; edges and corners stay sharp)")
+    smooth: BoolProperty(name="Smooth", default=True,
+                         description="Move the sampled points onto the scan's local surface before meshing "
+                                     "(robust moving least squares: range noise goes, edges stay sharp)")
+    smooth_radius: FloatProperty(name="Smooth radius", default=0.04, min=1e-4, max=10.0, precision=3,
+                                 subtype="DISTANCE", unit="LENGTH",
+                                 description="Only scan points this close shape the local surface; where fewer "
+                                             "than 10 lie this close the point stays (sparse scans keep detail)")
     close_max_edges: IntProperty(name="Close up to", default=60, min=0,
                                  description="Close holes with at most this many edges (0: do not close)")
     fills: CollectionProperty(type=ReliquaryFill)
