@@ -43,11 +43,13 @@ print("demo: wrote %s%s" % (r["blend"], " and " + r["glb"] if "glb" in r else ""
 PY
 
 # The surface steps on the chapel sample, from the command line: normals oriented to the stations,
-# Poisson-disk sampling, ball pivoting, and the mesh scored against the simulator's ground truth.
+# Poisson-disk sampling, robust MLS smoothing, ball pivoting, and the mesh scored against the simulator's ground truth.
 if [ -f assets/chapel/scan.ply ]; then
   /usr/bin/python3 -m reliquary normals assets/chapel/scan.ply "$out/chapel_normals.ply"
   /usr/bin/python3 -m reliquary sample "$out/chapel_normals.ply" "$out/chapel_sampled.ply" --poisson-radius 0.01 --seed 1
-  /usr/bin/python3 -m reliquary mesh "$out/chapel_sampled.ply" "$out/chapel_mesh.ply" --radii 2,4
+  /usr/bin/python3 -m reliquary smooth "$out/chapel_sampled.ply" "$out/chapel_smoothed.ply" \
+    --reference assets/chapel/scan.ply --radius 0.04
+  /usr/bin/python3 -m reliquary mesh "$out/chapel_smoothed.ply" "$out/chapel_mesh.ply" --radii 2,4
   /usr/bin/python3 -m reliquary evaluate "$out/chapel_mesh.ply" --reference assets/chapel/truth.ply \
     --tau 0.01 --visible assets/chapel/scan.ply
 fi

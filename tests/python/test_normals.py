@@ -1,4 +1,4 @@
-"""Bindings of PointIndex, spacing, outliers and normals; the `normals` and `outliers` CLI."""
+"""Bindings of PointIndex, spacing, outliers, normals and MLS; the `normals`, `outliers`, `smooth` CLI."""
 import numpy as np
 import pytest
 
@@ -184,3 +184,25 @@ def test_cli_outliers(cli, tmp_path):
     assert len(cloud_io.read(out)) == 1600
     r = cli("outliers", path, out, "--k", "5000")
     assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "need at least 5001 points" in r.stderr
+
+
+def test_cli_smooth(cli, tmp_path):
+    rng = np.random.default_rng(3)
+    g = np.stack(np.meshgrid(np.arange(60), np.arange(60), [0]), -1).reshape(-1, 3).astype(np.float64) * 0.005
+    g[:, 2] = rng.normal(scale=0.001, size=len(g))
+    scan = cloud_io.PointCloud(positions=g.astype(np.float32), offset=np.array([100.0, 200.0, 0.0]))
+    sample = scan.subset(np.arange(0, len(g), 7))
+    cloud_io.write(tmp_path / "scan.ply", scan)
+    cloud_io.write(tmp_path / "sample.ply", sample)
+    out = tmp_path / "smooth.ply"
+    r = cli("smooth", tmp_path / "sample.ply", out, "--reference", tmp_path / "scan.ply")
+    assert r.returncode == 0, r.stderr
+    assert "moved" in r.stdout
+    got = cloud_io.read(out).positions.astype(np.float64) + cloud_io.read(out).offset
+    want = sample.positions.astype(np.float64) + sample.offset  # world coordinates (files keep own offsets)
+    assert len(got) == len(want)
+    # the noise is along z: it shrinks, and nothing slides sideways
+    assert np.sqrt(np.mean(got[:, 2] ** 2)) < 0.6 * np.sqrt(np.mean(want[:, 2] ** 2))
+    assert np.abs(got[:, :2] - want[:, :2]).max() < 0.001
+    r = cli("smooth", tmp_path / "sample.ply", out, "--k", "2")
+    assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "k must be at least 3" in r.stderr

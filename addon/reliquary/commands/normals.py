@@ -1,5 +1,5 @@
-"""`normals` and `outliers`: PCA normals (oriented toward the scanner stations when the scan
-knows them) and statistical outlier removal, from the command line."""
+"""`normals`, `outliers` and `smooth`: PCA normals (oriented toward the scanner stations when the
+scan knows them), statistical outlier removal and robust MLS denoising, from the command line."""
 import numpy as np
 
 from .. import cloud as cloud_io
@@ -32,6 +32,20 @@ def register(subparsers):
     p.add_argument("--std", type=float, default=2.0,
                    help="drop points whose mean neighbour distance exceeds mean + STD standard deviations")
     p.set_defaults(func=outliers)
+
+    p = subparsers.add_parser(
+        "smooth", help="move points onto the scan's local surface (robust MLS: range noise off, edges kept)")
+    p.add_argument("input", help="the points to move, e.g. a sample made by `sample`; attributes are kept")
+    p.add_argument("output")
+    p.add_argument("--reference", help="the scan whose surface is fitted (default: the input itself)")
+    p.add_argument("--k", type=int, default=24, help="reference neighbours per point (default 24)")
+    p.add_argument("--radius", type=float, default=0.04,
+                   help="only reference points this close count; with fewer than 10 the point stays "
+                        "(default 0.04 m; 0 = no limit)")
+    p.add_argument("--degree", type=int, choices=(1, 2), default=2, help="1 plane, 2 quadric (default)")
+    p.add_argument("--robust-iterations", type=int, default=2,
+                   help="reweighting rounds (Tukey's biweight; default 2, 0 = plain MLS)")
+    p.set_defaults(func=smooth)
 
 
 def _point(text):
@@ -95,4 +109,21 @@ def outliers(args):
     with TerminalProgress("writing " + str(args.output)) as progress:
         cloud_io.write(args.output, kept, progress=progress)
     print("wrote %s: kept %d of %d points (%d outliers removed)" % (args.output, len(kept), len(c), len(c) - len(kept)))
+    return 0
+
+
+def smooth(args):
+    c = read_with_progress(args.input)
+    ref = c if args.reference is None else read_with_progress(args.reference)
+    # the reference in the input's local frame (each file keeps its own offset)
+    reference = (ref.positions.astype(np.float64) + (np.asarray(ref.offset) - np.asarray(c.offset))).astype(np.float32)
+    with TerminalProgress("smooth") as progress:
+        r = native.load().mls_project(reference, c.positions, k=args.k, degree=args.degree,
+                                      robust_iterations=args.robust_iterations, max_radius=args.radius,
+                                      progress=progress)
+    c.positions = r["positions"]
+    with TerminalProgress("writing " + str(args.output)) as progress:
+        cloud_io.write(args.output, c, progress=progress)
+    print("wrote %s: moved %d of %d points, mean shift %.2f mm (%d fitted by a plane)" % (
+        args.output, r["moved"], len(c), 1000 * r["mean_shift"], r["plane_fallbacks"]))
     return 0
