@@ -223,11 +223,10 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
             col.label(text="Ball radii, multiples of r:")
             col.prop(ms, "radii", text="")
             col.prop(ms, "min_component", text="Min piece")
-            row = col.row(align=True)
-            row.prop(ms, "smooth", text="Smooth (MLS)")
-            sub = row.row(align=True)
+            col.prop(ms, "smooth", text="Smooth (MLS)")
+            sub = col.row(align=True)
             sub.active = ms.smooth
-            sub.prop(ms, "smooth_radius", text="")
+            sub.prop(ms, "smooth_radius", text="Within")
             if settings.edit_remainder:
                 layout.prop(settings, "mesh_remainder")
             has_points = component_object(context.scene, name) is not None
@@ -242,6 +241,9 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
                 col.label(text="%s triangles" % "{:,}".format(obj.get("reliquary_faces", 0)), icon="MESH_DATA")
                 if r:
                     col.label(text="%s -> %s pts" % (_count(r.get("points_in", 0)), _count(r.get("points_sampled", 0))))
+                    if "smoothed_points" in r:  # none moved: the scan is too sparse within the radius
+                        col.label(text="smoothed %s, mean %.1f mm" % (
+                            _count(r["smoothed_points"]), 1000 * float(r.get("smooth_mean_shift", 0.0))))
                     col.label(text="r %.1f mm" % (1000 * float(r.get("mean_spacing", 0.0))))
                     col.label(text="open edges %s" % _count(r.get("boundary_edges", 0)))
                     col.label(text="non-manifold %s" % _count(r.get("nonmanifold_edges", 0)))
