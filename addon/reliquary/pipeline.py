@@ -309,7 +309,9 @@ def component_clouds(scans, labels, n_components):
             if not mask.any():
                 continue
             part = cloud.subset(mask)
-            part.positions = transform_points(matrix, part.positions).astype(np.float32)
+            m = as_matrix4(matrix)
+            if not np.array_equal(m, np.eye(4)):  # (the float64 temporary of 32 M points is 0.8 GB)
+                part.positions = transform_points(m, part.positions).astype(np.float32)
             parts.append(part)
         out.append(concatenate(parts, offset=scans[0][0].offset if scans else np.zeros(3)))
     return out

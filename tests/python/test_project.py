@@ -184,3 +184,18 @@ def test_reconstruct_headless(tmp_path, source_dir):
     r = subprocess.run(["blender", "-b", "--factory-startup", "-P", script, "--", str(bad), "--out",
                         str(tmp_path / "bad")], capture_output=True, text=True, timeout=300)
     assert r.returncode == 2 and "scans: a project needs at least one scan" in r.stderr, r.stderr
+
+
+def test_component_clouds_gather_each_label_in_the_world_frame():
+    rng = np.random.default_rng(4)
+    a = cloud_io.PointCloud(positions=rng.random((100, 3), dtype=np.float32))
+    b = cloud_io.PointCloud(positions=rng.random((80, 3), dtype=np.float32))
+    moved = np.eye(4)
+    moved[:3, 3] = (10.0, 0.0, -2.0)
+    la, lb = np.arange(100) % 3, np.arange(80) % 3
+    comps = pipeline.component_clouds([(a, np.eye(4)), (b, moved)], [la, lb], 2)
+    assert [len(c) for c in comps] == [34 + 27, 33 + 27, 33 + 26]
+    # the identity scan's points are kept bit for bit, the other is moved by its matrix
+    np.testing.assert_array_equal(comps[1].positions[:33], a.positions[la == 1])
+    np.testing.assert_allclose(comps[1].positions[33:], b.positions[lb == 1] + np.float32([10, 0, -2]), atol=1e-6)
+    assert comps[1].positions.dtype == np.float32
