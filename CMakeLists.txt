@@ -24,6 +24,7 @@ if(NOT embree_FOUND)
   find_package(embree 3 REQUIRED)
 endif()
 find_package(pybind11 CONFIG REQUIRED)
+find_package(meshoptimizer CONFIG REQUIRED)
 find_path(FAST_FLOAT_INCLUDE fast_float/fast_float.h REQUIRED)
 
 file(GLOB RELIQUARY_CORE_SOURCES CONFIGURE_DEPENDS native/src/*.cpp native/src/detail/*.cpp)
@@ -31,7 +32,7 @@ add_library(reliquary_core STATIC ${RELIQUARY_CORE_SOURCES})
 target_include_directories(reliquary_core
   PUBLIC native/include
   PRIVATE native/src ${FAST_FLOAT_INCLUDE})
-target_link_libraries(reliquary_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb embree)
+target_link_libraries(reliquary_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb embree meshoptimizer::meshoptimizer)
 
 # The Python module goes straight into the add-on package, where Blender and python3 find it.
 file(GLOB RELIQUARY_PY_SOURCES CONFIGURE_DEPENDS native/python/*.cpp)

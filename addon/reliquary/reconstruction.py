@@ -545,3 +545,23 @@ def merge(meshes, weld_distance=0.0, progress=None):
                          boundary_edges=int(topo["boundary_edges"]), nonmanifold_edges=int(topo["nonmanifold_edges"]),
                          components=int(topo["components"]), area=float(topo["area"]))
     return merged
+
+
+def simplify(mesh, target_faces, max_error=0.0, progress=None):
+    """The mesh reduced to at most `target_faces` triangles for the web (quadric edge collapse,
+    native simplify_mesh on meshoptimizer). The kept vertices are input vertices, so their
+    colours carry over; boundaries keep their outline. `max_error` (metres, 0 = no limit) stops
+    earlier, where reaching the target would move the surface further than that."""
+    if mesh is None or len(mesh.faces) == 0:
+        raise ValueError("simplify: the model has no triangles (merge the components first)")
+    target = _positive(target_faces, "simplify: target triangles", integer=True)
+    max_error = _positive(max_error, "simplify: max_error", allow_zero=True)
+    r = native.load().simplify_mesh(mesh.vertices, mesh.faces, target_faces=target, max_error=max_error,
+                                    progress=progress)
+    vmap = np.asarray(r["vertex_map"])
+    colors = None if mesh.colors is None else mesh.colors[vmap]
+    out = Mesh(r["vertices"], r["faces"], mesh.offset.copy(), colors)
+    out.report = dict(faces_in=len(mesh.faces), faces=len(out.faces), vertices=len(out.vertices),
+                      ratio=len(out.faces) / len(mesh.faces), error=float(r["error"]),
+                      reached_target=bool(r["reached_target"]))
+    return out

@@ -16,6 +16,7 @@ void bind_hole_filling(py::module_& m);
 void bind_geometry(py::module_& m);
 void bind_ball_pivoting(py::module_& m);
 void bind_mesh_weld(py::module_& m);
+void bind_mesh_simplify(py::module_& m);
 void bind_mls_projection(py::module_& m);
 }
 
@@ -43,5 +44,6 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_geometry(m);
   rq::py_bind::bind_ball_pivoting(m);
   rq::py_bind::bind_mesh_weld(m);
+  rq::py_bind::bind_mesh_simplify(m);
   rq::py_bind::bind_mls_projection(m);
 }

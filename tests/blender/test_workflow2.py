@@ -247,6 +247,7 @@ model = bpy.data.objects["Model"]
 # --- Simplify for web -------------------------------------------------------------------------
 n_model = len(model.data.polygons)
 expect_error(bpy.ops.reliquary.simplify, "above 0", faces=0)
+expect_cancel(bpy.ops.reliquary.simplify, faces=n_model // 4)
 assert bpy.ops.reliquary.simplify(faces=n_model // 4) == {"FINISHED"}
 web = [o for o in scene.objects if o.get("reliquary_kind") == "web"]
 assert len(web) == 1
@@ -254,6 +255,13 @@ web = web[0]
 assert abs(len(web.data.polygons) - n_model // 4) < 0.05 * n_model, (len(web.data.polygons), n_model)
 assert model.hide_get() and not web.hide_get() and len(model.data.polygons) == n_model, "original kept, hidden"
 assert "Col" in web.data.color_attributes and web.data.materials[0] == model.data.materials[0]
+wm = meshes.object_mesh(web)
+topo = lib.mesh_topology(wm.vertices, np.ascontiguousarray(wm.faces, dtype=np.int32))
+assert topo["nonmanifold_edges"] == 0, topo
+# the web model's vertices are model vertices with their colours
+mm = meshes.object_mesh(model)
+near = lib.PointIndex(mm.vertices).nearest(wm.vertices)
+assert near[1].max() < 1e-6 and np.array_equal(wm.colors, mm.colors[near[0]])
 
 # --- Export web model + load it back ----------------------------------------------------------
 tmp = tempfile.mkdtemp(prefix="reliquary-wf2-")

@@ -316,3 +316,27 @@ def test_a_few_stray_points_do_not_move_the_box_faces():
     c2 = PointCloud(positions=np.concatenate([c.positions, stray]))
     back = min(f["centre"][1] for f in R.box_faces(c2))
     assert back > -0.05
+
+
+def test_simplify_keeps_colours_of_kept_vertices_and_says_what_is_wrong():
+    g = np.arange(0, 1.0001, 0.01)
+    x, y = np.meshgrid(g, g)
+    V = np.c_[x.ravel(), y.ravel(), 0.05 * np.sin(3 * x.ravel())].astype(np.float32)
+    n = len(g)
+    q = (np.arange(n - 1)[:, None] * n + np.arange(n - 1)[None, :]).ravel()
+    F = np.concatenate([np.c_[q, q + 1, q + n + 1], np.c_[q, q + n + 1, q + n]]).astype(np.int32)
+    C = (np.c_[x.ravel(), y.ravel(), np.zeros(len(V))] * 255).astype(np.uint8)  # colour = position
+    m = R.Mesh(V, F, np.array([1000.0, 0.0, 0.0]), C)
+    s = R.simplify(m, 2000)
+    assert len(s.faces) <= 2000 and len(s.faces) > 1500 and s.report["reached_target"]
+    assert s.report["faces_in"] == len(F) and abs(s.report["ratio"] - len(s.faces) / len(F)) < 1e-12
+    np.testing.assert_array_equal(s.offset, m.offset)
+    # each kept vertex keeps its own colour: colour still encodes its position
+    np.testing.assert_array_equal(s.colors[:, :2], (s.vertices[:, :2] * 255).astype(np.uint8))
+    # the sheet's outline stays on the unit square's edges
+    topo = R.topology(s)
+    assert topo["boundary_edges"] > 0 and topo["nonmanifold_edges"] == 0
+    with pytest.raises(ValueError, match="simplify: target triangles: expected a positive whole number, got 0"):
+        R.simplify(m, 0)
+    with pytest.raises(ValueError, match="simplify: the model has no triangles"):
+        R.simplify(R.Mesh(V, np.zeros((0, 3), np.int32), m.offset, C), 100)

@@ -1,5 +1,5 @@
 """Finishing (Workflow II): merge the component meshes and inserts into one model, simplify it for
-the web (Blender's Decimate), export it as .glb with vertex colours (Blender's glTF exporter), and
+the web (native quadric edge collapse, reconstruction.simplify), export it as .glb with vertex colours (Blender's glTF exporter), and
 add a walkthrough camera at eye height inside the space.
 """
 import math
@@ -10,7 +10,7 @@ import numpy as np
 from bpy.props import FloatProperty, IntProperty, StringProperty
 
 from .jobs import ModalJobMixin
-from .meshes import (MODEL, _check_native, create_mesh_object, mesh_material, object_mesh, objects_of, remove_objects,
+from .meshes import (MODEL, _check_native, create_mesh_object, object_mesh, objects_of, remove_objects,
                      run_job)
 
 EYE_HEIGHT = 1.6
@@ -94,62 +94,75 @@ class RELIQUARY_OT_merge(bpy.types.Operator, ModalJobMixin):
 
 # --- simplify -----------------------------------------------------------------------------------
 
-def simplify(context, obj, target_faces):
-    """A decimated copy of obj (Blender's Decimate, collapse) as the web model; obj is hidden."""
-    faces = len(obj.data.polygons)
-    if target_faces <= 0:
-        raise ValueError("simplify: set a target triangle count above 0")
-    ratio = min(1.0, target_faces / max(faces, 1))
-    tmp = bpy.data.objects.new(obj.name + "-decimating", obj.data)
-    context.scene.collection.objects.link(tmp)
-    try:
-        mod = tmp.modifiers.new("Decimate", "DECIMATE")
-        mod.decimate_type = "COLLAPSE"
-        mod.ratio = ratio
-        mod.use_collapse_triangulate = True
-        depsgraph = context.evaluated_depsgraph_get()
-        me = bpy.data.meshes.new_from_object(tmp.evaluated_get(depsgraph), preserve_all_data_layers=True,
-                                             depsgraph=depsgraph)
-    finally:
-        bpy.data.objects.remove(tmp, do_unlink=True)
-    me.name = obj.name + "-web"
-    if not me.materials:
-        me.materials.append(mesh_material())
+def simplify_work(mesh, target_faces):
+    def work(progress):
+        from .. import reconstruction
+
+        return reconstruction.simplify(mesh, target_faces, progress=progress)
+    return work
+
+
+def apply_simplify(context, obj, mesh):
+    """The simplified mesh as the web model `<obj>-web`, beside obj (hidden), sharing its material."""
     remove_objects(objects_of(context.scene, ("web",)))
-    web = bpy.data.objects.new(obj.name + "-web", me)
-    for key in ("reliquary_offset",):
-        if key in obj:
-            web[key] = obj[key]
-    web["reliquary_kind"] = "web"
-    web["reliquary_faces"] = len(me.polygons)
-    web["reliquary_ratio"] = ratio
+    web = create_mesh_object(context, obj.name + "-web", mesh, MODEL, "web")
+    if obj.data.materials:  # the model's colour material (create_mesh_object gave it one already)
+        web.data.materials.clear()
+        web.data.materials.append(obj.data.materials[0])
+    web["reliquary_ratio"] = mesh.report["ratio"]
     for coll in obj.users_collection:
-        coll.objects.link(web)
+        if web.name not in coll.objects:
+            coll.objects.link(web)
     obj.hide_set(True)
     return web
 
 
-class RELIQUARY_OT_simplify(bpy.types.Operator):
-    """Decimate a copy of the merged model to a target triangle count for the web (the original stays, hidden)"""
+def simplify(context, obj, target_faces):
+    """Synchronously: the web model of obj reduced to target_faces (quadric edge collapse)."""
+    if target_faces <= 0:
+        raise ValueError("simplify: set a target triangle count above 0")
+    return apply_simplify(context, obj, simplify_work(object_mesh(obj), target_faces)(None))
+
+
+class RELIQUARY_OT_simplify(bpy.types.Operator, ModalJobMixin):
+    """Reduce a copy of the merged model to a target triangle count for the web (quadric edge collapse; colours kept; the original stays, hidden; worker thread, Esc cancels)"""
 
     bl_idname = "reliquary.simplify"
     bl_label = "Simplify for Web"
     bl_options = {"REGISTER", "UNDO"}
 
     faces: IntProperty(name="Triangles", default=-1, description="Target triangles (-1: the scene setting)")
+    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
 
     def execute(self, context):
+        if not _check_native(self):
+            return {"CANCELLED"}
         model = model_object(context.scene, web=False)
         if model is None:
             self.report({"ERROR"}, "simplify: merge the model first")
             return {"CANCELLED"}
         target = self.faces if self.faces >= 0 else context.scene.reliquary.finish.simplify_faces
+        if target <= 0:
+            self.report({"ERROR"}, "simplify: set a target triangle count above 0")
+            return {"CANCELLED"}
+        self._model = model.name
         try:
-            web = simplify(context, model, target)
-        except (ValueError, RuntimeError) as exc:
+            mesh = object_mesh(model)
+        except ValueError as exc:
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
-        self.report({"INFO"}, "Web model: %d -> %d triangles" % (len(model.data.polygons), len(web.data.polygons)))
+        return run_job(self, context, simplify_work(mesh, target), "Simplifying to %d triangles" % target)
+
+    def modal(self, context, event):
+        return ModalJobMixin.modal(self, context, event)
+
+    def finish_job(self, context, mesh):
+        model = bpy.data.objects.get(self._model)
+        if model is None:
+            self.report({"ERROR"}, "simplify: the model was removed meanwhile")
+            return {"CANCELLED"}
+        web = apply_simplify(context, model, mesh)
+        self.report({"INFO"}, "Web model: %d -> %d triangles" % (mesh.report["faces_in"], len(web.data.polygons)))
         return {"FINISHED"}
 
 

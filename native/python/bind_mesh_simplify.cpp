@@ -1,0 +1,38 @@
+// Binding for mesh_simplify.h (Workflow II "Simplify for Web").
+#include "common.h"
+#include "reliquary/mesh_simplify.h"
+
+namespace rq::py_bind {
+
+void bind_mesh_simplify(py::module_& m) {
+  m.def(
+      "simplify_mesh",
+      [](py::handle vertices, py::handle faces, int64_t target_faces, double max_error, bool lock_border,
+         py::object progress) {
+        auto V = as_matrix<float>(vertices, "vertices", -1, 3);
+        auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
+        Eigen::Map<const RowMatX3f> Vm(V.data(), V.shape(0), 3);
+        Eigen::Map<const RowMatX3i> Fm(F.data(), F.shape(0), 3);
+        SimplifyOptions o;
+        o.target_faces = target_faces;
+        o.max_error = max_error;
+        o.lock_border = lock_border;
+        SimplifyResult r = run_released(progress, [&](ProgressCallback cb) { return simplify_mesh(Vm, Fm, o, cb); });
+        py::dict d;
+        d["vertices"] = to_numpy(std::move(r.vertices));
+        d["faces"] = to_numpy(std::move(r.faces));
+        d["vertex_map"] = to_numpy(std::move(r.vertex_map));
+        d["error"] = r.error;
+        d["reached_target"] = r.reached_target;
+        d["nonmanifold_faces_dropped"] = r.nonmanifold_faces_dropped;
+        return d;
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("target_faces") = 100000, py::arg("max_error") = 0.0,
+      py::arg("lock_border") = false, py::arg("progress") = py::none(),
+      "Quadric edge-collapse simplification (meshoptimizer) to at most target_faces triangles, keeping a "
+      "subset of the vertices (vertex_map: their input rows, for colours). max_error (length unit, 0 = no "
+      "limit) stops earlier. No edge of the result has three triangles. Returns dict(vertices, faces, vertex_map, error, "
+      "reached_target, nonmanifold_faces_dropped).");
+}
+
+}  // namespace rq::py_bind
