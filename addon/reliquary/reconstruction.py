@@ -117,6 +117,8 @@ def mesh_settings(settings=None, where="mesh"):
     if not isinstance(s["smooth"], bool):
         raise ValueError("%s.smooth: expected true or false, got %r" % (where, s["smooth"]))
     s["smooth_radius"] = _positive(s["smooth_radius"], where + ".smooth_radius")
+    if not 1e-4 <= s["smooth_radius"] <= 10.0:  # the range of the Blender property
+        raise ValueError("%s.smooth_radius: expected 0.0001..10 m, got %g" % (where, s["smooth_radius"]))
     radii = parse_radii(s["radii"], where + ".radii") if isinstance(s["radii"], str) else s["radii"]
     if not isinstance(radii, (list, tuple)) or not radii:
         raise ValueError("%s.radii: expected a non-empty list of multiples of r, got %r" % (where, s["radii"]))

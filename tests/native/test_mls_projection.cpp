@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "reliquary/mls_projection.h"
 
@@ -125,6 +126,29 @@ TEST(MlsProjection, TooFewNeighboursWithinMaxRadiusLeaveThePointAlone) {
   EXPECT_EQ(r.positions, Q);
 }
 
+TEST(MlsProjection, NoisyPointsMoveOntoACleanReference) {
+  RowMatX3f P = noisy_plane(40000, 0.0f, 7);  // exact plane: every residual is 0
+  const RowMatX3f Q = noisy_plane(1000, 0.001f, 8);
+  const rq::MlsProjectionResult r = rq::mls_project(P, Q);
+  EXPECT_GT(r.moved, 990);
+  EXPECT_LT(rms_z(r.positions), 0.3 * rms_z(Q));  // all but the few beyond d_k / 5 lie on it
+}
+
+TEST(MlsProjection, ScanLinesFallBackToAPlaneInsteadOfAmplifyingNoise) {
+  // TLS-like: lines 1 cm apart, points 1 mm apart along them, 1 mm noise; the queries lie
+  // between the lines, where a quadric over two lines extrapolates
+  std::mt19937 rng(9);
+  std::normal_distribution<float> g(0.f, 0.001f);
+  RowMatX3f P(20 * 1000, 3);
+  for (int line = 0; line < 20; ++line)
+    for (int i = 0; i < 1000; ++i) P.row(line * 1000 + i) << 0.001f * i, 0.01f * line, g(rng);
+  RowMatX3f Q(500, 3);
+  for (int i = 0; i < 500; ++i) Q.row(i) << 0.2f + 0.001f * i, 0.055f + 0.01f * (i % 10), g(rng);
+  const rq::MlsProjectionResult r = rq::mls_project(P, Q);
+  EXPECT_GT(r.plane_fallbacks, 250);
+  EXPECT_LT(rms_z(r.positions), 0.6 * rms_z(Q));  // smoothed, not amplified
+}
+
 TEST(MlsProjection, CollinearNeighboursFallBackToAPlaneOrStay) {
   RowMatX3f P(50, 3);  // a line: no quadric, and no plane either
   for (int i = 0; i < 50; ++i) P.row(i) << 0.01f * i, 0.f, 0.f;
@@ -146,6 +170,30 @@ TEST(MlsProjection, BadInputIsAnError) {
     rq::MlsProjectionOptions o;
     bad(o);
     EXPECT_THROW(rq::mls_project(P, Q, o), std::invalid_argument);
+  }
+  rq::MlsProjectionOptions few;
+  few.k = 8;  // below min_neighbours 10: nothing could move, so it is an error
+  try {
+    rq::mls_project(P, Q, few);
+    ADD_FAILURE() << "k < min_neighbours accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("min_neighbours (10) exceeds k (8)"), std::string::npos) << e.what();
+  }
+  rq::MlsProjectionOptions scale;
+  scale.kernel_scale = std::numeric_limits<double>::quiet_NaN();
+  try {
+    rq::mls_project(P, Q, scale);
+    ADD_FAILURE() << "NaN kernel_scale accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("got nan"), std::string::npos) << e.what();
+  }
+  RowMatX3f Pbad = P;
+  Pbad(7, 2) = std::numeric_limits<float>::infinity();
+  try {
+    rq::mls_project(Pbad, Q);
+    ADD_FAILURE() << "inf in the reference accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("reference: row 7 is not finite"), std::string::npos) << e.what();
   }
   Q(1, 1) = std::numeric_limits<float>::quiet_NaN();
   EXPECT_THROW(rq::mls_project(P, Q), std::invalid_argument);

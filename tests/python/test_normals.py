@@ -206,3 +206,7 @@ def test_cli_smooth(cli, tmp_path):
     assert np.abs(got[:, :2] - want[:, :2]).max() < 0.001
     r = cli("smooth", tmp_path / "sample.ply", out, "--k", "2")
     assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "k must be at least 3" in r.stderr
+    r = cli("smooth", tmp_path / "sample.ply", out, "--k", "8")
+    assert r.returncode == 2 and "min_neighbours (10) exceeds k (8)" in r.stderr
+    r = cli("smooth", tmp_path / "sample.ply", out, "--radius", "-1")
+    assert r.returncode == 2 and "--radius: expected a distance >= 0" in r.stderr

@@ -290,6 +290,8 @@ def test_smooth_setting_takes_range_noise_off_the_sampled_points():
         R.mesh_settings({"smooth": "yes"})
     with pytest.raises(ValueError, match="mesh.smooth_radius: expected a positive number, got -0.01"):
         R.mesh_settings({"smooth_radius": -0.01})
+    with pytest.raises(ValueError, match=r"mesh.smooth_radius: expected 0.0001..10 m, got 20"):
+        R.mesh_settings({"smooth_radius": 20})
 
 
 def test_auto_face_is_the_wall_behind_not_the_busier_front():

@@ -241,7 +241,7 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
                 col.label(text="%s triangles" % "{:,}".format(obj.get("reliquary_faces", 0)), icon="MESH_DATA")
                 if r:
                     col.label(text="%s -> %s pts" % (_count(r.get("points_in", 0)), _count(r.get("points_sampled", 0))))
-                    if "smoothed_points" in r:  # none moved: the scan is too sparse within the radius
+                    if "smoothed_points" in r:  # smoothing ran (0 moved: the scan is too sparse within the radius)
                         col.label(text="smoothed %s, mean %.1f mm" % (
                             _count(r["smoothed_points"]), 1000 * float(r.get("smooth_mean_shift", 0.0))))
                     col.label(text="r %.1f mm" % (1000 * float(r.get("mean_spacing", 0.0))))

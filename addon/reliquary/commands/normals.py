@@ -42,6 +42,8 @@ def register(subparsers):
     p.add_argument("--radius", type=float, default=0.04,
                    help="only reference points this close count; with fewer than 10 the point stays "
                         "(default 0.04 m; 0 = no limit)")
+    p.add_argument("--min-neighbours", type=int, default=10,
+                   help="fewer reference points than this within --radius: the point stays (default 10, at most K)")
     p.add_argument("--degree", type=int, choices=(1, 2), default=2, help="1 plane, 2 quadric (default)")
     p.add_argument("--robust-iterations", type=int, default=2,
                    help="reweighting rounds (Tukey's biweight; default 2, 0 = plain MLS)")
@@ -113,6 +115,8 @@ def outliers(args):
 
 
 def smooth(args):
+    if not (args.radius >= 0):
+        raise ValueError("--radius: expected a distance >= 0 (0 = no limit), got %r" % args.radius)
     c = read_with_progress(args.input)
     ref = c if args.reference is None else read_with_progress(args.reference)
     # the reference in the input's local frame (each file keeps its own offset)
@@ -120,6 +124,7 @@ def smooth(args):
     with TerminalProgress("smooth") as progress:
         r = native.load().mls_project(reference, c.positions, k=args.k, degree=args.degree,
                                       robust_iterations=args.robust_iterations, max_radius=args.radius,
+                                      min_neighbours=args.min_neighbours,
                                       progress=progress)
     c.positions = r["positions"]
     with TerminalProgress("writing " + str(args.output)) as progress:
