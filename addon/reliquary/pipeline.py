@@ -292,29 +292,58 @@ def segment_cloud(cloud, object_matrix, components, planes, manual=None, progres
     return labels
 
 
-def component_clouds(scans, labels, n_components):
+def component_clouds(scans, labels, n_components, consume=False):
     """World-frame PointClouds per label (index 0 = remainder) gathered over all scans.
 
     scans: list of (PointCloud, object matrix); labels: list of (N_i,) arrays. Positions are
     moved into the world frame (still local to the scene offset), so component objects sit at
-    the identity matrix.
+    the identity matrix. Within a component the points keep their scan order.
+
+    consume=True reorders each scan's arrays by label (the caller's clouds then hold the same
+    points, grouped by component) and returns slices of them instead of copies: there is never a
+    second copy of the scan (1.9 GB at 60 M points); the scan's own arrays become the components'.
     """
+    per_scan = []
+    for (cloud, matrix), lab in zip(scans, labels):
+        lab = np.asarray(lab)
+        if consume:
+            # stable sort by label (radix for int16): same order within a label as a mask gives
+            order = np.argsort(lab.astype(np.int16 if n_components < 32767 else np.int32), kind="stable")
+            bounds = np.searchsorted(lab[order], np.arange(n_components + 2))
+            _reorder(cloud, order)
+            del order
+            parts = [_rows(cloud, bounds[k], bounds[k + 1]) for k in range(n_components + 1)]
+        else:
+            parts = [cloud.subset(lab == k) for k in range(n_components + 1)]
+        m = as_matrix4(matrix)
+        if not np.array_equal(m, np.eye(4)):  # (the float64 temporary of 32 M points is 0.8 GB)
+            for part in parts:
+                part.positions = transform_points(m, part.positions).astype(np.float32)
+        per_scan.append(parts)
+    offset = scans[0][0].offset if scans else np.zeros(3)
+    return [concatenate([parts[k] for parts in per_scan if len(parts[k])], offset=offset)
+            for k in range(n_components + 1)]
+
+
+def _reorder(cloud, order):
+    """Every per-point array of cloud in `order`, one array at a time (the old one is freed)."""
+    for name in ("positions", "colors", "intensity", "normals", "station"):
+        a = getattr(cloud, name)
+        if a is not None:
+            setattr(cloud, name, a[order])
+            del a
+    for key in list(cloud.labels):
+        cloud.labels[key] = cloud.labels[key][order]
+
+
+def _rows(cloud, lo, hi):
+    """Rows lo..hi of cloud as a PointCloud of views (no copy)."""
     from .cloud import PointCloud
 
-    out = []
-    for k in range(n_components + 1):
-        parts = []
-        for (cloud, matrix), lab in zip(scans, labels):
-            mask = np.asarray(lab) == k
-            if not mask.any():
-                continue
-            part = cloud.subset(mask)
-            m = as_matrix4(matrix)
-            if not np.array_equal(m, np.eye(4)):  # (the float64 temporary of 32 M points is 0.8 GB)
-                part.positions = transform_points(m, part.positions).astype(np.float32)
-            parts.append(part)
-        out.append(concatenate(parts, offset=scans[0][0].offset if scans else np.zeros(3)))
-    return out
+    pick = lambda a: None if a is None else a[lo:hi]
+    return PointCloud(positions=cloud.positions[lo:hi], offset=cloud.offset.copy(), colors=pick(cloud.colors),
+                      intensity=pick(cloud.intensity), normals=pick(cloud.normals), station=pick(cloud.station),
+                      stations=list(cloud.stations), labels={k: v[lo:hi] for k, v in cloud.labels.items()})
 
 
 def concatenate(clouds, offset):

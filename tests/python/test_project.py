@@ -199,3 +199,29 @@ def test_component_clouds_gather_each_label_in_the_world_frame():
     np.testing.assert_array_equal(comps[1].positions[:33], a.positions[la == 1])
     np.testing.assert_allclose(comps[1].positions[33:], b.positions[lb == 1] + np.float32([10, 0, -2]), atol=1e-6)
     assert comps[1].positions.dtype == np.float32
+
+
+def test_component_clouds_consume_gives_the_same_components_without_a_copy():
+    rng = np.random.default_rng(5)
+    def scan(n):
+        return cloud_io.PointCloud(positions=rng.random((n, 3), dtype=np.float32),
+                                   colors=rng.integers(0, 255, (n, 3), dtype=np.uint8),
+                                   intensity=rng.random(n, dtype=np.float32), station=np.zeros(n, np.int32),
+                                   stations=[{"position": [0, 0, 0]}], labels={"part": np.arange(n, dtype=np.int32)})
+    a, b = scan(500), scan(300)
+    la, lb = rng.integers(0, 4, 500), rng.integers(0, 4, 300)
+    moved = np.eye(4)
+    moved[:3, 3] = (1.0, 2.0, 3.0)
+    want = pipeline.component_clouds([(a, np.eye(4)), (b, moved)], [la, lb], 3)
+    got = pipeline.component_clouds([(a, np.eye(4)), (b, moved)], [la, lb], 3, consume=True)
+    for w, g in zip(want, got):
+        assert len(w) == len(g)
+        for name in ("positions", "colors", "intensity", "station"):
+            np.testing.assert_array_equal(getattr(w, name), getattr(g, name))
+        np.testing.assert_array_equal(w.labels["part"], g.labels["part"])  # scan order kept
+    # a single identity scan: the components are views of the (reordered) scan arrays
+    c = scan(400)
+    lab = rng.integers(0, 3, 400)
+    comps = pipeline.component_clouds([(c, np.eye(4))], [lab], 2, consume=True)
+    assert all(np.shares_memory(k.positions, c.positions) for k in comps if len(k))
+    assert sorted(np.concatenate([k.labels["part"] for k in comps]).tolist()) == list(range(400))

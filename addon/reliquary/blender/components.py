@@ -57,7 +57,7 @@ def segment_work(scans, specs, planes, offset, directory, caps_total, remainder_
             labels.append(segment_cloud(c, s["matrix"], specs, planes, manual=s["manual"],
                                         progress=sub_progress(progress, lo + 0.2 / n, 0.7 * (i + 1) / n)))
             loaded.append((c, s["matrix"]))
-        clouds = component_clouds(loaded, labels, len(specs))
+        clouds = component_clouds(loaded, labels, len(specs), consume=True)  # the scans are ours: no 2nd copy
         total = max(1, sum(len(c) for c in clouds))
         names = [remainder_name] + [s["name"] for s in specs]
         out, written = [], []
