@@ -552,18 +552,24 @@ def merge(meshes, weld_distance=0.0, progress=None):
 def simplify(mesh, target_faces, max_error=0.0, progress=None):
     """The mesh reduced to at most `target_faces` triangles for the web (quadric edge collapse,
     native simplify_mesh on meshoptimizer). The kept vertices are input vertices, so their
-    colours carry over; boundaries keep their outline. `max_error` (metres, 0 = no limit) stops
-    earlier, where reaching the target would move the surface further than that."""
+    colours carry over; boundary vertices slide only along their boundary. Triangles the
+    collapses fold or stack three to an edge are dropped (report `nonmanifold_faces_dropped`),
+    which opens a few small holes. `max_error` (metres, 0 = no limit) stops earlier, at that
+    quadric (vertex-to-plane) error: a guide, not a bound on the surface distance."""
     if mesh is None or len(mesh.faces) == 0:
         raise ValueError("simplify: the model has no triangles (merge the components first)")
     target = _positive(target_faces, "simplify: target triangles", integer=True)
     max_error = _positive(max_error, "simplify: max_error", allow_zero=True)
     r = native.load().simplify_mesh(mesh.vertices, mesh.faces, target_faces=target, max_error=max_error,
                                     progress=progress)
+    if len(r["faces"]) == 0:
+        raise ValueError("simplify: %d triangles is too few for this model (%d triangles): nothing is left"
+                         % (target, len(mesh.faces)))
     vmap = np.asarray(r["vertex_map"])
     colors = None if mesh.colors is None else mesh.colors[vmap]
     out = Mesh(r["vertices"], r["faces"], mesh.offset.copy(), colors)
     out.report = dict(faces_in=len(mesh.faces), faces=len(out.faces), vertices=len(out.vertices),
                       ratio=len(out.faces) / len(mesh.faces), error=float(r["error"]),
-                      reached_target=bool(r["reached_target"]))
+                      reached_target=bool(r["reached_target"]),
+                      nonmanifold_faces_dropped=int(r["nonmanifold_faces_dropped"]))
     return out

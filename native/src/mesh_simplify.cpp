@@ -30,15 +30,16 @@ SimplifyResult simplify_mesh(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
   report_progress(progress, 0.0f);
 
   const size_t n = static_cast<size_t>(V.rows());
+  const RowMatX3f Vc = V;  // contiguous rows, whatever V's stride (meshoptimizer reads a packed array)
   std::vector<unsigned int> in(F.size()), out(F.size());
   for (Eigen::Index i = 0; i < F.rows(); ++i)
     for (int j = 0; j < 3; ++j) in[3 * i + j] = static_cast<unsigned int>(F(i, j));
   // meshoptimizer measures error relative to the mesh's extent
-  const float scale = meshopt_simplifyScale(V.data(), n, 3 * sizeof(float));
+  const float scale = meshopt_simplifyScale(Vc.data(), n, 3 * sizeof(float));
   const float relative = o.max_error > 0 && scale > 0 ? static_cast<float>(o.max_error / scale) : 1e30f;
   float result_error = 0;
   const size_t target = static_cast<size_t>(std::min<int64_t>(o.target_faces, F.rows())) * 3;
-  const size_t count = meshopt_simplify(out.data(), in.data(), in.size(), V.data(), n, 3 * sizeof(float), target,
+  const size_t count = meshopt_simplify(out.data(), in.data(), in.size(), Vc.data(), n, 3 * sizeof(float), target,
                                         relative, o.lock_border ? meshopt_SimplifyLockBorder : 0, &result_error);
 
   // keep the used vertices, in their input order; drop triangles that collapsed, and the second
@@ -80,15 +81,26 @@ SimplifyResult simplify_mesh(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
   std::vector<size_t> by_area(tri.size());
   for (size_t i = 0; i < by_area.size(); ++i) by_area[i] = i;
   std::stable_sort(by_area.begin(), by_area.end(), [&](size_t x, size_t y) { return area[x] > area[y]; });
+  // (a triangle is also left out when a kept one already runs along one of its edges in the same
+  // direction: two such triangles would be a fold with inconsistent orientation)
   std::unordered_map<uint64_t, int> edge_faces;
+  std::unordered_map<uint64_t, char> directed;
   edge_faces.reserve(tri.size() * 2);
+  directed.reserve(tri.size() * 3);
   auto edge = [](unsigned a, unsigned b) { return (uint64_t(std::min(a, b)) << 32) | std::max(a, b); };
+  auto half = [](unsigned a, unsigned b) { return (uint64_t(a) << 32) | b; };
   std::vector<char> keep(tri.size(), 0);
   for (size_t i : by_area) {
     const auto& t = tri[i];
     const uint64_t e[3] = {edge(t[0], t[1]), edge(t[1], t[2]), edge(t[2], t[0])};
-    if (edge_faces[e[0]] >= 2 || edge_faces[e[1]] >= 2 || edge_faces[e[2]] >= 2) continue;
-    for (uint64_t x : e) ++edge_faces[x];
+    const uint64_t h[3] = {half(t[0], t[1]), half(t[1], t[2]), half(t[2], t[0])};
+    bool ok = true;
+    for (int j = 0; j < 3 && ok; ++j) {
+      auto f = edge_faces.find(e[j]);
+      ok = (f == edge_faces.end() || f->second < 2) && directed.find(h[j]) == directed.end();
+    }
+    if (!ok) continue;
+    for (int j = 0; j < 3; ++j) ++edge_faces[e[j]], directed[h[j]] = 1;
     keep[i] = 1;
   }
   int64_t dropped = 0;

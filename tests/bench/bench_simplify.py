@@ -6,7 +6,8 @@ before), each in its own process, on the same mesh and target.
 
 MESH.ply: e.g. the merged model that `bench_workflow.py --size 10m --keep` leaves in
 SCRATCH/workflow_10m/ours.ply (2.5 M triangles). Reported per method: wall time of the
-simplification alone (the mesh is read first), peak RSS of its process, triangles out,
+simplification alone (the mesh is read first), peak RSS of its process (a bare Python process
+for ours and Open3D, a Blender process holding the bpy mesh for Decimate), triangles out,
 boundary and non-manifold edges (our evaluator's topology), and how far the result lies from
 the input (precision / recall at tau against the input mesh, 400 000 samples).
 """
@@ -34,7 +35,8 @@ t = time.perf_counter()
 s = R.simplify(m, %(target)d)
 secs = time.perf_counter() - t
 np.save(%(out)r, {"V": s.vertices, "F": s.faces}, allow_pickle=True)
-result = {"seconds": secs, "faces": len(s.faces)}
+result = {"seconds": secs, "faces": len(s.faces), "dropped": s.report["nonmanifold_faces_dropped"],
+          "reached_target": s.report["reached_target"]}
 """
 
 OPEN3D = READ + """

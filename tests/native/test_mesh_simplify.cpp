@@ -72,7 +72,7 @@ TEST(MeshSimplify, ReachesTheTargetAndStaysOnTheSphere) {
   EXPECT_GT(r.faces.rows(), 7000);
   // closed but for the few triangles dropped where a collapse left an edge with three
   EXPECT_EQ(nonmanifold_edges(r.faces), 0);
-  EXPECT_LT(r.nonmanifold_faces_dropped, 10);
+  EXPECT_LT(r.nonmanifold_faces_dropped, 80);  // under 1 % of the triangles
   EXPECT_LE(boundary_edges(r.faces), 3 * r.nonmanifold_faces_dropped);
   ASSERT_EQ(r.vertex_map.size(), r.vertices.rows());
   for (Eigen::Index k = 0; k < r.vertices.rows(); ++k) {
@@ -89,6 +89,40 @@ TEST(MeshSimplify, ReachesTheTargetAndStaysOnTheSphere) {
   EXPECT_LT(worst, 0.01);
   EXPECT_GT(r.error, 0.0);
   EXPECT_LT(r.error, 0.01);
+}
+
+TEST(MeshSimplify, TheErrorLimitScalesWithTheMesh) {
+  RowMatX3f V;
+  RowMatX3i F;
+  sphere(100, 200, false, V, F);
+  rq::SimplifyOptions o;
+  o.target_faces = 100;
+  o.max_error = 1e-3;
+  const rq::SimplifyResult a = rq::simplify_mesh(V, F, o);
+  const RowMatX3f V100 = 100.0f * V;
+  o.max_error = 0.1;  // the same limit on a sphere 100 times larger
+  const rq::SimplifyResult b = rq::simplify_mesh(V100, F, o);
+  EXPECT_NEAR(static_cast<double>(b.faces.rows()), static_cast<double>(a.faces.rows()), 0.02 * a.faces.rows());
+  EXPECT_NEAR(b.error, 100 * a.error, 2 * a.error);
+}
+
+TEST(MeshSimplify, FoldsAndStackedTrianglesAreDropped) {
+  // a "book": four triangles on the edge 0-1, and the first repeated with the other orientation
+  RowMatX3f V(6, 3);
+  V << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1, 0.5, 0, -1;
+  RowMatX3i F(5, 3);
+  F << 0, 1, 2, 1, 0, 3, 0, 1, 4, 1, 0, 5, 1, 0, 2;
+  rq::SimplifyOptions o;
+  o.target_faces = 100;  // no collapse: only the clean-up acts
+  const rq::SimplifyResult r = rq::simplify_mesh(V, F, o);
+  EXPECT_EQ(nonmanifold_edges(r.faces), 0);
+  EXPECT_EQ(r.faces.rows(), 2);  // two pages remain, of opposite orientation along 0-1
+  std::map<std::pair<int, int>, int> directed;
+  for (Eigen::Index i = 0; i < r.faces.rows(); ++i)
+    for (int j = 0; j < 3; ++j) {
+      const std::pair<int, int> e{r.faces(i, j), r.faces(i, (j + 1) % 3)};
+      EXPECT_EQ(++directed[e], 1);
+    }
 }
 
 TEST(MeshSimplify, MaxErrorStopsEarly) {
@@ -114,7 +148,20 @@ TEST(MeshSimplify, AnOpenCapKeepsItsRim) {
   rq::SimplifyResult r = rq::simplify_mesh(V, F, o);
   EXPECT_GT(boundary_edges(r.faces), 0);
   EXPECT_EQ(nonmanifold_edges(r.faces), 0);
-  for (Eigen::Index k = 0; k < r.vertices.rows(); ++k) EXPECT_GE(r.vertices(k, 2), -1e-6);
+  // the rim slid along itself: the boundary edges that remain from the rim lie at z = 0, and
+  // every rim vertex kept is still on the rim
+  int rim = 0;
+  std::map<std::pair<int, int>, int> count;
+  for (Eigen::Index i = 0; i < r.faces.rows(); ++i)
+    for (int j = 0; j < 3; ++j) {
+      int a = r.faces(i, j), b = r.faces(i, (j + 1) % 3);
+      ++count[{std::min(a, b), std::max(a, b)}];
+    }
+  for (auto& [e, c] : count)
+    if (c == 1 && std::abs(r.vertices(e.first, 2)) < 1e-6 && std::abs(r.vertices(e.second, 2)) < 1e-6) ++rim;
+  EXPECT_GT(rim, 20);
+  for (Eigen::Index k = 0; k < r.vertices.rows(); ++k)
+    if (std::abs(V(r.vertex_map(k), 2)) < 1e-6) EXPECT_NEAR(r.vertices.row(k).head<2>().norm(), 1.0f, 1e-5);
   o.lock_border = true;
   r = rq::simplify_mesh(V, F, o);
   EXPECT_EQ(boundary_edges(r.faces), 400);  // every rim vertex kept

@@ -338,6 +338,16 @@ def test_simplify_keeps_colours_of_kept_vertices_and_says_what_is_wrong():
     # the sheet's outline stays on the unit square's edges
     topo = R.topology(s)
     assert topo["boundary_edges"] > 0 and topo["nonmanifold_edges"] == 0
+    e = np.sort(np.concatenate([s.faces[:, [0, 1]], s.faces[:, [1, 2]], s.faces[:, [2, 0]]]), axis=1)
+    u, c = np.unique(e, axis=0, return_counts=True)
+    rim = s.vertices[np.unique(u[c == 1])]
+    on_edge = (np.abs(rim[:, :2]) < 1e-6) | (np.abs(rim[:, :2] - 1) < 1e-6)
+    assert on_edge.any(axis=1).mean() > 0.95  # all but the few small holes of dropped folds
+    assert s.report["nonmanifold_faces_dropped"] >= 0
+    tet = R.Mesh(np.float32([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]),
+                 np.int32([[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]]), np.zeros(3), None)
+    with pytest.raises(ValueError, match=r"simplify: 1 triangles is too few for this model \(4 triangles\)"):
+        R.simplify(tet, 1)  # a closed tetrahedron collapses to nothing
     with pytest.raises(ValueError, match="simplify: target triangles: expected a positive whole number, got 0"):
         R.simplify(m, 0)
     with pytest.raises(ValueError, match="simplify: the model has no triangles"):

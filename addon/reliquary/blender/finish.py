@@ -103,17 +103,28 @@ def simplify_work(mesh, target_faces):
 
 
 def apply_simplify(context, obj, mesh):
-    """The simplified mesh as the web model `<obj>-web`, beside obj (hidden), sharing its material."""
-    remove_objects(objects_of(context.scene, ("web",)))
+    """The simplified mesh as the web model `<obj>-web`, beside obj (hidden), sharing its material.
+    Checks first, then builds the new object, and only then replaces the old one: a failure
+    leaves the scene as it was."""
+    if obj.name not in context.view_layer.objects:
+        raise ValueError("simplify: the model %r is not in the view layer (excluded collection?)" % obj.name)
+    old = objects_of(context.scene, ("web",))
     web = create_mesh_object(context, obj.name + "-web", mesh, MODEL, "web")
-    if obj.data.materials:  # the model's colour material (create_mesh_object gave it one already)
-        web.data.materials.clear()
-        web.data.materials.append(obj.data.materials[0])
-    web["reliquary_ratio"] = mesh.report["ratio"]
-    for coll in obj.users_collection:
-        if web.name not in coll.objects:
-            coll.objects.link(web)
-    obj.hide_set(True)
+    try:
+        if obj.data.materials:  # the model's colour material (create_mesh_object gave it the same one)
+            web.data.materials.clear()
+            web.data.materials.append(obj.data.materials[0])
+        web["reliquary_ratio"] = mesh.report["ratio"]
+        for coll in obj.users_collection:
+            if web.name not in coll.objects:
+                coll.objects.link(web)
+        obj.hide_set(True)
+    except BaseException:
+        remove_objects([web])
+        raise
+    remove_objects(old)
+    web.name = obj.name + "-web"  # the old one held the name until now
+    web.data.name = web.name
     return web
 
 
@@ -161,8 +172,16 @@ class RELIQUARY_OT_simplify(bpy.types.Operator, ModalJobMixin):
         if model is None:
             self.report({"ERROR"}, "simplify: the model was removed meanwhile")
             return {"CANCELLED"}
-        web = apply_simplify(context, model, mesh)
-        self.report({"INFO"}, "Web model: %d -> %d triangles" % (mesh.report["faces_in"], len(web.data.polygons)))
+        try:
+            web = apply_simplify(context, model, mesh)
+        except (ValueError, RuntimeError) as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        r = mesh.report
+        note = "" if r["reached_target"] else " (no collapse left above the target)"
+        if r["nonmanifold_faces_dropped"]:
+            note += "; %d folded triangles dropped" % r["nonmanifold_faces_dropped"]
+        self.report({"INFO"}, "Web model: %d -> %d triangles%s" % (r["faces_in"], len(web.data.polygons), note))
         return {"FINISHED"}
 
 
