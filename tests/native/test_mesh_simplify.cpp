@@ -45,16 +45,21 @@ void sphere(int rings, int segments, bool half, RowMatX3f& V, RowMatX3i& F) {
   for (size_t i = 0; i < f.size(); ++i) F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
 }
 
-// edges with one triangle (over = false) or with three or more (over = true)
-int edges_with(const RowMatX3i& F, bool over) {
+// triangles per undirected edge (smaller index first)
+std::map<std::pair<int, int>, int> edge_counts(const RowMatX3i& F) {
   std::map<std::pair<int, int>, int> count;
   for (Eigen::Index i = 0; i < F.rows(); ++i)
     for (int j = 0; j < 3; ++j) {
       int a = F(i, j), b = F(i, (j + 1) % 3);
       ++count[{std::min(a, b), std::max(a, b)}];
     }
+  return count;
+}
+
+// edges with one triangle (over = false) or with three or more (over = true)
+int edges_with(const RowMatX3i& F, bool over) {
   int n = 0;
-  for (auto& [e, c] : count) n += over ? c > 2 : c == 1;
+  for (auto& [e, c] : edge_counts(F)) n += over ? c > 2 : c == 1;
   return n;
 }
 int boundary_edges(const RowMatX3i& F) { return edges_with(F, false); }
@@ -151,13 +156,7 @@ TEST(MeshSimplify, AnOpenCapKeepsItsRim) {
   // the rim slid along itself: the boundary edges that remain from the rim lie at z = 0, and
   // every rim vertex kept is still on the rim
   int rim = 0;
-  std::map<std::pair<int, int>, int> count;
-  for (Eigen::Index i = 0; i < r.faces.rows(); ++i)
-    for (int j = 0; j < 3; ++j) {
-      int a = r.faces(i, j), b = r.faces(i, (j + 1) % 3);
-      ++count[{std::min(a, b), std::max(a, b)}];
-    }
-  for (auto& [e, c] : count)
+  for (auto& [e, c] : edge_counts(r.faces))
     if (c == 1 && std::abs(r.vertices(e.first, 2)) < 1e-6 && std::abs(r.vertices(e.second, 2)) < 1e-6) ++rim;
   EXPECT_GT(rim, 20);
   for (Eigen::Index k = 0; k < r.vertices.rows(); ++k)
