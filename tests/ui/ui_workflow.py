@@ -17,9 +17,12 @@ import traceback
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(SOURCE, "addon"))
+sys.path.insert(0, HERE)
 
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
+
+import _ui as ui  # noqa: E402
 
 argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
 OUT = os.path.abspath(argv[argv.index("--out") + 1]) if "--out" in argv else os.path.join(SOURCE, "out", "ui")
@@ -35,31 +38,10 @@ def log(msg):
     print("ui_workflow:", msg, flush=True)
 
 
-def view3d():
-    win = bpy.context.window_manager.windows[0]
-    area = max((a for a in win.screen.areas if a.type == "VIEW_3D"), key=lambda a: a.width * a.height)
-    region = [r for r in area.regions if r.type == "WINDOW"][0]
-    return win, area, region
-
-
-def override():
-    win, area, region = view3d()
-    return bpy.context.temp_override(window=win, area=area, region=region, screen=win.screen)
-
-
 def screenshot(name):
     path = os.path.join(OUT, name + ".png")
-    win, area, region = view3d()
-    with bpy.context.temp_override(window=win, area=area, screen=win.screen):
-        bpy.ops.screen.screenshot(filepath=path)
+    ui.screenshot(path)
     log("screenshot " + path)
-
-
-def click(x, y, button="LEFTMOUSE"):
-    win, _, _ = view3d()
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=int(x), y=int(y))
-    win.event_simulate(type=button, value="PRESS", x=int(x), y=int(y))
-    win.event_simulate(type=button, value="RELEASE", x=int(x), y=int(y))
 
 
 def frame():
@@ -71,7 +53,7 @@ def frame():
     centre, size = scene_centre_and_size(bpy.context)
     if centre is None:
         return
-    _, area, _ = view3d()
+    _, area, _ = ui.view3d()
     rv3d = area.spaces.active.region_3d
     rv3d.view_perspective = "PERSP"
     area.spaces.active.lens = 35.0
@@ -81,11 +63,7 @@ def frame():
 
 
 def wait_for(pred, timeout=120.0):
-    t0 = time.monotonic()
-    while not pred():
-        if time.monotonic() - t0 > timeout:
-            raise AssertionError("timed out waiting")
-        yield 0.2
+    return ui.wait_for(pred, timeout, step=0.2)
 
 
 def workflow():
@@ -112,47 +90,47 @@ def workflow():
     yield 1.0
 
     # a big viewport with the sidebar open on the Reliquary tab
-    win, area, region = view3d()
+    win, area, region = ui.view3d()
     for o in list(bpy.data.objects):
         bpy.data.objects.remove(o)
-    win, area, region = view3d()
+    win, area, region = ui.view3d()
     space = area.spaces.active
     space.show_region_ui = True
     space.overlay.show_floor = False
     space.shading.type = "SOLID"
     yield 0.5
     log("tabs")
-    ui = [r for r in area.regions if r.type == "UI"][0]
+    sidebar = [r for r in area.regions if r.type == "UI"][0]
     # close the first-run splash (it takes all input)
     win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=area.x + 20, y=area.y + 20)
     win.event_simulate(type="ESC", value="PRESS", x=area.x + 20, y=area.y + 20)
     win.event_simulate(type="ESC", value="RELEASE", x=area.x + 20, y=area.y + 20)
     yield 0.5
     # drag the sidebar's left edge to make it wider (the panels are readable at ~400 px)
-    y = ui.y + ui.height // 2
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=ui.x + 1, y=y)
+    y = sidebar.y + sidebar.height // 2
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1, y=y)
     yield 0.2
-    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=ui.x + 1, y=y)
+    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=sidebar.x + 1, y=y)
     yield 0.2
     for step in range(1, 11):
-        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=ui.x + 1 - 15 * step, y=y)
+        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1 - 15 * step, y=y)
         yield 0.05
-    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=ui.x + 1 - 150, y=y)
+    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=sidebar.x + 1 - 150, y=y)
     yield 0.5
-    ui = [r for r in area.regions if r.type == "UI"][0]
-    log("sidebar width %d" % ui.width)
+    sidebar = [r for r in area.regions if r.type == "UI"][0]
+    log("sidebar width %d" % sidebar.width)
     # click down the sidebar's tab strip (right edge) until the Reliquary tab is the one drawn
     for dy in range(15, 400, 15):
         if "VIEW3D_PT_reliquary_scans" in drawn:
             break
-        click(ui.x + ui.width - 8, ui.y + ui.height - dy)
+        ui.click(sidebar.x + sidebar.width - 8, sidebar.y + sidebar.height - dy)
         yield 0.3
     assert "VIEW3D_PT_reliquary_scans" in drawn, "the Reliquary tab never drew"
     screenshot("01-empty")
 
     # import (modal: worker thread, progress in the status bar)
     scans = project["scans"]
-    with override():
+    with ui.override():
         r = bpy.ops.reliquary.import_scan("EXEC_DEFAULT", directory=os.path.dirname(scans[0]["path"]),
                                           files=[{"name": os.path.basename(s["path"])} for s in scans],
                                           preview_points=scans[0]["preview_points"])
@@ -181,7 +159,7 @@ def workflow():
     placed = 0
     for group, pts in project["landmarks"].items():
         scene.reliquary.landmark_group = group
-        win, area, region = view3d()
+        win, area, region = ui.view3d()
         rv3d = area.spaces.active.region_3d
         # look at the group's landmarks from inside the room, so the clicked surface is in front
         from mathutils import Vector
@@ -195,7 +173,7 @@ def workflow():
         area.spaces.active.lens = 18.0
         area.spaces.active.clip_start = 0.01
         yield 0.5
-        with override():
+        with ui.override():
             r = bpy.ops.reliquary.place_landmarks("INVOKE_DEFAULT")
         assert r == {"RUNNING_MODAL"}, r
         yield 0.3
@@ -203,9 +181,9 @@ def workflow():
             xy = view3d_utils.location_3d_to_region_2d(region, rv3d, p)
             if xy is None:
                 continue
-            click(region.x + xy.x, region.y + xy.y)
+            ui.click(region.x + xy.x, region.y + xy.y)
             yield 0.3
-        click(region.x + 10, region.y + 10, "RIGHTMOUSE")
+        ui.click(region.x + 10, region.y + 10, "RIGHTMOUSE")
         yield 0.3
         n = len([o for o in scene.objects if o.get("reliquary_landmark_group") == group])
         placed += n
@@ -227,7 +205,7 @@ def workflow():
                     marks[i].location = p
             else:
                 new_landmark(bpy.context, group, p)
-    with override():
+    with ui.override():
         assert bpy.ops.reliquary.snap_landmarks() == {"FINISHED"}
     yield 0.5
     frame()
@@ -236,7 +214,7 @@ def workflow():
 
     # planes
     for p in project["planes"]:
-        with override():
+        with ui.override():
             if "offset_of" in p:
                 r = bpy.ops.reliquary.offset_plane("EXEC_DEFAULT", plane=p["offset_of"], distance=p["distance"],
                                                    name=p["name"])
@@ -254,13 +232,13 @@ def workflow():
 
     # components
     for c in project["components"]:
-        with override():
+        with ui.override():
             bpy.ops.reliquary.add_component(name=c["name"])
             for u in c["planes"]:
                 bpy.ops.reliquary.component_add_plane(plane=u["plane"], keep=u["keep"], offset=u["offset"])
     scene.reliquary.remainder_name = project["remainder"]
     scene.reliquary.active_component = 0
-    with override():
+    with ui.override():
         r = bpy.ops.reliquary.segment("EXEC_DEFAULT")
     assert r == {"RUNNING_MODAL"}, r
     log("segment running modally")

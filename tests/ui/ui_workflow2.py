@@ -17,9 +17,12 @@ import traceback
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(SOURCE, "addon"))
+sys.path.insert(0, HERE)
 
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
+
+import _ui as ui  # noqa: E402
 
 argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
 OUT = os.path.abspath(argv[argv.index("--out") + 1]) if "--out" in argv else os.path.join(SOURCE, "out", "ui2")
@@ -34,37 +37,16 @@ def log(msg):
     print("ui_workflow2:", msg, flush=True)
 
 
-def view3d():
-    win = bpy.context.window_manager.windows[0]
-    area = max((a for a in win.screen.areas if a.type == "VIEW_3D"), key=lambda a: a.width * a.height)
-    region = [r for r in area.regions if r.type == "WINDOW"][0]
-    return win, area, region
-
-
-def override():
-    win, area, region = view3d()
-    return bpy.context.temp_override(window=win, area=area, region=region, screen=win.screen)
-
-
 def screenshot(name):
     path = os.path.join(OUT, name + ".png")
-    win, area, region = view3d()
-    with bpy.context.temp_override(window=win, area=area, screen=win.screen):
-        bpy.ops.screen.screenshot(filepath=path)
+    ui.screenshot(path)
     log("screenshot " + path)
-
-
-def click(x, y, button="LEFTMOUSE"):
-    win, _, _ = view3d()
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=int(x), y=int(y))
-    win.event_simulate(type=button, value="PRESS", x=int(x), y=int(y))
-    win.event_simulate(type=button, value="RELEASE", x=int(x), y=int(y))
 
 
 def look(centre, eye, lens=24.0):
     from mathutils import Vector
 
-    _, area, _ = view3d()
+    _, area, _ = ui.view3d()
     rv3d = area.spaces.active.region_3d
     rv3d.view_perspective = "PERSP"
     centre, eye = np.asarray(centre, dtype=float), np.asarray(eye, dtype=float)
@@ -86,11 +68,7 @@ def overview():
 
 
 def wait_for(pred, timeout=600.0):
-    t0 = time.monotonic()
-    while not pred():
-        if time.monotonic() - t0 > timeout:
-            raise AssertionError("timed out waiting")
-        yield 0.3
+    return ui.wait_for(pred, timeout, step=0.3)
 
 
 def shaders_compiled(timeout=300.0):
@@ -102,7 +80,7 @@ def shaders_compiled(timeout=300.0):
 
 def shading(kind, color_type="VERTEX"):
     """SOLID with the colour attribute (VERTEX: Blender 3.4's name for "Attribute") or MATERIAL preview."""
-    _, area, _ = view3d()
+    _, area, _ = ui.view3d()
     sh = area.spaces.active.shading
     sh.type = kind
     if kind == "SOLID":
@@ -111,7 +89,7 @@ def shading(kind, color_type="VERTEX"):
 
 
 def modal(op, **kw):
-    with override():
+    with ui.override():
         r = op("EXEC_DEFAULT", **kw)
     assert r == {"RUNNING_MODAL"}, (op, r)
 
@@ -135,7 +113,7 @@ def workflow():
             cls.bl_options = {"DEFAULT_CLOSED"}
     reliquary.register()
     yield 1.0
-    win, area, region = view3d()
+    win, area, region = ui.view3d()
     for o in list(bpy.data.objects):
         bpy.data.objects.remove(o)
     space = area.spaces.active
@@ -143,29 +121,29 @@ def workflow():
     space.overlay.show_floor = False
     space.overlay.show_axis_x = space.overlay.show_axis_y = False
     yield 0.5
-    ui = [r for r in area.regions if r.type == "UI"][0]
+    sidebar = [r for r in area.regions if r.type == "UI"][0]
     win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=area.x + 20, y=area.y + 20)
     win.event_simulate(type="ESC", value="PRESS", x=area.x + 20, y=area.y + 20)
     win.event_simulate(type="ESC", value="RELEASE", x=area.x + 20, y=area.y + 20)
     yield 0.5
-    y = ui.y + ui.height // 2
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=ui.x + 1, y=y)
+    y = sidebar.y + sidebar.height // 2
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1, y=y)
     yield 0.2
-    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=ui.x + 1, y=y)
+    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=sidebar.x + 1, y=y)
     yield 0.2
     for step in range(1, 13):
-        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=ui.x + 1 - 15 * step, y=y)
+        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1 - 15 * step, y=y)
         yield 0.05
-    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=ui.x + 1 - 180, y=y)
+    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=sidebar.x + 1 - 180, y=y)
     yield 0.5
-    ui = [r for r in area.regions if r.type == "UI"][0]
+    sidebar = [r for r in area.regions if r.type == "UI"][0]
     for dy in range(15, 400, 15):
         if "VIEW3D_PT_reliquary_meshes" in drawn:
             break
-        click(ui.x + ui.width - 8, ui.y + ui.height - dy)
+        ui.click(sidebar.x + sidebar.width - 8, sidebar.y + sidebar.height - dy)
         yield 0.3
     assert "VIEW3D_PT_reliquary_meshes" in drawn, "the Reliquary tab never drew"
-    log("sidebar width %d" % ui.width)
+    log("sidebar width %d" % sidebar.width)
 
     # Workflow I from the project: load (modal), segment (modal)
     modal(bpy.ops.reliquary.load_project, filepath=PROJECT)
@@ -200,7 +178,7 @@ def workflow():
     screenshot("w2-03-meshes-material-preview")
 
     # Holes of the focus component: list, pick the biggest non-outer one -> framed
-    with override():
+    with ui.override():
         assert bpy.ops.reliquary.find_holes() == {"FINISHED"}
     holes = list(settings.holes)
     log("holes of %s: %d (%s)" % (focus, len(holes), sorted({h.kind for h in holes})))
@@ -215,7 +193,7 @@ def workflow():
     screenshot("w2-04-hole-framed")
 
     # Box faces: select the best-supported one, fill from it
-    with override():
+    with ui.override():
         assert bpy.ops.reliquary.show_box_faces() == {"FINISHED"}
     faces = [o for o in scene.objects if o.get("reliquary_kind") == "box_face"]
     best = max(faces, key=lambda o: o["reliquary_points_near"])
@@ -231,7 +209,7 @@ def workflow():
     n_ins = len(meshes.objects_of(scene, ("insert",), component=focus))
     modal(bpy.ops.reliquary.fill_plane)
     yield from wait_for(lambda: len(meshes.objects_of(scene, ("insert",), component=focus)) > n_ins, 300)
-    with override():
+    with ui.override():
         bpy.ops.reliquary.show_box_faces(hide=True)
     modal(bpy.ops.reliquary.close_holes)
     yield 3.0
@@ -252,8 +230,9 @@ def workflow():
     shading("SOLID")
     yield 2.0
     screenshot("w2-07-model")
-    with override():
-        assert bpy.ops.reliquary.simplify() == {"FINISHED"}
+    modal(bpy.ops.reliquary.simplify)  # a worker-thread job in a window, like Merge
+    yield from wait_for(lambda: any(o.get("reliquary_kind") == "web" for o in scene.objects), 600)
+    with ui.override():
         assert bpy.ops.reliquary.export_web(filepath=os.path.join(OUT, "model.glb")) == {"FINISHED"}
         assert bpy.ops.reliquary.add_camera() == {"FINISHED"}
     shading("MATERIAL")
