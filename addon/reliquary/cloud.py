@@ -36,7 +36,7 @@ class PointCloud:
         return names + sorted(self.labels)
 
     def subset(self, index):
-        """The points at `index` (indices or a boolean mask); faces are dropped."""
+        """The points at `index` (indices or a boolean mask: copies; a slice: views); faces are dropped."""
         pick = lambda a: None if a is None else a[index]
         return PointCloud(
             positions=self.positions[index], offset=self.offset.copy(), colors=pick(self.colors),

@@ -312,7 +312,7 @@ def component_clouds(scans, labels, n_components, consume=False):
             bounds = np.searchsorted(lab[order], np.arange(n_components + 2))
             _reorder(cloud, order)
             del order
-            parts = [_rows(cloud, bounds[k], bounds[k + 1]) for k in range(n_components + 1)]
+            parts = [cloud.subset(slice(bounds[k], bounds[k + 1])) for k in range(n_components + 1)]  # views
         else:
             parts = [cloud.subset(lab == k) for k in range(n_components + 1)]
         m = as_matrix4(matrix)
@@ -326,7 +326,8 @@ def component_clouds(scans, labels, n_components, consume=False):
 
 
 def _reorder(cloud, order):
-    """Every per-point array of cloud in `order`, one array at a time (the old one is freed)."""
+    """Every per-point array of cloud in `order`, one array at a time (the old one is freed), so
+    the peak is one attribute more, not a second cloud as `cloud.subset(order)` would make."""
     for name in ("positions", "colors", "intensity", "normals", "station"):
         a = getattr(cloud, name)
         if a is not None:
@@ -334,16 +335,6 @@ def _reorder(cloud, order):
             del a
     for key in list(cloud.labels):
         cloud.labels[key] = cloud.labels[key][order]
-
-
-def _rows(cloud, lo, hi):
-    """Rows lo..hi of cloud as a PointCloud of views (no copy)."""
-    from .cloud import PointCloud
-
-    pick = lambda a: None if a is None else a[lo:hi]
-    return PointCloud(positions=cloud.positions[lo:hi], offset=cloud.offset.copy(), colors=pick(cloud.colors),
-                      intensity=pick(cloud.intensity), normals=pick(cloud.normals), station=pick(cloud.station),
-                      stations=list(cloud.stations), labels={k: v[lo:hi] for k, v in cloud.labels.items()})
 
 
 def concatenate(clouds, offset):

@@ -31,8 +31,8 @@ void bind_mesh_simplify(py::module_& m) {
       py::arg("lock_border") = false, py::arg("progress") = py::none(),
       "Quadric edge-collapse simplification (meshoptimizer) to at most target_faces triangles, keeping a "
       "subset of the vertices (vertex_map: their input rows, for colours). max_error (length unit, 0 = no "
-      "limit) stops earlier. No edge of the result has three triangles. Returns dict(vertices, faces, vertex_map, error, "
-      "reached_target, nonmanifold_faces_dropped).");
+      "limit) stops earlier. No edge of the result has three triangles. Returns dict(vertices, faces, "
+      "vertex_map, error, reached_target, nonmanifold_faces_dropped).");
 }
 
 }  // namespace rq::py_bind

@@ -100,3 +100,22 @@ def peak_rss_mb():
     import resource
 
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def simulated_part(rq, out, part, points=3000000):
+    """One part of the simulated chapel (seed 1), simulated into OUT/sim once: dict(scan, truth,
+    TV (truth vertices in the scan's frame), sel (the part's points), P (their positions), stations
+    (station positions in the scan's frame), sim_seconds (0 when the simulation was cached))."""
+    from reliquary import cloud as cloud_io
+
+    sim = os.path.join(out, "sim")
+    t = time.perf_counter()
+    if not os.path.exists(os.path.join(sim, "truth.ply")):
+        rq.simulate_chapel(sim, points=points, scan_pts=False, station_files=False)
+    secs = time.perf_counter() - t
+    scan = cloud_io.read(os.path.join(sim, "scan.ply"))
+    truth = rq.generate_chapel(seed=1)  # the scene simulate_chapel scanned (same default seed)
+    TV = (truth["vertices"].astype(np.float64) - scan.offset).astype(np.float32)
+    sel = scan.labels["part"] == part
+    stations = np.array([s["position"] for s in scan.stations], np.float32) - scan.offset.astype(np.float32)
+    return dict(scan=scan, truth=truth, TV=TV, sel=sel, P=scan.positions[sel], stations=stations, sim_seconds=secs)

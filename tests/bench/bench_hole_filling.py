@@ -22,6 +22,7 @@ import time
 import numpy as np
 
 import _common  # noqa: E402,F401  (puts the add-on on sys.path)
+from _common import simulated_part  # noqa: E402
 
 from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native  # noqa: E402
@@ -102,22 +103,14 @@ def main():
     args = ap.parse_args()
     rq = native.load()
     os.makedirs(args.out, exist_ok=True)
-    sim = os.path.join(args.out, "sim")
-    t = time.perf_counter()
-    if not os.path.exists(os.path.join(sim, "truth.ply")):
-        rq.simulate_chapel(sim, points=args.points, scan_pts=False, station_files=False)
-    print("simulate %.1f s" % (time.perf_counter() - t))
-    scan = cloud_io.read(os.path.join(sim, "scan.ply"))
-    truth = rq.generate_chapel(seed=1)  # the scene simulate_chapel scanned (same default seed)
+    sp = simulated_part(rq, args.out, WALL_PART, points=args.points)
+    print("simulate %.1f s" % sp["sim_seconds"])
+    scan, truth, TV, sel, P_full, stations = (sp[k] for k in ("scan", "truth", "TV", "sel", "P", "stations"))
     origin = scan.offset
-    TV = (truth["vertices"].astype(np.float64) - origin).astype(np.float32)
     fpart, fmat = truth["face_part"], truth["face_material"]
     comp_f = truth["faces"][fpart == WALL_PART]
     wall_f = truth["faces"][(fpart == WALL_PART) & ((fmat == STONE) | (fmat == PLASTER))]
 
-    sel = scan.labels["part"] == WALL_PART
-    P_full = scan.positions[sel]
-    stations = np.array([s["position"] for s in scan.stations], np.float32) - origin.astype(np.float32)
     t = time.perf_counter()
     N_full = rq.estimate_normals(P_full, k=16, station=scan.station[sel], station_positions=stations,
                                  orientation="stations")

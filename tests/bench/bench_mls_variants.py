@@ -9,14 +9,13 @@ nearest each sample (stone wall, boards, crania).
 """
 import argparse
 import json
-import os
 import time
 
 import numpy as np
 
 import _common  # noqa: E402,F401  (puts the add-on on sys.path)
+from _common import simulated_part  # noqa: E402
 
-from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native  # noqa: E402
 
 WALL_PART = 4
@@ -36,17 +35,10 @@ def main():
     ap.add_argument("--out", default="/tmp/reliquary_bench_holes")
     args = ap.parse_args()
     rq = native.load()
-    sim = os.path.join(args.out, "sim")
-    if not os.path.exists(os.path.join(sim, "truth.ply")):
-        rq.simulate_chapel(sim, points=3000000, scan_pts=False, station_files=False)
-    scan = cloud_io.read(os.path.join(sim, "scan.ply"))
-    truth = rq.generate_chapel(seed=1)
-    TV = (truth["vertices"].astype(np.float64) - scan.offset).astype(np.float32)
+    sp = simulated_part(rq, args.out, WALL_PART)
+    scan, truth, TV, sel, P_full, stations = (sp[k] for k in ("scan", "truth", "TV", "sel", "P", "stations"))
     part = truth["face_part"] == WALL_PART
     comp_f, comp_mat = truth["faces"][part], truth["face_material"][part]
-    sel = scan.labels["part"] == WALL_PART
-    P_full = scan.positions[sel]
-    stations = np.array([s["position"] for s in scan.stations], np.float32) - scan.offset.astype(np.float32)
     N_full = rq.estimate_normals(P_full, k=16, station=scan.station[sel], station_positions=stations,
                                  orientation="stations")
     d = rq.voxel_downsample(P_full, 0.01, normals=N_full)
@@ -68,7 +60,7 @@ def main():
         rows.append(row)
         print(json.dumps(row), flush=True)
     print("| smoothing (tau %g m) | precision | %s | time |" % (args.tau, " | ".join(MATERIALS.values())))
-    print("| --- | --- | %s --- |" % ("--- | " * len(MATERIALS)))
+    print("| --- | --- | %s--- |" % ("--- | " * len(MATERIALS)))
     for r in rows:
         print("| %s | %.3f | %s | %s |" % (r["variant"], r["precision"],
                                           " | ".join("%.3f" % r.get(m, float("nan")) for m in MATERIALS.values()),

@@ -1,6 +1,6 @@
 """Finishing (Workflow II): merge the component meshes and inserts into one model, simplify it for
-the web (native quadric edge collapse, reconstruction.simplify), export it as .glb with vertex colours (Blender's glTF exporter), and
-add a walkthrough camera at eye height inside the space.
+the web (native quadric edge collapse, reconstruction.simplify), export it as .glb with vertex
+colours (Blender's glTF exporter), and add a walkthrough camera at eye height inside the space.
 """
 import math
 import os
