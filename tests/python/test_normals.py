@@ -206,6 +206,8 @@ def test_cli_smooth(cli, tmp_path):
     assert np.abs(got[:, :2] - want[:, :2]).max() < 0.001
     r = cli("smooth", tmp_path / "sample.ply", out, "--k", "2")
     assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "k must be at least 3" in r.stderr
+    r = cli("smooth", tmp_path / "sample.ply", out, "--reference", tmp_path / "scan.ply", "--radius", "0.004")
+    assert r.returncode == 0 and "moved 0 of" in r.stdout and "no point had 10 reference points within 0.004 m" in r.stdout
     r = cli("smooth", tmp_path / "sample.ply", out, "--k", "8")
     assert r.returncode == 2 and "min_neighbours (10) exceeds k (8)" in r.stderr
     r = cli("smooth", tmp_path / "sample.ply", out, "--radius", "-1")

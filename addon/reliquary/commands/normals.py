@@ -131,4 +131,7 @@ def smooth(args):
         cloud_io.write(args.output, c, progress=progress)
     print("wrote %s: moved %d of %d points, mean shift %.2f mm (%d fitted by a plane)" % (
         args.output, r["moved"], len(c), 1000 * r["mean_shift"], r["plane_fallbacks"]))
+    if r["moved"] == 0 and len(c):
+        print("note: no point had %d reference points within %s (too sparse? raise --radius)" % (
+            args.min_neighbours, "%g m" % args.radius if args.radius > 0 else "reach"))
     return 0
