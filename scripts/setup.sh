@@ -21,7 +21,9 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 build_dir=${RELIQUARY_BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 > "$build_dir.cmake.log" 2>&1 \
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)  # faster rebuilds where present
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 "${launcher[@]}" > "$build_dir.cmake.log" 2>&1 \
   || { cat "$build_dir.cmake.log"; exit 1; }
 cmake --build "$build_dir" -j"$(nproc)"
 echo "setup: built $build_dir; the Python module is in addon/reliquary/"
