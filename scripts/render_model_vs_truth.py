@@ -29,7 +29,7 @@ import reliquary  # noqa: E402
 
 reliquary.register()
 from reliquary import cloud as cloud_io  # noqa: E402
-from reliquary.blender import meshes  # noqa: E402
+from reliquary.blender import objects as meshes  # noqa: E402  (the object helpers)
 from reliquary.reconstruction import Mesh  # noqa: E402
 
 scene = bpy.context.scene

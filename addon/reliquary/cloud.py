@@ -70,6 +70,21 @@ class PointCloud:
         }
 
 
+def station_arrays(c):
+    """(station (N,) int32, station positions (S, 3) float32 in c's local frame) or None when
+    the cloud has no per-point station or a station used by a point has no known position."""
+    if c.station is None or not c.stations:
+        return None
+    used = np.unique(c.station)
+    if used.size and (used.min() < 0 or used.max() >= len(c.stations)):
+        return None
+    if any(c.stations[int(s)].get("position") is None for s in used):
+        return None
+    positions = np.array([np.zeros(3) if s.get("position") is None else np.asarray(s["position"], float)
+                          for s in c.stations]) - c.offset
+    return c.station.astype(np.int32), positions.astype(np.float32)
+
+
 def read(path, offset=None, progress=None):
     """Reads .pts/.ptx/.xyz/.txt/.csv/.ply. ``progress(f)`` in [0, 1]; returning False cancels."""
     d = native.load().read_point_cloud(str(path), offset=offset, progress=progress)

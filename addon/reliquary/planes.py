@@ -9,10 +9,9 @@ import re
 
 import numpy as np
 
-from . import native
 
 NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
-PLANE_KEYS = {"point", "normal", "landmarks", "method"}
+PLANE_KEYS = {"point", "normal", "landmarks", "method", "flip"}
 USE_KEYS = {"plane", "offset", "keep"}
 REMAINDER = "remainder"
 
@@ -75,9 +74,12 @@ def validate(data, source="PLANES.json"):
             method = plane.get("method", "orthogonal")
             if method not in ("orthogonal", "z"):
                 raise ValueError("%s.method: expected 'orthogonal' or 'z', got %s" % (where, json.dumps(method)))
+            if not isinstance(plane.get("flip", False), bool):
+                raise ValueError("%s.flip: expected true or false, got %s" % (where, json.dumps(plane["flip"])))
         else:
-            if "method" in plane:
-                raise ValueError("%s.method: only meaningful with landmarks" % where)
+            for key in ("method", "flip"):
+                if key in plane:
+                    raise ValueError("%s.%s: only meaningful with landmarks" % (where, key))
             for key in ("point", "normal"):
                 if key not in plane:
                     raise ValueError("%s: missing '%s' (or give landmarks)" % (where, key))
@@ -115,17 +117,22 @@ def validate(data, source="PLANES.json"):
     return data
 
 
-def resolve_planes(data, offset=(0.0, 0.0, 0.0)):
+def resolve_planes(data, offset=(0.0, 0.0, 0.0), towards=None):
     """name -> dict(point (3,) local, normal (3,) unit, rms or None, method) for every plane.
 
-    Landmark planes are fitted in local coordinates (world - offset, float64)."""
+    Landmark planes are fitted in local coordinates (world - offset, float64) with the project
+    file's convention (pipeline.fit_landmark_plane): the normal points towards `towards` (local;
+    the centre of the scan), flipped when the plane says "flip"."""
+    from .pipeline import fit_landmark_plane
+
     offset = np.asarray(offset, dtype=np.float64)
     out = {}
     for name, plane in data["planes"].items():
         if "landmarks" in plane:
             local = np.asarray(plane["landmarks"], dtype=np.float64) - offset
             try:
-                fit = native.load().fit_plane(local, method=plane.get("method", "orthogonal"))
+                fit = fit_landmark_plane(local, plane.get("method", "orthogonal"), towards=towards,
+                                         flip=plane.get("flip", False))
             except ValueError as exc:
                 raise ValueError("planes.%s: %s" % (name, exc)) from None
             out[name] = dict(point=fit["point"], normal=fit["normal"], rms=fit["rms"], method=fit["method"])
@@ -136,9 +143,9 @@ def resolve_planes(data, offset=(0.0, 0.0, 0.0)):
     return out
 
 
-def build_components(data, offset=(0.0, 0.0, 0.0)):
+def build_components(data, offset=(0.0, 0.0, 0.0), towards=None):
     """(names, components for _native.segment, resolved planes), components in file order."""
-    planes = resolve_planes(data, offset)
+    planes = resolve_planes(data, offset, towards)
     names, comps = [], []
     for name, uses in data["components"].items():
         names.append(name)

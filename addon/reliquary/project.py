@@ -32,8 +32,7 @@ to the project file's folder.
     }
 
 "mesh", "holes", "remainder_mesh", "remainder_holes" and "finish" are optional (Workflow II); their keys and
-defaults are reconstruction.DEFAULT_MESH_SETTINGS, DEFAULT_HOLES_SETTINGS and
-DEFAULT_FINISH_SETTINGS. A component without "mesh" is meshed with the defaults.
+defaults are those of settings.MeshSettings, HolesSettings and FinishSettings. A component without "mesh" is meshed with the defaults.
 
 A fitted plane's normal points towards the centre of the scans unless "flip" is true; its
 positive side is the side the normal points to.
@@ -42,6 +41,8 @@ import json
 import os
 
 import numpy as np
+
+from .settings import FinishSettings, HolesSettings, MeshSettings
 
 VERSION = 1
 POSES = ("none", "pca", "upright")
@@ -237,23 +238,19 @@ def validate(data, source="project"):
     return out
 
 
-def _checked(name):
-    """A reconstruction settings validator whose ValueError becomes a ProjectError."""
+def _checked(cls):
+    """A settings class's parse as a project check: the dict form, errors as ProjectError."""
     def check(value, where):
-        from . import reconstruction
-
         try:
-            return getattr(reconstruction, name)(value, where)
-        except ProjectError:
-            raise
+            return cls.parse(value, where).to_dict()
         except ValueError as exc:
             raise ProjectError(str(exc)) from None
     return check
 
 
-_mesh_settings = _checked("mesh_settings")
-_holes_settings = _checked("holes_settings")
-_finish_settings = _checked("finish_settings")
+_mesh_settings = _checked(MeshSettings)
+_holes_settings = _checked(HolesSettings)
+_finish_settings = _checked(FinishSettings)
 
 
 def _project_paths(project, fix):

@@ -13,25 +13,9 @@ from typing import Optional
 import numpy as np
 
 from . import native
+from .cloud import station_arrays
 from .pipeline import check_progress, sub_progress
-
-SAMPLINGS = ("poisson", "voxel", "none")
-SAMPLING_BY = ("radius", "count")
-FILL_MODES = ("holes", "hull")
-
-DEFAULT_MESH_SETTINGS = {
-    "sampling": "poisson",   # "poisson" | "voxel" | "none"
-    "by": "radius",          # "radius": size is the Poisson radius / voxel edge; "count": target points
-    "size": 0.01,            # metres
-    "count": 200000,         # target point count when by == "count"
-    "normals_k": 16,         # neighbours for PCA normals
-    "radii": [2.0, 4.0],     # ball radii, multiples of the sampled cloud's mean spacing r
-    "min_component": 100,    # drop mesh pieces with fewer faces (0 keeps all)
-    "smooth": True,          # project the sampled points onto the full cloud's robust MLS surface
-    "smooth_radius": 0.04,   # metres: only scan points this close count (fewer than 10: the point
-                             # stays), so a scan too sparse for its detail is not flattened
-}
-
+from .settings import HolesSettings, MeshSettings, PatchSettings
 
 @dataclass
 class Mesh:
@@ -73,10 +57,8 @@ def empty_mesh(offset, report=None):
                 np.zeros((0, 3), np.uint8), dict(report or {}))
 
 
-# --- settings ---------------------------------------------------------------------------------
-
 def _positive(v, where, integer=False, allow_zero=False):
-    ok = isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v)
+    ok = isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, bool) and np.isfinite(v)
     ok = ok and (v >= 0 if allow_zero else v > 0) and (not integer or float(v).is_integer())
     if not ok:
         raise ValueError("%s: expected a %s%s number, got %r" % (
@@ -84,151 +66,26 @@ def _positive(v, where, integer=False, allow_zero=False):
     return int(v) if integer else float(v)
 
 
-def parse_radii(text, where="radii"):
-    """Radii typed as text ("2,4", "1.5; 3 6") -> a list of floats (ValueError names `where`)."""
-    try:
-        return [float(v) for v in str(text).replace(";", ",").replace(" ", ",").split(",") if v]
-    except ValueError:
-        raise ValueError("%s: expected comma-separated multiples of r like 2,4, got %r" % (where, text)) from None
-
-
-def mesh_settings(settings=None, where="mesh"):
-    """DEFAULT_MESH_SETTINGS with `settings` on top, validated (ValueError names the key)."""
-    s = dict(DEFAULT_MESH_SETTINGS)
-    settings = settings or {}
-    if not isinstance(settings, dict):
-        raise ValueError("%s: expected an object, got %r" % (where, settings))
-    unknown = set(settings) - set(s)
-    if unknown:
-        raise ValueError("%s: unknown key(s) %s (known: %s)" % (where, ", ".join(sorted(unknown)), ", ".join(s)))
-    s.update(settings)
-    if s["sampling"] not in SAMPLINGS:
-        raise ValueError("%s.sampling: expected one of %s, got %r" % (where, ", ".join(SAMPLINGS), s["sampling"]))
-    if s["by"] not in SAMPLING_BY:
-        raise ValueError("%s.by: expected 'radius' or 'count', got %r" % (where, s["by"]))
-    if s["sampling"] == "voxel" and s["by"] == "count":
-        raise ValueError("%s: voxel sampling is by size; use by 'radius' or Poisson sampling for a count" % where)
-    s["size"] = _positive(s["size"], where + ".size")
-    s["count"] = _positive(s["count"], where + ".count", integer=True)
-    s["normals_k"] = _positive(s["normals_k"], where + ".normals_k", integer=True)
-    if s["normals_k"] < 3 or s["normals_k"] > 256:
-        raise ValueError("%s.normals_k: expected 3..256 neighbours, got %d" % (where, s["normals_k"]))
-    s["min_component"] = _positive(s["min_component"], where + ".min_component", integer=True, allow_zero=True)
-    if not isinstance(s["smooth"], bool):
-        raise ValueError("%s.smooth: expected true or false, got %r" % (where, s["smooth"]))
-    s["smooth_radius"] = _positive(s["smooth_radius"], where + ".smooth_radius")
-    if not 1e-4 <= s["smooth_radius"] <= 10.0:  # the range of the Blender property
-        raise ValueError("%s.smooth_radius: expected 0.0001..10 m, got %g" % (where, s["smooth_radius"]))
-    radii = parse_radii(s["radii"], where + ".radii") if isinstance(s["radii"], str) else s["radii"]
-    if not isinstance(radii, (list, tuple)) or not radii:
-        raise ValueError("%s.radii: expected a non-empty list of multiples of r, got %r" % (where, s["radii"]))
-    radii = [_positive(r, "%s.radii[%d]" % (where, i)) for i, r in enumerate(radii)]
-    if any(b <= a for a, b in zip(radii, radii[1:])):
-        raise ValueError("%s.radii: expected increasing radii, got %s" % (where, radii))
-    if radii[-1] > 100:
-        raise ValueError("%s.radii: %g r is absurd (at most 100 r)" % (where, radii[-1]))
-    s["radii"] = radii
-    return s
-
-
-DEFAULT_HOLES_SETTINGS = {
-    "close_max_edges": 60,   # close holes of at most this many edges (0: do not close)
-    "fill": [],              # plane fills: [{"face": "auto" | 0..5, "mode": "holes" | "hull"}]
-    "patches": [],           # user patches: [{"path": "patch.ply", "support": 0.1}]
-}
-DEFAULT_FINISH_SETTINGS = {
-    "weld": 0.0,             # weld distance in metres (0: automatic)
-    "simplify_faces": 0,     # target triangle count for the web model (0: no decimation)
-    "camera": True,          # add a walkthrough camera
-    "truth": None,           # optional ground-truth mesh (for the evaluator)
-    "tau": 0.01,             # evaluator distance threshold, metres
-}
-
-
-def _known(settings, defaults, where):
-    if settings is None:
-        settings = {}
-    if not isinstance(settings, dict):
-        raise ValueError("%s: expected an object, got %r" % (where, settings))
-    unknown = set(settings) - set(defaults)
-    if unknown:
-        raise ValueError("%s: unknown key(s) %s (known: %s)" % (where, ", ".join(sorted(unknown)), ", ".join(defaults)))
-    out = {k: (list(v) if isinstance(v, list) else v) for k, v in defaults.items()}
-    out.update(settings)
-    return out
-
-
-def holes_settings(settings=None, where="holes"):
-    """DEFAULT_HOLES_SETTINGS with `settings` on top, validated."""
-    s = _known(settings, DEFAULT_HOLES_SETTINGS, where)
-    s["close_max_edges"] = _positive(s["close_max_edges"], where + ".close_max_edges", integer=True, allow_zero=True)
-    if not isinstance(s["fill"], list):
-        raise ValueError("%s.fill: expected a list of plane fills, got %r" % (where, s["fill"]))
-    fills = []
-    for i, f in enumerate(s["fill"]):
-        w = "%s.fill[%d]" % (where, i)
-        f = _known(f, {"face": "auto", "mode": "holes"}, w)
-        face = f["face"]
-        if not (face == "auto" or (isinstance(face, int) and not isinstance(face, bool) and 0 <= face <= 5)):
-            raise ValueError("%s.face: expected 'auto' or 0..5, got %r" % (w, face))
-        if f["mode"] not in FILL_MODES:
-            raise ValueError("%s.mode: expected 'holes' or 'hull', got %r" % (w, f["mode"]))
-        fills.append(f)
-    s["fill"] = fills
-    if not isinstance(s["patches"], list):
-        raise ValueError("%s.patches: expected a list of patches, got %r" % (where, s["patches"]))
-    patches = []
-    for i, p in enumerate(s["patches"]):
-        w = "%s.patches[%d]" % (where, i)
-        p = _known(p, {"path": None, "support": 0.1}, w)
-        if not isinstance(p["path"], str) or not p["path"]:
-            raise ValueError("%s.path: expected the path of a patch mesh, got %r" % (w, p["path"]))
-        p["support"] = _positive(p["support"], w + ".support")
-        patches.append(p)
-    s["patches"] = patches
-    return s
-
-
-def finish_settings(settings=None, where="finish"):
-    """DEFAULT_FINISH_SETTINGS with `settings` on top, validated."""
-    s = _known(settings, DEFAULT_FINISH_SETTINGS, where)
-    s["weld"] = _positive(s["weld"], where + ".weld", allow_zero=True)
-    s["simplify_faces"] = _positive(s["simplify_faces"], where + ".simplify_faces", integer=True, allow_zero=True)
-    if not isinstance(s["camera"], bool):
-        raise ValueError("%s.camera: expected true or false, got %r" % (where, s["camera"]))
-    if s["truth"] is not None and (not isinstance(s["truth"], str) or not s["truth"]):
-        raise ValueError("%s.truth: expected the path of a ground-truth mesh, got %r" % (where, s["truth"]))
-    s["tau"] = _positive(s["tau"], where + ".tau")
-    return s
-
-
 # --- meshing ----------------------------------------------------------------------------------
-
-def _station_arrays(cloud):
-    """(station (N,) int32, station positions (S, 3) float32 local) or None (see commands.normals)."""
-    from .commands.normals import station_arrays
-
-    return station_arrays(cloud)
-
 
 def sample(cloud, settings, progress=None):
     """The sampled PointCloud (with normals, colours) of `cloud` under mesh settings."""
     nat = native.load()
     s = settings
-    if s["sampling"] == "none":
+    if s.sampling == "none":
         return cloud
-    if s["sampling"] == "voxel":
-        r = nat.voxel_downsample(cloud.positions, s["size"], colors=cloud.colors, intensity=cloud.intensity,
+    if s.sampling == "voxel":
+        r = nat.voxel_downsample(cloud.positions, s.size, colors=cloud.colors, intensity=cloud.intensity,
                                  normals=cloud.normals)
         from .cloud import PointCloud
 
         return PointCloud(positions=r["positions"], offset=cloud.offset.copy(), colors=r["colors"],
                           intensity=r["intensity"], normals=r["normals"])
-    if s["by"] == "count":
-        idx = nat.poisson_disk_sample(cloud.positions, target_count=min(s["count"], len(cloud)), seed=1,
+    if s.by == "count":
+        idx = nat.poisson_disk_sample(cloud.positions, target_count=min(s.count, len(cloud)), seed=1,
                                       progress=progress)
     else:
-        idx = nat.poisson_disk_sample(cloud.positions, radius=s["size"], seed=1, progress=progress)
+        idx = nat.poisson_disk_sample(cloud.positions, radius=s.size, seed=1, progress=progress)
     return cloud.subset(np.asarray(idx))
 
 
@@ -243,7 +100,7 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     room: faces look at the visitor), since its seed (+z at the highest point) faces out of a
     vaulted interior. Returns a Mesh whose vertices are sampled points with their scan colours.
     """
-    s = mesh_settings(settings)
+    s = MeshSettings.parse(settings)
     nat = native.load()
     n = len(cloud)
     if n < 3:
@@ -252,24 +109,24 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         raise ValueError("mesh: the component's positions contain NaN or inf")
     if float(np.ptp(cloud.positions, axis=0).max()) == 0.0:
         raise ValueError("mesh: all %d points of the component coincide: there is no surface to mesh" % n)
-    report = dict(points_in=n, settings=s)
+    report = dict(points_in=n, settings=s.to_dict())
     times = {}
     # Poisson-disk sampling keeps a subset of the points (with their stations): estimate the
     # normals on that subset only. At 60 M points normals on every point were 65 % of the
     # meshing time; on the 1 cm sample they cost 27x less for the same F-score (docs/benchmarks.md).
-    presampled = s["sampling"] == "poisson" and (cloud.normals is None or len(cloud.normals) != n)
+    presampled = s.sampling == "poisson" and (cloud.normals is None or len(cloud.normals) != n)
     full = cloud  # the scan points: the reference of the smoothing
     if presampled:
         t0 = time.perf_counter()
         cloud = sample(cloud, s, progress=sub_progress(progress, 0.0, 0.1))
-        times["sampling"] = time.perf_counter() - t0
+        times.sampling = time.perf_counter() - t0
     t0 = time.perf_counter()
     if len(cloud) < 3:
         raise ValueError("mesh: sampling left %d points (size %g m is too large for this component?)"
-                         % (len(cloud), s["size"]))
+                         % (len(cloud), s.size))
     if cloud.normals is None or len(cloud.normals) != len(cloud):
-        stations = _station_arrays(cloud)
-        k = min(s["normals_k"], len(cloud) - 1)
+        stations = station_arrays(cloud)
+        k = min(s.normals_k, len(cloud) - 1)
         normals = nat.estimate_normals(
             cloud.positions, k=k, station=None if stations is None else stations[0],
             station_positions=None if stations is None else stations[1],
@@ -293,24 +150,24 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     else:
         t0 = time.perf_counter()
         sampled = sample(cloud, s, progress=sub_progress(progress, 0.35, 0.45))
-        times["sampling"] = time.perf_counter() - t0
+        times.sampling = time.perf_counter() - t0
     report["points_sampled"] = len(sampled)
     if len(sampled) < 3:
         raise ValueError("mesh: sampling left %d points (size %g m is too large for this component?)"
-                         % (len(sampled), s["size"]))
+                         % (len(sampled), s.size))
     check_progress(progress, 0.45)
-    if s["smooth"]:  # range noise off the sampled points: robust MLS against the full cloud
+    if s.smooth:  # range noise off the sampled points: robust MLS against the full cloud
         t0 = time.perf_counter()
-        sm = nat.mls_project(full.positions, sampled.positions, max_radius=s["smooth_radius"],
+        sm = nat.mls_project(full.positions, sampled.positions, max_radius=s.smooth_radius,
                              progress=sub_progress(progress, 0.45, 0.5))
         from dataclasses import replace
 
         sampled = replace(sampled, positions=sm["positions"])
         report["smoothed_points"], report["smooth_mean_shift"] = int(sm["moved"]), float(sm["mean_shift"])
-        times["smooth"] = time.perf_counter() - t0
+        times.smooth = time.perf_counter() - t0
     check_progress(progress, 0.5)
     t0 = time.perf_counter()
-    r = nat.ball_pivoting(sampled.positions, sampled.normals, radii=s["radii"], min_component=s["min_component"],
+    r = nat.ball_pivoting(sampled.positions, sampled.normals, radii=s.radii, min_component=s.min_component,
                           progress=sub_progress(progress, 0.5, 1.0))
     times["ball_pivoting"] = time.perf_counter() - t0
     bp = r["report"]
@@ -338,6 +195,18 @@ def compact(mesh):
                 None if mesh.colors is None else mesh.colors[used], dict(mesh.report))
 
 
+def drop_degenerate(mesh):
+    """The mesh without zero-area triangles (viewers and Open3D's distance queries trip on them)."""
+    from .gltf import nondegenerate_faces
+
+    keep = nondegenerate_faces(mesh.vertices, mesh.faces)
+    if len(keep) == len(mesh.faces):
+        return mesh
+    out = compact(Mesh(mesh.vertices, keep.astype(np.int32), mesh.offset, mesh.colors, dict(mesh.report)))
+    out.report["degenerate_faces_dropped"] = len(mesh.faces) - len(keep)
+    return out
+
+
 def topology(mesh):
     """Native mesh_topology: boundary_edges, nonmanifold_edges, components, area, ..."""
     return dict(native.load().mesh_topology(mesh.vertices, mesh.faces))
@@ -350,7 +219,8 @@ def _require_mesh(mesh, what):
         raise ValueError("%s: the mesh is empty (reconstruct the component first)" % what)
 
 
-def find_holes(mesh, max_small_edges=60, max_planarity=0.05):
+def find_holes(mesh, max_small_edges=HolesSettings.default("small_max_edges"),
+               max_planarity=HolesSettings.default("planar_max")):
     """Boundary loops of `mesh`, longest first, with size and class (small/planar/curved/outer)."""
     _require_mesh(mesh, "find holes")
     holes = native.load().find_holes(mesh.vertices, mesh.faces, max_small_edges=int(max_small_edges),
@@ -376,7 +246,7 @@ def _insert(vertices, faces, base, offset, colors, report):
                 None if colors is None else np.asarray(colors)[used], report)
 
 
-def close_small_holes(mesh, max_edges=60, progress=None):
+def close_small_holes(mesh, max_edges=HolesSettings.default("close_max_edges"), progress=None):
     """Closes the holes of at most `max_edges` edges (Liepa 2003); returns the INSERT only.
 
     The insert carries copies of the loop vertices it uses, so merge() welds it back exactly.
@@ -470,7 +340,7 @@ def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
 
 def _auto_face(cloud):
     """(face index, rule) for face="auto" (see fill_from_plane); -1 leaves it to planar_fill."""
-    stations = _station_arrays(cloud)
+    stations = station_arrays(cloud)
     if stations is None:
         return -1, "most points near"
     eye = stations[1][np.unique(stations[0])].astype(np.float64).mean(axis=0)
@@ -486,16 +356,20 @@ def _p95(g):
     return float(np.percentile(g, 95)) if len(g) else None
 
 
-def fit_patch(patch, mesh, support=0.1, max_distance=0.05, icp_distance=0.1, trim=0.3, progress=None):
-    """A user-made patch over a curved hole: trimmed ICP onto the mesh, then CSRBF (Figs. 10-11)."""
+def fit_patch(patch, mesh, support=PatchSettings.default("support"), rim_distance=PatchSettings.default("rim_distance"),
+              icp_distance=PatchSettings.default("icp_distance"), icp_trim=PatchSettings.default("icp_trim"),
+              rigid=True, progress=None):
+    """A user-made patch over a curved hole: trimmed ICP onto the mesh, then CSRBF (Figs. 10-11).
+
+    The keyword names and defaults are PatchSettings'."""
     _require_mesh(patch, "fit patch (the patch)")
     _require_mesh(mesh, "fit patch (the mesh)")
-    support = _positive(support, "support")
-    max_distance = _positive(max_distance, "max_distance")
+    support = _positive(support, "support", allow_zero=True)  # 0: 3 x the patch's mean edge length
+    rim_distance = _positive(rim_distance, "rim_distance")
     offset_shift = (patch.offset - mesh.offset).astype(np.float32)  # patch into the mesh's frame
     PV = patch.vertices + offset_shift
     r = native.load().fit_patch(PV, patch.faces, mesh.vertices, mesh.faces, max_distance=float(icp_distance),
-                                trim=float(trim), support=support, csrbf_max_distance=max_distance,
+                                trim=float(icp_trim), support=support, csrbf_max_distance=rim_distance, rigid=bool(rigid),
                                 progress=progress)
     m = np.asarray(r["transform"], dtype=np.float64)
     angle = float(np.degrees(np.arccos(np.clip((np.trace(m[:3, :3]) - 1) / 2, -1, 1))))
@@ -539,7 +413,7 @@ def merge(meshes, weld_distance=0.0, progress=None):
         colors = np.zeros((len(r["vertices"]), 3), dtype=np.uint8)
         vmap = np.asarray(r["vertex_map"])
         colors[vmap[::-1]] = np.concatenate(C)[::-1]  # a welded vertex keeps its first member's colour
-    merged = compact(Mesh(r["vertices"], r["faces"], offset, colors))
+    merged = drop_degenerate(compact(Mesh(r["vertices"], r["faces"], offset, colors)))
     topo = topology(merged)
     merged.report = dict(pieces=len(pieces), vertices=len(merged.vertices), faces=len(merged.faces),
                          weld_distance=float(r["distance"]), welded_vertices=int(r["welded_vertices"]),
@@ -567,7 +441,7 @@ def simplify(mesh, target_faces, max_error=0.0, progress=None):
                          % (target, len(mesh.faces)))
     vmap = np.asarray(r["vertex_map"])
     colors = None if mesh.colors is None else mesh.colors[vmap]
-    out = Mesh(r["vertices"], r["faces"], mesh.offset.copy(), colors)
+    out = drop_degenerate(Mesh(r["vertices"], r["faces"], mesh.offset.copy(), colors))
     out.report = dict(faces_in=len(mesh.faces), faces=len(out.faces), vertices=len(out.vertices),
                       ratio=len(out.faces) / len(mesh.faces), error=float(r["error"]),
                       reached_target=bool(r["reached_target"]),

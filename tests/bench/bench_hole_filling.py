@@ -26,7 +26,7 @@ from _common import simulated_part  # noqa: E402
 
 from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native  # noqa: E402
-from reliquary.reconstruction import DEFAULT_MESH_SETTINGS  # noqa: E402
+from reliquary.settings import MeshSettings  # noqa: E402
 
 WALL_PART = 4        # wall-shelf-2
 STONE, PLASTER = 0, 1
@@ -117,7 +117,7 @@ def main():
     d = rq.voxel_downsample(P_full, args.voxel, colors=scan.colors[sel], normals=N_full)
     P, C, N = d["positions"], d["colors"], d["normals"]
     if args.smooth:
-        P = rq.mls_project(P_full, P, max_radius=DEFAULT_MESH_SETTINGS["smooth_radius"])["positions"]
+        P = rq.mls_project(P_full, P, max_radius=MeshSettings.default("smooth_radius"))["positions"]
     bp = rq.ball_pivoting(P, N)
     F = bp["faces"]
     print("component: %d scan points -> %d after voxel %.3f m; ball pivoting %d faces (%.1f s, r = %.4f m)" % (

@@ -22,8 +22,9 @@ sys.path.insert(0, os.path.join(ROOT, "addon"))
 from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native, pipeline  # noqa: E402
 from reliquary import project as project_io  # noqa: E402
-from reliquary.commands.normals import station_arrays  # noqa: E402
-from reliquary.reconstruction import DEFAULT_MESH_SETTINGS as S  # noqa: E402
+from reliquary.cloud import station_arrays  # noqa: E402
+from reliquary.settings import MeshSettings  # noqa: E402
+S = MeshSettings().to_dict()
 
 PART_IDS = {"roof": 0, "entrance": 1, "ground": 2, "wall-shelf-1": 3, "wall-shelf-2": 4, "wall-shelf-3": 5,
             "wall-shelf-4": 6, "wall-shelf-5": 7, "box-1": 8, "box-2": 9}

@@ -111,7 +111,7 @@ def pieces(args, d, scan, project_path):
     from reliquary import cloud as cloud_io
     from reliquary import native, pipeline
     from reliquary import project as project_io
-    from reliquary.commands.normals import station_arrays
+    from reliquary.cloud import station_arrays
     from reliquary.measure import StepMeter
 
     nat = native.load()

@@ -96,7 +96,7 @@ def submesh(vertices, faces, keep_vertex):
 # --- the three methods (each in a worker process) -------------------------------------------------
 
 def stations_of(c):
-    from reliquary.commands.normals import station_arrays
+    from reliquary.cloud import station_arrays
 
     return station_arrays(c)
 

@@ -18,7 +18,7 @@ import numpy as np  # noqa: E402
 
 _setup.register()
 from reliquary import native  # noqa: E402
-from reliquary.blender import meshes  # noqa: E402
+from reliquary.blender import objects as meshes  # noqa: E402  (the object helpers)
 
 scene = bpy.context.scene
 ROOM_PROJECT = os.path.join(_setup.SOURCE_DIR, "assets", "sample", "room_project.json")
@@ -269,7 +269,7 @@ glb = os.path.join(tmp, "room.glb")
 assert bpy.ops.reliquary.export_web(filepath=glb) == {"FINISHED"}
 assert os.path.getsize(glb) > 10000
 web_colors = meshes.object_mesh(web).colors
-from reliquary.blender.finish import glb_summary  # noqa: E402
+from reliquary.gltf import glb_summary  # noqa: E402
 
 summary = glb_summary(glb)
 assert summary["meshes"] == 1 and summary["color_0"] and summary["triangles"] == len(web.data.polygons), summary

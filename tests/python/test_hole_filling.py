@@ -191,7 +191,7 @@ def test_cli_icp_and_deform(cli, tmp_path):
     patch = tmp_path / "patch.ply"
     write_mesh(patch, PV, PF)
     out = tmp_path / "fitted.ply"
-    r = cli("deform", patch, mesh, "-o", out, "--support", "0.3", "--max-distance", "0.05", "--json")
+    r = cli("deform", patch, mesh, "-o", out, "--support", "0.3", "--rim-distance", "0.05", "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
     assert d["constraints"] > 0

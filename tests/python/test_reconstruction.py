@@ -7,6 +7,7 @@ import pytest
 from reliquary import project as project_io
 from reliquary import reconstruction as R
 from reliquary.cloud import PointCloud
+from reliquary.settings import FinishSettings, HolesSettings, MeshSettings
 
 
 def sphere_cloud(n=6000, radius=1.0, seed=3):
@@ -38,21 +39,35 @@ def wall_cloud(hole=True, spacing=0.01, seed=5):
 
 
 def test_mesh_settings_defaults_and_errors():
-    s = R.mesh_settings()
-    assert s == R.mesh_settings({}) and s["radii"] == [2.0, 4.0]
-    assert R.mesh_settings({"radii": "3, 6"})["radii"] == [3.0, 6.0]
-    with pytest.raises(ValueError, match=r"mesh.size: expected a positive number, got -1"):
-        R.mesh_settings({"size": -1})
-    with pytest.raises(ValueError, match=r"mesh.sampling: expected one of poisson, voxel, none, got 'grid'"):
-        R.mesh_settings({"sampling": "grid"})
+    s = MeshSettings.parse()
+    assert s == MeshSettings.parse({}) and s.radii == [2.0, 4.0] and s == MeshSettings()
+    assert MeshSettings.parse({"radii": "3, 6"}).radii == [3.0, 6.0]
+    with pytest.raises(ValueError, match=r"mesh.size: expected 0.0001..10, got -1"):
+        MeshSettings.parse({"size": -1})
+    with pytest.raises(ValueError, match=r"mesh.sampling: expected one of 'poisson', 'voxel', 'none', got 'grid'"):
+        MeshSettings.parse({"sampling": "grid"})
     with pytest.raises(ValueError, match=r"increasing"):
-        R.mesh_settings({"radii": [4, 2]})
+        MeshSettings.parse({"radii": [4, 2]})
     with pytest.raises(ValueError, match=r"unknown key\(s\) colour"):
-        R.mesh_settings({"colour": 1})
+        MeshSettings.parse({"colour": 1})
     with pytest.raises(ValueError, match=r"absurd"):
-        R.mesh_settings({"radii": [2, 1000]})
+        MeshSettings.parse({"radii": [2, 1000]})
     with pytest.raises(ValueError, match=r"voxel sampling is by size"):
-        R.mesh_settings({"sampling": "voxel", "by": "count"})
+        MeshSettings.parse({"sampling": "voxel", "by": "count"})
+    with pytest.raises(ValueError, match=r"components\[2\].mesh.count: expected a whole number, got 1.5"):
+        MeshSettings.parse({"count": 1.5}, "components[2].mesh")
+
+
+def test_settings_round_trip_and_one_default():
+    for cls in (MeshSettings, HolesSettings, FinishSettings):
+        assert cls.parse(cls().to_dict()) == cls()
+    h = HolesSettings.parse({"fill": [{"face": "3"}], "patches": [{"path": "p.ply"}]})
+    assert h.fill[0].face == 3 and h.fill[0].mode == "holes" and h.patches[0].support == 0.1
+    assert h.close_max_edges == h.small_max_edges == 60  # two settings now, no longer one doing both
+    with pytest.raises(ValueError, match=r"holes.fill\[0\].face: expected 'auto' or 0..5, got 7"):
+        HolesSettings.parse({"fill": [{"face": 7}]})
+    with pytest.raises(ValueError, match=r"holes.patches\[0\].path"):
+        HolesSettings.parse({"patches": [{"support": 0.2}]})
 
 
 def test_mesh_component_sphere_is_closed_manifold_coloured_and_faces_the_station():
@@ -208,7 +223,7 @@ def test_fit_patch_pulls_a_moved_copy_onto_the_surface():
     patch.vertices = ((patch.vertices - centre) @ rot.T + centre + [0.0, 0.0, 0.03]).astype(np.float32)
     before = np.linalg.norm(patch.vertices[:, [0, 2]], axis=1)
     assert np.percentile(np.abs(before - 1), 95) > 0.025
-    fitted = R.fit_patch(patch, m, support=0.2, max_distance=0.08)
+    fitted = R.fit_patch(patch, m, support=0.2, rim_distance=0.08)
     r = np.linalg.norm(fitted.vertices[:, [0, 2]], axis=1)
     assert np.percentile(np.abs(r - 1), 95) < 0.01  # back on the cylinder
     assert fitted.report["gap_p95_after"] < fitted.report["gap_p95_rigid"] or fitted.report["gap_p95_rigid"] < 0.005
@@ -287,11 +302,11 @@ def test_smooth_setting_takes_range_noise_off_the_sampled_points():
     assert sparse.report["smoothed_points"] == 0
     np.testing.assert_array_equal(sparse.vertices, rough.vertices)
     with pytest.raises(ValueError, match="mesh.smooth: expected true or false"):
-        R.mesh_settings({"smooth": "yes"})
-    with pytest.raises(ValueError, match="mesh.smooth_radius: expected a positive number, got -0.01"):
-        R.mesh_settings({"smooth_radius": -0.01})
-    with pytest.raises(ValueError, match=r"mesh.smooth_radius: expected 0.0001..10 m, got 20"):
-        R.mesh_settings({"smooth_radius": 20})
+        MeshSettings.parse({"smooth": "yes"})
+    with pytest.raises(ValueError, match="mesh.smooth_radius: expected 0.0001..10, got -0.01"):
+        MeshSettings.parse({"smooth_radius": -0.01})
+    with pytest.raises(ValueError, match=r"mesh.smooth_radius: expected 0.0001..10, got 20"):
+        MeshSettings.parse({"smooth_radius": 20})
 
 
 def test_auto_face_is_the_wall_behind_not_the_busier_front():

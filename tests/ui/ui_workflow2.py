@@ -96,7 +96,7 @@ def modal(op, **kw):
 
 def workflow():
     import reliquary
-    from reliquary.blender import meshes, panels
+    from reliquary.blender import objects as meshes, panels
 
     # Workflow I panels start closed, so panels 5-7 are in view
     def wrap(cls):

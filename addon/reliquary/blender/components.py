@@ -43,10 +43,8 @@ def component_specs(scene):
 def segment_work(scans, specs, planes, offset, directory, caps_total, remainder_name):
     """Worker (no bpy): scans = list of dict(name, cache, matrix, manual={comp: (preview, sel)})."""
     def work(progress):
-        from .. import cloud as cloud_io
         from ..pipeline import check_progress, component_clouds, segment_cloud, sub_progress
-        from ..preview import preview_indices
-        from .cache import read_full, unique_path
+        from .cache import read_full
 
         n = len(scans)
         loaded, labels = [], []
@@ -58,28 +56,43 @@ def segment_work(scans, specs, planes, offset, directory, caps_total, remainder_
                                         progress=sub_progress(progress, lo + 0.2 / n, 0.7 * (i + 1) / n)))
             loaded.append((c, s["matrix"]))
         clouds = component_clouds(loaded, labels, len(specs), consume=True)  # the scans are ours: no 2nd copy
-        total = max(1, sum(len(c) for c in clouds))
         names = [remainder_name] + [s["name"] for s in specs]
-        out, written = [], []
-        try:
-            for k, (name, c) in enumerate(zip(names, clouds)):
-                check_progress(progress, 0.7 + 0.3 * k / len(clouds))
-                if len(c) == 0:
-                    out.append(dict(name=name, cloud=c, cache=None, index=None))
-                    continue
-                path = unique_path(directory, name, taken=written)
-                written.append(path)
-                cloud_io.write(path, c)
-                cap = max(1000, int(round(caps_total * len(c) / total)))
-                out.append(dict(name=name, cloud=c, cache=path, index=preview_indices(len(c), cap)))
-            check_progress(progress, 1.0)
-        except BaseException:
-            for p in written:
-                if os.path.exists(p):
-                    os.remove(p)
-            raise
-        return dict(results=out, points_in=sum(len(c) for c, _ in loaded))
+        results = write_component_caches(dict(zip(names, clouds)), directory, caps_total,
+                                         sub_progress(progress, 0.7, 1.0))
+        return dict(results=results, points_in=sum(len(c) for c, _ in loaded))
     return work
+
+
+def write_component_caches(parts, directory, caps_total, progress=None):
+    """Worker: a cache file and a preview subsample for each non-empty component cloud.
+
+    parts: {name: PointCloud}. Returns [dict(name, cloud, cache, index)] (cache None when empty);
+    on failure or cancel the caches written so far are removed."""
+    from .. import cloud as cloud_io
+    from ..pipeline import check_progress
+    from ..preview import preview_indices
+    from .cache import unique_path
+
+    total = max(1, sum(len(c) for c in parts.values()))
+    out, written = [], []
+    try:
+        for k, (name, c) in enumerate(parts.items()):
+            check_progress(progress, k / len(parts))
+            if len(c) == 0:
+                out.append(dict(name=name, cloud=c, cache=None, index=None))
+                continue
+            path = unique_path(directory, name, taken=written)
+            written.append(path)
+            cloud_io.write(path, c)
+            cap = max(1000, int(round(caps_total * len(c) / total)))
+            out.append(dict(name=name, cloud=c, cache=path, index=preview_indices(len(c), cap)))
+        check_progress(progress, 1.0)
+    except BaseException:
+        for p in written:
+            if os.path.exists(p):
+                os.remove(p)
+        raise
+    return out
 
 
 def remove_component_objects(context):

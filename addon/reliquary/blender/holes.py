@@ -10,9 +10,12 @@ import bpy
 import numpy as np
 from bpy.props import EnumProperty, FloatProperty, IntProperty, StringProperty
 
+from ..settings import HolesSettings, PatchSettings
+from ..workflow import insert_name
 from .jobs import ModalJobMixin
-from .meshes import (INSERTS, _check_native, component_cache, create_mesh_object, mesh_object, object_mesh,
-                     objects_of, remove_objects, run_job, target)
+from .props import HOLE_PICKED
+from .objects import (INSERTS, _check_native, apply_inserts, component_cache, create_mesh_object, mesh_object,
+                      object_mesh, objects_of, remove_objects, run_job, target)
 
 BOX_FACES = "Box faces"
 _loops = {}  # mesh object name -> list of loops (vertex indices) of the last Find holes
@@ -53,7 +56,7 @@ def fill_work(cache, offset, mesh, fills):
     return work
 
 
-def patch_work(patches, mesh, max_distance=0.05):
+def patch_work(patches, mesh, rim_distance):
     """patches: [(source name, Mesh, support)]."""
     def work(progress):
         from .. import reconstruction
@@ -62,7 +65,7 @@ def patch_work(patches, mesh, max_distance=0.05):
         out = []
         for i, (source, patch, support) in enumerate(patches):
             check_progress(progress, i / len(patches))
-            fitted = reconstruction.fit_patch(patch, mesh, support=support, max_distance=max_distance,
+            fitted = reconstruction.fit_patch(patch, mesh, support=support, rim_distance=rim_distance,
                                               progress=sub_progress(progress, i / len(patches), (i + 1) / len(patches)))
             out.append(("patch", source, fitted))
         return out
@@ -71,23 +74,7 @@ def patch_work(patches, mesh, max_distance=0.05):
 
 # --- scene --------------------------------------------------------------------------------------
 
-def apply_inserts(context, component, inserts):
-    """Main thread: one object per non-empty insert, replacing the same kind/key of that component."""
-    parent = mesh_object(context.scene, component)
-    made = []
-    for kind, key, insert in inserts:
-        old = [o for o in objects_of(context.scene, ("insert",), component=component)
-               if o.get("reliquary_insert") == kind and o.get("reliquary_insert_key", "") == key]
-        remove_objects(old)
-        if len(insert.faces) == 0:
-            continue
-        name = "%s-%s%s" % (component, kind, "-" + key if key else "")
-        made.append(create_mesh_object(context, name, insert, INSERTS, "insert", component=component, parent=parent,
-                                       extra={"reliquary_insert": kind, "reliquary_insert_key": key}))
-    return made
-
-
-def find_holes_into(context, obj, max_small_edges=60):
+def find_holes_into(context, obj, max_small_edges=HolesSettings.default("small_max_edges")):
     """Fills the scene's holes list from a mesh object; returns the holes (bpy-free dicts)."""
     from .. import reconstruction
 
@@ -209,6 +196,9 @@ def remove_box_faces(context):
     remove_objects([o for o in bpy.data.objects if o.get("reliquary_kind") == "box_face"])
 
 
+HOLE_PICKED["frame"] = frame_active_hole  # a dict: re-importing replaces, never doubles
+
+
 class _InsertJob(ModalJobMixin):
     cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
     component: StringProperty(name="Component", default="", description="Empty: the active component")
@@ -241,7 +231,7 @@ class RELIQUARY_OT_find_holes(bpy.types.Operator):
         try:
             name, ms, _ = target(context, self.component)
             obj = hole_mesh_object(context, name)
-            holes = find_holes_into(context, obj, max_small_edges=ms.close_max_edges or 60)
+            holes = find_holes_into(context, obj)
         except ValueError as exc:
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
@@ -386,8 +376,10 @@ class RELIQUARY_OT_fit_patch(bpy.types.Operator, _InsertJob):
     bl_options = {"REGISTER", "UNDO"}
 
     patch: StringProperty(name="Patch", default="", description="Patch object (default: the active object)")
-    support: FloatProperty(name="Support", default=0.1, min=0.001, subtype="DISTANCE", unit="LENGTH")
-    max_distance: FloatProperty(name="Max distance", default=0.05, min=0.001, subtype="DISTANCE", unit="LENGTH")
+    support: FloatProperty(name="Support", default=PatchSettings.default("support"), min=0.001, subtype="DISTANCE",
+                           unit="LENGTH", description=PatchSettings.doc("support"))
+    rim_distance: FloatProperty(name="Rim distance", default=PatchSettings.default("rim_distance"), min=0.001,
+                                subtype="DISTANCE", unit="LENGTH", description=PatchSettings.doc("rim_distance"))
 
     def execute(self, context):
         if not _check_native(self):
@@ -399,7 +391,7 @@ class RELIQUARY_OT_fit_patch(bpy.types.Operator, _InsertJob):
             if not is_patch_candidate(patch):
                 raise ValueError("fit patch: select a mesh you made over the hole (e.g. a duplicated, moved piece)")
             work = patch_work([(patch.name, object_mesh(patch, offset=obj.get("reliquary_offset")), self.support)],
-                              object_mesh(obj), self.max_distance)
+                              object_mesh(obj), self.rim_distance)
         except ValueError as exc:
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}

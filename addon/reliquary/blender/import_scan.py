@@ -16,24 +16,39 @@ def read_scans(paths, caps, offset, cache_dir, progress):
     the caches written so far are removed.
     """
     from .. import cloud as cloud_io
+    from ..pipeline import sub_progress
+
+    clouds = []
+    for i, path in enumerate(paths):
+        lo, hi = i / len(paths), (i + 1) / len(paths)
+        c = cloud_io.read(path, offset=None if offset is None else list(offset),
+                          progress=sub_progress(progress, 0.7 * lo, 0.7 * hi))
+        if len(c) == 0:
+            raise ValueError("%s: no points in file" % path)
+        if offset is None:
+            offset = c.offset.copy()
+        clouds.append(c)
+    return write_scan_caches(clouds, paths, caps, cache_dir, sub_progress(progress, 0.7, 1.0))
+
+
+def write_scan_caches(clouds, paths, caps, cache_dir, progress=None):
+    """Worker: the full-resolution cache of each read scan, and its preview subsample.
+
+    Returns a list of dict(path, cloud, index, cache, cap); on failure or cancel the caches
+    written so far are removed."""
+    from .. import cloud as cloud_io
     from ..pipeline import check_progress, sub_progress
     from ..preview import preview_indices
     from .cache import unique_path
 
     out, written = [], []
     try:
-        for i, (path, cap) in enumerate(zip(paths, caps)):
+        for i, (c, path, cap) in enumerate(zip(clouds, paths, caps)):
             lo, hi = i / len(paths), (i + 1) / len(paths)
-            c = cloud_io.read(path, offset=None if offset is None else list(offset),
-                              progress=sub_progress(progress, lo, lo + 0.7 * (hi - lo)))
-            if len(c) == 0:
-                raise ValueError("%s: no points in file" % path)
-            if offset is None:
-                offset = c.offset.copy()
             name = os.path.splitext(os.path.basename(path))[0]
             cache = unique_path(cache_dir, name, taken=written)
             written.append(cache)
-            cloud_io.write(cache, c, progress=sub_progress(progress, lo + 0.7 * (hi - lo), hi))
+            cloud_io.write(cache, c, progress=sub_progress(progress, lo, hi))
             out.append(dict(path=os.path.abspath(path), cloud=c, index=preview_indices(len(c), cap), cache=cache, cap=cap))
             check_progress(progress, hi)
     except BaseException:

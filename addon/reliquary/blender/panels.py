@@ -187,7 +187,7 @@ class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
 
 def _target_row(layout, context):
     """Which component the mesh and holes panels work on; returns (name, settings) or (None, None)."""
-    from .meshes import target
+    from .objects import target
 
     settings = context.scene.reliquary
     try:
@@ -204,7 +204,7 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
     bl_label = "5 Meshes"
 
     def draw(self, context):
-        from .meshes import component_object, mesh_object, object_report
+        from .objects import component_object, mesh_object, object_report
 
         layout = self.layout
         if _needs_native(layout):
@@ -258,7 +258,7 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
     bl_label = "6 Holes"
 
     def draw(self, context):
-        from .meshes import mesh_object, objects_of
+        from .objects import mesh_object, objects_of
 
         layout = self.layout
         if _needs_native(layout):
@@ -321,7 +321,7 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
 
     def draw(self, context):
         from .finish import model_object
-        from .meshes import object_report, objects_of
+        from .objects import object_report, objects_of
 
         layout = self.layout
         if _needs_native(layout):

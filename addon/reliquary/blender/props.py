@@ -4,6 +4,10 @@ import bpy
 from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty, FloatVectorProperty,
                        IntProperty, PointerProperty, StringProperty)
 
+from ..settings import FillSettings, FinishSettings, HolesSettings, MeshSettings, PatchSettings, format_radii
+
+M, H, F = MeshSettings.default, HolesSettings.default, FinishSettings.default  # every default is defined there
+
 KEEP_ITEMS = (
     ("positive", "Positive", "Keep the side the plane's normal (arrow) points to"),
     ("negative", "Negative", "Keep the side behind the plane"),
@@ -49,37 +53,38 @@ FILL_MODE_ITEMS = (
 
 
 class ReliquaryFill(bpy.types.PropertyGroup):
-    face: EnumProperty(items=FACE_ITEMS, name="Face", default="auto")
-    mode: EnumProperty(items=FILL_MODE_ITEMS, name="Mode", default="holes")
+    face: EnumProperty(items=FACE_ITEMS, name="Face", default=str(FillSettings.default("face")))
+    mode: EnumProperty(items=FILL_MODE_ITEMS, name="Mode", default=FillSettings.default("mode"))
 
 
 class ReliquaryPatch(bpy.types.PropertyGroup):
     path: StringProperty(name="Patch", subtype="FILE_PATH", description="A patch mesh (.ply) placed over a hole")
-    support: FloatProperty(name="Support", default=0.1, min=0.001, subtype="DISTANCE", unit="LENGTH")
+    support: FloatProperty(name="Support", default=PatchSettings.default("support"), min=0.001, subtype="DISTANCE",
+                           unit="LENGTH")
 
 
 class ReliquaryMeshSettings(bpy.types.PropertyGroup):
-    """Sampling + ball pivoting + holes for one component (see reconstruction.mesh_settings)."""
+    """Sampling + ball pivoting + holes for one component (settings.MeshSettings and HolesSettings)."""
 
-    sampling: EnumProperty(items=SAMPLING_ITEMS, name="Sampling", default="poisson")
-    by: EnumProperty(items=BY_ITEMS, name="By", default="radius")
-    size: FloatProperty(name="Size", default=0.01, min=1e-4, max=10.0, precision=4, subtype="DISTANCE",
+    sampling: EnumProperty(items=SAMPLING_ITEMS, name="Sampling", default=M("sampling"))
+    by: EnumProperty(items=BY_ITEMS, name="By", default=M("by"))
+    size: FloatProperty(name="Size", default=M("size"), min=1e-4, max=10.0, precision=4, subtype="DISTANCE",
                         unit="LENGTH", description="Poisson-disk radius or voxel edge")
-    count: IntProperty(name="Count", default=200000, min=100, description="Target point count")
-    normals_k: IntProperty(name="Normals k", default=16, min=3, max=200,
+    count: IntProperty(name="Count", default=M("count"), min=100, description="Target point count")
+    normals_k: IntProperty(name="Normals k", default=M("normals_k"), min=3, max=200,
                            description="Neighbours for the PCA normals")
-    radii: StringProperty(name="Radii", default="2,4",
+    radii: StringProperty(name="Radii", default=format_radii(M("radii")),
                           description="Ball radii as multiples of the mean spacing r, comma separated")
-    min_component: IntProperty(name="Min piece", default=100, min=0,
+    min_component: IntProperty(name="Min piece", default=M("min_component"), min=0,
                                description="Drop mesh pieces with fewer faces (0 keeps all)")
-    smooth: BoolProperty(name="Smooth", default=True,
+    smooth: BoolProperty(name="Smooth", default=M("smooth"),
                          description="Move the sampled points onto the scan's local surface before meshing "
                                      "(robust moving least squares: range noise goes, edges stay sharp)")
-    smooth_radius: FloatProperty(name="Smooth radius", default=0.04, min=1e-4, max=10.0, precision=3,
+    smooth_radius: FloatProperty(name="Smooth radius", default=M("smooth_radius"), min=1e-4, max=10.0, precision=3,
                                  subtype="DISTANCE", unit="LENGTH",
                                  description="Only scan points this close shape the local surface; where fewer "
                                              "than 10 lie this close the point stays (sparse scans keep detail)")
-    close_max_edges: IntProperty(name="Close up to", default=60, min=0,
+    close_max_edges: IntProperty(name="Close up to", default=H("close_max_edges"), min=0,
                                  description="Close holes with at most this many edges (0: do not close)")
     fills: CollectionProperty(type=ReliquaryFill)
     patches: CollectionProperty(type=ReliquaryPatch)
@@ -99,14 +104,14 @@ class ReliquaryHole(bpy.types.PropertyGroup):
 
 
 class ReliquaryFinish(bpy.types.PropertyGroup):
-    weld: FloatProperty(name="Weld", default=0.0, min=0.0, subtype="DISTANCE", unit="LENGTH",
+    weld: FloatProperty(name="Weld", default=F("weld"), min=0.0, subtype="DISTANCE", unit="LENGTH",
                         description="Weld seam vertices closer than this (0: automatic from the edge lengths)")
-    simplify_faces: IntProperty(name="Triangles", default=100000, min=0,
+    simplify_faces: IntProperty(name="Triangles", default=F("simplify_faces"), min=0,
                                 description="Target triangle count of the web model (0: no decimation)")
-    camera: BoolProperty(name="Walkthrough camera", default=True)
+    camera: BoolProperty(name="Walkthrough camera", default=F("camera"))
     truth: StringProperty(name="Truth", subtype="FILE_PATH",
                           description="A ground-truth mesh for the evaluator (simulations)")
-    tau: FloatProperty(name="Tau", default=0.01, min=1e-4, subtype="DISTANCE", unit="LENGTH")
+    tau: FloatProperty(name="Tau", default=F("tau"), min=1e-4, subtype="DISTANCE", unit="LENGTH")
     glb_path: StringProperty(name="Web model", subtype="FILE_PATH", default="//model.glb")
 
 
@@ -152,10 +157,12 @@ def _component_clicked(settings):
         settings.edit_remainder = False
 
 
-def _frame_hole(settings, context):
-    from .holes import frame_active_hole
+HOLE_PICKED = {}  # name -> callable(context), run when a hole is picked in the list (holes.py adds its framing)
 
-    frame_active_hole(context)
+
+def _frame_hole(settings, context):
+    for callback in HOLE_PICKED.values():
+        callback(context)
 
 
 classes = (ReliquaryComponentPlane, ReliquaryFill, ReliquaryPatch, ReliquaryMeshSettings, ReliquaryHole,

@@ -6,13 +6,14 @@ import numpy as np
 from bpy.props import StringProperty
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
+from ..settings import FinishSettings
 from .jobs import ModalJobMixin, run_sync
 
 
 def export_project(context, name=None):
     """The scene's Workflow I and II state as a project dict (see reliquary.project)."""
     from .cache import scene_offset
-    from .meshes import _f, holes_settings_dict, mesh_settings_dict
+    from .meshes import _f, holes_settings_of, mesh_settings_of
     from .landmarks import landmark_groups
     from .planes import plane_objects
     from .scene_cloud import object_matrix, read_selection, scan_objects
@@ -59,8 +60,8 @@ def export_project(context, name=None):
                 if s is not None and s.any():
                     sel[obj.name] = np.flatnonzero(s).tolist()
             c["manual"] = {"mode": comp.manual, "selection": sel}
-        c["mesh"] = mesh_settings_dict(comp.mesh, comp.name + ".mesh")
-        c["holes"] = holes_settings_dict(comp.mesh)
+        c["mesh"] = mesh_settings_of(comp.mesh, comp.name + ".mesh").to_dict()
+        c["holes"] = holes_settings_of(comp.mesh, comp.name + ".holes").to_dict()
         components.append(c)
     fin = settings.finish
     finish = {"weld": _f(fin.weld), "simplify_faces": int(fin.simplify_faces), "camera": bool(fin.camera),
@@ -69,8 +70,8 @@ def export_project(context, name=None):
         finish["truth"] = bpy.path.abspath(fin.truth)
     extra = {"finish": finish}
     if settings.mesh_remainder:
-        extra["remainder_mesh"] = mesh_settings_dict(settings.remainder_mesh, "remainder_mesh")
-        extra["remainder_holes"] = holes_settings_dict(settings.remainder_mesh)
+        extra["remainder_mesh"] = mesh_settings_of(settings.remainder_mesh, "remainder_mesh").to_dict()
+        extra["remainder_holes"] = holes_settings_of(settings.remainder_mesh, "remainder_holes").to_dict()
     return {
         "version": 1,
         "name": name or (os.path.splitext(os.path.basename(bpy.data.filepath))[0] or "reliquary"),
@@ -204,12 +205,9 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
     if settings.mesh_remainder:
         set_mesh_settings(settings.remainder_mesh, project["remainder_mesh"],
                           _with_abs_patches(project.get("remainder_holes"), project))
-    fin, finish = settings.finish, project.get("finish") or {}
-    fin.weld = float(finish.get("weld", 0.0))
-    fin.simplify_faces = int(finish.get("simplify_faces", 0))
-    fin.camera = bool(finish.get("camera", True))
-    fin.tau = float(finish.get("tau", 0.01))
-    fin.truth = _project_path(finish["truth"], project) if finish.get("truth") else ""
+    fin, finish = settings.finish, FinishSettings.parse(project.get("finish"))
+    fin.weld, fin.simplify_faces, fin.camera, fin.tau = finish.weld, finish.simplify_faces, finish.camera, finish.tau
+    fin.truth = _project_path(finish.truth, project) if finish.truth else ""
     return dict(scans=objs, planes=plane_objs, fits=fits)
 
 

@@ -103,7 +103,9 @@ def align(args):
 def segment(args):
     data = planes_io.load(args.planes)
     c = read_with_progress(args.input)
-    names, comps, resolved = planes_io.build_components(data, c.offset)
+    # fitted normals point towards the scan's centre, as in a project file (one convention)
+    centre = (c.positions.min(axis=0).astype(np.float64) + c.positions.max(axis=0)) / 2 if len(c) else None
+    names, comps, resolved = planes_io.build_components(data, c.offset, towards=centre)
     for name, p in resolved.items():
         if p["rms"] is not None:
             print("plane %s: fitted (%s), rms %.4g m" % (name, p["method"], p["rms"]))

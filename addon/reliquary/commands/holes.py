@@ -12,6 +12,7 @@ import numpy as np
 from .. import cloud as cloud_io
 from .. import native
 from ..progress import TerminalProgress
+from ..settings import HolesSettings, PatchSettings
 
 
 def register(subparsers):
@@ -28,8 +29,10 @@ def register(subparsers):
 
     p = subparsers.add_parser("holes", help="list the holes (boundary loops) of a mesh")
     p.add_argument("mesh")
-    p.add_argument("--max-small-edges", type=int, default=60)
-    p.add_argument("--max-planarity", type=float, default=0.05)
+    p.add_argument("--max-small-edges", type=int, default=HolesSettings.default("small_max_edges"),
+                   help=HolesSettings.doc("small_max_edges"))
+    p.add_argument("--max-planarity", type=float, default=HolesSettings.default("planar_max"),
+                   help=HolesSettings.doc("planar_max"))
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_holes)
 
@@ -58,12 +61,12 @@ def register(subparsers):
     p.add_argument("patch", help="patch mesh (.ply), roughly placed over the hole")
     p.add_argument("mesh", help="mesh with the hole")
     p.add_argument("-o", "--output", required=True, help="the fitted patch (.ply)")
-    p.add_argument("--support", type=float, default=0.0,
-                   help="CSRBF support radius R (m; default 0 = 3 x the patch's mean edge length)")
-    p.add_argument("--max-distance", type=float, default=0.05,
-                   help="CSRBF: pairs farther than this are rejected (m)")
-    p.add_argument("--icp-distance", type=float, default=0.1, help="ICP: pairs farther are rejected (m)")
-    p.add_argument("--trim", type=float, default=0.3, help="ICP: drop this fraction of the worst pairs")
+    p.add_argument("--support", type=float, default=PatchSettings.default("support"), help=PatchSettings.doc("support"))
+    p.add_argument("--rim-distance", type=float, default=PatchSettings.default("rim_distance"),
+                   help=PatchSettings.doc("rim_distance"))
+    p.add_argument("--icp-distance", type=float, default=PatchSettings.default("icp_distance"),
+                   help=PatchSettings.doc("icp_distance"))
+    p.add_argument("--trim", type=float, default=PatchSettings.default("icp_trim"), help=PatchSettings.doc("icp_trim"))
     p.add_argument("--no-icp", action="store_true")
     p.add_argument("--merge", action="store_true", help="write the mesh plus the patch")
     p.add_argument("--json", action="store_true")
@@ -72,7 +75,8 @@ def register(subparsers):
     p = subparsers.add_parser("close-holes", help="close small holes (Liepa 2003)")
     p.add_argument("mesh")
     p.add_argument("-o", "--output", required=True)
-    p.add_argument("--max-edges", type=int, default=60, help="close loops with at most this many edges")
+    p.add_argument("--max-edges", type=int, default=HolesSettings.default("close_max_edges"),
+                   help=HolesSettings.doc("close_max_edges"))
     p.add_argument("--no-fair", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_close)
@@ -199,37 +203,28 @@ def run_fill(args):
 
 
 def run_deform(args):
+    from ..reconstruction import Mesh, fit_patch
+
     patch, PV, origin = _read(args.patch, need_faces=True, role="the patch")
     mesh, MV, _ = _read(args.mesh, origin, need_faces=True, role="the mesh")
     with TerminalProgress("deform") as progress:
-        r = native.load().fit_patch(PV, patch.faces, MV, mesh.faces, max_distance=args.icp_distance,
-                                    trim=args.trim, support=args.support,
-                                    csrbf_max_distance=args.max_distance, rigid=not args.no_icp,
-                                    progress=progress)
-    v = r["vertices"]
+        fitted = fit_patch(Mesh(PV, patch.faces, origin, patch.colors), Mesh(MV, mesh.faces, origin, mesh.colors),
+                           support=args.support, rim_distance=args.rim_distance, icp_distance=args.icp_distance,
+                           icp_trim=args.trim, rigid=not args.no_icp, progress=progress)
+    r = fitted.report
+    v = fitted.vertices
     if args.merge:
         out = cloud_io.PointCloud(positions=np.concatenate([MV, v]).astype(np.float32), offset=origin,
                                   faces=np.concatenate([mesh.faces, patch.faces + len(MV)]).astype(np.int32))
     else:
         out = cloud_io.PointCloud(positions=v, offset=origin, colors=patch.colors, faces=patch.faces)
     cloud_io.write(args.output, out)
-
-    def p95(g):
-        g = np.asarray(g)
-        g = g[np.isfinite(g)]
-        return float(np.percentile(g, 95)) if len(g) else None
-
-    m = np.asarray(r["transform"])
-    res = {"patch": args.patch, "mesh": args.mesh, "output": args.output,
-           "rotation_deg": _rotation_deg(m), "translation": m[:3, 3].tolist(),
-           "icp_rmse": r["icp"]["rmse"], "icp_iterations": r["icp"]["iterations"],
-           "constraints": r["constraints"], "gap_p95_rigid": p95(r["gap_rigid"]),
-           "gap_p95_after": p95(r["gap_after"])}
+    res = dict({"patch": args.patch, "mesh": args.mesh, "output": args.output}, **r)
     _print(res, args.json, [
-        "ICP: rotation %.3f deg, translation %s m, rmse %.5f m" % (res["rotation_deg"],
-                                                                   np.round(m[:3, 3], 5).tolist(), res["icp_rmse"]),
-        "CSRBF: %d constraints; 95th percentile gap %s -> %s m" % (r["constraints"], res["gap_p95_rigid"],
-                                                                   res["gap_p95_after"]),
+        "ICP: rotation %.3f deg, translation %s m, rmse %.5f m" % (r["rotation_deg"],
+                                                                   np.round(r["translation"], 5).tolist(), r["icp_rmse"]),
+        "CSRBF: %d constraints; 95th percentile gap %s -> %s m" % (r["constraints"], r["gap_p95_rigid"],
+                                                                   r["gap_p95_after"]),
         "  wrote %s" % args.output])
     return 0
 

@@ -3,6 +3,7 @@ scan knows them), statistical outlier removal and robust MLS denoising, from the
 import numpy as np
 
 from .. import cloud as cloud_io
+from ..cloud import station_arrays
 from .. import native
 from ..progress import TerminalProgress
 from .scan import read_with_progress
@@ -59,21 +60,6 @@ def _point(text):
         import argparse
         raise argparse.ArgumentTypeError("expected X,Y,Z (three numbers), got %r" % text)
     return values
-
-
-def station_arrays(c):
-    """(station (N,) int32, station positions (S, 3) float32 in c's local frame) or None when
-    the cloud has no per-point station or a station used by a point has no known position."""
-    if c.station is None or not c.stations:
-        return None
-    used = np.unique(c.station)
-    if used.size and (used.min() < 0 or used.max() >= len(c.stations)):
-        return None
-    if any(c.stations[int(s)].get("position") is None for s in used):
-        return None
-    positions = np.array([np.zeros(3) if s.get("position") is None else np.asarray(s["position"], float)
-                          for s in c.stations]) - c.offset
-    return c.station.astype(np.int32), positions.astype(np.float32)
 
 
 def normals(args):

@@ -1,0 +1,35 @@
+"""`reconstruct`: Workflows I and II of a project file without Blender (the workflow layer)."""
+import os
+
+from .. import project as project_io
+from ..progress import TerminalProgress
+
+
+def register(subparsers):
+    p = subparsers.add_parser(
+        "reconstruct", help="run a project (scans -> components -> meshes -> holes -> model) without Blender",
+        description="Workflows I and II of PROJECT.json: writes DIR/NAME_model.ply (the full-resolution "
+                    "coloured model), DIR/NAME.glb (the web model) and DIR/report.json, the same schema "
+                    "and the same model as the headless Blender run (scripts/reconstruct.py).")
+    p.add_argument("project", help="the project file (see docs/project-file.md)")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--name", help="output name (default: the project's name)")
+    p.set_defaults(func=reconstruct)
+
+
+def reconstruct(args):
+    from ..workflow import Run, reconstruct as run_project
+
+    project = project_io.load(args.project)
+    out = os.path.abspath(args.out)
+    os.makedirs(out, exist_ok=True)
+    report = run_project(project, out, Run(progress=TerminalProgress, log=print), name=args.name)
+    if "model" in report:
+        m = report["model"]
+        print("model: %d triangles from %d pieces, %d non-manifold edges, %d holes left" % (
+            m["triangles"], m["pieces"], m["nonmanifold_edges"], m["holes_left"]))
+    for name, e in report.get("evaluation", {}).get("figures", {}).items():
+        print("  %-14s precision %.3f recall %.3f F %.3f" % (name, e["precision"], e["recall"], e["fscore"]))
+    print("wrote %s" % ", ".join(report.get(k) for k in ("model_ply", "glb") if report.get(k))
+          + ("; " if report.get("model_ply") else "") + os.path.join(out, "report.json"))
+    return 0

@@ -1,0 +1,418 @@
+"""The workflow layer (bpy-free): each step of Workflows I and II, written once.
+
+Front ends call only these: the CLI (`reliquary reconstruct`, and the per-step commands through
+``reconstruction``), the headless Blender run (scripts/reconstruct.py, which then puts the results
+in the scene) and the Blender operators. A step takes settings (``settings``) and data and
+returns its result; a ``Run`` collects one report entry per step (time, peak memory, points in
+and out), in the schema of report.json.
+
+    run = Run()
+    clouds = read_scans(project, run)                  # Workflow I
+    clouds = pose(project, clouds, run)
+    parts = segment(project, clouds, run)              # {name: PointCloud}, remainder first
+    result = reconstruct_model(project, parts, run)    # Workflow II: meshes, holes, model, web, camera
+    write_outputs(result, out_dir, project["name"], run)
+"""
+import json
+import os
+import time
+from dataclasses import dataclass, field
+from typing import Optional
+
+import numpy as np
+
+from . import cloud as cloud_io
+from . import reconstruction
+from .measure import StepMeter
+from .reconstruction import Mesh
+from .settings import FinishSettings, HolesSettings, MeshSettings
+
+
+class Run:
+    """The report of one run: a step entry per step, printed as it ends.
+
+    progress(label) gives the callable a step reports to (None: silent); `log` prints a line.
+    """
+
+    def __init__(self, progress=None, log=None):
+        self.meter = StepMeter()
+        self.steps = []
+        self._progress = progress
+        self._log = log
+
+    def progress(self, label):
+        return None if self._progress is None else self._progress(label)
+
+    def step(self, label, t0, points_in, points_out, **extra):
+        entry = dict(step=label, time_s=round(time.perf_counter() - t0, 3), points_in=int(points_in),
+                     points_out=int(points_out), **extra)
+        entry.update(self.meter.take())
+        self.steps.append(entry)
+        if self._log is not None:
+            self._log("reconstruct: %-16s %8.2fs  in %10d  out %10d%s" % (
+                label, entry["time_s"], points_in, points_out,
+                "  %7.0f MB" % entry["peak_mb"] if entry.get("peak_mb") is not None else ""))
+        return entry
+
+
+def _with_progress(run, label, fn):
+    """fn(progress) inside the front end's progress display for `label` (a context manager or None)."""
+    shown = run.progress(label)
+    if shown is None:
+        return fn(None)
+    with shown as progress:
+        return fn(progress)
+
+
+# --- Workflow I ---------------------------------------------------------------------------------
+
+def read_scans(project, run):
+    """The project's scans as PointClouds local to the project's offset (or one chosen on read)."""
+    offset = np.asarray(project["offset"], dtype=np.float64) if any(project["offset"]) else None
+    t0 = time.perf_counter()
+    clouds = []
+    for s in project["scans"]:
+        if not os.path.isfile(s["path"]):
+            raise ValueError("project scan %s: no such file" % s["path"])
+        clouds.append(_with_progress(run, "reading " + os.path.basename(s["path"]),
+                                     lambda p, s=s, o=offset: cloud_io.read(s["path"], offset=o, progress=p)))
+        if offset is None:  # every further scan in the first one's frame
+            offset = clouds[0].offset
+    project["offset"] = [float(x) for x in offset]
+    n = sum(len(c) for c in clouds)
+    run.step("import", t0, n, n, scans={s["path"]: len(c) for s, c in zip(project["scans"], clouds)})
+    return clouds
+
+
+def pose(project, clouds, run):
+    """Object matrices of the scans: the project's own, or the PCA pose it asks for (stored in it)."""
+    from .pipeline import pose_matrices
+
+    t0 = time.perf_counter()
+    n = sum(len(c) for c in clouds)
+    if project["pose"] != "none" and not any("matrix" in s for s in project["scans"]):
+        matrices, _ = _with_progress(run, "pose", lambda p: pose_matrices(
+            clouds, [np.eye(4)] * len(clouds), upright=project["pose"] == "upright", progress=p))
+        project["scans"] = [dict(s, matrix=m.tolist()) for s, m in zip(project["scans"], matrices)]
+    run.step("pose", t0, n, n, pose=project["pose"])
+    return [np.asarray(s.get("matrix", np.eye(4)), dtype=np.float64) for s in project["scans"]]
+
+
+def planes(project, clouds, run):
+    """name -> 4x4 plane matrix, and the fits' report (RMS per landmark plane)."""
+    from .project import plane_matrices, scans_centre
+
+    t0 = time.perf_counter()
+    matrices = [np.asarray(s.get("matrix", np.eye(4)), dtype=np.float64) for s in project["scans"]]
+    mats, fits = plane_matrices(project, scan_centre=scans_centre(clouds, matrices))
+    report = {n: {"rms": float(f["rms"]), "landmarks": len(f["residuals"]), "method": f["method"]}
+              for n, f in fits.items()}
+    run.step("planes", t0, sum(len(v) for v in project["landmarks"].values()), len(mats), planes=report,
+             counts="landmarks in, planes out")
+    return mats, report
+
+
+def segment(project, clouds, run, consume=True):
+    """{name: PointCloud} of the project's components, the remainder first (paper section 3.2).
+
+    consume: the scans' arrays become the components' (no second copy of the scan; the scans
+    are reordered in place)."""
+    from .pipeline import component_clouds
+    from .project import segment_project
+
+    t0 = time.perf_counter()
+    n = sum(len(c) for c in clouds)
+    labels, names = _with_progress(run, "segment", lambda p: segment_project(project, clouds, progress=p))
+    matrices = [np.asarray(s.get("matrix", np.eye(4)), dtype=np.float64) for s in project["scans"]]
+    parts = component_clouds(list(zip(clouds, matrices)), labels, len(names) - 1, consume=consume)
+    out = dict(zip(names, parts))
+    run.step("segment", t0, n, sum(len(c) for c in parts), components={k: len(v) for k, v in out.items()})
+    return out
+
+
+# --- Workflow II --------------------------------------------------------------------------------
+
+def wants_model(project):
+    """Whether the project asks for Workflow II (meshes, holes, model)."""
+    return bool(project.get("finish") or project.get("remainder_mesh")
+                or any(c.get("mesh") or c.get("holes") for c in project["components"]))
+
+
+def component_settings(project):
+    """[(name, MeshSettings, HolesSettings)] in project order; the remainder last when it is meshed."""
+    out = [(c["name"], MeshSettings.parse(c.get("mesh")), HolesSettings.parse(c.get("holes")))
+           for c in project["components"]]
+    if project.get("remainder_mesh") is not None:
+        out.append((project["remainder"], MeshSettings.parse(project["remainder_mesh"]),
+                    HolesSettings.parse(project.get("remainder_holes"))))
+    return out
+
+
+def mesh(cloud, settings, interior=None, progress=None):
+    """One component's Mesh: normals, sampling, smoothing, ball pivoting (paper section 3.3)."""
+    return reconstruction.mesh_component(cloud, settings, progress=progress, interior_point=interior)
+
+
+@dataclass
+class HolesResult:
+    found: list                      # the mesh's boundary loops (reconstruction.find_holes)
+    inserts: list                    # [(kind "close" | "fill" | "patch", key, Mesh)]
+
+    def classes(self):
+        kinds = {}
+        for h in self.found:
+            kinds[h["cls"]] = kinds.get(h["cls"], 0) + 1
+        return kinds
+
+
+def holes(cloud, component_mesh, settings, offset=None, progress=None):
+    """Finds the mesh's holes, then closes, fills and patches them as `settings` (HolesSettings) say.
+
+    Every insert is its own Mesh. Patch paths are read as meshes and moved into `offset`'s frame."""
+    from .pipeline import sub_progress
+
+    s = HolesSettings.parse(settings)
+    found = reconstruction.find_holes(component_mesh, max_small_edges=s.small_max_edges, max_planarity=s.planar_max)
+    inserts = []
+    jobs = len(s.fill) + len(s.patches) + (1 if s.close_max_edges > 0 else 0)
+    done = 0
+
+    def part():
+        return sub_progress(progress, done / max(jobs, 1), (done + 1) / max(jobs, 1))
+    if s.close_max_edges > 0:
+        inserts.append(("close", "", reconstruction.close_small_holes(component_mesh, s.close_max_edges, progress=part())))
+        done += 1
+    for f in s.fill:
+        inserts.append(("fill", str(f.face), reconstruction.fill_from_plane(
+            cloud, component_mesh, face=f.face, mode=f.mode, progress=part())))
+        done += 1
+    for p in s.patches:
+        patch = read_patch(p.path, component_mesh.offset if offset is None else offset)
+        inserts.append(("patch", os.path.basename(p.path), reconstruction.fit_patch(
+            patch, component_mesh, support=p.support, rim_distance=p.rim_distance, icp_distance=p.icp_distance,
+            icp_trim=p.icp_trim, progress=part())))
+        done += 1
+    return HolesResult(found, inserts)
+
+
+def read_patch(path, offset):
+    """A patch mesh file as a Mesh local to `offset`."""
+    c = cloud_io.read(path)
+    if c.faces is None or len(c.faces) == 0:
+        raise ValueError("patch %s has no triangles" % path)
+    return Mesh(local_positions(c, offset), c.faces, np.asarray(offset, dtype=np.float64), c.colors)
+
+
+def local_positions(cloud, offset):
+    """A cloud's positions local to `offset` (float32; the shift is done in float64)."""
+    shift = np.asarray(cloud.offset, dtype=np.float64) - np.asarray(offset, dtype=np.float64)
+    if not shift.any():
+        return cloud.positions
+    return np.ascontiguousarray(cloud.positions.astype(np.float64) + shift, dtype=np.float32)
+
+
+def merge(pieces, settings=None, progress=None):
+    """The model: every component mesh and insert welded into one (reconstruction.merge)."""
+    s = FinishSettings.parse(settings)
+    return reconstruction.merge(pieces, weld_distance=s.weld, progress=progress)
+
+
+def simplify(model, settings=None, progress=None):
+    """The web model (None when finish.simplify_faces is 0 or the model is already small enough)."""
+    s = FinishSettings.parse(settings)
+    if s.simplify_faces <= 0:
+        return None
+    return reconstruction.simplify(model, s.simplify_faces, progress=progress)
+
+
+def camera(model):
+    """Where the walkthrough starts (bpy-free; see walkthrough.walkthrough_view)."""
+    from .walkthrough import walkthrough_view
+
+    return walkthrough_view(model.vertices, model.faces)
+
+
+EVALUATION_KEYS = ("precision", "recall", "fscore", "chamfer", "hausdorff", "accuracy", "completeness",
+                   "recall_all", "unseen_fraction", "unseen_covered")
+
+
+def evaluate(mesh_or_meshes, truth, tau, scan=None, samples=100000, progress=None):
+    """The evaluator's figures (native evaluate) of a mesh (or pieces) against a ground-truth Mesh."""
+    from . import native
+
+    parts = mesh_or_meshes if isinstance(mesh_or_meshes, (list, tuple)) else [mesh_or_meshes]
+    parts = [p for p in parts if p is not None and len(p.faces)]
+    v = np.concatenate([p.vertices for p in parts]).astype(np.float32)
+    bases = np.cumsum([0] + [len(p.vertices) for p in parts[:-1]])
+    f = np.concatenate([p.faces + b for p, b in zip(parts, bases)]).astype(np.int32)
+    e = native.load().evaluate(v, f, truth.vertices, truth.faces, tau=tau, samples=samples,
+                               scan=None if scan is None else np.ascontiguousarray(scan, dtype=np.float32),
+                               progress=progress)
+    return {k: round(float(e[k]), 5) for k in EVALUATION_KEYS if k in e}
+
+
+@dataclass
+class ComponentResult:
+    name: str
+    points: int
+    mesh: Mesh
+    holes: HolesResult
+
+
+@dataclass
+class ModelResult:
+    components: list                     # [ComponentResult]
+    model: Optional[Mesh] = None         # the merged model
+    web: Optional[Mesh] = None           # the simplified web model
+    view: Optional[dict] = None          # the walkthrough camera (walkthrough_view)
+    report: dict = field(default_factory=dict)
+
+    def pieces(self):
+        """The model's pieces in merge order: every component mesh, then every insert."""
+        return ([c.mesh for c in self.components]
+                + [m for c in self.components for _, _, m in c.holes.inserts if len(m.faces)])
+
+
+def interior_point(clouds, matrices):
+    """Where unoriented normals turn to: the centre of the scans' bounding box (inside the room)."""
+    from .project import scans_centre
+
+    return scans_centre(clouds, matrices)
+
+
+def reconstruct_model(project, parts, run, interior=None):
+    """Workflow II on segmented components: per component mesh -> holes, then merge -> simplify ->
+    camera -> evaluation (when finish.truth is set). Returns a ModelResult."""
+    finish = FinishSettings.parse(project.get("finish"))
+    offset = np.asarray(project["offset"], dtype=np.float64)
+    out = ModelResult(components=[])
+    report = out.report
+    report["meshes"], report["holes"] = {}, {}
+    for name, ms, hs in component_settings(project):
+        cloud = parts.get(name)
+        if cloud is None or len(cloud) == 0:
+            continue
+        t0 = time.perf_counter()
+        m = _with_progress(run, "mesh " + name, lambda p: mesh(cloud, ms, interior, p))
+        r = m.report
+        report["meshes"][name] = {k: r[k] for k in ("points_sampled", "mean_spacing", "radii_abs", "boundary_edges",
+                                                     "nonmanifold_edges") if k in r}
+        run.step("mesh " + name, t0, len(cloud), r.get("points_sampled", len(cloud)), triangles=len(m.faces))
+        t0 = time.perf_counter()
+        h = _with_progress(run, "holes " + name, lambda p: holes(cloud, m, hs, offset, p))
+        closed = sum(int(i.report.get("closed", 0)) for kind, _, i in h.inserts if kind == "close")
+        filled = closed + sum(1 for kind, _, i in h.inserts if kind != "close" and len(i.faces))
+        report["holes"][name] = {"found": len(h.found), "classes": h.classes(), "closed": closed,
+                                 "inserts": {insert_name(name, k, key): len(i.faces)
+                                             for k, key, i in h.inserts if len(i.faces)}}
+        new = sum(len(i.faces) for _, _, i in h.inserts)
+        run.step("holes " + name, t0, len(m.faces), len(m.faces) + new, counts="triangles", holes_found=len(h.found),
+                 holes_filled=filled, triangles=new)
+        out.components.append(ComponentResult(name, len(cloud), m, h))
+    if not out.components:
+        return out
+    t0 = time.perf_counter()
+    pieces = out.pieces()
+    out.model = _with_progress(run, "merge", lambda p: merge(pieces, finish, p))
+    topo = reconstruction.topology(out.model)
+    loops = reconstruction.find_holes(out.model)
+    report["model"] = {"triangles": len(out.model.faces), "vertices": len(out.model.vertices), "pieces": len(pieces),
+                       "welded_vertices": out.model.report.get("welded_vertices"),
+                       "boundary_edges": int(topo["boundary_edges"]), "nonmanifold_edges": int(topo["nonmanifold_edges"]),
+                       "holes_left": len(loops)}
+    run.step("merge", t0, sum(len(p.faces) for p in pieces), len(out.model.faces), counts="triangles",
+             triangles=len(out.model.faces), nonmanifold_edges=int(topo["nonmanifold_edges"]), holes_left=len(loops))
+    if finish.simplify_faces > 0:
+        t0 = time.perf_counter()
+        out.web = _with_progress(run, "simplify", lambda p: simplify(out.model, finish, p))
+        report["web"] = {"triangles": len(out.web.faces), "ratio": round(out.web.report["ratio"], 4)}
+        run.step("simplify", t0, len(out.model.faces), len(out.web.faces), counts="triangles",
+                 triangles=len(out.web.faces))
+    if finish.camera:
+        t0 = time.perf_counter()
+        out.view = camera(out.model)
+        report["camera"] = {"location": [round(float(x), 3) for x in out.view["location"]],
+                            "direction": [round(float(x), 3) for x in out.view["direction"]],
+                            "floor_z": round(out.view["floor_z"], 3)}
+        run.step("camera", t0, 0, 1, counts="camera")
+    if finish.truth:
+        t0 = time.perf_counter()
+        truth = read_patch(finish.truth, offset)
+        figures = {}
+        for c in out.components:
+            scan = parts[c.name].positions
+            figures[c.name] = _with_progress(run, "evaluate " + c.name, lambda p: evaluate(
+                [c.mesh] + [i for _, _, i in c.holes.inserts], truth, finish.tau, scan=scan, progress=p))
+        scan = np.concatenate([p.positions for p in parts.values() if len(p)])
+        figures["model"] = _with_progress(run, "evaluate model", lambda p: evaluate(
+            out.model, truth, finish.tau, scan=scan, samples=300000, progress=p))
+        report["evaluation"] = {"truth": finish.truth, "tau": finish.tau, "figures": figures}
+        run.step("evaluate", t0, len(out.components) + 1, len(figures), counts="meshes",
+                 fscore=figures["model"].get("fscore"))
+    return out
+
+
+def insert_name(component, kind, key):
+    """The name of an insert's object and report entry: <component>-<kind>[-<key>]."""
+    return "%s-%s%s" % (component, kind, "-" + key if key else "")
+
+
+# --- outputs ------------------------------------------------------------------------------------
+
+def write_outputs(result, out_dir, name, run, glb=True):
+    """DIR/NAME_model.ply (the full-resolution coloured model) and DIR/NAME.glb (the web model, or
+    the model when there is none); returns {"model_ply": path, "glb": path}."""
+    from .gltf import write_glb
+
+    os.makedirs(out_dir, exist_ok=True)
+    paths = {}
+    if result.model is None:
+        return paths
+    t0 = time.perf_counter()
+    paths["model_ply"] = os.path.join(out_dir, name + "_model.ply")
+    cloud_io.write(paths["model_ply"], result.model.to_cloud())
+    if glb:
+        paths["glb"] = os.path.join(out_dir, name + ".glb")
+        write_glb(paths["glb"], result.web if result.web is not None else result.model)
+    run.step("export", t0, len(result.model.faces), sum(os.path.getsize(p) for p in paths.values()),
+             counts="triangles in, bytes out")
+    return paths
+
+
+def write_report(path, report):
+    """report.json, written to a temporary file renamed into place."""
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        json.dump(report, f, indent=1, default=_jsonable, allow_nan=False)
+        f.write("\n")
+    os.replace(tmp, path)
+    return path
+
+
+def _jsonable(v):
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    raise TypeError("not JSON serialisable: %r" % type(v))
+
+
+def reconstruct(project, out_dir, run, name=None):
+    """Workflows I and II without Blender: writes DIR/NAME_model.ply, DIR/NAME.glb and DIR/report.json
+    (the schema of the Blender run's report). Returns the report."""
+    name = name or project["name"]
+    clouds = read_scans(project, run)
+    matrices = pose(project, clouds, run)
+    _, plane_report = planes(project, clouds, run)
+    interior = interior_point(clouds, matrices)
+    n_points = sum(len(c) for c in clouds)
+    parts = segment(project, clouds, run) if project["components"] else {}
+    report = dict(project=project.get("path"), name=name, points=n_points, steps=run.steps,
+                  components={k: len(v) for k, v in parts.items()}, planes=plane_report)
+    if wants_model(project) and parts:
+        result = reconstruct_model(project, parts, run, interior=interior)
+        report.update(result.report)
+        report.update(write_outputs(result, out_dir, name, run))
+    report["process_peak_mb"] = run.meter.process_peak_mb()
+    write_report(os.path.join(out_dir, "report.json"), report)
+    return report
