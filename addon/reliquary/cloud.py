@@ -46,11 +46,12 @@ class PointCloud:
     def summary(self):
         """A JSON-ready description (what `python3 -m reliquary info --json` prints)."""
         n = len(self)
-        if n:  # float32 extremes plus the offset: no float64 copy of the whole cloud
-            lo = (self.positions.min(axis=0).astype(np.float64) + self.offset).tolist()
-            hi = (self.positions.max(axis=0).astype(np.float64) + self.offset).tolist()
-        else:
-            lo = hi = None
+        lo = hi = None
+        if n:  # float32 extremes plus the offset, in one native pass (numpy's axis-0 min is 10x slower)
+            b = native.load().bounds(self.positions)
+            if b["finite"]:
+                lo = (b["min"].astype(np.float64) + self.offset).tolist()
+                hi = (b["max"].astype(np.float64) + self.offset).tolist()
         stations = []
         for s in self.stations:
             pos = s.get("position")

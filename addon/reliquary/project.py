@@ -6,7 +6,7 @@ survey coordinates minus the project ``offset`` (float64), in metres. Relative p
 to the project file's folder.
 
     {
-      "version": 1,
+      "version": 2,                        # version 1 files are migrated on load (migrate_v1)
       "name": "chapel",
       "offset": [x, y, z],                 # scene offset (survey coordinates of world origin)
       "preview_points": 2000000,           # total preview cap
@@ -14,7 +14,8 @@ to the project file's folder.
       "scans": [{"name": "scan", "path": "scan.ply", "preview_points": 2000000,
                  "matrix": [[4 x 4]]}],    # object matrix (optional, default identity / pose)
       "landmarks": {"wall-1": [[x, y, z], ...]},          # per plane, world coordinates
-      "planes": [{"name": "wall-1", "landmarks": "wall-1", "method": "orthogonal" | "z",
+      "planes": [{"name": "wall-1", "landmarks": "wall-1", "method": "orthogonal" | "z",   # or a
+                                                   # PLANES.json path: its planes and components
                   "flip": false, "matrix": [[4 x 4]]},      # matrix optional: the fit if absent
                  {"name": "wall-1-in", "offset_of": "wall-1", "distance": 0.2}],
       "components": [{"name": "wall-shelf-1",
@@ -42,9 +43,10 @@ import os
 
 import numpy as np
 
+from .jsonfile import plain, write_json
 from .settings import FinishSettings, HolesSettings, MeshSettings
 
-VERSION = 1
+VERSION = 2
 POSES = ("none", "pca", "upright")
 METHODS = ("orthogonal", "z")
 KEEPS = ("positive", "negative")
@@ -118,9 +120,13 @@ def validate(data, source="project"):
     if not isinstance(data, dict):
         _fail(source, "expected a JSON object at the top level, got %s" % _type_name(data))
     version = data.get("version")
-    if version != VERSION:
-        _fail(source + ".version", "expected %d, got %s (this Reliquary reads version %d project files)"
+    if version not in (1, VERSION) or isinstance(version, bool):
+        _fail(source + ".version", "expected 1 or %d, got %s (this Reliquary reads version 1 and %d project files)"
               % (VERSION, json.dumps(version), VERSION))
+    if version == 1:
+        data = migrate_v1(data)
+    if isinstance(data.get("planes"), str):
+        data = dict(data, **planes_json_section(data["planes"], source))
     out = {"version": VERSION}
     out["name"] = _get(data, "name", source, "str", required=False, default="reliquary")
     out["offset"] = _vec3(data.get("offset", [0.0, 0.0, 0.0]), source + ".offset")
@@ -238,6 +244,48 @@ def validate(data, source="project"):
     return out
 
 
+def migrate_v1(data):
+    """A version 1 project as version 2. Version 1 used a component's holes.close_max_edges also as
+    the size below which a hole counts as 'small'; version 2 has small_max_edges for that."""
+    data = json.loads(json.dumps(data))
+    holes = [c.get("holes") for c in data.get("components", []) if isinstance(c, dict)] + [data.get("remainder_holes")]
+    for h in holes:
+        if isinstance(h, dict) and "small_max_edges" not in h and isinstance(h.get("close_max_edges"), int) \
+                and h["close_max_edges"] > 0:
+            h["small_max_edges"] = h["close_max_edges"]
+    data["version"] = VERSION
+    return data
+
+
+def planes_json_section(path, source="project"):
+    """A PLANES.json file (docs/planes-json.md) as the landmarks, planes and components of a project.
+
+    Given planes (point + normal) keep their orientation (a "matrix"); landmark planes become a
+    landmark group and a fitted plane, with the project's normal convention."""
+    from . import planes as planes_io
+    from .pipeline import plane_matrix
+
+    try:
+        data = planes_io.load(path)
+    except (OSError, ValueError) as exc:
+        raise ProjectError("%s.planes: %s" % (source, exc)) from None
+    landmarks, planes = {}, []
+    for name, p in data["planes"].items():
+        if "landmarks" in p:
+            landmarks[name] = p["landmarks"]
+            planes.append({"name": name, "landmarks": name, "method": p.get("method", "orthogonal"),
+                           "flip": p.get("flip", False)})
+        else:
+            m = plane_matrix(p["point"], p["normal"])
+            planes.append({"name": name, "matrix": m.tolist(), "landmarks": name})
+            # three points on the plane, so it can be refitted; its matrix keeps the given normal
+            landmarks[name] = [(m[:3, 3] + a * m[:3, 0] + b * m[:3, 1]).tolist() for a, b in ((0, 0), (1, 0), (0, 1))]
+    components = [{"name": name, "planes": [{"plane": u["plane"], "keep": u.get("keep", "positive"),
+                                             "offset": float(u.get("offset", 0.0))} for u in uses]}
+                  for name, uses in data["components"].items()]
+    return {"landmarks": landmarks, "planes": planes, "components": components}
+
+
 def _checked(cls):
     """A settings class's parse as a project check: the dict form, errors as ProjectError."""
     def check(value, where):
@@ -273,8 +321,10 @@ def load(path):
         raise ProjectError("%s: not valid JSON: line %d column %d: %s" % (path, exc.lineno, exc.colno, exc.msg)) from None
     except OSError as exc:
         raise ProjectError("%s: %s" % (path, exc.strerror or exc)) from None
-    project = validate(data, source=os.path.basename(path))
     base = os.path.dirname(path)
+    if isinstance(data, dict) and isinstance(data.get("planes"), str):  # a PLANES.json beside the project
+        data["planes"] = os.path.normpath(os.path.join(base, os.path.expanduser(data["planes"])))
+    project = validate(data, source=os.path.basename(path))
     for scan in project["scans"]:
         scan["path"] = os.path.normpath(os.path.join(base, os.path.expanduser(scan["path"])))
     _project_paths(project, lambda p: os.path.normpath(os.path.join(base, os.path.expanduser(p))))
@@ -301,23 +351,9 @@ def save(path, project):
             return p
         rel = os.path.relpath(p, base)
         return rel if not rel.startswith("..") else p
-    data = json.loads(json.dumps(data, default=_jsonable))
+    data = plain(data)
     _project_paths(data, relative)
-    data = validate(json.loads(json.dumps(data, default=_jsonable)), source=os.path.basename(path))
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(data, f, indent=1)
-        f.write("\n")
-    os.replace(tmp, path)
-    return path
-
-
-def _jsonable(v):
-    if isinstance(v, np.ndarray):
-        return v.tolist()
-    if isinstance(v, (np.floating, np.integer)):
-        return v.item()
-    raise TypeError("not JSON serialisable: %r" % type(v))
+    return write_json(path, validate(plain(data), source=os.path.basename(path)))
 
 
 def plane_matrices(project, scan_centre=None):

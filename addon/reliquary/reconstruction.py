@@ -15,7 +15,7 @@ import numpy as np
 from . import native
 from .cloud import station_arrays
 from .pipeline import check_progress, sub_progress
-from .settings import HolesSettings, MeshSettings, PatchSettings
+from .settings import FILL_MODES, HolesSettings, MeshSettings, PatchSettings
 
 @dataclass
 class Mesh:

@@ -129,7 +129,7 @@ class MeshSettings(Settings):
     """Normals, sampling, smoothing and ball pivoting of one component (paper section 3.3)."""
 
     KEY = "mesh"
-    sampling: str = setting("poisson", "poisson | voxel | none", choices=SAMPLINGS)
+    sampling: str = setting("poisson", "poisson, voxel or none", choices=SAMPLINGS)
     by: str = setting("radius", "radius: size is the Poisson radius / voxel edge; count: a target point count",
                       choices=SAMPLING_BY)
     size: float = setting(0.01, "Poisson-disk radius or voxel edge, metres", lo=1e-4, hi=10.0)

@@ -13,7 +13,6 @@ and out), in the schema of report.json.
     result = reconstruct_model(project, parts, run)    # Workflow II: meshes, holes, model, web, camera
     write_outputs(result, out_dir, project["name"], run)
 """
-import json
 import os
 import time
 from dataclasses import dataclass, field
@@ -380,21 +379,10 @@ def write_outputs(result, out_dir, name, run, glb=True):
 
 
 def write_report(path, report):
-    """report.json, written to a temporary file renamed into place."""
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(report, f, indent=1, default=_jsonable, allow_nan=False)
-        f.write("\n")
-    os.replace(tmp, path)
-    return path
+    """report.json, strict JSON written to a temporary file renamed into place."""
+    from .jsonfile import write_json
 
-
-def _jsonable(v):
-    if isinstance(v, np.ndarray):
-        return v.tolist()
-    if isinstance(v, (np.floating, np.integer)):
-        return v.item()
-    raise TypeError("not JSON serialisable: %r" % type(v))
+    return write_json(path, report)
 
 
 def reconstruct(project, out_dir, run, name=None):

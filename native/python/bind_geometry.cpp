@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
+#include "reliquary/bounds.h"
 #include "reliquary/pca_frame.h"
 #include "reliquary/plane_fit.h"
 #include "reliquary/poisson_disk.h"
@@ -83,6 +84,23 @@ std::vector<SegmentComponent> components_from(py::handle components) {
 }  // namespace
 
 void bind_geometry(py::module_& m) {
+  m.def(
+      "bounds",
+      [](py::handle positions) {
+        auto P = as_matrix<float>(positions, "positions", -1, 3);
+        Bounds b;
+        {
+          py::gil_scoped_release release;
+          b = rq::bounds(map_rows<float, 3>(P));
+        }
+        py::dict d;
+        d["min"] = py::array_t<float>(3, b.min.data());
+        d["max"] = py::array_t<float>(3, b.max.data());
+        d["finite"] = b.finite;
+        return d;
+      },
+      py::arg("positions"),
+      "Axis-aligned bounds of the finite rows: dict(min (3,), max (3,) float32, finite: row count).");
   m.def(
       "pca_frame",
       [](py::object positions, bool upright, py::object progress) {

@@ -56,7 +56,7 @@ tmp = tempfile.mkdtemp(prefix="reliquary-project-")
 path = os.path.join(tmp, "room.json")
 assert bpy.ops.reliquary.save_project(filepath=path) == {"FINISHED"}
 data = json.load(open(path))
-assert data["version"] == 1 and [s["name"] for s in data["scans"]] == ["room"]
+assert data["version"] == 2 and [s["name"] for s in data["scans"]] == ["room"]
 assert len(data["landmarks"]["floor"]) == 4 and [p["name"] for p in data["planes"]] == ["floor", "wall-x0", "waist"]
 assert data["planes"][2]["offset_of"] == "floor" and data["components"][2]["manual"]["mode"] == "add"
 
@@ -102,7 +102,7 @@ scene = bpy.context.scene
 # bad projects: a clear error naming the key, and the scene is left alone
 objects = sorted(o.name for o in bpy.data.objects)
 for broken, needle in [
-    (dict(data, version=2), "version: expected 1"),
+    (dict(data, version=3), "version: expected 1 or 2"),
     (dict(data, planes=[dict(data["planes"][0], method="cubic")] + data["planes"][1:]), "planes[0].method"),
     (dict(data, components=[{"name": "x", "planes": [{"plane": "nope"}]}]), "components[0].planes[0].plane"),
     (dict(data, landmarks=dict(data["landmarks"], floor=data["landmarks"]["floor"][:2])), "at least 3 landmarks"),

@@ -68,7 +68,7 @@ report = json.load(open(os.path.join(out, "report.json")))
 steps = [s["step"] for s in report["steps"]]
 names = ["ground", "wall-west", "wall-east", "wall-south", "wall-north", "plinth"]
 expected = ["import", "pose", "planes", "segment"] + [x for n in names for x in ("mesh " + n, "holes " + n)] + [
-    "merge", "simplify", "camera", "export", "evaluate"]
+    "merge", "simplify", "camera", "evaluate", "export", "scene", "export glb"]
 assert steps == expected, steps
 for s in report["steps"]:
     assert s["time_s"] >= 0 and s.get("peak_mb", 1) > 0, s
@@ -84,6 +84,23 @@ assert ev["model"]["precision"] > 0.9 and ev["model"]["recall"] > 0.8, ev["model
 assert ev["ground"]["recall"] > 0.9, ev["ground"]
 glb = os.path.join(out, "room.glb")
 assert report["glb"] == glb and os.path.getsize(glb) > 10000
+assert report["model_ply"] == os.path.join(out, "room_model.ply")
+
+# `reliquary reconstruct` (no Blender) on the same project: the same model, the same report schema
+cli_out = os.path.join(tmp, "cli")
+r = subprocess.run(["/usr/bin/python3", "-m", "reliquary", "reconstruct", path, "--out", cli_out],
+                   capture_output=True, text=True, timeout=600,
+                   env=dict(os.environ, PYTHONPATH=os.path.join(_setup.SOURCE_DIR, "addon")))
+assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+cli_report = json.load(open(os.path.join(cli_out, "report.json")))
+a, b = cloud_io.read(report["model_ply"]), cloud_io.read(cli_report["model_ply"])
+np.testing.assert_array_equal(a.faces, b.faces)
+np.testing.assert_array_equal(a.world_positions(), b.world_positions())
+np.testing.assert_array_equal(a.colors, b.colors)
+assert cli_report["evaluation"]["figures"] == report["evaluation"]["figures"]
+assert [s["step"] for s in cli_report["steps"]] == [x for x in expected if x not in ("scene", "export glb")]
+assert set(report) - set(cli_report) == {"blend"}, set(report) ^ set(cli_report)
+assert os.path.getsize(cli_report["glb"]) > 10000
 
 # the .blend: meshes, inserts, model, web model, camera
 bpy.ops.wm.open_mainfile(filepath=os.path.join(out, "room.blend"))

@@ -31,8 +31,8 @@ def test_load_resolves_paths_and_defaults():
 
 
 @pytest.mark.parametrize("edit, needle", [
-    (lambda d: d.pop("version"), "version: expected 1, got null"),
-    (lambda d: d.update(version="1"), "version: expected 1"),
+    (lambda d: d.pop("version"), "version: expected 1 or 2, got null"),
+    (lambda d: d.update(version="1"), "version: expected 1 or 2"),
     (lambda d: d.pop("scans"), "missing key 'scans'"),
     (lambda d: d["scans"][0].update(path=3), "scans[0].path: expected a non-empty string, got 3"),
     (lambda d: d["scans"][0].update(matrix=[[1, 0], [0, 1]]), "scans[0].matrix: expected a 4x4 matrix"),
@@ -225,3 +225,37 @@ def test_component_clouds_consume_gives_the_same_components_without_a_copy():
     comps = pipeline.component_clouds([(c, np.eye(4))], [lab], 2, consume=True)
     assert all(np.shares_memory(k.positions, c.positions) for k in comps if len(k))
     assert sorted(np.concatenate([k.labels["part"] for k in comps]).tolist()) == list(range(400))
+
+
+def test_version_1_is_migrated_small_threshold_from_the_closing_limit(tmp_path):
+    data = json.loads(open(ROOM_PROJECT).read())
+    data["version"] = 1
+    data["components"][0]["holes"] = {"close_max_edges": 30}
+    p = project_io.validate(data)
+    assert p["version"] == 2
+    assert p["components"][0]["holes"]["small_max_edges"] == 30 and p["components"][0]["holes"]["close_max_edges"] == 30
+
+
+def test_planes_json_is_the_planes_part_of_a_project(tmp_path):
+    """The same landmarks in a PLANES.json and in a project give the same positive side."""
+    import numpy as np
+
+    data = json.loads(open(ROOM_PROJECT).read())
+    lm = data["landmarks"][data["planes"][0]["landmarks"]]
+    planes_json = {"planes": {"wall": {"landmarks": lm}, "floor": {"point": [0, 0, 0.05], "normal": [0, 0, 1]}},
+                   "components": {"part": [{"plane": "wall", "keep": "positive"}, {"plane": "floor"}]}}
+    (tmp_path / "planes.json").write_text(json.dumps(planes_json))
+    scan = os.path.join(os.path.dirname(ROOM_PROJECT), data["scans"][0]["path"])
+    proj = dict(data, planes="planes.json", scans=[dict(data["scans"][0], path=scan)])
+    proj.pop("components")
+    proj.pop("landmarks")
+    (tmp_path / "p.json").write_text(json.dumps(proj))
+    p = project_io.load(tmp_path / "p.json")
+    assert [c["name"] for c in p["components"]] == ["part"]
+    centre = np.asarray(lm, dtype=float).mean(axis=0) + [0.0, 0.0, 1.0]
+    mats, _ = project_io.plane_matrices(p, scan_centre=centre)
+    from reliquary import planes as planes_io
+    resolved = planes_io.resolve_planes(planes_json, towards=centre)
+    for name in ("wall", "floor"):
+        np.testing.assert_allclose(mats[name][:3, 2], resolved[name]["normal"], atol=1e-9)
+    assert mats["floor"][2, 2] > 0.99  # a given plane keeps its normal

@@ -10,7 +10,7 @@ import bpy
 import numpy as np
 from bpy.props import EnumProperty, FloatProperty, IntProperty, StringProperty
 
-from .jobs import ModalJobMixin, run_sync
+from .jobs import JobOperator
 
 COMPONENTS = "Components"
 
@@ -158,38 +158,21 @@ def gather_segmentation(context):
     return scans, specs, planes, scene_offset(scene)
 
 
-class RELIQUARY_OT_segment(bpy.types.Operator, ModalJobMixin):
+class RELIQUARY_OT_segment(JobOperator, bpy.types.Operator):
     """Split the full-resolution scans into the components (native, on a worker thread)"""
 
     bl_idname = "reliquary.segment"
     bl_label = "Segment"
     bl_options = {"REGISTER", "UNDO"}
 
-    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
-
-    def execute(self, context):
-        from .. import native
+    def prepare(self, context):
         from .cache import cache_dir
 
-        reason = native.missing_reason()
-        if reason:
-            self.report({"ERROR"}, reason)
-            return {"CANCELLED"}
         settings = context.scene.reliquary
-        try:
-            scans, specs, planes, offset = gather_segmentation(context)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+        scans, specs, planes, offset = gather_segmentation(context)
         work = segment_work(scans, specs, planes, offset, cache_dir(), settings.preview_points,
                             settings.remainder_name)
-        label = "Segmenting into %d components" % len(specs)
-        if context.window is not None and not bpy.app.background:
-            return self.start_job(context, work, label)
-        return run_sync(self, context, work, label)
-
-    def modal(self, context, event):
-        return ModalJobMixin.modal(self, context, event)
+        return work, "Segmenting into %d components" % len(specs)
 
     def finish_job(self, context, result):
         objs, counts = apply_segmentation(context, result)
@@ -331,11 +314,11 @@ class RELIQUARY_OT_component_store_selection(bpy.types.Operator):
 
 class RELIQUARY_UL_components(bpy.types.UIList):
     def draw_item(self, context, layout, data, item, icon, active_data, active_propname, index=0):
-        from .panels import _count
+        from .panels import short_count
 
         split = layout.split(factor=0.62, align=True)
         split.prop(item, "name", text="", emboss=False, icon="OUTLINER_OB_POINTCLOUD")
-        split.label(text=("" if item.points < 0 else _count(item.points)) +
+        split.label(text=("" if item.points < 0 else short_count(item.points)) +
                     (" +sel" if item.manual == "add" else " -sel" if item.manual == "subtract" else ""))
 
 

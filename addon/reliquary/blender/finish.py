@@ -6,12 +6,10 @@ import math
 import os
 
 import bpy
-import numpy as np
 from bpy.props import FloatProperty, IntProperty, StringProperty
 
-from .jobs import ModalJobMixin
-from .objects import (MODEL, _check_native, create_mesh_object, object_mesh, objects_of, remove_objects,
-                     run_job)
+from .jobs import JobOperator
+from .objects import MODEL, create_mesh_object, object_mesh, objects_of, remove_objects
 
 from ..walkthrough import EYE_HEIGHT, walkthrough_view
 CAMERA_NAME = "Walkthrough"
@@ -54,7 +52,7 @@ def apply_merge(context, mesh, pieces):
     return obj
 
 
-class RELIQUARY_OT_merge(bpy.types.Operator, ModalJobMixin):
+class RELIQUARY_OT_merge(JobOperator, bpy.types.Operator):
     """Join the component meshes and inserts into one model, welding along the seams (worker thread; Esc cancels)"""
 
     bl_idname = "reliquary.merge"
@@ -62,26 +60,15 @@ class RELIQUARY_OT_merge(bpy.types.Operator, ModalJobMixin):
     bl_options = {"REGISTER", "UNDO"}
 
     weld: FloatProperty(name="Weld", default=-1.0, description="Weld distance (m; 0 automatic, -1 the scene setting)")
-    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
 
-    def execute(self, context):
-        if not _check_native(self):
-            return {"CANCELLED"}
+    def prepare(self, context):
         pieces = merge_pieces(context.scene)
         if not pieces:
-            self.report({"ERROR"}, "merge: no component meshes yet (run Reconstruct first)")
-            return {"CANCELLED"}
+            raise ValueError("merge: no component meshes yet (run Reconstruct first)")
         weld = self.weld if self.weld >= 0 else context.scene.reliquary.finish.weld
         self._pieces = [p.name for p in pieces]
-        try:
-            meshes = [object_mesh(p) for p in pieces]
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
-        return run_job(self, context, merge_work(meshes, weld), "Merging %d pieces" % len(pieces))
-
-    def modal(self, context, event):
-        return ModalJobMixin.modal(self, context, event)
+        meshes = [object_mesh(p) for p in pieces]
+        return merge_work(meshes, weld), "Merging %d pieces" % len(pieces)
 
     def finish_job(self, context, mesh):
         pieces = [bpy.data.objects[n] for n in self._pieces if n in bpy.data.objects]
@@ -135,7 +122,7 @@ def simplify(context, obj, target_faces):
     return apply_simplify(context, obj, simplify_work(object_mesh(obj), target_faces)(None))
 
 
-class RELIQUARY_OT_simplify(bpy.types.Operator, ModalJobMixin):
+class RELIQUARY_OT_simplify(JobOperator, bpy.types.Operator):
     """Reduce a copy of the merged model to a target triangle count for the web (quadric edge collapse; colours kept; the original stays, hidden; worker thread, Esc cancels)"""
 
     bl_idname = "reliquary.simplify"
@@ -143,29 +130,16 @@ class RELIQUARY_OT_simplify(bpy.types.Operator, ModalJobMixin):
     bl_options = {"REGISTER", "UNDO"}
 
     faces: IntProperty(name="Triangles", default=-1, description="Target triangles (-1: the scene setting)")
-    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
 
-    def execute(self, context):
-        if not _check_native(self):
-            return {"CANCELLED"}
+    def prepare(self, context):
         model = model_object(context.scene, web=False)
         if model is None:
-            self.report({"ERROR"}, "simplify: merge the model first")
-            return {"CANCELLED"}
+            raise ValueError("simplify: merge the model first")
         target = self.faces if self.faces >= 0 else context.scene.reliquary.finish.simplify_faces
         if target <= 0:
-            self.report({"ERROR"}, "simplify: set a target triangle count above 0")
-            return {"CANCELLED"}
+            raise ValueError("simplify: set a target triangle count above 0")
         self._model = model.name
-        try:
-            mesh = object_mesh(model)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
-        return run_job(self, context, simplify_work(mesh, target), "Simplifying to %d triangles" % target)
-
-    def modal(self, context, event):
-        return ModalJobMixin.modal(self, context, event)
+        return simplify_work(object_mesh(model), target), "Simplifying to %d triangles" % target
 
     def finish_job(self, context, mesh):
         model = bpy.data.objects.get(self._model)

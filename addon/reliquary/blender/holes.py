@@ -11,11 +11,10 @@ import numpy as np
 from bpy.props import EnumProperty, FloatProperty, IntProperty, StringProperty
 
 from ..settings import HolesSettings, PatchSettings
-from ..workflow import insert_name
-from .jobs import ModalJobMixin
+from .jobs import JobOperator
 from .props import HOLE_PICKED
-from .objects import (INSERTS, _check_native, apply_inserts, component_cache, create_mesh_object, mesh_object,
-                      object_mesh, objects_of, remove_objects, run_job, target)
+from .objects import (INSERTS, check_native, apply_inserts, component_cache, mesh_object,
+                      object_mesh, objects_of, remove_objects, target)
 
 BOX_FACES = "Box faces"
 _loops = {}  # mesh object name -> list of loops (vertex indices) of the last Find holes
@@ -199,12 +198,8 @@ def remove_box_faces(context):
 HOLE_PICKED["frame"] = frame_active_hole  # a dict: re-importing replaces, never doubles
 
 
-class _InsertJob(ModalJobMixin):
-    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
+class _InsertJob(JobOperator):
     component: StringProperty(name="Component", default="", description="Empty: the active component")
-
-    def modal(self, context, event):
-        return ModalJobMixin.modal(self, context, event)
 
     def finish_job(self, context, inserts):
         made = apply_inserts(context, self._component, inserts)
@@ -226,7 +221,7 @@ class RELIQUARY_OT_find_holes(bpy.types.Operator):
     component: StringProperty(name="Component", default="")
 
     def execute(self, context):
-        if not _check_native(self):
+        if not check_native(self):
             return {"CANCELLED"}
         try:
             name, ms, _ = target(context, self.component)
@@ -242,7 +237,7 @@ class RELIQUARY_OT_find_holes(bpy.types.Operator):
         return {"FINISHED"}
 
 
-class RELIQUARY_OT_close_holes(bpy.types.Operator, _InsertJob):
+class RELIQUARY_OT_close_holes(_InsertJob, bpy.types.Operator):
     """Close the small holes of the component's mesh (Liepa) as an insert object (worker thread; Esc cancels)"""
 
     bl_idname = "reliquary.close_holes"
@@ -251,21 +246,14 @@ class RELIQUARY_OT_close_holes(bpy.types.Operator, _InsertJob):
 
     max_edges: IntProperty(name="Max edges", default=-1, description="-1: the component's setting")
 
-    def execute(self, context):
-        if not _check_native(self):
-            return {"CANCELLED"}
-        try:
-            name, ms, _ = target(context, self.component)
-            obj = hole_mesh_object(context, name)
-            max_edges = self.max_edges if self.max_edges >= 0 else ms.close_max_edges
-            if max_edges <= 0:
-                raise ValueError("%s: closing is off (set Close up to > 0)" % name)
-            work = close_work(object_mesh(obj), max_edges)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+    def prepare(self, context):
+        name, ms, _ = target(context, self.component)
+        obj = hole_mesh_object(context, name)
+        max_edges = self.max_edges if self.max_edges >= 0 else ms.close_max_edges
+        if max_edges <= 0:
+            raise ValueError("%s: closing is off (set Close up to > 0)" % name)
         self._component = name
-        return run_job(self, context, work, "Closing small holes of " + name)
+        return close_work(object_mesh(obj), max_edges), "Closing small holes of " + name
 
     def after(self, context, inserts, made):
         r = inserts[0][2].report
@@ -290,7 +278,7 @@ class RELIQUARY_OT_show_box_faces(bpy.types.Operator):
         if self.hide:
             remove_box_faces(context)
             return {"FINISHED"}
-        if not _check_native(self):
+        if not check_native(self):
             return {"CANCELLED"}
         try:
             name, _, _ = target(context, self.component)
@@ -307,7 +295,7 @@ class RELIQUARY_OT_show_box_faces(bpy.types.Operator):
         return {"FINISHED"} if objs else {"CANCELLED"}
 
 
-class RELIQUARY_OT_fill_plane(bpy.types.Operator, _InsertJob):
+class RELIQUARY_OT_fill_plane(_InsertJob, bpy.types.Operator):
     """Fill the planar missing region from a face of the component's bounding box (the selected box face, or auto)"""
 
     bl_idname = "reliquary.fill_plane"
@@ -336,22 +324,16 @@ class RELIQUARY_OT_fill_plane(bpy.types.Operator, _InsertJob):
             return int(ob["reliquary_box_face"])
         return "auto"
 
-    def execute(self, context):
+    def prepare(self, context):
         from .cache import scene_offset
 
-        if not _check_native(self):
-            return {"CANCELLED"}
-        try:
-            name, ms, _ = target(context, self.component)
-            obj = hole_mesh_object(context, name)
-            face = self.resolve_face(context, name)
-            work = fill_work(component_cache(context.scene, name), scene_offset(context.scene), object_mesh(obj),
-                             [(face, self.mode)])
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+        name, ms, _ = target(context, self.component)
+        obj = hole_mesh_object(context, name)
+        face = self.resolve_face(context, name)
+        work = fill_work(component_cache(context.scene, name), scene_offset(context.scene), object_mesh(obj),
+                         [(face, self.mode)])
         self._component, self._ms, self._face = name, ms, face
-        return run_job(self, context, work, "Filling %s from box face %s" % (name, face))
+        return work, "Filling %s from box face %s" % (name, face)
 
     def after(self, context, inserts, made):
         ms = self._ms
@@ -368,7 +350,7 @@ def is_patch_candidate(obj):
         and len(obj.data.polygons) > 0
 
 
-class RELIQUARY_OT_fit_patch(bpy.types.Operator, _InsertJob):
+class RELIQUARY_OT_fit_patch(_InsertJob, bpy.types.Operator):
     """Fit the selected mesh (a patch you placed over a hole) to the component's mesh: ICP then CSRBF"""
 
     bl_idname = "reliquary.fit_patch"
@@ -381,22 +363,16 @@ class RELIQUARY_OT_fit_patch(bpy.types.Operator, _InsertJob):
     rim_distance: FloatProperty(name="Rim distance", default=PatchSettings.default("rim_distance"), min=0.001,
                                 subtype="DISTANCE", unit="LENGTH", description=PatchSettings.doc("rim_distance"))
 
-    def execute(self, context):
-        if not _check_native(self):
-            return {"CANCELLED"}
-        try:
-            name, _, _ = target(context, self.component)
-            obj = hole_mesh_object(context, name)
-            patch = bpy.data.objects.get(self.patch) if self.patch else context.active_object
-            if not is_patch_candidate(patch):
-                raise ValueError("fit patch: select a mesh you made over the hole (e.g. a duplicated, moved piece)")
-            work = patch_work([(patch.name, object_mesh(patch, offset=obj.get("reliquary_offset")), self.support)],
-                              object_mesh(obj), self.rim_distance)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+    def prepare(self, context):
+        name, _, _ = target(context, self.component)
+        obj = hole_mesh_object(context, name)
+        patch = bpy.data.objects.get(self.patch) if self.patch else context.active_object
+        if not is_patch_candidate(patch):
+            raise ValueError("fit patch: select a mesh you made over the hole (e.g. a duplicated, moved piece)")
+        work = patch_work([(patch.name, object_mesh(patch, offset=obj.get("reliquary_offset")), self.support)],
+                          object_mesh(obj), self.rim_distance)
         self._component, self._patch = name, patch.name
-        return run_job(self, context, work, "Fitting patch %s to %s" % (patch.name, name))
+        return work, "Fitting patch %s to %s" % (patch.name, name)
 
     def after(self, context, inserts, made):
         src = bpy.data.objects.get(self._patch)

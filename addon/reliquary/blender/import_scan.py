@@ -3,10 +3,10 @@ cache, creates one preview object per scan (several files at once)."""
 import os
 
 import bpy
-from bpy.props import CollectionProperty, FloatProperty, IntProperty, StringProperty
+from bpy.props import CollectionProperty, IntProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
-from .jobs import ModalJobMixin, run_sync
+from .jobs import JobOperator
 
 
 def read_scans(paths, caps, offset, cache_dir, progress):
@@ -83,7 +83,7 @@ def scans_collection(context):
     return scene_collection(context, "Scans")
 
 
-class RELIQUARY_OT_import_scan(bpy.types.Operator, ImportHelper, ModalJobMixin):
+class RELIQUARY_OT_import_scan(JobOperator, bpy.types.Operator, ImportHelper):
     """Import one or several terrestrial laser scans as preview point clouds"""
 
     bl_idname = "reliquary.import_scan"
@@ -95,8 +95,6 @@ class RELIQUARY_OT_import_scan(bpy.types.Operator, ImportHelper, ModalJobMixin):
     directory: StringProperty(subtype="DIR_PATH", options={"HIDDEN", "SKIP_SAVE"})
     preview_points: IntProperty(name="Preview points", default=2_000_000, min=1000, max=50_000_000,
                                 description="Cap on the points shown in the scene per scan; the full cloud stays on disk")
-    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"},
-                                description="Testing: cancel once progress reaches this fraction")
 
     def _paths(self):
         names = [f.name for f in self.files if f.name]
@@ -105,36 +103,17 @@ class RELIQUARY_OT_import_scan(bpy.types.Operator, ImportHelper, ModalJobMixin):
             return [os.path.join(base, n) for n in names]
         return [self.filepath]
 
-    def _check(self, paths):
-        from .. import native
-
-        reason = native.missing_reason()
-        if reason:
-            self.report({"ERROR"}, reason)
-            return False
-        for p in paths:
-            if not os.path.isfile(p):
-                self.report({"ERROR"}, "no such file: %s" % p)
-                return False
-        return True
-
-    def execute(self, context):
+    def prepare(self, context):
         from .cache import cache_dir, scene_offset
 
         paths = self._paths()
-        if not self._check(paths):
-            return {"CANCELLED"}
+        for p in paths:
+            if not os.path.isfile(p):
+                raise ValueError("no such file: %s" % p)
         caps = [self.preview_points] * len(paths)
         offset, directory = scene_offset(context.scene), cache_dir()
-        self._count = len(paths)
         work = lambda progress: read_scans(paths, caps, offset, directory, progress)
-        label = "Importing " + (os.path.basename(paths[0]) if len(paths) == 1 else "%d scans" % len(paths))
-        if context.window is not None and not bpy.app.background:
-            return self.start_job(context, work, label)
-        return run_sync(self, context, work, label)
-
-    def modal(self, context, event):
-        return ModalJobMixin.modal(self, context, event)
+        return work, "Importing " + (os.path.basename(paths[0]) if len(paths) == 1 else "%d scans" % len(paths))
 
     def finish_job(self, context, results):
         objs = add_scan_objects(context, results)

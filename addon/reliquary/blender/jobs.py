@@ -6,6 +6,9 @@ from a timer, shows progress, and applies the result on the main thread.
 """
 import threading
 
+import bpy
+from bpy.props import FloatProperty
+
 
 class NativeJob:
     def __init__(self, work):
@@ -113,3 +116,44 @@ def run_sync(op, context, work, label):
     except Exception as exc:
         op.report({"ERROR"}, "%s failed: %s" % (label, exc))
         return {"CANCELLED"}
+
+
+class JobOperator(ModalJobMixin):
+    """The base of every operator that runs native work; subclasses write three steps:
+
+    prepare(context) -> (work, label): main thread, validates and gathers plain data; a ValueError
+        refuses with its message, before anything changes.
+    work(progress) -> result: no bpy; on a worker thread under a window (progress in the status
+        bar, Esc cancels), in this thread in background mode.
+    finish_job(context, result) -> {"FINISHED"}: main thread, puts the result in the scene.
+    A refusal, failure or cancel is reported and leaves the scene as it was. `cancel_after` >= 0
+    cancels once progress reaches it (how the tests check that).
+    """
+
+    needs_native = True
+    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
+
+    def prepare(self, context):
+        raise NotImplementedError
+
+    def execute(self, context):
+        if self.needs_native:
+            from .. import native
+
+            reason = native.missing_reason()
+            if reason:
+                self.report({"ERROR"}, reason)
+                return {"CANCELLED"}
+        try:
+            work, label = self.prepare(context)
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        return run_job(self, context, work, label)
+
+
+def run_job(op, context, work, label):
+    """Modal with a window (worker thread, Esc cancels), synchronous in background mode."""
+    if context.window is not None and not bpy.app.background:
+        return op.start_job(context, work, label)
+    return run_sync(op, context, work, label)

@@ -6,18 +6,16 @@ the component; the result becomes a mesh object in the "Meshes" collection with 
 as a point-domain byte colour attribute "Col" and a material that shows it. Re-running replaces
 the component's mesh and its inserts. Cancelled or failed: the scene is left as it was.
 """
-import json
 from dataclasses import fields
 
 import bpy
 import numpy as np
-from bpy.props import BoolProperty, FloatProperty, StringProperty
+from bpy.props import BoolProperty, StringProperty
 
 from ..settings import HolesSettings, MeshSettings, format_radii
-from .jobs import ModalJobMixin, run_sync
+from .jobs import JobOperator
 
-from .objects import (MESHES, _check_native, component_cache, component_object, create_mesh_object, objects_of,
-                      remove_objects, run_job, target)
+from .objects import MESHES, component_cache, component_object, create_mesh_object, objects_of, remove_objects, target
 
 
 # --- settings: scene properties <-> settings.MeshSettings / HolesSettings -----------------------------
@@ -25,14 +23,14 @@ from .objects import (MESHES, _check_native, component_cache, component_object, 
 MESH_FIELDS = tuple(f.name for f in fields(MeshSettings))
 
 
-def _f(v):
+def clean_float(v):
     """A float property's value without float32 noise (0.03, not 0.029999999329)."""
     return float("%.7g" % v) if isinstance(v, float) else v
 
 
 def mesh_settings_of(ms, where="mesh"):
     """A ReliquaryMeshSettings as settings.MeshSettings (SettingsError names `where`)."""
-    return MeshSettings.parse({k: _f(getattr(ms, k)) for k in MESH_FIELDS}, where)
+    return MeshSettings.parse({k: clean_float(getattr(ms, k)) for k in MESH_FIELDS}, where)
 
 
 def holes_settings_of(ms, where="holes"):
@@ -40,7 +38,7 @@ def holes_settings_of(ms, where="holes"):
     return HolesSettings.parse({
         "close_max_edges": int(ms.close_max_edges),
         "fill": [{"face": f.face, "mode": f.mode} for f in ms.fills],
-        "patches": [{"path": p.path, "support": _f(p.support)} for p in ms.patches]}, where)
+        "patches": [{"path": p.path, "support": clean_float(p.support)} for p in ms.patches]}, where)
 
 
 def set_mesh_settings(ms, mesh=None, holes=None):
@@ -129,25 +127,13 @@ def apply_reconstruct(context, results):
     return objs
 
 
-class _Reconstruct(ModalJobMixin):
-    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
-
-    def execute(self, context):
+class _Reconstruct(JobOperator):
+    def prepare(self, context):
         from .cache import scene_offset
 
-        if not _check_native(self):
-            return {"CANCELLED"}
-        try:
-            jobs = gather_reconstruct(context, self.names(context), with_holes=self.with_holes)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+        jobs = gather_reconstruct(context, self.names(context), with_holes=self.with_holes)
         label = "Reconstructing " + (jobs[0][0] if len(jobs) == 1 else "%d components" % len(jobs))
-        work = reconstruct_work(jobs, scene_offset(context.scene), interior_point(context))
-        return run_job(self, context, work, label)
-
-    def modal(self, context, event):
-        return ModalJobMixin.modal(self, context, event)
+        return reconstruct_work(jobs, scene_offset(context.scene), interior_point(context)), label
 
     def finish_job(self, context, results):
         apply_reconstruct(context, results)
@@ -157,7 +143,7 @@ class _Reconstruct(ModalJobMixin):
         return {"FINISHED"}
 
 
-class RELIQUARY_OT_reconstruct(bpy.types.Operator, _Reconstruct):
+class RELIQUARY_OT_reconstruct(_Reconstruct, bpy.types.Operator):
     """Mesh the component from its full-resolution points: normals, sampling, ball pivoting (worker thread; Esc cancels)"""
 
     bl_idname = "reliquary.reconstruct"
@@ -172,7 +158,7 @@ class RELIQUARY_OT_reconstruct(bpy.types.Operator, _Reconstruct):
         return [target(context, self.component)[0]]
 
 
-class RELIQUARY_OT_reconstruct_all(bpy.types.Operator, _Reconstruct):
+class RELIQUARY_OT_reconstruct_all(_Reconstruct, bpy.types.Operator):
     """Mesh every component (and the remainder when "Mesh the remainder" is on) with its own settings"""
 
     bl_idname = "reliquary.reconstruct_all"
@@ -199,20 +185,35 @@ class RELIQUARY_OT_fill_add(bpy.types.Operator):
     bl_label = "Add Fill"
     bl_options = {"REGISTER", "UNDO"}
 
-    index: bpy.props.IntProperty(default=-1, description="Remove this fill instead (>= 0)")
-
     def execute(self, context):
         try:
             _, ms, _ = target(context)
         except ValueError as exc:
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
-        if self.index >= 0:
-            if self.index < len(ms.fills):
-                ms.fills.remove(self.index)
-        else:
-            ms.fills.add()
+        ms.fills.add()
         return {"FINISHED"}
 
 
-classes = (RELIQUARY_OT_reconstruct, RELIQUARY_OT_reconstruct_all, RELIQUARY_OT_fill_add)
+class RELIQUARY_OT_fill_remove(bpy.types.Operator):
+    """Remove this bounding-plane fill from the component's settings"""
+
+    bl_idname = "reliquary.fill_remove"
+    bl_label = "Remove Fill"
+    bl_options = {"REGISTER", "UNDO"}
+
+    index: bpy.props.IntProperty(default=0, min=0, description="The fill to remove")
+
+    def execute(self, context):
+        try:
+            _, ms, _ = target(context)
+            if self.index >= len(ms.fills):
+                raise ValueError("remove fill: there is no fill %d (the component has %d)" % (self.index, len(ms.fills)))
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        ms.fills.remove(self.index)
+        return {"FINISHED"}
+
+
+classes = (RELIQUARY_OT_reconstruct, RELIQUARY_OT_reconstruct_all, RELIQUARY_OT_fill_add, RELIQUARY_OT_fill_remove)

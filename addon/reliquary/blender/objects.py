@@ -6,8 +6,8 @@ import json
 import bpy
 import numpy as np
 
+from ..jsonfile import plain
 from ..workflow import insert_name
-from .jobs import run_sync
 
 MESHES = "Meshes"
 INSERTS = "Inserts"
@@ -124,7 +124,7 @@ def create_mesh_object(context, name, mesh, collection, kind, component=None, pa
     obj["reliquary_offset"] = [float(x) for x in mesh.offset]
     if component is not None:
         obj["reliquary_component"] = component
-    obj["reliquary_report"] = json.dumps(mesh.report, default=_jsonable)
+    obj["reliquary_report"] = json.dumps(plain(mesh.report))
     obj["reliquary_faces"] = len(mesh.faces)
     for k, val in (extra or {}).items():
         obj[k] = val
@@ -132,14 +132,6 @@ def create_mesh_object(context, name, mesh, collection, kind, component=None, pa
     if parent is not None:
         obj.parent = parent  # both at identity: no parent inverse needed
     return obj
-
-
-def _jsonable(v):
-    if isinstance(v, np.ndarray):
-        return v.tolist()
-    if isinstance(v, (np.floating, np.integer)):
-        return v.item()
-    return str(v)
 
 
 def object_report(obj):
@@ -192,7 +184,7 @@ def apply_inserts(context, component, inserts):
     return made
 
 
-def _check_native(op):
+def check_native(op):
     from .. import native
 
     reason = native.missing_reason()
@@ -200,10 +192,3 @@ def _check_native(op):
         op.report({"ERROR"}, reason)
         return False
     return True
-
-
-def run_job(op, context, work, label):
-    """Modal with a window (worker thread, Esc cancels), synchronous in background mode."""
-    if context.window is not None and not bpy.app.background:
-        return op.start_job(context, work, label)
-    return run_sync(op, context, work, label)

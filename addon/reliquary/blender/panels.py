@@ -26,7 +26,7 @@ def _needs_native(layout):
     return True
 
 
-def _count(n):
+def short_count(n):
     """Short point counts for a narrow sidebar: 35.6k, 2.0M."""
     n = int(n)
     if n >= 1_000_000:
@@ -60,8 +60,8 @@ class VIEW3D_PT_reliquary_scans(_Panel, bpy.types.Panel):
             layout.label(text="No scans yet", icon="INFO")
         col = layout.column(align=True)
         for o in scans:
-            col.label(text="%s: %s (%s shown)" % (o.name, _count(o.get("reliquary_points", 0)),
-                                                  _count(o.get("reliquary_preview_points", 0))),
+            col.label(text="%s: %s (%s shown)" % (o.name, short_count(o.get("reliquary_points", 0)),
+                                                  short_count(o.get("reliquary_preview_points", 0))),
                       icon="OUTLINER_OB_POINTCLOUD")
         col = layout.column(align=True)
         col.operator("reliquary.load_project", icon="FILE_FOLDER", text="Load Project")
@@ -240,13 +240,13 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
                 col = box.column(align=True)
                 col.label(text="%s triangles" % "{:,}".format(obj.get("reliquary_faces", 0)), icon="MESH_DATA")
                 if r:
-                    col.label(text="%s -> %s pts" % (_count(r.get("points_in", 0)), _count(r.get("points_sampled", 0))))
+                    col.label(text="%s -> %s pts" % (short_count(r.get("points_in", 0)), short_count(r.get("points_sampled", 0))))
                     if "smoothed_points" in r:  # smoothing ran (0 moved: the scan is too sparse within the radius)
                         col.label(text="smoothed %s, mean %.1f mm" % (
-                            _count(r["smoothed_points"]), 1000 * float(r.get("smooth_mean_shift", 0.0))))
+                            short_count(r["smoothed_points"]), 1000 * float(r.get("smooth_mean_shift", 0.0))))
                     col.label(text="r %.1f mm" % (1000 * float(r.get("mean_spacing", 0.0))))
-                    col.label(text="open edges %s" % _count(r.get("boundary_edges", 0)))
-                    col.label(text="non-manifold %s" % _count(r.get("nonmanifold_edges", 0)))
+                    col.label(text="open edges %s" % short_count(r.get("boundary_edges", 0)))
+                    col.label(text="non-manifold %s" % short_count(r.get("nonmanifold_edges", 0)))
             elif not has_points:
                 layout.label(text="Segment first", icon="INFO")
         layout.separator()
@@ -299,7 +299,7 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
                 r = box.row(align=True)
                 r.prop(f, "face", text="")
                 r.prop(f, "mode", text="")
-                r.operator("reliquary.fill_add", text="", icon="X").index = i
+                r.operator("reliquary.fill_remove", text="", icon="X").index = i
         col = layout.column(align=True)
         patch = context.active_object
         ok = patch is not None and patch.type == "MESH" and patch.get("reliquary_kind") in (None, "patch")
@@ -311,7 +311,7 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
         if inserts:
             box = layout.box()
             for o in inserts:
-                box.label(text="%s %s" % (o.get("reliquary_insert", ""), _count(o.get("reliquary_faces", 0))),
+                box.label(text="%s %s" % (o.get("reliquary_insert", ""), short_count(o.get("reliquary_faces", 0))),
                           icon="MOD_BUILD")
             box.operator("reliquary.remove_inserts", icon="TRASH")
 
@@ -337,14 +337,14 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
         if model is not None:
             r = object_report(model)
             col = layout.column(align=True)
-            col.label(text="Model %s tri" % _count(len(model.data.polygons)), icon="CHECKMARK")
+            col.label(text="Model %s tri" % short_count(len(model.data.polygons)), icon="CHECKMARK")
             col.label(text="non-manifold edges %s" % r.get("nonmanifold_edges", "?"))
         col = layout.column(align=True)
         col.prop(fin, "simplify_faces", text="Web tri")
         col.operator("reliquary.simplify", icon="MOD_DECIM", text="Simplify for Web")
         web = objects_of(context.scene, ("web",))
         if web:
-            layout.label(text="Web model %s tri" % _count(len(web[0].data.polygons)), icon="WORLD")
+            layout.label(text="Web model %s tri" % short_count(len(web[0].data.polygons)), icon="WORLD")
         col = layout.column(align=True)
         col.prop(fin, "glb_path", text="")
         col.operator("reliquary.export_web", icon="EXPORT")

@@ -1,8 +1,8 @@
 """Pose (paper Fig. 4): PCA alignment of the scans, set on the objects' transforms only."""
 import bpy
-from bpy.props import EnumProperty, FloatProperty
+from bpy.props import EnumProperty
 
-from .jobs import ModalJobMixin, run_sync
+from .jobs import JobOperator
 
 
 def _work(paths, matrices, offset, upright):
@@ -20,7 +20,7 @@ def _work(paths, matrices, offset, upright):
     return work
 
 
-class RELIQUARY_OT_align(bpy.types.Operator, ModalJobMixin):
+class RELIQUARY_OT_align(JobOperator, bpy.types.Operator):
     """Align the scans by principal component analysis (largest spread along x); the data is not rewritten"""
 
     bl_idname = "reliquary.align"
@@ -30,35 +30,18 @@ class RELIQUARY_OT_align(bpy.types.Operator, ModalJobMixin):
     mode: EnumProperty(items=(("pca", "PCA", "Largest eigenvector = x, smallest = z"),
                               ("upright", "Upright", "Keep z (levelled scanner); turn about z only")),
                        name="Mode", default="pca")
-    cancel_after: FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
 
-    def execute(self, context):
-        from .. import native
+    def prepare(self, context):
         from .cache import cache_path, scene_offset
         from .scene_cloud import object_matrix, scan_objects
 
-        reason = native.missing_reason()
-        if reason:
-            self.report({"ERROR"}, reason)
-            return {"CANCELLED"}
         scans = scan_objects(context.scene)
         if not scans:
-            self.report({"ERROR"}, "align: import a scan first")
-            return {"CANCELLED"}
-        try:
-            paths = [cache_path(o) for o in scans]
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+            raise ValueError("align: import a scan first")
+        paths = [cache_path(o) for o in scans]
         self._names = [o.name for o in scans]
         work = _work(paths, [object_matrix(o) for o in scans], scene_offset(context.scene), self.mode == "upright")
-        label = "Aligning (%s)" % self.mode
-        if context.window is not None and not bpy.app.background:
-            return self.start_job(context, work, label)
-        return run_sync(self, context, work, label)
-
-    def modal(self, context, event):
-        return ModalJobMixin.modal(self, context, event)
+        return work, "Aligning (%s)" % self.mode
 
     def finish_job(self, context, result):
         import numpy as np

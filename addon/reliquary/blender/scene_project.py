@@ -7,13 +7,13 @@ from bpy.props import StringProperty
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
 from ..settings import FinishSettings
-from .jobs import ModalJobMixin, run_sync
+from .jobs import JobOperator
 
 
 def export_project(context, name=None):
     """The scene's Workflow I and II state as a project dict (see reliquary.project)."""
     from .cache import scene_offset
-    from .meshes import _f, holes_settings_of, mesh_settings_of
+    from .meshes import clean_float, holes_settings_of, mesh_settings_of
     from .landmarks import landmark_groups
     from .planes import plane_objects
     from .scene_cloud import object_matrix, read_selection, scan_objects
@@ -64,8 +64,8 @@ def export_project(context, name=None):
         c["holes"] = holes_settings_of(comp.mesh, comp.name + ".holes").to_dict()
         components.append(c)
     fin = settings.finish
-    finish = {"weld": _f(fin.weld), "simplify_faces": int(fin.simplify_faces), "camera": bool(fin.camera),
-              "tau": _f(fin.tau)}
+    finish = {"weld": clean_float(fin.weld), "simplify_faces": int(fin.simplify_faces), "camera": bool(fin.camera),
+              "tau": clean_float(fin.tau)}
     if fin.truth:
         finish["truth"] = bpy.path.abspath(fin.truth)
     extra = {"finish": finish}
@@ -73,7 +73,7 @@ def export_project(context, name=None):
         extra["remainder_mesh"] = mesh_settings_of(settings.remainder_mesh, "remainder_mesh").to_dict()
         extra["remainder_holes"] = holes_settings_of(settings.remainder_mesh, "remainder_holes").to_dict()
     return {
-        "version": 1,
+        "version": 2,
         "name": name or (os.path.splitext(os.path.basename(bpy.data.filepath))[0] or "reliquary"),
         "offset": [0.0, 0.0, 0.0] if offset is None else [float(v) for v in offset],
         "preview_points": int(settings.preview_points),
@@ -232,7 +232,7 @@ class RELIQUARY_OT_save_project(bpy.types.Operator, ExportHelper):
         return {"FINISHED"}
 
 
-class RELIQUARY_OT_load_project(bpy.types.Operator, ImportHelper, ModalJobMixin):
+class RELIQUARY_OT_load_project(JobOperator, bpy.types.Operator, ImportHelper):
     """Rebuild the scene from a project file (replaces the scene's Reliquary objects)"""
 
     bl_idname = "reliquary.load_project"
@@ -241,30 +241,13 @@ class RELIQUARY_OT_load_project(bpy.types.Operator, ImportHelper, ModalJobMixin)
 
     filename_ext = ".json"
     filter_glob: StringProperty(default="*.json", options={"HIDDEN"})
-    cancel_after: bpy.props.FloatProperty(default=-1.0, options={"HIDDEN", "SKIP_SAVE"})
 
-    def execute(self, context):
-        from .. import native
+    def prepare(self, context):
         from .. import project as project_io
         from .cache import cache_dir
 
-        reason = native.missing_reason()
-        if reason:
-            self.report({"ERROR"}, reason)
-            return {"CANCELLED"}
-        try:
-            self._project = project_io.load(self.filepath)
-            work = read_project_scans(self._project, cache_dir())
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
-        label = "Loading project " + os.path.basename(self.filepath)
-        if context.window is not None and not bpy.app.background:
-            return self.start_job(context, work, label)
-        return run_sync(self, context, work, label)
-
-    def modal(self, context, event):
-        return ModalJobMixin.modal(self, context, event)
+        self._project = project_io.load(self.filepath)
+        return read_project_scans(self._project, cache_dir()), "Loading project " + os.path.basename(self.filepath)
 
     def finish_job(self, context, results):
         built = build_scene(context, self._project, results)
