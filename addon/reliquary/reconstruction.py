@@ -119,7 +119,7 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     if presampled:
         t0 = time.perf_counter()
         cloud = sample(cloud, s, progress=sub_progress(progress, 0.0, 0.1))
-        times.sampling = time.perf_counter() - t0
+        times["sampling"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     if len(cloud) < 3:
         raise ValueError("mesh: sampling left %d points (size %g m is too large for this component?)"
@@ -150,7 +150,7 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     else:
         t0 = time.perf_counter()
         sampled = sample(cloud, s, progress=sub_progress(progress, 0.35, 0.45))
-        times.sampling = time.perf_counter() - t0
+        times["sampling"] = time.perf_counter() - t0
     report["points_sampled"] = len(sampled)
     if len(sampled) < 3:
         raise ValueError("mesh: sampling left %d points (size %g m is too large for this component?)"
@@ -164,7 +164,7 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
 
         sampled = replace(sampled, positions=sm["positions"])
         report["smoothed_points"], report["smooth_mean_shift"] = int(sm["moved"]), float(sm["mean_shift"])
-        times.smooth = time.perf_counter() - t0
+        times["smooth"] = time.perf_counter() - t0
     check_progress(progress, 0.5)
     t0 = time.perf_counter()
     r = nat.ball_pivoting(sampled.positions, sampled.normals, radii=s.radii, min_component=s.min_component,
@@ -195,15 +195,53 @@ def compact(mesh):
                 None if mesh.colors is None else mesh.colors[used], dict(mesh.report))
 
 
-def drop_degenerate(mesh):
-    """The mesh without zero-area triangles (viewers and Open3D's distance queries trip on them)."""
-    from .gltf import nondegenerate_faces
+def _zero_area(v, f):
+    """Mask of the faces of (v, f) whose triangle has no area (collinear or repeated vertices)."""
+    n = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    return np.einsum("ij,ij->i", n, n) == 0
 
-    keep = nondegenerate_faces(mesh.vertices, mesh.faces)
-    if len(keep) == len(mesh.faces):
+
+def drop_degenerate(mesh, passes=4):
+    """The mesh without zero-area triangles, which viewers and Open3D's distance queries trip on.
+
+    A zero-area triangle (a, b, o) with o on its longest edge ab is removed by flipping ab with
+    the neighbouring triangle (b, a, d) into (a, d, o) and (d, b, o): the surface and its topology
+    stay, only the sliver goes. On the boundary (no neighbour) or with repeated vertices the
+    triangle is dropped (it covers nothing). Report key `degenerate_faces_fixed`."""
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    f = np.array(mesh.faces, dtype=np.int64)
+    fixed = 0
+    for _ in range(passes):
+        bad = np.flatnonzero(_zero_area(v, f))
+        if len(bad) == 0:
+            break
+        drop = []
+        for i in bad:
+            a_, b_, c_ = f[i]
+            if a_ == b_ or b_ == c_ or a_ == c_:
+                drop.append(i)
+                continue
+            lengths = [np.sum((v[f[i][(k + 1) % 3]] - v[f[i][k]]) ** 2) for k in range(3)]
+            k = int(np.argmax(lengths))
+            a, b, o = f[i][k], f[i][(k + 1) % 3], f[i][(k + 2) % 3]
+            rows, cols = np.nonzero((f == b) & (np.roll(f, -1, axis=1) == a))  # the directed edge b -> a
+            if len(rows) != 1:
+                drop.append(i)  # boundary (or a non-manifold edge): the sliver covers nothing
+                continue
+            j, c = rows[0], cols[0]
+            d = f[j][(c + 2) % 3]
+            if d == o or np.any(((f == o) & (np.roll(f, -1, axis=1) == d)) | ((f == d) & (np.roll(f, -1, axis=1) == o))):
+                continue  # the new edge o-d exists already: leave this one
+            f[i] = (a, d, o)
+            f[j] = (d, b, o)
+            fixed += 1
+        if drop:
+            f = np.delete(f, drop, axis=0)
+            fixed += len(drop)
+    if not fixed:
         return mesh
-    out = compact(Mesh(mesh.vertices, keep.astype(np.int32), mesh.offset, mesh.colors, dict(mesh.report)))
-    out.report["degenerate_faces_dropped"] = len(mesh.faces) - len(keep)
+    out = compact(Mesh(mesh.vertices, f.astype(np.int32), mesh.offset, mesh.colors, dict(mesh.report)))
+    out.report["degenerate_faces_fixed"] = fixed
     return out
 
 

@@ -132,7 +132,7 @@ class MeshSettings(Settings):
     sampling: str = setting("poisson", "poisson, voxel or none", choices=SAMPLINGS)
     by: str = setting("radius", "radius: size is the Poisson radius / voxel edge; count: a target point count",
                       choices=SAMPLING_BY)
-    size: float = setting(0.01, "Poisson-disk radius or voxel edge, metres", lo=1e-4, hi=10.0)
+    size: float = setting(0.01, "Poisson-disk radius or voxel edge, metres", lo=1e-4, hi=100.0)
     count: int = setting(200000, "target point count when by is count", lo=100)
     normals_k: int = setting(16, "neighbours for the PCA normals", lo=3, hi=256)
     radii: list = setting([2.0, 4.0], "ball radii, increasing multiples of the sampled cloud's mean spacing r",

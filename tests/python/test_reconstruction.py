@@ -42,7 +42,7 @@ def test_mesh_settings_defaults_and_errors():
     s = MeshSettings.parse()
     assert s == MeshSettings.parse({}) and s.radii == [2.0, 4.0] and s == MeshSettings()
     assert MeshSettings.parse({"radii": "3, 6"}).radii == [3.0, 6.0]
-    with pytest.raises(ValueError, match=r"mesh.size: expected 0.0001..10, got -1"):
+    with pytest.raises(ValueError, match=r"mesh.size: expected 0.0001..100, got -1"):
         MeshSettings.parse({"size": -1})
     with pytest.raises(ValueError, match=r"mesh.sampling: expected one of 'poisson', 'voxel', 'none', got 'grid'"):
         MeshSettings.parse({"sampling": "grid"})
@@ -282,7 +282,7 @@ def test_project_round_trips_workflow2_settings(tmp_path):
     data["components"][0]["holes"]["fill"] = []
     data["finish"] = {"tau": 0}
     path.write_text(json.dumps(data))
-    with pytest.raises(project_io.ProjectError, match=r"finish.tau: expected a positive number"):
+    with pytest.raises(project_io.ProjectError, match=r"finish.tau: expected 1e-05..10, got 0"):
         project_io.load(path)
 
 
