@@ -19,8 +19,7 @@ void bind_ball_pivoting(py::module_& m) {
         o.min_component_faces = min_component;
         Eigen::Map<const RowMatX3f> P(p.data(), p.shape(0), 3), N(n.data(), n.shape(0), 3);
         BallPivotingResult r = run_released(progress, [&](ProgressCallback cb) {
-          o.progress = cb;
-          return ball_pivoting(P, N, o);
+          return ball_pivoting(P, N, o, cb);
         });
         const BallPivotingReport& rep = r.report;
         py::dict d, rd;

@@ -73,8 +73,7 @@ void bind_evaluate(py::module_& m) {
         o.seed = seed;
         o.visibility_radius = visibility_radius;
         Evaluation e = run_released(progress, [&](ProgressCallback cb) {
-          o.progress = cb;
-          return evaluate_reconstruction(mapf(vr), mapi(fr), mapf(vt), mapi(ft), mapf(sc), o);
+          return evaluate_reconstruction(mapf(vr), mapi(fr), mapf(vt), mapi(ft), mapf(sc), o, cb);
         });
         py::dict d;
         d["precision"] = e.precision;

@@ -108,8 +108,7 @@ void bind_geometry(py::module_& m) {
         PcaFrame f = run_released(progress, [&](ProgressCallback cb) {
           PcaFrameOptions o;
           o.upright = upright;
-          o.progress = cb;
-          return pca_frame(map_rows<float, 3>(a), o);
+          return pca_frame(map_rows<float, 3>(a), o, cb);
         });
         py::dict d;
         d["center"] = vec3(f.center);
@@ -150,8 +149,7 @@ void bind_geometry(py::module_& m) {
         std::vector<SegmentComponent> comps = components_from(components);
         Segmentation s = run_released(progress, [&](ProgressCallback cb) {
           SegmentOptions o;
-          o.progress = cb;
-          return segment(map_rows<float, 3>(a), comps, o);
+          return segment(map_rows<float, 3>(a), comps, o, cb);
         });
         py::dict d;
         d["labels"] = to_numpy(std::move(s.labels));
@@ -218,8 +216,7 @@ void bind_geometry(py::module_& m) {
         }
         o.seed = seed;
         PoissonDiskResult r = run_released(progress, [&](ProgressCallback cb) {
-          o.progress = cb;
-          return poisson_disk_sample(map_rows<float, 3>(p), o);
+          return poisson_disk_sample(map_rows<float, 3>(p), o, cb);
         });
         return py::array_t<int64_t>(r.indices.size(), r.indices.data());
       },

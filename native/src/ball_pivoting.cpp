@@ -865,7 +865,8 @@ inline int32_t face_with(const VertexFaces& vf, const Vec<std::array<int32_t, 3>
 
 // -----------------------------------------------------------------------------------------------
 BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3f>& N,
-                                 const BallPivotingOptions& options) {
+                                 const BallPivotingOptions& options,
+    const ProgressCallback& progress) {
   const Eigen::Index n = P.rows();
   if (n < 3) throw std::invalid_argument("ball_pivoting: expected at least 3 points, got " + std::to_string(n));
   if (n > std::numeric_limits<int32_t>::max() / 2)
@@ -876,7 +877,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
   if (!P.allFinite()) throw std::invalid_argument("ball_pivoting: positions contain NaN or inf");
   if (options.min_normal_dot < 0 || options.min_normal_dot >= 1)
     throw std::invalid_argument("ball_pivoting: min_normal_dot must be in [0, 1), got " + fmt(options.min_normal_dot));
-  report_progress(options.progress, 0.f);
+  report_progress(progress, 0.f);
   PhaseTimer timer;
 
   BallPivotingResult result;
@@ -1107,7 +1108,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
         }
         for (int32_t p = block_range[b].first; p < block_range[b].second; ++p) mesher.seed(rg, p);
       }, tbb::simple_partitioner());
-      report_progress(options.progress, (pass + 0.8f * float(b1) / float(blocks)) / float(passes));
+      report_progress(progress, (pass + 0.8f * float(b1) / float(blocks)) / float(passes));
     }
     Vec<Deferred> pending;
     Vec<DeferredSeed> pending_seeds;
@@ -1171,7 +1172,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
           if (!handled_seeds[d]) pending_seeds[keep++] = pending_seeds[d];
         pending_seeds.resize(keep);
         collect(st);
-        report_progress(options.progress, (pass + 0.8f + 0.05f * float(parity + 1)) / float(passes));
+        report_progress(progress, (pass + 0.8f + 0.05f * float(parity + 1)) / float(passes));
       }
       Region last;  // unrestricted
       if (pass > 0) mesher.reopen(last, mesher.stitch_table());
@@ -1192,7 +1193,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
     }
     timer.lap("stitch");
     rep.faces_per_pass.push_back((long long)(faces.size() - before));
-    report_progress(options.progress, (pass + 0.95f) / float(passes));
+    report_progress(progress, (pass + 0.95f) / float(passes));
   }
   rep.passes = passes;
 
@@ -1279,7 +1280,7 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
                   "spacing r = " + fmt(rep.mean_spacing) + " (a ball much larger than the spacing rests on the "
                   "outermost noisy points only; one smaller than the gaps falls through them)";
   }
-  report_progress(options.progress, 1.f);
+  report_progress(progress, 1.f);
   return result;
 }
 

@@ -125,7 +125,8 @@ SurfaceSamples sample_surface(const Eigen::Ref<const RowMatX3f>& V, const Eigen:
 
 Evaluation evaluate_reconstruction(const Eigen::Ref<const RowMatX3f>& Vr, const Eigen::Ref<const RowMatX3i>& Fr,
                                    const Eigen::Ref<const RowMatX3f>& Vt, const Eigen::Ref<const RowMatX3i>& Ft,
-                                   const Eigen::Ref<const RowMatX3f>& scan, const EvaluateOptions& o) {
+                                   const Eigen::Ref<const RowMatX3f>& scan, const EvaluateOptions& o,
+    const ProgressCallback& progress) {
   if (!(o.tau > 0) || !std::isfinite(o.tau))
     throw std::invalid_argument("evaluate: tau must be a positive distance, got " + std::to_string(o.tau));
   if (o.samples < 1) throw std::invalid_argument("evaluate: samples must be at least 1");
@@ -139,16 +140,16 @@ Evaluation evaluate_reconstruction(const Eigen::Ref<const RowMatX3f>& Vr, const 
     throw std::invalid_argument("evaluate: the reconstruction has zero area (all " + std::to_string(Fr.rows()) +
                                 " triangles degenerate)");
   if (!(e.reference.area > 0)) throw std::invalid_argument("evaluate: the reference mesh has zero area");
-  report_progress(o.progress, 0.02f);
+  report_progress(progress, 0.02f);
 
   const SurfaceSamples sr = sample_surface(Vr, Fr, o.samples, o.seed);
   const SurfaceSamples st = sample_surface(Vt, Ft, o.samples, o.seed + 1);
   MeshIndex truth(Vt, Ft), recon(Vr, Fr);
-  report_progress(o.progress, 0.1f);
+  report_progress(progress, 0.1f);
   ClosestPointOptions co;
-  co.progress = [&](float f) { return !o.progress || o.progress(0.1f + 0.35f * f); };
+  co.progress = [&](float f) { return !progress || progress(0.1f + 0.35f * f); };
   const VecXf d_rt = truth.closest_points(sr.points, co).distances;
-  co.progress = [&](float f) { return !o.progress || o.progress(0.45f + 0.35f * f); };
+  co.progress = [&](float f) { return !progress || progress(0.45f + 0.35f * f); };
   const VecXf d_tr = recon.closest_points(st.points, co).distances;
 
   std::vector<uint8_t> visible(size_t(st.points.rows()), 1);
@@ -156,7 +157,7 @@ Evaluation evaluate_reconstruction(const Eigen::Ref<const RowMatX3f>& Vr, const 
     e.visibility_known = true;
     const float r = float(o.visibility_radius > 0 ? o.visibility_radius : o.tau);
     visible = detail::has_point_within(scan, st.points, r, [&](float f) {
-      return !o.progress || o.progress(0.8f + 0.18f * f);
+      return !progress || progress(0.8f + 0.18f * f);
     });
   }
   const float tau = float(o.tau);
@@ -194,7 +195,7 @@ Evaluation evaluate_reconstruction(const Eigen::Ref<const RowMatX3f>& Vr, const 
   e.recall_all = double(within_t_all) / double(d_tr.size());
   e.unseen_fraction = double(unseen) / double(d_tr.size());
   e.unseen_covered = unseen > 0 ? double(unseen_within) / double(unseen) : 0.0;
-  report_progress(o.progress, 1.f);
+  report_progress(progress, 1.f);
   return e;
 }
 

@@ -63,7 +63,8 @@ Eigen::Vector3d canonical_sign(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-PcaFrame pca_frame(const Eigen::Ref<const RowMatX3f>& P, const PcaFrameOptions& options) {
+PcaFrame pca_frame(const Eigen::Ref<const RowMatX3f>& P, const PcaFrameOptions& options,
+    const ProgressCallback& progress) {
   const Eigen::Index n = P.rows();
   if (n == 0) throw std::invalid_argument("pca_frame: expected at least 1 point, got an empty cloud");
   const Eigen::Index blocks = (n + kBlock - 1) / kBlock;
@@ -71,14 +72,14 @@ PcaFrame pca_frame(const Eigen::Ref<const RowMatX3f>& P, const PcaFrameOptions& 
     Sums total;
     for (Eigen::Index b = 0; b < blocks; ++b) {
       total = join(total, sums(P, b * kBlock, std::min(n, (b + 1) * kBlock), c, second));
-      report_progress(options.progress, float(pass * blocks + b + 1) / float(2 * blocks));
+      report_progress(progress, float(pass * blocks + b + 1) / float(2 * blocks));
     }
     if (total.bad >= 0)
       throw std::invalid_argument("pca_frame: positions: point " + std::to_string(total.bad) +
                                   " is not finite");
     return total.s;
   };
-  report_progress(options.progress, 0.f);
+  report_progress(progress, 0.f);
   const Eigen::Vector3d mean = run(Eigen::Vector3d::Zero(), false, 0).head<3>() / double(n);
   // Second pass about the mean: no cancellation from large coordinates.
   const Eigen::Matrix<double, 9, 1> s = run(mean, true, 1);

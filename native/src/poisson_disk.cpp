@@ -174,7 +174,8 @@ std::vector<int64_t> sample_at_radius(const Eigen::Ref<const RowMatX3f>& P, doub
 
 }  // namespace
 
-PoissonDiskResult poisson_disk_sample(const Eigen::Ref<const RowMatX3f>& P, const PoissonDiskOptions& o) {
+PoissonDiskResult poisson_disk_sample(const Eigen::Ref<const RowMatX3f>& P, const PoissonDiskOptions& o,
+    const ProgressCallback& progress) {
   const int64_t n = P.rows();
   const bool by_radius = o.radius != 0, by_count = o.target_count != 0;
   if (by_radius == by_count)
@@ -190,11 +191,11 @@ PoissonDiskResult poisson_disk_sample(const Eigen::Ref<const RowMatX3f>& P, cons
     throw std::invalid_argument("poisson_disk_sample: count_tolerance must be >= 0");
 
   PoissonDiskResult result;
-  report_progress(o.progress, 0.f);
+  report_progress(progress, 0.f);
   if (by_radius) {
     result.radius = o.radius;
-    result.indices = sample_at_radius(P, o.radius, o.seed, [&](float f) { report_progress(o.progress, f); });
-    report_progress(o.progress, 1.f);
+    result.indices = sample_at_radius(P, o.radius, o.seed, [&](float f) { report_progress(progress, f); });
+    report_progress(progress, 1.f);
     return result;
   }
   // Validates positions (finite) and gives the extent for the initial radius.
@@ -204,7 +205,7 @@ PoissonDiskResult poisson_disk_sample(const Eigen::Ref<const RowMatX3f>& P, cons
     std::iota(result.indices.begin(), result.indices.end(), int64_t(0));
     result.radius = 0;
     result.iterations = 0;
-    report_progress(o.progress, 1.f);
+    report_progress(progress, 1.f);
     return result;
   }
   (void)g;
@@ -222,7 +223,7 @@ PoissonDiskResult poisson_disk_sample(const Eigen::Ref<const RowMatX3f>& P, cons
   double best_err = INFINITY;
   for (int it = 0; it < std::max(1, o.max_iterations); ++it) {
     std::vector<int64_t> s = sample_at_radius(P, r, o.seed, [&](float f) {
-      report_progress(o.progress, float(1.0 - std::pow(0.5, it + double(f))));
+      report_progress(progress, float(1.0 - std::pow(0.5, it + double(f))));
     });
     const double count = double(s.size());
     const double err = std::fabs(count - target);
@@ -249,7 +250,7 @@ PoissonDiskResult poisson_disk_sample(const Eigen::Ref<const RowMatX3f>& P, cons
     if (next == r || (lo > 0 && hi > 0 && hi / lo < 1 + 1e-12)) break;  // no radius does better
     r = next;
   }
-  report_progress(o.progress, 1.f);
+  report_progress(progress, 1.f);
   return result;
 }
 

@@ -45,7 +45,8 @@ void plane_masks(const float* row, Eigen::Index stride, int m, const HalfSpace* 
 }  // namespace
 
 Segmentation segment(const Eigen::Ref<const RowMatX3f>& P,
-                     const std::vector<SegmentComponent>& components, const SegmentOptions& options) {
+                     const std::vector<SegmentComponent>& components, const SegmentOptions& options,
+    const ProgressCallback& progress) {
   if (components.size() > size_t(std::numeric_limits<int32_t>::max() - 1))
     throw std::invalid_argument("segment: too many components");
   std::vector<HalfSpace> planes;
@@ -114,14 +115,14 @@ Segmentation segment(const Eigen::Ref<const RowMatX3f>& P,
       }
     }
   };
-  report_progress(options.progress, 0.f);
+  report_progress(progress, 0.f);
   for (Eigen::Index b0 = 0; b0 < np; b0 += kBlock) {
     const Eigen::Index b1 = std::min(np, b0 + kBlock);
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(b0, b1, 1 << 14),
                       [&](const tbb::blocked_range<Eigen::Index>& r) {
                         label_range(r.begin(), r.end(), counts.local());
                       });
-    report_progress(options.progress, float(b1) / float(np));
+    report_progress(progress, float(b1) / float(np));
   }
   out.counts.assign(K + 1, 0);
   counts.combine_each([&](const std::vector<int64_t>& c) {

@@ -16,7 +16,8 @@ VoxelDownsampleResult voxel_downsample(const Eigen::Ref<const RowMatX3f>& P,
                                        const Eigen::Ref<const RowMatX3u8>& C,
                                        const Eigen::Ref<const VecXf>& I,
                                        const Eigen::Ref<const RowMatX3f>& N,
-                                       const VoxelDownsampleOptions& options) {
+                                       const VoxelDownsampleOptions& options,
+    const ProgressCallback& progress) {
   const Eigen::Index n = P.rows();
   const auto check = [&](const char* what, Eigen::Index rows) {
     if (rows != 0 && rows != n)
@@ -27,12 +28,12 @@ VoxelDownsampleResult voxel_downsample(const Eigen::Ref<const RowMatX3f>& P,
   check("colors", C.rows());
   check("intensity", I.size());
   check("normals", N.rows());
-  report_progress(options.progress, 0.f);
+  report_progress(progress, 0.f);
   const detail::GridFrame g = detail::make_grid_frame(P, options.voxel_size, "voxel_size", "voxel_downsample");
   VoxelDownsampleResult r;
   if (n == 0) return r;
   const std::vector<detail::KeyIndex> sorted = detail::sorted_cell_keys(P, g);
-  report_progress(options.progress, 0.6f);
+  report_progress(progress, 0.6f);
   const std::vector<size_t> starts = detail::run_starts(sorted);
   const Eigen::Index voxels = Eigen::Index(starts.size() - 1);
   const bool has_c = C.rows() > 0, has_i = I.size() > 0, has_n = N.rows() > 0;
@@ -67,13 +68,14 @@ VoxelDownsampleResult voxel_downsample(const Eigen::Ref<const RowMatX3f>& P,
       }
     }
   });
-  report_progress(options.progress, 1.f);
+  report_progress(progress, 1.f);
   return r;
 }
 
 VoxelDownsampleResult voxel_downsample(const Eigen::Ref<const RowMatX3f>& P,
-                                       const VoxelDownsampleOptions& options) {
-  return voxel_downsample(P, RowMatX3u8(), VecXf(), RowMatX3f(), options);
+                                       const VoxelDownsampleOptions& options,
+    const ProgressCallback& progress) {
+  return voxel_downsample(P, RowMatX3u8(), VecXf(), RowMatX3f(), options, progress);
 }
 
 }  // namespace rq

@@ -433,16 +433,14 @@ TEST(BallPivoting, ProgressIsMonotoneAndCancels) {
   rq::BallPivotingOptions o;
   o.points_per_block = 1000;
   std::vector<float> seen;
-  o.progress = [&](float f) {
+  rq::ball_pivoting(c.P, c.N, o, [&](float f) {
     seen.push_back(f);
     return true;
-  };
-  rq::ball_pivoting(c.P, c.N, o);
+  });
   ASSERT_GE(seen.size(), 3u);
   EXPECT_EQ(seen.front(), 0.f);
   EXPECT_EQ(seen.back(), 1.f);
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
   int calls = 0;
-  o.progress = [&](float) { return ++calls < 2; };
-  EXPECT_THROW(rq::ball_pivoting(c.P, c.N, o), rq::Cancelled);
+  EXPECT_THROW(rq::ball_pivoting(c.P, c.N, o, [&](float) { return ++calls < 2; }), rq::Cancelled);
 }

@@ -89,8 +89,9 @@ TEST(PcaFrame, RejectsEmptyAndNonFinite) {
 TEST(PcaFrame, ProgressCancels) {
   rq::PcaFrameOptions o;
   int calls = 0;
-  o.progress = [&](float) { return ++calls < 2; };
-  EXPECT_THROW(rq::pca_frame(box(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 100), o), rq::Cancelled);
+  EXPECT_THROW(rq::pca_frame(box(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), 100), o,
+                             [&](float) { return ++calls < 2; }),
+               rq::Cancelled);
 }
 
 }  // namespace

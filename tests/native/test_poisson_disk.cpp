@@ -107,16 +107,14 @@ TEST(PoissonDisk, ProgressAndCancel) {
   o.radius = 0.001;
   float last = -1;
   bool monotone = true;
-  o.progress = [&](float f) {
+  rq::poisson_disk_sample(P, o, [&](float f) {
     monotone = monotone && f >= last;
     last = f;
     return true;
-  };
-  rq::poisson_disk_sample(P, o);
+  });
   EXPECT_TRUE(monotone);
   EXPECT_EQ(last, 1.f);
-  o.progress = [](float f) { return f < 0.3f; };
-  EXPECT_THROW(rq::poisson_disk_sample(P, o), rq::Cancelled);
+  EXPECT_THROW(rq::poisson_disk_sample(P, o, [](float f) { return f < 0.3f; }), rq::Cancelled);
 }
 
 }  // namespace

@@ -28,7 +28,6 @@ struct BallPivotingOptions {
   double min_normal_dot = 0.0;
   // Points per slab of the parallel decomposition (approximate); 0 = one slab (sequential).
   int points_per_block = 20000;
-  ProgressCallback progress;
 };
 
 struct BallPivotingReport {
@@ -61,6 +60,7 @@ struct BallPivotingResult {
 // for the data), Cancelled when progress returns false.
 BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P,
                                  const Eigen::Ref<const RowMatX3f>& N,
-                                 const BallPivotingOptions& options = {});
+                                 const BallPivotingOptions& options = {},
+    const ProgressCallback& progress = {});
 
 }  // namespace rq

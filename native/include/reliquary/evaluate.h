@@ -45,7 +45,6 @@ struct EvaluateOptions {
   int64_t samples = 1000000;       // per surface
   uint64_t seed = 1;
   double visibility_radius = 0.0;  // metres; 0 = tau. Used with scan points.
-  ProgressCallback progress;
 };
 
 struct Evaluation {
@@ -69,7 +68,8 @@ struct Evaluation {
 // for an empty or zero-area mesh, saying which one; non-manifold meshes are measured, not refused.
 Evaluation evaluate_reconstruction(const Eigen::Ref<const RowMatX3f>& Vr, const Eigen::Ref<const RowMatX3i>& Fr,
                                    const Eigen::Ref<const RowMatX3f>& Vt, const Eigen::Ref<const RowMatX3i>& Ft,
-                                   const Eigen::Ref<const RowMatX3f>& scan, const EvaluateOptions& options);
+                                   const Eigen::Ref<const RowMatX3f>& scan, const EvaluateOptions& options,
+    const ProgressCallback& progress = {});
 
 // Visibility by line of sight: points[i] is visible when, from some station, the ray towards it
 // first meets the surface (V, F) within `tolerance` of it, inside the scanner's field of view

@@ -11,7 +11,6 @@ struct PcaFrameOptions {
   // Keep z (TLS scans are levelled by the scanner's compensator) and only rotate about it:
   // x is the largest-variance direction of the xy projection, z stays (0, 0, 1).
   bool upright = false;
-  ProgressCallback progress;
 };
 
 // The frame. rotation's rows are the new x, y, z axes (orthonormal, det +1), so
@@ -37,6 +36,7 @@ struct PcaFrame {
 // Throws std::invalid_argument for an empty cloud or non-finite positions; Cancelled.
 // Degenerate clouds (one point, a line, a perfectly isotropic set) still get a valid
 // right-handed frame; the axes within a repeated eigenvalue are then arbitrary but repeatable.
-PcaFrame pca_frame(const Eigen::Ref<const RowMatX3f>& P, const PcaFrameOptions& options = {});
+PcaFrame pca_frame(const Eigen::Ref<const RowMatX3f>& P, const PcaFrameOptions& options = {},
+    const ProgressCallback& progress = {});
 
 }  // namespace rq

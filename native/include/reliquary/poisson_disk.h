@@ -39,7 +39,6 @@ struct PoissonDiskOptions {
   uint64_t seed = 0;
   double count_tolerance = 0.01;  // target count: stop when |count - target| <= tol · target
   int max_iterations = 40;        // target count: sampling passes at most (the closest wins)
-  ProgressCallback progress;
 };
 
 struct PoissonDiskResult {
@@ -54,6 +53,7 @@ struct PoissonDiskResult {
 // Throws std::invalid_argument for an empty cloud, non-finite positions, radius <= 0 or
 // so small that the grid overflows, target_count <= 0 or > #P, both or neither given; Cancelled.
 PoissonDiskResult poisson_disk_sample(const Eigen::Ref<const RowMatX3f>& P,
-                                      const PoissonDiskOptions& options);
+                                      const PoissonDiskOptions& options,
+    const ProgressCallback& progress = {});
 
 }  // namespace rq

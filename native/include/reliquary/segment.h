@@ -28,7 +28,6 @@ struct SegmentComponent {
 };
 
 struct SegmentOptions {
-  ProgressCallback progress;
 };
 
 // Labels and sizes.
@@ -47,7 +46,8 @@ struct Segmentation {
 // without planes, a zero/non-finite normal, a non-finite point/offset or side not +/-1; Cancelled.
 Segmentation segment(const Eigen::Ref<const RowMatX3f>& P,
                      const std::vector<SegmentComponent>& components,
-                     const SegmentOptions& options = {});
+                     const SegmentOptions& options = {},
+    const ProgressCallback& progress = {});
 
 // Index lists from labels: result[k] holds the points labelled k (k = 0..num_components),
 // ascending.

@@ -9,7 +9,6 @@ namespace rq {
 
 struct VoxelDownsampleOptions {
   double voxel_size = 0.01;  // metres, > 0; voxels are anchored at the local origin (0, 0, 0)
-  ProgressCallback progress;
 };
 
 // One row per occupied voxel, ordered by voxel (z-major, then y, then x: deterministic and
@@ -36,10 +35,12 @@ VoxelDownsampleResult voxel_downsample(const Eigen::Ref<const RowMatX3f>& P,
                                        const Eigen::Ref<const RowMatX3u8>& C,
                                        const Eigen::Ref<const VecXf>& I,
                                        const Eigen::Ref<const RowMatX3f>& N,
-                                       const VoxelDownsampleOptions& options);
+                                       const VoxelDownsampleOptions& options,
+    const ProgressCallback& progress = {});
 
 // Positions only.
 VoxelDownsampleResult voxel_downsample(const Eigen::Ref<const RowMatX3f>& P,
-                                       const VoxelDownsampleOptions& options);
+                                       const VoxelDownsampleOptions& options,
+    const ProgressCallback& progress = {});
 
 }  // namespace rq
