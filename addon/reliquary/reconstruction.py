@@ -269,7 +269,7 @@ def find_holes(mesh, max_small_edges=HolesSettings.default("small_max_edges"),
         centroid = np.asarray(h["centroid"], dtype=np.float64)
         radius = float(np.linalg.norm(mesh.vertices[loop] - centroid, axis=1).max()) if len(loop) else 0.0
         out.append(dict(loop=loop, edges=int(h["edges"]), perimeter=float(h["perimeter"]), area=float(h["area"]),
-                        planarity=float(h["planarity"]), cls=str(h["class"]), centroid=centroid,
+                        planarity=float(h["planarity"]), kind=str(h["kind"]), centroid=centroid,
                         normal=np.asarray(h["normal"], dtype=np.float64), radius=radius))
     return out
 

@@ -160,7 +160,7 @@ class HolesResult:
     def classes(self):
         kinds = {}
         for h in self.found:
-            kinds[h["cls"]] = kinds.get(h["cls"], 0) + 1
+            kinds[h["kind"]] = kinds.get(h["kind"], 0) + 1
         return kinds
 
 

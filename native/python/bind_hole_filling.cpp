@@ -176,14 +176,14 @@ void bind_hole_filling(py::module_& m) {
           d["planarity"] = h.planarity;
           d["centroid"] = Eigen::Vector3d(h.centroid);
           d["normal"] = Eigen::Vector3d(h.normal);
-          d["class"] = class_name(h.type);
+          d["kind"] = class_name(h.kind);
           out.append(d);
         }
         return out;
       },
       py::arg("vertices"), py::arg("faces"), py::arg("max_small_edges") = 60, py::arg("max_planarity") = 0.05,
       "Boundary loops, longest first: list of dict(loop, edges, perimeter, area, planarity, centroid, normal,\n"
-      "class in 'small', 'planar', 'curved', 'outer').");
+      "kind in 'small', 'planar', 'curved', 'outer').");
 
   m.def(
       "close_holes",

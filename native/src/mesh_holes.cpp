@@ -204,10 +204,10 @@ std::vector<Hole> find_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
   std::sort(holes.begin(), holes.end(), [](const Hole& a, const Hole& b) { return a.perimeter > b.perimeter; });
   for (size_t i = 0; i < holes.size(); ++i) {
     Hole& h = holes[i];
-    if (i == 0 && o.mark_outer && holes.size() >= 2) h.type = HoleClass::outer;
-    else if (h.edges <= o.max_small_edges) h.type = HoleClass::small;
-    else if (h.planarity <= o.max_planarity) h.type = HoleClass::planar;
-    else h.type = HoleClass::curved;
+    if (i == 0 && o.mark_outer && holes.size() >= 2) h.kind = HoleClass::outer;
+    else if (h.edges <= o.max_small_edges) h.kind = HoleClass::small;
+    else if (h.planarity <= o.max_planarity) h.kind = HoleClass::planar;
+    else h.kind = HoleClass::curved;
   }
   return holes;
 }
@@ -262,7 +262,7 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
     report_progress(progress, 0.8f * float(hi) / float(holes.size()));
     const Hole& h = holes[hi];
     const int n = h.edges;
-    if (h.type == HoleClass::outer || n > o.max_edges) { res.skipped++; continue; }
+    if (h.kind == HoleClass::outer || n > o.max_edges) { res.skipped++; continue; }
     std::vector<Eigen::Vector3d> P(n);
     std::vector<Eigen::Vector3d> outer(n);
     bool ok = true;

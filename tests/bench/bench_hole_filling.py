@@ -132,7 +132,7 @@ def main():
            "mesh_vertices": int(len(P)), "mesh_faces": int(len(F))}
     res["before"] = score(P, F)
     holes = rq.find_holes(P, F, max_small_edges=60)
-    res["holes"] = {k: sum(1 for h in holes if h["class"] == k) for k in ("small", "planar", "curved", "outer")}
+    res["holes"] = {k: sum(1 for h in holes if h["kind"] == k) for k in ("small", "planar", "curved", "outer")}
 
     runs = {}
     def area(V, Fm):

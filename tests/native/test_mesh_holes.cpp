@@ -46,7 +46,7 @@ TEST(MeshHoles, ListsKnownHoles) {
   auto holes = rq::find_holes(V, F);
   ASSERT_EQ(holes.size(), 3u);
   // sorted by perimeter: outline (80 edges, 8 m), the 8x8 hole (32 edges), the 2x2 hole (8)
-  EXPECT_EQ(holes[0].type, rq::HoleClass::outer);
+  EXPECT_EQ(holes[0].kind, rq::HoleClass::outer);
   EXPECT_EQ(holes[0].edges, 80);
   EXPECT_NEAR(holes[0].perimeter, 8.0, 1e-5);
   EXPECT_EQ(holes[1].edges, 32);
@@ -54,14 +54,14 @@ TEST(MeshHoles, ListsKnownHoles) {
   EXPECT_NEAR(holes[1].area, 0.64, 1e-5);
   EXPECT_NEAR(holes[1].planarity, 0.0, 1e-6);
   EXPECT_NEAR(std::abs(holes[1].normal.z()), 1.0, 1e-9);
-  EXPECT_EQ(holes[1].type, rq::HoleClass::small);  // 32 <= 60 edges
+  EXPECT_EQ(holes[1].kind, rq::HoleClass::small);  // 32 <= 60 edges
   EXPECT_EQ(holes[2].edges, 8);
   EXPECT_NEAR(holes[2].area, 0.04, 1e-6);
   rq::HoleOptions o;
   o.max_small_edges = 16;
   holes = rq::find_holes(V, F, o);
-  EXPECT_EQ(holes[1].type, rq::HoleClass::planar);
-  EXPECT_EQ(holes[2].type, rq::HoleClass::small);
+  EXPECT_EQ(holes[1].kind, rq::HoleClass::planar);
+  EXPECT_EQ(holes[2].kind, rq::HoleClass::small);
 }
 
 TEST(MeshHoles, CurvedLoopIsCurved) {
@@ -74,7 +74,7 @@ TEST(MeshHoles, CurvedLoopIsCurved) {
   o.max_small_edges = 16;
   auto holes = rq::find_holes(V, F, o);
   ASSERT_EQ(holes.size(), 2u);
-  EXPECT_EQ(holes[1].type, rq::HoleClass::curved);
+  EXPECT_EQ(holes[1].kind, rq::HoleClass::curved);
 }
 
 // An icosphere of radius 1.

@@ -80,7 +80,7 @@ def test_holes_and_close(rq):
     V, F = grid_mesh(10, 0.1, removed)
     holes = rq.find_holes(V, F)
     assert [h["edges"] for h in holes] == [40, 8]
-    assert [h["class"] for h in holes] == ["outer", "small"]
+    assert [h["kind"] for h in holes] == ["outer", "small"]
     r = rq.close_holes(V, F)
     assert r["closed"] == 1
     assert len(rq.find_holes(r["vertices"], r["faces"])) == 1
@@ -140,8 +140,8 @@ def test_cli_holes_fill_close(cli, tmp_path):
     r = cli("holes", mesh, "--json")
     assert r.returncode == 0, r.stderr
     holes = json.loads(r.stdout)["holes"]
-    assert holes[0]["class"] == "outer"
-    assert any(h["class"] in ("planar", "small") for h in holes[1:])
+    assert holes[0]["kind"] == "outer"
+    assert any(h["kind"] in ("planar", "small") for h in holes[1:])
 
     out = tmp_path / "filled.ply"
     r = cli("fill", pts, mesh, "-o", out, "--json")

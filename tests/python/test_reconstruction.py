@@ -147,7 +147,7 @@ def test_close_small_holes_insert_merges_into_a_closed_model():
     m = holed_sphere()
     holes = R.find_holes(m)
     big = holes[0]
-    assert big["cls"] in ("small", "planar", "curved") and big["edges"] >= 10
+    assert big["kind"] in ("small", "planar", "curved") and big["edges"] >= 10
     assert big["centroid"][2] > 0.9 and big["radius"] > 0.2
     ins = R.close_small_holes(m, max_edges=200)
     assert ins.report["closed"] >= 1 and len(ins.faces) > 0

@@ -89,7 +89,7 @@ def find_holes_into(context, obj, max_small_edges=HolesSettings.default("small_m
         item.radius = float(h["radius"])
         item.area = float(h.get("area", 0.0))
         item.planarity = float(h.get("planarity", 0.0))
-        item.kind = str(h["cls"])
+        item.kind = str(h["kind"])
         item.centroid = [float(x) for x in h["centroid"]]
         item.normal = [float(x) for x in h["normal"]]
     settings.holes_object = obj.name
@@ -232,7 +232,7 @@ class RELIQUARY_OT_find_holes(bpy.types.Operator):
             return {"CANCELLED"}
         kinds = {}
         for h in holes:
-            kinds[h["cls"]] = kinds.get(h["cls"], 0) + 1
+            kinds[h["kind"]] = kinds.get(h["kind"], 0) + 1
         self.report({"INFO"}, "%s: %d holes (%s)" % (name, len(holes), ", ".join("%d %s" % (n, k) for k, n in kinds.items())))
         return {"FINISHED"}
 

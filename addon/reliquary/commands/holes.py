@@ -140,13 +140,13 @@ def run_holes(args):
     holes = native.load().find_holes(V, c.faces, max_small_edges=args.max_small_edges,
                                      max_planarity=args.max_planarity)
     rows = [{"edges": h["edges"], "perimeter": h["perimeter"], "area": h["area"], "planarity": h["planarity"],
-             "class": h["class"], "centroid": (np.asarray(h["centroid"]) + origin).tolist(),
+             "kind": h["kind"], "centroid": (np.asarray(h["centroid"]) + origin).tolist(),
              "normal": np.asarray(h["normal"]).tolist()} for h in holes]
-    counts = {k: sum(1 for h in rows if h["class"] == k) for k in ("small", "planar", "curved", "outer")}
+    counts = {k: sum(1 for h in rows if h["kind"] == k) for k in ("small", "planar", "curved", "outer")}
     advice = {"small": "close-holes", "planar": "fill", "curved": "deform (a patch)", "outer": "-"}
     lines = ["%s: %d boundary loops (%s)" % (args.mesh, len(rows), ", ".join("%d %s" % (v, k) for k, v in counts.items()))]
     lines += ["  %4d edges  perimeter %8.3f m  area %9.4f m2  planarity %.4f  %-6s -> %s" % (
-        h["edges"], h["perimeter"], h["area"], h["planarity"], h["class"], advice[h["class"]]) for h in rows]
+        h["edges"], h["perimeter"], h["area"], h["planarity"], h["kind"], advice[h["kind"]]) for h in rows]
     _print({"mesh": args.mesh, "holes": rows, "counts": counts}, args.json, lines)
     return 0
 

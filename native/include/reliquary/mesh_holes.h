@@ -23,7 +23,7 @@ struct Hole {
   double area = 0;            // of a fan triangulation about the loop's centroid
   double planarity = 0;       // RMS distance of the loop to its best-fit plane / sqrt(area)
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
-  HoleClass type = HoleClass::small;
+  HoleClass kind = HoleClass::small;
 };
 
 struct HoleOptions {
