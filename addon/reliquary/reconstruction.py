@@ -406,8 +406,8 @@ def fit_patch(patch, mesh, support=PatchSettings.default("support"), rim_distanc
     rim_distance = _positive(rim_distance, "rim_distance")
     offset_shift = (patch.offset - mesh.offset).astype(np.float32)  # patch into the mesh's frame
     PV = patch.vertices + offset_shift
-    r = native.load().fit_patch(PV, patch.faces, mesh.vertices, mesh.faces, max_distance=float(icp_distance),
-                                trim=float(icp_trim), support=support, csrbf_max_distance=rim_distance, rigid=bool(rigid),
+    r = native.load().fit_patch(PV, patch.faces, mesh.vertices, mesh.faces, icp_distance=float(icp_distance),
+                                icp_trim=float(icp_trim), support=support, rim_distance=rim_distance, rigid=bool(rigid),
                                 progress=progress)
     m = np.asarray(r["transform"], dtype=np.float64)
     angle = float(np.degrees(np.arccos(np.clip((np.trace(m[:3, :3]) - 1) / 2, -1, 1))))

@@ -297,17 +297,17 @@ void bind_hole_filling(py::module_& m) {
   m.def(
       "fit_patch",
       [](py::handle patch_vertices, py::handle patch_faces, py::handle mesh_vertices, py::handle mesh_faces,
-         float max_distance, float trim, double support, double csrbf_max_distance, bool rigid, bool deform,
+         float icp_distance, float icp_trim, double support, double rim_distance, bool rigid, bool deform,
          py::object progress, bool reject_rim, bool boundary_only) {
         auto PV = f3(patch_vertices, "patch_vertices");
         auto PF = i3(patch_faces, "patch_faces");
         auto MV = f3(mesh_vertices, "mesh_vertices");
         auto MF = i3(mesh_faces, "mesh_faces");
         PatchFillOptions o;
-        o.max_correspondence_distance = max_distance;
-        o.trim_fraction = trim;
+        o.max_correspondence_distance = icp_distance;
+        o.trim_fraction = icp_trim;
         o.csrbf.support = support;
-        o.csrbf.max_distance = csrbf_max_distance;
+        o.csrbf.max_distance = rim_distance;
         o.rigid = rigid;
         o.deform = deform;
         o.reject_rim = reject_rim;
@@ -325,8 +325,8 @@ void bind_hole_filling(py::module_& m) {
         return d;
       },
       py::arg("patch_vertices"), py::arg("patch_faces"), py::arg("mesh_vertices"), py::arg("mesh_faces"),
-      py::arg("max_distance") = 0.1f, py::arg("trim") = 0.3f, py::arg("support") = 0.0,
-      py::arg("csrbf_max_distance") = 0.05, py::arg("rigid") = true, py::arg("deform") = true,
+      py::arg("icp_distance") = 0.1f, py::arg("icp_trim") = 0.3f, py::arg("support") = 0.0,
+      py::arg("rim_distance") = 0.05, py::arg("rigid") = true, py::arg("deform") = true,
       py::arg("progress") = py::none(), py::arg("reject_rim") = true, py::arg("boundary_only") = false,
       "Curved missing region (paper Fig. 10): trimmed ICP of a patch onto the mesh, then CSRBF.\n"
       "reject_rim: pairs ending on the mesh's boundary (the hole's rim) are rejected in both steps;\n"
