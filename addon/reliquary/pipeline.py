@@ -32,7 +32,7 @@ def as_matrix4(m, name="matrix"):
     return a
 
 
-def transform_points(matrix, positions):
+def transform_points(positions, matrix):
     """World positions (float64) of local positions under a 4x4 matrix."""
     m = as_matrix4(matrix)
     return np.asarray(positions, dtype=np.float64) @ m[:3, :3].T + m[:3, 3]
@@ -53,7 +53,7 @@ def pose_matrices(clouds, matrices, upright=False, progress=None):
     def to_world(c, m):  # identity (the usual first alignment): no float64 copy of the cloud
         if np.array_equal(as_matrix4(m), np.eye(4)):
             return c.positions
-        return np.concatenate([transform_points(m, c.positions[i:i + 4_000_000]).astype(np.float32)
+        return np.concatenate([transform_points(c.positions[i:i + 4_000_000], m).astype(np.float32)
                                for i in range(0, len(c), 4_000_000)] or [np.zeros((0, 3), np.float32)])
 
     world = [to_world(c, m) for c, m in zip(clouds, matrices)]
@@ -318,7 +318,7 @@ def component_clouds(scans, labels, n_components, consume=False):
         m = as_matrix4(matrix)
         if not np.array_equal(m, np.eye(4)):  # (the float64 temporary of 32 M points is 0.8 GB)
             for part in parts:
-                part.positions = transform_points(m, part.positions).astype(np.float32)
+                part.positions = transform_points(part.positions, m).astype(np.float32)
         per_scan.append(parts)
     offset = scans[0][0].offset if scans else np.zeros(3)
     return [concatenate([parts[k] for parts in per_scan if len(parts[k])], offset=offset)

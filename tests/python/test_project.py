@@ -146,7 +146,7 @@ def test_plane_to_local_matches_world():
     m[:3, :3], m[:3, 3] = a, [3, -2, 5]
     q, n, d = np.array([1.0, 2.0, 3.0]), np.array([0.3, -0.4, 0.866]), 0.25
     n = n / np.linalg.norm(n)
-    world = pipeline.transform_points(m, local)
+    world = pipeline.transform_points(local, m)
     ql, nl, dl = pipeline.plane_to_local(q, n, d, m)
     assert np.allclose(((world - q) @ n - d) / np.linalg.norm(a.T @ n), (local - ql) @ nl - dl)
 

@@ -81,7 +81,7 @@ def snap(context, obj, world_point):
     index, cloud = point_index(cache_path(obj), scene_offset(context.scene))
     m = object_matrix(obj)
     i, _ = snap_to_cloud(index, world_point, m)
-    return transform_points(m, cloud.positions[i:i + 1])[0]
+    return transform_points(cloud.positions[i:i + 1], m)[0]
 
 
 def new_landmark(context, group, location, snapped_to=None):
