@@ -25,6 +25,7 @@ if(NOT embree_FOUND)
 endif()
 find_package(pybind11 CONFIG REQUIRED)
 find_package(meshoptimizer CONFIG REQUIRED)
+find_package(pugixml REQUIRED)
 find_path(FAST_FLOAT_INCLUDE fast_float/fast_float.h REQUIRED)
 
 file(GLOB RELIQUARY_CORE_SOURCES CONFIGURE_DEPENDS native/src/*.cpp native/src/detail/*.cpp)
@@ -32,7 +33,7 @@ add_library(reliquary_core STATIC ${RELIQUARY_CORE_SOURCES})
 target_include_directories(reliquary_core
   PUBLIC native/include
   PRIVATE native/src ${FAST_FLOAT_INCLUDE})
-target_link_libraries(reliquary_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb embree meshoptimizer::meshoptimizer)
+target_link_libraries(reliquary_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb embree meshoptimizer::meshoptimizer pugixml::pugixml)
 
 # The Python module goes straight into the add-on package, where Blender and python3 find it.
 file(GLOB RELIQUARY_PY_SOURCES CONFIGURE_DEPENDS native/python/*.cpp)
@@ -55,10 +56,11 @@ if(RELIQUARY_FUZZ)
   # Only the readers: the fuzzers exercise scan I/O, and a smaller instrumented build keeps CI short.
   add_library(reliquary_fuzz_core STATIC
     native/src/scan_io.cpp native/src/ply_io.cpp native/src/point_cloud.cpp
-    native/src/detail/mapped_file.cpp native/src/detail/text_rows.cpp native/src/detail/huge_pages.cpp)
+    native/src/detail/mapped_file.cpp native/src/detail/text_rows.cpp native/src/detail/huge_pages.cpp
+    native/src/e57_io.cpp native/src/detail/e57_xml.cpp)
   target_include_directories(reliquary_fuzz_core PUBLIC native/include PRIVATE native/src ${FAST_FLOAT_INCLUDE})
   target_compile_options(reliquary_fuzz_core PRIVATE ${FUZZ_FLAGS})
-  target_link_libraries(reliquary_fuzz_core PUBLIC Eigen3::Eigen TBB::tbb embree)
+  target_link_libraries(reliquary_fuzz_core PUBLIC Eigen3::Eigen TBB::tbb embree pugixml::pugixml)
   file(GLOB RELIQUARY_FUZZERS CONFIGURE_DEPENDS native/fuzz/*.cpp)
   foreach(fuzz_source ${RELIQUARY_FUZZERS})
     get_filename_component(fuzz_name ${fuzz_source} NAME_WE)

@@ -11,8 +11,8 @@ if ! command -v clang++ >/dev/null; then echo "fuzz: clang++ missing (scripts/se
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DRELIQUARY_FUZZ=ON -DRELIQUARY_TESTS=OFF -DPython3_EXECUTABLE=/usr/bin/python3 > "$build_dir.cmake.log" 2>&1 \
   || { cat "$build_dir.cmake.log"; exit 1; }
-cmake --build "$build_dir" -j"$(nproc)" --target fuzz_pts fuzz_ptx fuzz_xyz fuzz_ply
-for format in pts ptx xyz ply; do
+cmake --build "$build_dir" -j"$(nproc)" --target fuzz_pts fuzz_ptx fuzz_xyz fuzz_ply fuzz_e57
+for format in pts ptx xyz ply e57; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/$format/* "$work/"
   echo "fuzz: $format for ${seconds}s"

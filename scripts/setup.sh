@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config clang libclang-rt-dev git
-          libeigen3-dev libembree-dev libtbb-dev pybind11-dev libfast-float-dev libnanoflann-dev libmeshoptimizer-dev
+          libeigen3-dev libembree-dev libtbb-dev pybind11-dev libfast-float-dev libnanoflann-dev libmeshoptimizer-dev libpugixml-dev
           libgtest-dev python3-dev python3-numpy python3-pytest
           blender xvfb xauth)
 missing=()

@@ -54,7 +54,10 @@ class PointCloud:
         stations = []
         for s in self.stations:
             pos = s.get("position")
-            stations.append({"position": None if pos is None else [float(v) for v in pos]})
+            entry = {"position": None if pos is None else [float(v) for v in pos]}
+            if s.get("name"):
+                entry["name"] = s["name"]
+            stations.append(entry)
         return {
             "points": n,
             "faces": 0 if self.faces is None else int(self.faces.shape[0]),
@@ -70,16 +73,20 @@ class PointCloud:
         }
 
 
-def read(path, offset=None, progress=None):
-    """Reads .pts/.ptx/.xyz/.txt/.csv/.ply. ``progress(f)`` in [0, 1]; returning False cancels."""
-    d = native.load().read_point_cloud(str(path), offset=offset, progress=progress)
+def read(path, offset=None, progress=None, scans=None):
+    """Reads .pts/.ptx/.xyz/.txt/.csv/.ply/.e57. ``progress(f)`` in [0, 1]; returning False cancels.
+    ``scans``: E57 only, the scans to read (names or 0-based indices); None = all."""
+    if scans is not None:
+        scans = [str(s) for s in scans]
+    d = native.load().read_point_cloud(str(path), offset=offset, progress=progress, scans=scans)
     return PointCloud(**d)
 
 
-def write(path, cloud, progress=None, double_precision=None):
-    """Writes binary little-endian .ply or Leica .pts (by extension)."""
+def write(path, cloud, progress=None, double_precision=None, e57_resolution=1e-4):
+    """Writes binary little-endian .ply, Leica .pts or .e57 (by extension; ``e57_resolution``
+    is the coordinate quantum in metres)."""
     native.load().write_point_cloud(
         str(path), cloud.positions, offset=cloud.offset, colors=cloud.colors,
         intensity=cloud.intensity, normals=cloud.normals, station=cloud.station,
         stations=cloud.stations or None, labels=cloud.labels or None, faces=cloud.faces,
-        double_precision=double_precision, progress=progress)
+        double_precision=double_precision, progress=progress, e57_resolution=e57_resolution)

@@ -23,6 +23,8 @@ py::dict cloud_to_dict(PointCloud&& c, const ReadReport* report) {
     sd["position"] = s.has_position ? py::object(py::array_t<double>(3, s.position.data())) : py::none();
     Eigen::Matrix<double, 4, 4, Eigen::RowMajor> t = s.transform;
     sd["transform"] = py::array_t<double>({4, 4}, t.data());
+    sd["name"] = s.name;
+    sd["guid"] = s.guid;
     stations.append(sd);
   }
   d["stations"] = stations;
@@ -73,7 +75,18 @@ PointCloud cloud_from_arrays(py::handle positions, py::handle offset, py::handle
     for (py::handle s : stations) {
       Station st;
       py::object pos = py::reinterpret_borrow<py::object>(s);
-      if (py::isinstance<py::dict>(s)) pos = s.cast<py::dict>().contains("position") ? py::object(s["position"]) : py::none();
+      if (py::isinstance<py::dict>(s)) {
+        py::dict sd = s.cast<py::dict>();
+        pos = sd.contains("position") ? py::object(sd["position"]) : py::none();
+        if (sd.contains("transform") && !sd["transform"].is_none()) {
+          auto t = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(sd["transform"]);
+          if (!t || t.size() != 16) throw py::value_error("stations: each transform must be 4 x 4 numbers");
+          for (int r = 0; r < 4; ++r)
+            for (int k = 0; k < 4; ++k) st.transform(r, k) = t.data()[4 * r + k];
+        }
+        if (sd.contains("name") && !sd["name"].is_none()) st.name = py::str(sd["name"]);
+        if (sd.contains("guid") && !sd["guid"].is_none()) st.guid = py::str(sd["guid"]);
+      }
       if (!pos.is_none()) {
         auto p = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(pos);
         if (!p || p.size() != 3) throw py::value_error("stations: each position must be 3 numbers");
@@ -103,8 +116,11 @@ PointCloud cloud_from_arrays(py::handle positions, py::handle offset, py::handle
 void bind_scan_io(py::module_& m) {
   m.def(
       "read_point_cloud",
-      [](const std::string& path, py::object offset, double auto_offset_above, py::object progress) {
+      [](const std::string& path, py::object offset, double auto_offset_above, py::object progress,
+         py::object scans) {
         ReadOptions o;
+        if (!scans.is_none())
+          for (py::handle s : scans) o.scans.push_back(py::str(s));
         if (!offset.is_none()) {
           auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offset);
           if (!a || a.size() != 3) throw py::value_error("offset: expected 3 numbers");
@@ -118,19 +134,21 @@ void bind_scan_io(py::module_& m) {
         return cloud_to_dict(std::move(r.cloud), &r.report);
       },
       py::arg("path"), py::arg("offset") = py::none(), py::arg("auto_offset_above") = 1000.0,
-      py::arg("progress") = py::none(),
-      "Reads .pts/.ptx/.xyz/.txt/.csv/.ply into a dict of numpy arrays (positions float32 local "
+      py::arg("progress") = py::none(), py::arg("scans") = py::none(),
+      "Reads .pts/.ptx/.xyz/.txt/.csv/.ply/.e57 (scans: E57 scans to read, by name or index) into a dict of numpy arrays (positions float32 local "
       "to 'offset', colors uint8, intensity, normals, station, stations, labels, faces, report).");
 
   m.def(
       "write_point_cloud",
       [](const std::string& path, py::object positions, py::object offset, py::object colors,
          py::object intensity, py::object normals, py::object station, py::object stations,
-         py::object labels, py::object faces, py::object double_precision, py::object progress) {
+         py::object labels, py::object faces, py::object double_precision, py::object progress,
+         double e57_resolution) {
         PointCloud c = cloud_from_arrays(positions, offset, colors, intensity, normals, station,
                                          stations, labels, faces);
         WriteOptions o;
         if (!double_precision.is_none()) o.double_precision = double_precision.cast<bool>();
+        o.e57_resolution = e57_resolution;
         run_released(progress, [&](ProgressCallback cb) {
           o.progress = cb;
           write_point_cloud(path, c, o);
@@ -142,8 +160,9 @@ void bind_scan_io(py::module_& m) {
       py::arg("normals") = py::none(), py::arg("station") = py::none(),
       py::arg("stations") = py::none(), py::arg("labels") = py::none(),
       py::arg("faces") = py::none(), py::arg("double_precision") = py::none(),
-      py::arg("progress") = py::none(),
-      "Writes a binary little-endian .ply or a Leica .pts (by extension).");
+      py::arg("progress") = py::none(), py::arg("e57_resolution") = 1e-4,
+      "Writes a binary little-endian .ply, a Leica .pts or an .e57 (by extension; e57_resolution "
+      "in metres).");
 }
 
 }  // namespace rq::py_bind

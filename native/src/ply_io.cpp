@@ -107,10 +107,16 @@ PlyHeader parse_header(const char* data, size_t size, const std::string& name) {
       std::string key;
       long long index;
       double x, y, z;
-      if (in >> key >> index >> x >> y >> z && key == "station" && index >= 0 && index < 100000) {
+      if (in >> key >> index && key == "station" && index >= 0 && index < 100000 && in >> x >> y >> z) {
         if (h.stations.size() <= size_t(index)) h.stations.resize(index + 1);
         h.stations[index].position = {x, y, z};
         h.stations[index].has_position = true;
+      } else if (key == "station_name" && index >= 0 && index < 100000) {  // Reliquary: scan names
+        std::string rest;
+        std::getline(in, rest);
+        if (!rest.empty() && rest[0] == ' ') rest.erase(0, 1);
+        if (h.stations.size() <= size_t(index)) h.stations.resize(index + 1);
+        h.stations[index].name = rest;
       }
       continue;
     }
@@ -560,6 +566,11 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
                     cloud.stations[s].position.z());
       header += line;
     }
+  for (size_t s = 0; s < cloud.stations.size(); ++s) {
+    std::string name = cloud.stations[s].name;
+    std::replace_if(name.begin(), name.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+    if (!name.empty()) header += "comment station_name " + std::to_string(s) + " " + name + "\n";
+  }
   header += "element vertex " + std::to_string(n) + "\n";
   const char* pt = dbl ? "double" : "float";
   header += std::string("property ") + pt + " x\nproperty " + pt + " y\nproperty " + pt + " z\n";

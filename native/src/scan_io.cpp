@@ -1,5 +1,7 @@
 #include "reliquary/scan_io.h"
 
+#include "reliquary/e57_io.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -342,9 +344,10 @@ ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std
   else if (ext == "ptx") r = detail::read_ptx(data, size, name, options);
   else if (ext == "xyz" || ext == "txt" || ext == "csv" || ext == "asc") r = detail::read_xyz(data, size, name, options);
   else if (ext == "ply") r = detail::read_ply(data, size, name, options);
+  else if (ext == "e57") r = detail::read_e57(data, size, name, options);
   else
     throw std::invalid_argument(name + ": unsupported file type '." + ext +
-                                "' (expected .pts, .ptx, .xyz, .txt, .csv or .ply)");
+                                "' (expected .pts, .ptx, .xyz, .txt, .csv, .ply or .e57)");
   if (r.cloud.size() == 0 && r.report.dropped_nonfinite + r.report.no_return > 0)
     throw std::invalid_argument(name + ": no finite points (" +
                                 std::to_string(r.report.dropped_nonfinite) + " rows with NaN or inf)");
@@ -424,7 +427,8 @@ void write_point_cloud(const std::string& path, const PointCloud& cloud, const W
   const std::string ext = detail::extension_of(path);
   if (ext == "ply") return write_ply(path, cloud, options);
   if (ext == "pts") return write_pts(path, cloud, options);
-  throw std::invalid_argument(path + ": cannot write '." + ext + "' files (expected .ply or .pts)");
+  if (ext == "e57") return write_e57(path, cloud, E57WriteOptions{options.e57_resolution}, options.progress);
+  throw std::invalid_argument(path + ": cannot write '." + ext + "' files (expected .ply, .pts or .e57)");
 }
 
 }  // namespace rq

@@ -58,6 +58,9 @@ def add_scan_objects(context, results, names=None, collection=None):
         obj = create_preview_object(context, name, r["cloud"], r["path"], r["index"],
                                     collection=collection or scans_collection(context), cache=r["cache"])
         obj["reliquary_preview_cap"] = int(r.get("cap", len(r["index"])))
+        scan_names = [s.get("name") or "" for s in r["cloud"].stations]
+        if any(scan_names):  # E57 scans keep their names (index = the "station" attribute)
+            obj["reliquary_scan_names"] = scan_names
         objs.append(obj)
     return objs
 
@@ -75,7 +78,7 @@ class RELIQUARY_OT_import_scan(bpy.types.Operator, ImportHelper, ModalJobMixin):
     bl_label = "Import Laser Scan"
     bl_options = {"REGISTER", "UNDO"}
 
-    filter_glob: StringProperty(default="*.pts;*.ptx;*.xyz;*.txt;*.csv;*.ply", options={"HIDDEN"})
+    filter_glob: StringProperty(default="*.pts;*.ptx;*.xyz;*.txt;*.csv;*.ply;*.e57", options={"HIDDEN"})
     files: CollectionProperty(type=bpy.types.OperatorFileListElement, options={"HIDDEN", "SKIP_SAVE"})
     directory: StringProperty(subtype="DIR_PATH", options={"HIDDEN", "SKIP_SAVE"})
     preview_points: IntProperty(name="Preview points", default=2_000_000, min=1000, max=50_000_000,
@@ -136,7 +139,7 @@ class RELIQUARY_OT_import_scan(bpy.types.Operator, ImportHelper, ModalJobMixin):
 
 
 def _menu_import(self, context):
-    self.layout.operator(RELIQUARY_OT_import_scan.bl_idname, text="Laser scan (.pts/.ptx/.xyz/.ply)")
+    self.layout.operator(RELIQUARY_OT_import_scan.bl_idname, text="Laser scan (.pts/.ptx/.xyz/.ply/.e57)")
 
 
 classes = (RELIQUARY_OT_import_scan,)

@@ -9,20 +9,30 @@ def register(subparsers):
     p = subparsers.add_parser("info", help="summarise a scan (points, attributes, bbox, offset, stations)")
     p.add_argument("path")
     p.add_argument("--json", action="store_true", help="print a JSON object")
+    p.add_argument("--scan", action="append", default=None, metavar="NAME_OR_INDEX",
+                   help=".e57: only this scan (repeatable)")
     p.set_defaults(func=info)
 
-    p = subparsers.add_parser("convert", help="convert any readable scan to .ply or .pts")
+    p = subparsers.add_parser("convert", help="convert any readable scan to .ply, .pts or .e57")
     p.add_argument("input")
     p.add_argument("output")
+    p.add_argument("--scan", action="append", default=None, metavar="NAME_OR_INDEX",
+                   help=".e57 input: read only this scan (repeatable)")
+    p.add_argument("--e57-resolution", type=float, default=1e-4, metavar="METRES",
+                   help=".e57 output: coordinate quantum in metres (default 0.0001 = 0.1 mm)")
     p.set_defaults(func=convert)
 
 
-def read_with_progress(path):
+def read_with_progress(path, scans=None):
     with TerminalProgress("reading " + str(path)) as progress:
-        return cloud_io.read(path, progress=progress)
+        return cloud_io.read(path, progress=progress, scans=scans)
 
 
 def info(args):
+    if str(args.path).lower().endswith(".e57"):
+        return e57_info(args)
+    if args.scan:
+        raise ValueError("--scan applies to .e57 files only")
     c = read_with_progress(args.path)
     s = c.summary()
     if args.json:
@@ -44,9 +54,26 @@ def info(args):
     return 0
 
 
+def e57_info(args):
+    from .. import e57  # header and XML only: no points are read
+    d = e57.describe(args.path)
+    picked = e57.resolve_scans(d, args.scan) if args.scan else None
+    if args.json:
+        if picked is not None:
+            d["scans"] = [s for i, s in enumerate(d["scans"]) if i in picked]
+        print(json.dumps(d, indent=2))
+        return 0
+    print("\n".join(e57.lines(args.path, d, picked)))
+    return 0
+
+
 def convert(args):
-    c = read_with_progress(args.input)
+    if args.scan and not str(args.input).lower().endswith(".e57"):
+        raise ValueError("--scan applies to .e57 input only")
+    if not args.e57_resolution > 0:
+        raise ValueError("--e57-resolution must be positive, got %g" % args.e57_resolution)
+    c = read_with_progress(args.input, args.scan)
     with TerminalProgress("writing " + str(args.output)) as progress:
-        cloud_io.write(args.output, c, progress=progress)
+        cloud_io.write(args.output, c, progress=progress, e57_resolution=args.e57_resolution)
     print("wrote %s: %d points" % (args.output, len(c)))
     return 0

@@ -29,6 +29,8 @@ def register(subparsers):
     p.add_argument("--no-station-files", action="store_true",
                    help="skip stations/*.ptx and *.pts (saves time and disk for big scans)")
     p.add_argument("--no-pts", action="store_true", help="skip scan.pts")
+    p.add_argument("--e57", action="store_true",
+                   help="also write scan.e57: one scan per station, each with its pose")
     p.add_argument("--decimals", type=int, default=4,
                    help="decimals of a metre in .pts/.ptx (default 4; 3 = millimetres)")
     p.set_defaults(func=run)
@@ -112,6 +114,10 @@ def run(args):
         "seconds": summary["seconds"],
         "files": files,
     }
+    if args.e57:
+        from ..simulate_e57 import write_stations_e57
+        write_stations_e57(args.out_dir, summary["stations"])
+        files["scan_e57"] = "scan.e57"
     with open(os.path.join(args.out_dir, "scene.json"), "w") as f:
         json.dump(doc, f, indent=1)
     print("wrote %s: %d points from %d stations (step %.4f deg), truth %d triangles; "

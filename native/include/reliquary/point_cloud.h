@@ -15,6 +15,8 @@ struct Station {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();        // world (offset already added)
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();   // scanner frame -> world (from .ptx)
   bool has_position = false;  // false for scans whose file gives no scanner position (.pts)
+  std::string name;  // the scan's name when the file gives one (E57 data3D name), else ""
+  std::string guid;  // the scan's GUID when the file gives one (E57), else ""
 };
 
 // A point cloud (optionally with faces, when a PLY mesh was read).

@@ -6,6 +6,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "reliquary/point_cloud.h"
 
@@ -22,6 +23,8 @@ struct ReadOptions {
   // pages are handed back to the kernel as the parse moves on, so peak memory stays near the
   // size of the arrays returned. Leave at -1 when passing your own memory.
   int mapped_file_descriptor = -1;
+  // E57 only: the scans to read, each by name or by 0-based index ("3"); empty = every scan.
+  std::vector<std::string> scans;
 };
 
 struct ReadReport {
@@ -36,7 +39,8 @@ struct ReadResult {
   ReadReport report;
 };
 
-// Reads any supported file; the format comes from the extension (.pts .ptx .xyz .txt .csv .ply).
+// Reads any supported file; the format comes from the extension (.pts .ptx .xyz .txt .csv .ply
+// .e57; see e57_io.h for what an E57 read keeps).
 // Errors name the file, the line (or byte offset) and the problem: std::invalid_argument for bad
 // content, std::runtime_error for an unreadable file, Cancelled when progress returns false.
 ReadResult read_point_cloud(const std::string& path, const ReadOptions& options = {});
@@ -50,6 +54,8 @@ struct WriteOptions {
   // non-zero, so survey coordinates round-trip; float otherwise.
   std::optional<bool> double_precision;
   ProgressCallback progress;
+  // E57 only: the ScaledInteger quantum of the coordinates, metres (0.1 mm).
+  double e57_resolution = 1e-4;
 };
 
 // Binary little-endian PLY with every attribute the cloud has, and faces when present.
@@ -58,7 +64,7 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
 // Leica .pts: a count line, then "x y z intensity r g b" (columns the cloud has).
 void write_pts(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {});
 
-// Writes by extension (.ply or .pts).
+// Writes by extension (.ply, .pts or .e57: write_e57 in e57_io.h).
 void write_point_cloud(const std::string& path, const PointCloud& cloud,
                        const WriteOptions& options = {});
 

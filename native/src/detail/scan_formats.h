@@ -10,6 +10,7 @@ ReadResult read_pts(const char* data, size_t size, const std::string& name, cons
 ReadResult read_ptx(const char* data, size_t size, const std::string& name, const ReadOptions& o);
 ReadResult read_xyz(const char* data, size_t size, const std::string& name, const ReadOptions& o);
 ReadResult read_ply(const char* data, size_t size, const std::string& name, const ReadOptions& o);
+ReadResult read_e57(const char* data, size_t size, const std::string& name, const ReadOptions& o);  // e57_io.cpp
 
 // The offset to subtract, given the first point read: the caller's, or a round one when
 // coordinates are too large for float32.
