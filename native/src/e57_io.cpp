@@ -584,8 +584,11 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
   const bool mapped = o.mapped_file_descriptor >= 0;
   const long double all = std::max<long double>(1, total_records);
   long double done_records = 0;
+  // Progress: pass 1 (CRCs, kept counts) fills [0, 0.25], pass 2 (decoding) [0.25, 1].
+  int pass = 1;
   auto scan_progress = [&](const ScanPlan& p, float fraction) {
-    return float((done_records + p.scan->records * (long double)fraction) / all);
+    const float f = float((done_records + p.scan->records * (long double)fraction) / all);
+    return pass == 1 ? 0.25f * f : 0.25f + 0.75f * f;
   };
 
   // Pass 1: CRC of each section's pages, and the kept points per block (invalid states dropped).
@@ -597,7 +600,7 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
     const int64_t n = p.scan->records, nb = p.blocks();
     p.kept_before.assign(size_t(nb) + 1, 0);
     if (n == 0) continue;
-    f.check_pages(p.first_page, p.end_page, progress, scan_progress(p, 0), scan_progress(p, 0.15f));
+    f.check_pages(p.first_page, p.end_page, progress, scan_progress(p, 0), scan_progress(p, 0.6f));
     std::vector<int64_t> kept(size_t(nb), 0);
     if (p.role[kInvalid] >= 0) {
       const FieldPlan& fp = p.fields[p.role[kInvalid]];
@@ -610,7 +613,7 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
           fp.decode(st, a, e, v.data());
           kept[b] = std::count(v.begin(), v.end(), 0.0);
         });
-        report_progress(progress, scan_progress(p, 0.15f + 0.1f * float(w1) / float(nb)));
+        report_progress(progress, scan_progress(p, 0.6f + 0.4f * float(w1) / float(nb)));
       }
       if (mapped)
         release_pages(reinterpret_cast<const char*>(f.data + p.first_page * kPage), reinterpret_cast<const char*>(f.data + p.end_page * kPage));
@@ -666,6 +669,7 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
 
   // Pass 2: decode blocks in parallel straight into the arrays.
   done_records = 0;
+  pass = 2;
   int64_t scan_base = 0;
   std::atomic<int64_t> nonfinite{0};
   std::vector<std::pair<int64_t, int64_t>> holes;  // (output end of block's points, count missing)
@@ -756,7 +760,7 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
           released_to = size_t(low - section_begin);
         }
       }
-      report_progress(progress, scan_progress(p, 0.25f + 0.75f * float(w1) / float(nb)));
+      report_progress(progress, scan_progress(p, float(w1) / float(nb)));
     }
     if (mapped) release_pages(reinterpret_cast<const char*>(f.data + p.first_page * kPage), reinterpret_cast<const char*>(f.data + p.end_page * kPage));
     scan_base += p.kept;

@@ -210,7 +210,7 @@ TEST(E57, HandBuiltIntegerFieldsOfEveryWidth) {
 
 TEST(E57, ScaledIntegerAndSinglePrecision) {
   const int64_t n = 300;
-  HandField x{"<cartesianX type=\"ScaledInteger\" minimum=\"-1000\" maximum=\"523287\" scale=\"0.001\" offset=\"10\"/>", 20, {}};
+  HandField x{"<cartesianX type=\"ScaledInteger\" minimum=\"-1000\" maximum=\"523287\" scale=\"0.001\" offset=\"10\"/>", 19, {}};
   HandField y{"<cartesianY type=\"Float\" precision=\"single\"/>", 32, {}};
   HandField z{"<cartesianZ type=\"Float\" precision=\"double\"/>", 64, {}};
   for (int64_t i = 0; i < n; ++i) {
@@ -377,7 +377,7 @@ TEST(E57, WriterReaderRoundTrip) {
     ASSERT_EQ(c.station[i], s);
     const Eigen::Vector3d a = c.positions.row(i).cast<double>().transpose() + c.offset;
     const Eigen::Vector3d b = r.cloud.positions.row(k).cast<double>().transpose() + r.cloud.offset;
-    worst = std::max(worst, (a - b).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (a - b).norm());
     ASSERT_EQ(r.cloud.colors.row(k), c.colors.row(i));
     // Integer intensities -2048..2047 are stored exactly, read back normalised by their limits.
     const float lo = c.intensity.minCoeff(), hi = c.intensity.maxCoeff();
@@ -386,8 +386,9 @@ TEST(E57, WriterReaderRoundTrip) {
     ASSERT_EQ(r.cloud.labels.at("row")[k], c.labels.at("row")[i]);
     ASSERT_EQ(r.cloud.labels.at("column")[k], c.labels.at("column")[i]);
   }
-  // Quantised at 0.1 mm: within half of it, plus float32 rounding of the local coordinates.
-  EXPECT_LT(worst, 0.5e-4 + 2e-6);
+  // Quantised at 0.1 mm in each scan's own (rotated) frame: within half of it per axis there,
+  // so within sqrt(3) / 2 of it in distance, plus float32 rounding of the local coordinates.
+  EXPECT_LT(worst, std::sqrt(3.0) / 2 * 1e-4 + 3e-6);
   std::remove(path.c_str());
 }
 
@@ -407,9 +408,9 @@ TEST(E57, WriterResolutionSubsetsAndCancel) {
   for (int64_t k = 0; k < 3000; ++k) {
     const Eigen::Vector3d a = c.positions.row(2 * k + 1).cast<double>().transpose() + c.offset;
     const Eigen::Vector3d b = south.cloud.positions.row(k).cast<double>().transpose() + south.cloud.offset;
-    worst = std::max(worst, (a - b).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (a - b).norm());
   }
-  EXPECT_LT(worst, 0.005 + 1e-5);
+  EXPECT_LT(worst, std::sqrt(3.0) / 2 * 0.01 + 1e-5);
   EXPECT_GT(worst, 0.001);  // really quantised at 1 cm
   o.scans = {"0"};
   EXPECT_EQ(rq::read_point_cloud(path, o).cloud.stations[0].name, "north");
