@@ -415,6 +415,9 @@ void plan_section(const PagedFile& f, ScanPlan& p) {
     throw std::invalid_argument(f.name + ": " + where + " header at byte " + std::to_string(s.file_offset) +
                                 ": section length " + std::to_string(length) + " does not fit in the file");
   const uint64_t end = start + length;
+  p.first_page = s.file_offset / kPage;
+  p.end_page = PagedFile::physical(end - 1) / kPage + 1;
+  if (s.records == 0) return;  // an empty scan: a valid header is all there is to check
   // A declared record count the section cannot hold is refused before anything is allocated.
   for (const auto& fp : p.fields) {
     const long double need_bits = (long double)s.records * fp.field->bits;
@@ -474,8 +477,6 @@ void plan_section(const PagedFile& f, ScanPlan& p) {
     }
     at += plen;
   }
-  p.first_page = s.file_offset / kPage;
-  p.end_page = PagedFile::physical(end - 1) / kPage + 1;
 }
 
 void local_coordinates(const ScanPlan& p, const double* const* v, int64_t i, double& x, double& y, double& z) {
@@ -575,7 +576,8 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
         p.color_lo[c3] = double(fc.minimum), p.color_hi[c3] = double(fc.maximum);
       }
     }
-    if (p.scan->records > 0) plan_section(f, p);
+    // Zero-record scans written with fileOffset 0 (old writers) have no section to check.
+    if (p.scan->records > 0 || p.scan->file_offset != 0) plan_section(f, p);
     total_records += p.scan->records;
   }
   (void)total_records;

@@ -29,7 +29,7 @@ EXPECTED = {
     "ColourRepresentation.e57": (153, 153),
     "las2e57_no_images_tag.e57": (153, 153),
     "tinyCartesianFloatRgb.e57": (2090, 2090),
-    "tiny_spherical.e57": (360, 360),
+    "tiny_spherical.e57": (360, 180),  # 180 records have sphericalInvalidState 1 (direction only)
     "cartesian_invalid_state_single.e57": (3, None),
     "integer_intensity.e57": (2, 2),
     "scaled_integer_intensity.e57": (2, 2),
@@ -102,8 +102,13 @@ def test_six_bunnies_agree_within_quantisation():
         diff = np.abs(c.world_positions() - ref).max()
         assert len(c) == 30571
         assert diff <= tol + 1e-7, (n, diff, tol)
-    # the quantised ones really differ (the test is not comparing a file with itself)
-    assert np.abs(clouds["bunnyInt19.e57"].world_positions() - ref).max() > 1e-6
+    # the files really store different encodings (the test is not comparing a file with itself)
+    kinds = set()
+    for n in clouds:
+        f = e57.describe(os.path.join(DATA, n))["scans"][0]["fields"][0]
+        kinds.add((f["type"], f["bits"]))
+    assert kinds == {("Float", 64), ("Float", 32), ("ScaledInteger", 19), ("ScaledInteger", 21),
+                     ("ScaledInteger", 24), ("ScaledInteger", 32)}, kinds
 
 
 @needs_data
@@ -112,7 +117,10 @@ def test_attributes_of_the_shared_files():
     assert c.normals is not None and np.allclose(np.linalg.norm(c.normals, axis=1), 1, atol=1e-3)
     c = cloud_io.read(os.path.join(DATA, "read_error.e57"))
     assert {"row", "column"} <= set(c.labels) and c.colors is not None
-    assert c.report["no_return"] > 0
+    assert len(c.labels["row"]) == len(c) == 2651  # (its records are all zeros: a stress file)
+    c = cloud_io.read(os.path.join(DATA, "tiny_spherical.e57"))
+    assert c.report["no_return"] == 180  # direction-only records dropped and counted
+    assert np.allclose(np.linalg.norm(c.positions, axis=1), 1.0, atol=1e-6)  # range 1 everywhere
     c = cloud_io.read(os.path.join(DATA, "translationWithoutRotation.e57"))
     assert c.stations[0]["position"] is not None
     c = cloud_io.read(os.path.join(DATA, "integer_intensity.e57"))
