@@ -38,6 +38,7 @@
 #include <Eigen/Geometry>
 
 #include "detail/e57_xml.h"
+#include "detail/huge_pages.h"
 #include "detail/mapped_file.h"
 #include "detail/scan_formats.h"
 
@@ -162,7 +163,8 @@ struct PagedFile {
     }
   }
   // Checks the CRC of pages [first, end), in parallel waves; releases them when mapped.
-  void check_pages(uint64_t first, uint64_t end, const ProgressCallback& progress, float p0, float p1) const {
+  void check_pages(uint64_t first, uint64_t end, const ProgressCallback& progress, float p0, float p1,
+                   bool release = true) const {
     const uint64_t wave = 8192;  // 8 MiB
     for (uint64_t w0 = first; w0 < end; w0 += wave) {
       const uint64_t w1 = std::min(end, w0 + wave);
@@ -186,7 +188,7 @@ struct PagedFile {
                                     hex32(stored) + ", computed " + hex32(crc32c(p, kLogicalPage)) +
                                     "): the file is damaged");
       }
-      if (fd >= 0) release_pages(reinterpret_cast<const char*>(data + w0 * kPage), reinterpret_cast<const char*>(data + w1 * kPage));
+      if (fd >= 0 && release) release_pages(reinterpret_cast<const char*>(data + w0 * kPage), reinterpret_cast<const char*>(data + w1 * kPage));
       report_progress(progress, p0 + (p1 - p0) * float(w1 - first) / float(std::max<uint64_t>(1, end - first)));
     }
   }
@@ -593,6 +595,24 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
     return pass == 1 ? 0.25f * f : 0.25f + 0.75f * f;
   };
 
+  bool any_color = false, any_intensity = false, any_normals = false, any_row = false, any_column = false;
+  for (const ScanPlan& p : plans) {
+    any_color |= p.role[kRed] >= 0 && p.role[kGreen] >= 0 && p.role[kBlue] >= 0;
+    any_intensity |= p.role[kIntensity] >= 0;
+    any_normals |= p.role[kNx] >= 0 && p.role[kNy] >= 0 && p.role[kNz] >= 0;
+    any_row |= p.role[kRow] >= 0;
+    any_column |= p.role[kColumn] >= 0;
+  }
+  // Memory: the output arrays are written in file order while the decode hands back the mapped
+  // pages behind it, so resident = (file not yet decoded) + (arrays written) <= max(file, arrays).
+  // When the sections are no larger than the arrays, the CRC pass leaves its pages mapped (no
+  // second page fault per page); otherwise it hands them back as it goes.
+  long double section_bytes = 0;
+  for (const ScanPlan& p : plans) section_bytes += (long double)(p.end_page - p.first_page) * kPage;
+  const long double point_bytes = 12 + 4 + (any_color ? 3 : 0) + (any_intensity ? 4 : 0) + (any_normals ? 12 : 0) +
+                                  (any_row ? 4 : 0) + (any_column ? 4 : 0);
+  const bool keep_mapped = section_bytes <= total_records * point_bytes;
+
   // Pass 1: CRC of each section's pages, and the kept points per block (invalid states dropped).
   ReadResult result;
   result.report.format = "e57";
@@ -602,7 +622,7 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
     const int64_t n = p.scan->records, nb = p.blocks();
     p.kept_before.assign(size_t(nb) + 1, 0);
     if (n == 0) continue;
-    f.check_pages(p.first_page, p.end_page, progress, scan_progress(p, 0), scan_progress(p, 0.6f));
+    f.check_pages(p.first_page, p.end_page, progress, scan_progress(p, 0), scan_progress(p, 0.6f), !keep_mapped);
     std::vector<int64_t> kept(size_t(nb), 0);
     if (p.role[kInvalid] >= 0) {
       const FieldPlan& fp = p.fields[p.role[kInvalid]];
@@ -617,7 +637,7 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
         });
         report_progress(progress, scan_progress(p, 0.6f + 0.4f * float(w1) / float(nb)));
       }
-      if (mapped)
+      if (mapped && !keep_mapped)
         release_pages(reinterpret_cast<const char*>(f.data + p.first_page * kPage), reinterpret_cast<const char*>(f.data + p.end_page * kPage));
     } else {
       for (int64_t b = 0; b < nb; ++b) kept[b] = std::min(n, (b + 1) * kBlock) - b * kBlock;
@@ -651,23 +671,25 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
   cloud.offset = choose_offset(first, o);
 
   // Allocate the output once, at its exact size.
-  bool any_color = false, any_intensity = false, any_normals = false, any_row = false, any_column = false;
-  for (const ScanPlan& p : plans) {
-    any_color |= p.role[kRed] >= 0 && p.role[kGreen] >= 0 && p.role[kBlue] >= 0;
-    any_intensity |= p.role[kIntensity] >= 0;
-    any_normals |= p.role[kNx] >= 0 && p.role[kNy] >= 0 && p.role[kNz] >= 0;
-    any_row |= p.role[kRow] >= 0;
-    any_column |= p.role[kColumn] >= 0;
-  }
   cloud.positions.resize(total_kept, 3);
   cloud.station.resize(total_kept);
-  if (any_color) cloud.colors.setZero(total_kept, 3);
-  if (any_intensity) cloud.intensity.setZero(total_kept);
-  if (any_normals) cloud.normals.setZero(total_kept, 3);
+  // Not initialised here: every element is written in pass 2, in order (so pages are touched
+  // as the decode moves on; a scan without an attribute writes its default).
+  if (any_color) cloud.colors.resize(total_kept, 3);
+  if (any_intensity) cloud.intensity.resize(total_kept);
+  if (any_normals) cloud.normals.resize(total_kept, 3);
   int32_t* row_out = nullptr;
   int32_t* column_out = nullptr;
-  if (any_row) row_out = (cloud.labels["row"] = VecXi::Constant(total_kept, -1)).data();
-  if (any_column) column_out = (cloud.labels["column"] = VecXi::Constant(total_kept, -1)).data();
+  if (any_row) row_out = (cloud.labels["row"] = VecXi(total_kept)).data();
+  if (any_column) column_out = (cloud.labels["column"] = VecXi(total_kept)).data();
+  // First-touch faults of fresh arrays dominate on VMs: huge pages before the first write.
+  advise_huge_pages(cloud.positions.data(), size_t(total_kept) * 12);
+  advise_huge_pages(cloud.station.data(), size_t(total_kept) * 4);
+  if (any_color) advise_huge_pages(cloud.colors.data(), size_t(total_kept) * 3);
+  if (any_intensity) advise_huge_pages(cloud.intensity.data(), size_t(total_kept) * 4);
+  if (any_normals) advise_huge_pages(cloud.normals.data(), size_t(total_kept) * 12);
+  if (row_out) advise_huge_pages(row_out, size_t(total_kept) * 4);
+  if (column_out) advise_huge_pages(column_out, size_t(total_kept) * 4);
 
   // Pass 2: decode blocks in parallel straight into the arrays.
   done_records = 0;
@@ -702,10 +724,11 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
       const int64_t w1 = std::min(nb, w0 + kBlocksPerWave);
       tbb::parallel_for(w0, w1, [&](int64_t b) {
         const int64_t a = b * kBlock, e = std::min(n, a + kBlock), m = e - a;
-        std::vector<double> buf(size_t(m) * p.fields.size());
+        std::unique_ptr<double[]> buf(new double[size_t(m) * used.size()]);  // uninitialised
         std::vector<const double*> v(p.fields.size(), nullptr);
-        for (int k : used) {
-          double* out = buf.data() + size_t(k) * size_t(m);
+        for (size_t u = 0; u < used.size(); ++u) {
+          const int k = used[u];
+          double* out = buf.get() + u * size_t(m);
           p.fields[k].decode(p.streams[k], a, e, out);
           v[k] = out;
         }
@@ -727,20 +750,27 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
           if (p.role[kIntensity] >= 0) {
             const double val = v[p.role[kIntensity]][i];
             cloud.intensity[o_at] = float(ispan > 0 ? (val - ilo) / ispan : val);
+          } else if (any_intensity) {
+            cloud.intensity[o_at] = 0.f;
           }
-          if (has_color)
+          if (has_color) {
             for (int c3 = 0; c3 < 3; ++c3) {
               const double span = p.color_hi[c3] - p.color_lo[c3];
               const double val = v[p.role[kRed + c3]][i];
-              const double u = span > 0 ? (val - p.color_lo[c3]) / span * 255.0 : val;
-              cloud.colors(o_at, c3) = uint8_t(std::clamp(std::lround(u), 0L, 255L));
+              const double u = std::clamp(span > 0 ? (val - p.color_lo[c3]) / span * 255.0 : val, 0.0, 255.0);
+              cloud.colors(o_at, c3) = uint8_t(u + 0.5);  // u >= 0: rounds half up
             }
+          } else if (any_color) {
+            cloud.colors.row(o_at).setZero();
+          }
           if (has_normals) {
             const Eigen::Vector3d nrm = p.R * Eigen::Vector3d(v[p.role[kNx]][i], v[p.role[kNy]][i], v[p.role[kNz]][i]);
             cloud.normals.row(o_at) = nrm.cast<float>().transpose();
+          } else if (any_normals) {
+            cloud.normals.row(o_at).setZero();
           }
-          if (row_out && p.role[kRow] >= 0) row_out[o_at] = int32_t(v[p.role[kRow]][i]);
-          if (column_out && p.role[kColumn] >= 0) column_out[o_at] = int32_t(v[p.role[kColumn]][i]);
+          if (row_out) row_out[o_at] = p.role[kRow] >= 0 ? int32_t(v[p.role[kRow]][i]) : -1;
+          if (column_out) column_out[o_at] = p.role[kColumn] >= 0 ? int32_t(v[p.role[kColumn]][i]) : -1;
           ++o_at;
         }
         if (bad) {

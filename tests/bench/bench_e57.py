@@ -13,6 +13,7 @@ subtracts a process that only imports the module.
     /usr/bin/python3 tests/bench/bench_e57.py --chapel DIR   # DIR from `simulate DIR --points 60000000 --e57`
 """
 import argparse
+import json
 import os
 import subprocess
 import sys
@@ -65,13 +66,29 @@ def make_cloud(n, seed=1):
                   {"position": offset + [7.5, 3, 1.5], "name": "east"}])
 
 
+def make_files(e57_path, pts_path, n):
+    """Writes the cloud as .e57 (our writer) and .pts; returns (e57 s, pts s, array bytes)."""
+    c = make_cloud(n)
+    t = time.perf_counter()
+    cloud_io.write(e57_path, c)
+    t_e57 = time.perf_counter() - t
+    t = time.perf_counter()
+    cloud_io.write(pts_path, c)
+    t_pts = time.perf_counter() - t
+    return t_e57, t_pts, sum(a.nbytes for a in (c.positions, c.colors, c.intensity, c.station))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--points", type=int, default=10_000_000)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--dir", default=None, help="where the files go (default: a temporary folder)")
     ap.add_argument("--chapel", default=None, help="a `simulate --e57` folder: time its scan.e57")
+    ap.add_argument("--make", nargs=3, default=None, metavar=("E57", "PTS", "N"), help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.make:  # (the child that writes the files)
+        print("MADE " + json.dumps(make_files(args.make[0], args.make[1], int(args.make[2]))))
+        return
     py = sys.executable
     base_t, base_rss = run_process([py, "-c", "import reliquary.native as n; n.load()"], args.repeat)
     print("baseline (python3 + import the module): %.2f s, %.0f MiB" % (base_t, base_rss))
@@ -92,15 +109,14 @@ def main():
         return
     folder = args.dir or tempfile.mkdtemp(prefix="reliquary_bench_e57_")
     e57_path, pts_path = os.path.join(folder, "room.e57"), os.path.join(folder, "room.pts")
-    c = make_cloud(args.points)
-    t = time.perf_counter()
-    cloud_io.write(e57_path, c)
-    t_write_e57 = time.perf_counter() - t
-    t = time.perf_counter()
-    cloud_io.write(pts_path, c)
-    t_write_pts = time.perf_counter() - t
-    arrays = sum(a.nbytes for a in (c.positions, c.colors, c.intensity, c.station))
-    del c
+    # Made in a child process: a large parent would inflate its children's ru_maxrss (Linux
+    # carries the high-water mark across fork + exec).
+    made = subprocess.run([py, __file__, "--make", e57_path, pts_path, str(args.points)],
+                          capture_output=True, text=True)
+    lines = [l for l in made.stdout.splitlines() if l.startswith("MADE ")]
+    if not lines:
+        raise RuntimeError("making the files failed: " + made.stderr[-500:])
+    t_write_e57, t_write_pts, arrays = json.loads(lines[0][5:])
     s_e57, s_pts = os.path.getsize(e57_path), os.path.getsize(pts_path)
     print("%d points; e57 %.0f MB (written in %.2f s), pts %.0f MB (written in %.2f s); arrays %.0f MiB"
           % (args.points, s_e57 / 1e6, t_write_e57, s_pts / 1e6, t_write_pts, arrays / 2**20))
