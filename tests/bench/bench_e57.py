@@ -30,8 +30,9 @@ ADDON = os.path.join(SOURCE_DIR, "addon")
 
 
 def run_process(args, repeat):
-    """Best wall time (s) and the largest peak RSS (MiB) of `repeat` runs of a process."""
-    best, rss = float("inf"), 0.0
+    """Best wall time (s), the largest peak RSS (MiB) and the best CPU time (user + system, all
+    threads: what other jobs on a shared machine disturb least) of `repeat` runs of a process."""
+    best, rss, cpu = float("inf"), 0.0, float("inf")
     env = dict(os.environ, PYTHONPATH=ADDON)
     for _ in range(repeat):
         t = time.perf_counter()
@@ -42,7 +43,8 @@ def run_process(args, repeat):
         if p.returncode != 0:
             raise RuntimeError("%s failed: %s" % (" ".join(args), p.stderr.read().decode()[-300:]))
         best, rss = min(best, wall), max(rss, usage.ru_maxrss / 1024.0)
-    return best, rss
+        cpu = min(cpu, usage.ru_utime + usage.ru_stime)
+    return best, rss, cpu
 
 
 def read_code(path):
@@ -90,22 +92,23 @@ def main():
         print("MADE " + json.dumps(make_files(args.make[0], args.make[1], int(args.make[2]))))
         return
     py = sys.executable
-    base_t, base_rss = run_process([py, "-c", "import reliquary.native as n; n.load()"], args.repeat)
-    print("baseline (python3 + import the module): %.2f s, %.0f MiB" % (base_t, base_rss))
+    base_t, base_rss, base_cpu = run_process([py, "-c", "import reliquary.native as n; n.load()"], args.repeat)
+    print("baseline (python3 + import the module): %.2f s, %.0f MiB, CPU %.2f s" % (base_t, base_rss, base_cpu))
     if args.chapel:
         path = os.path.join(args.chapel, "scan.e57")
         c = cloud_io.read(path)
         arrays = sum(a.nbytes for a in (c.positions, c.colors, c.intensity, c.normals, c.station) if a is not None)
         n, scans = len(c), len(c.stations)
         del c
-        t, rss = run_process([py, "-c", read_code(path)], args.repeat)
-        ti, _ = run_process([py, "-m", "reliquary", "info", path], args.repeat)
+        t, rss, cpu = run_process([py, "-c", read_code(path)], args.repeat)
+        ti, _, cpu_i = run_process([py, "-m", "reliquary", "info", path], args.repeat)
         size = os.path.getsize(path)
         print("chapel %s: %d points, %d scans, %.2f GB" % (path, n, scans, size / 1e9))
         print("  read e57   %.2f s (%.2f GB/s of file), peak %.0f MiB = %.2f x the %.0f MiB of arrays "
               "(%.2f x over the baseline)" % (t, size / 1e9 / t, rss, rss / (arrays / 2**20), arrays / 2**20,
                                               (rss - base_rss) / (arrays / 2**20)))
-        print("  info e57   %.2f s" % ti)
+        print("  read CPU   %.2f s (user + system, all threads)" % cpu)
+        print("  info e57   %.2f s (CPU %.2f s)" % (ti, cpu_i))
         return
     folder = args.dir or tempfile.mkdtemp(prefix="reliquary_bench_e57_")
     e57_path, pts_path = os.path.join(folder, "room.e57"), os.path.join(folder, "room.pts")
@@ -124,13 +127,14 @@ def main():
     info_pts = run_process([py, "-m", "reliquary", "info", pts_path], args.repeat)
     read_e57 = run_process([py, "-c", read_code(e57_path)], args.repeat)
     read_pts = run_process([py, "-c", read_code(pts_path)], args.repeat)
-    for label, (t, rss), size in (("info e57", info_e57, s_e57), ("info pts", info_pts, s_pts),
-                                  ("read e57", read_e57, s_e57), ("read pts", read_pts, s_pts)):
-        print("  %-9s %6.2f s  %5.2f GB/s of file  peak %5.0f MiB (%.2f x arrays over the baseline)"
-              % (label, t, size / 1e9 / max(t - base_t, 1e-9), rss, (rss - base_rss) / (arrays / 2**20)))
-    print("ratio info: pts / e57 = %.1f x" % (info_pts[0] / info_e57[0]))
-    print("ratio read: pts / e57 = %.1f x (whole processes; excluding the %.2f s start-up: %.1f x)"
-          % (read_pts[0] / read_e57[0], base_t, (read_pts[0] - base_t) / max(read_e57[0] - base_t, 1e-9)))
+    for label, (t, rss, cpu), size in (("info e57", info_e57, s_e57), ("info pts", info_pts, s_pts),
+                                       ("read e57", read_e57, s_e57), ("read pts", read_pts, s_pts)):
+        print("  %-9s %6.2f s (CPU %5.2f s)  %5.2f GB/s of file after start-up  peak %5.0f MiB "
+              "(%.2f x arrays over the baseline)"
+              % (label, t, cpu, size / 1e9 / max(t - base_t, 1e-9), rss, (rss - base_rss) / (arrays / 2**20)))
+    print("ratio info: pts / e57 = %.1f x wall, %.1f x CPU" % (info_pts[0] / info_e57[0], info_pts[2] / info_e57[2]))
+    print("ratio read: pts / e57 = %.1f x wall, %.1f x CPU (whole processes)"
+          % (read_pts[0] / read_e57[0], read_pts[2] / read_e57[2]))
     if not args.dir:
         os.remove(e57_path)
         os.remove(pts_path)

@@ -88,7 +88,7 @@ TEST(Pts, BadInputNamesFileLineAndProblem) {
             "d.pts: line 1: expected 3, 4, 6 or 7 columns (x y z [intensity] [r g b]), got 5");
   EXPECT_EQ(error_of("1 2 3 4 300 0 0\n", "c.pts"), "c.pts: line 1: colour value 300.000000 outside 0..255 (column 5)");
   EXPECT_EQ(error_of("nan nan nan\n", "n.pts"), "n.pts: no finite points (1 rows with NaN or inf)");
-  EXPECT_EQ(error_of("1 2 3\n", "x.foo"), "x.foo: unsupported file type '.foo' (expected .pts, .ptx, .xyz, .txt, .csv or .ply)");
+  EXPECT_EQ(error_of("1 2 3\n", "x.foo"), "x.foo: unsupported file type '.foo' (expected .pts, .ptx, .xyz, .txt, .csv, .ply or .e57)");
 }
 
 TEST(Offset, LargeCoordinatesGetARoundOffset) {
