@@ -55,7 +55,8 @@ if(RELIQUARY_FUZZ)
   # Only the readers: the fuzzers exercise scan I/O, and a smaller instrumented build keeps CI short.
   add_library(reliquary_fuzz_core STATIC
     native/src/scan_io.cpp native/src/ply_io.cpp native/src/point_cloud.cpp
-    native/src/detail/mapped_file.cpp native/src/detail/text_rows.cpp native/src/detail/huge_pages.cpp)
+    native/src/detail/mapped_file.cpp native/src/detail/text_rows.cpp native/src/detail/huge_pages.cpp
+    native/src/detail/global_offset.cpp native/src/detail/atomic_file.cpp)
   target_include_directories(reliquary_fuzz_core PUBLIC native/include PRIVATE native/src ${FAST_FLOAT_INCLUDE})
   target_compile_options(reliquary_fuzz_core PRIVATE ${FUZZ_FLAGS})
   target_link_libraries(reliquary_fuzz_core PUBLIC Eigen3::Eigen TBB::tbb embree)

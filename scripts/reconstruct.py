@@ -113,9 +113,8 @@ def run(args):
         report.update(workflow2(context, project, counts, step, meter, os.path.join(out, name + ".glb")))
     bpy.ops.wm.save_as_mainfile(filepath=blend)
     report["process_peak_mb"] = meter.process_peak_mb()  # /usr/bin/time -v sees only the last reset's
-    with open(os.path.join(out, "report.json"), "w") as f:
-        json.dump(report, f, indent=1)
-        f.write("\n")
+    from reliquary import safe_write
+    safe_write.write_json(os.path.join(out, "report.json"), report, indent=1)  # atomic, no NaN
     print("reconstruct: wrote %s and %s (process peak %.0f MB)" % (blend, os.path.join(out, "report.json"),
                                                                    report["process_peak_mb"]))
     return 0

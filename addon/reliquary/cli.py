@@ -7,6 +7,7 @@ import importlib
 import sys
 
 from .commands import COMMAND_MODULES
+from .commands._args import harden
 from .errors import Cancelled, NativeModuleMissing
 
 
@@ -21,20 +22,43 @@ def build_parser():
     sub.required = True
     for name in COMMAND_MODULES:
         importlib.import_module(__package__ + ".commands." + name).register(sub)
-    return parser
+    return harden(parser)  # no plain int/float option takes 2^31 or nan
+
+
+def _one_line(exc):
+    text = str(exc)
+    if isinstance(exc, KeyError) and exc.args:
+        text = "missing key %r" % (exc.args[0],)
+    text = text.replace("\0", "\\x00").strip()
+    return text.splitlines()[0] if text else exc.__class__.__name__
 
 
 def main(argv=None):
-    args = build_parser().parse_args(argv)
+    # File names that are not UTF-8 (surrogate escapes) print as their bytes, not as an error.
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.reconfigure(errors="surrogateescape" if stream is sys.stdout else "backslashreplace")
+        except (AttributeError, ValueError):
+            pass
     try:
+        args = build_parser().parse_args(argv)
         return args.func(args) or 0
-    except Cancelled:
+    except (Cancelled, KeyboardInterrupt):
         print("reliquary: cancelled", file=sys.stderr)
         return 130
     except NativeModuleMissing as exc:
         print("reliquary: error: %s" % exc, file=sys.stderr)
         return 2
-    except (ValueError, RuntimeError, OSError, KeyError) as exc:
-        message = str(exc).splitlines()[0] if str(exc) else exc.__class__.__name__
-        print("reliquary: error: %s" % message, file=sys.stderr)
+    except MemoryError as exc:
+        print("reliquary: error: out of memory%s" % (": %s" % _one_line(exc) if str(exc) else
+                                                     " (the input or an option asks for too much)"),
+              file=sys.stderr)
         return 2
+    except (ValueError, RuntimeError, OSError, KeyError, OverflowError, UnicodeError, IndexError,
+            TypeError) as exc:  # UnicodeError is a ValueError; listed for the reader
+        print("reliquary: error: %s" % _one_line(exc), file=sys.stderr)
+        return 2
+    except Exception as exc:  # a bug: still one line, but not the exit code of bad input
+        print("reliquary: internal error: %s: %s" % (exc.__class__.__name__, _one_line(exc)),
+              file=sys.stderr)
+        return 1

@@ -3,6 +3,7 @@
 Positions are float32 relative to a float64 ``offset`` (survey coordinates do not fit float32);
 ``world_positions()`` adds it back in float64.
 """
+import os
 from dataclasses import dataclass, field
 from typing import Optional
 
@@ -70,16 +71,21 @@ class PointCloud:
         }
 
 
+def _native_path(path):
+    """The path as bytes: any file name the OS allows, UTF-8 or not, reaches the native side."""
+    return os.fsencode(os.fspath(path))
+
+
 def read(path, offset=None, progress=None):
     """Reads .pts/.ptx/.xyz/.txt/.csv/.ply. ``progress(f)`` in [0, 1]; returning False cancels."""
-    d = native.load().read_point_cloud(str(path), offset=offset, progress=progress)
+    d = native.load().read_point_cloud(_native_path(path), offset=offset, progress=progress)
     return PointCloud(**d)
 
 
 def write(path, cloud, progress=None, double_precision=None):
     """Writes binary little-endian .ply or Leica .pts (by extension)."""
     native.load().write_point_cloud(
-        str(path), cloud.positions, offset=cloud.offset, colors=cloud.colors,
+        _native_path(path), cloud.positions, offset=cloud.offset, colors=cloud.colors,
         intensity=cloud.intensity, normals=cloud.normals, station=cloud.station,
         stations=cloud.stations or None, labels=cloud.labels or None, faces=cloud.faces,
         double_precision=double_precision, progress=progress)

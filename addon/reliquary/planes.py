@@ -21,7 +21,10 @@ def _vector(value, where):
     if (not isinstance(value, (list, tuple)) or len(value) != 3
             or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
         raise ValueError("%s: expected 3 numbers, got %s" % (where, json.dumps(value)))
-    v = np.asarray(value, dtype=np.float64)
+    try:
+        v = np.asarray([float(x) for x in value], dtype=np.float64)
+    except OverflowError:
+        raise ValueError("%s: a number is out of range (beyond 1e308)" % where) from None
     if not np.all(np.isfinite(v)):
         raise ValueError("%s: numbers must be finite" % where)
     return v
@@ -40,6 +43,9 @@ def load(path):
             data = json.load(f)
     except json.JSONDecodeError as exc:
         raise ValueError("%s: not valid JSON: %s" % (path, exc)) from None
+    except (ValueError, RecursionError) as exc:  # bytes not UTF-8, a 5000-digit integer, [[[[...
+        text = str(exc).splitlines()[0] if str(exc) else exc.__class__.__name__
+        raise ValueError("%s: not readable JSON: %s" % (path, text)) from None
     return validate(data, str(path))
 
 
@@ -107,7 +113,8 @@ def validate(data, source="PLANES.json"):
                 raise ValueError("%s.plane: no plane named %s (planes: %s)" % (
                     at, json.dumps(use["plane"]), ", ".join(planes)))
             off = use.get("offset", 0.0)
-            if not isinstance(off, (int, float)) or isinstance(off, bool) or not math.isfinite(off):
+            if (not isinstance(off, (int, float)) or isinstance(off, bool)
+                    or not (isinstance(off, float) or abs(off) < 1e300) or not math.isfinite(off)):
                 raise ValueError("%s.offset: expected a finite number (metres), got %s" % (at, json.dumps(off)))
             keep = use.get("keep", "positive")
             if keep not in ("positive", "negative"):

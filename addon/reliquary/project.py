@@ -43,6 +43,8 @@ import os
 
 import numpy as np
 
+from . import safe_write
+
 VERSION = 1
 POSES = ("none", "pca", "upright")
 METHODS = ("orthogonal", "z")
@@ -307,11 +309,7 @@ def save(path, project):
     data = json.loads(json.dumps(data, default=_jsonable))
     _project_paths(data, relative)
     data = validate(json.loads(json.dumps(data, default=_jsonable)), source=os.path.basename(path))
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(data, f, indent=1)
-        f.write("\n")
-    os.replace(tmp, path)
+    safe_write.write_json(path, data, indent=1)  # atomic: a temporary file renamed into place
     return path
 
 

@@ -1,6 +1,9 @@
 // The reliquary._native module: one bind_<area>() per file, no logic here.
 #include <pybind11/pybind11.h>
 
+#include <cstring>
+#include <stdexcept>
+
 #include "reliquary/types.h"
 
 namespace py = pybind11;
@@ -20,6 +23,21 @@ void bind_mesh_simplify(py::module_& m);
 void bind_mls_projection(py::module_& m);
 }
 
+namespace {
+// Messages may quote bytes of a file or a file name that are not UTF-8: decoded with
+// backslashreplace, so Python gets the whole message, never a bare UnicodeDecodeError.
+void set_error(PyObject* type, const char* what) {
+  PyObject* text = PyUnicode_DecodeUTF8(what, Py_ssize_t(std::strlen(what)), "backslashreplace");
+  if (!text) {
+    PyErr_Clear();
+    PyErr_SetString(type, "error (message not decodable)");
+    return;
+  }
+  PyErr_SetObject(type, text);
+  Py_DECREF(text);
+}
+}  // namespace
+
 PYBIND11_MODULE(_native, m) {
   m.doc() = "Reliquary native library (C++): scan I/O and geometry algorithms.";
   // rq::Cancelled becomes the package's pure-Python reliquary.errors.Cancelled.
@@ -32,6 +50,10 @@ PYBIND11_MODULE(_native, m) {
     } catch (const rq::Cancelled& e) {
       py::object cls = py::module_::import(errors_module.c_str()).attr("Cancelled");
       PyErr_SetString(cls.ptr(), e.what());
+    } catch (const std::invalid_argument& e) {
+      set_error(PyExc_ValueError, e.what());
+    } catch (const std::runtime_error& e) {
+      set_error(PyExc_RuntimeError, e.what());
     }
   });
   rq::py_bind::bind_scan_io(m);

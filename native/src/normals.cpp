@@ -10,6 +10,8 @@
 #include <numeric>
 #include <string>
 
+#include "detail/timed_batches.h"
+
 namespace rq {
 
 namespace {
@@ -105,10 +107,10 @@ RowMatX3f estimate(const Eigen::Ref<const RowMatX3f>& P, const NormalOptions& o,
   }
   RowMatX3f N(n, 3);
   RowMatXi graph(mst ? n : 0, mst ? gk : 0);
-  const Eigen::Index batch = std::max<Eigen::Index>(1 << 16, n / 64);
-  for (Eigen::Index start = 0; start < n; start += batch) {
-    const Eigen::Index end = std::min(n, start + batch);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 256), [&](const auto& r) {
+  detail::TimedBatches batches(n);  // ~0.1 s each: cancel lands whatever k costs
+  for (Eigen::Index start = 0, end; start < n; start = end) {
+    end = batches.next(start);
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 16), [&](const auto& r) {
       std::vector<int32_t> idx(std::max(kq, 1));
       std::vector<float> dist(std::max(kq, 1));
       for (Eigen::Index j = r.begin(); j < r.end(); ++j) {

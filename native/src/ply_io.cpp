@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "detail/atomic_file.h"
 #include "detail/mapped_file.h"
 #include "detail/scan_formats.h"
 #include "detail/text_rows.h"
@@ -124,7 +125,8 @@ PlyHeader parse_header(const char* data, size_t size, const std::string& name) {
       have_format = true;
     } else if (word == "element") {
       PlyElement e;
-      if (!(in >> e.name >> e.count) || e.count < 0) throw fail("bad element line '" + text + "'");
+      if (!(in >> e.name >> e.count) || e.count < 0)
+        throw fail("bad element line '" + printable(text.data(), text.data() + text.size(), 60) + "'");
       h.elements.push_back(e);
     } else if (word == "property") {
       if (h.elements.empty()) throw fail("property before any element");
@@ -149,7 +151,7 @@ PlyHeader parse_header(const char* data, size_t size, const std::string& name) {
       h.data_line = line + 1;
       return h;
     } else {
-      throw fail("unexpected header line '" + text.substr(0, 60) + "'");
+      throw fail("unexpected header line '" + printable(text.data(), text.data() + text.size(), 60) + "'");
     }
   }
 }
@@ -222,6 +224,24 @@ void add_triangles(std::vector<int32_t>& faces, const long long* idx, long long 
   }
 }
 
+// Past `count` items of an ascii element: non-blank lines (blank ones are passed over, not
+// counted). `items` gets the items found, `lines` the lines passed (blank ones included).
+const char* skip_items(const char* p, const char* end, long long count, long long* items, long long* lines) {
+  long long n = 0, l = 0;
+  while (n < count && p < end) {
+    const char* nl = static_cast<const char*>(std::memchr(p, '\n', end - p));
+    const char* eol = nl ? nl : end;
+    bool blank = true;
+    for (const char* q = p; q < eol && blank; ++q) blank = std::isspace((unsigned char)*q) != 0;
+    n += !blank;
+    ++l;
+    p = nl ? nl + 1 : end;
+  }
+  *items = n;
+  *lines = l;
+  return p;
+}
+
 bool is_face_list(const PlyProperty& p) {
   return p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index");
 }
@@ -251,7 +271,12 @@ void finish_faces(PointCloud& cloud, std::vector<int32_t>& faces, const std::str
   cloud.faces = Eigen::Map<RowMatX3i>(kept.data(), Eigen::Index(kept.size() / 3), 3);
 }
 
-void apply_station_labels(PointCloud& cloud, const std::vector<Station>& header_stations) {
+// Station ids index `stations`: beyond this, an id is not a station but garbage (100000 stations
+// are ~17 MB of Station records; a 5e6 id in a 152-byte file must not allocate gigabytes).
+constexpr int32_t kMaxStationId = 99999;
+
+void apply_station_labels(PointCloud& cloud, const std::vector<Station>& header_stations,
+                          const std::string& name) {
   if (!cloud.labels.count("station")) {
     if (!header_stations.empty() && cloud.size() > 0) cloud.stations = header_stations;
     if (!cloud.stations.empty()) cloud.station = VecXi::Zero(cloud.size());
@@ -260,6 +285,10 @@ void apply_station_labels(PointCloud& cloud, const std::vector<Station>& header_
   cloud.station = std::move(cloud.labels["station"]);
   cloud.labels.erase("station");
   int32_t most = cloud.station.size() ? cloud.station.maxCoeff() : -1;
+  const int32_t least = cloud.station.size() ? cloud.station.minCoeff() : 0;
+  if (least < 0 || most > kMaxStationId)
+    throw std::invalid_argument(name + ": vertex station ids must be from 0 to " + std::to_string(kMaxStationId) +
+                                ", got " + std::to_string(least < 0 ? least : most));
   cloud.stations = header_stations;
   if (int(cloud.stations.size()) < most + 1) cloud.stations.resize(most + 1);
 }
@@ -280,8 +309,8 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
     long long line = h.data_line;
     for (const PlyElement& e : h.elements) {
       const long long element_line = line;
-      long long counted = 0;
-      const char* e_end = skip_lines(p, end, e.count, &counted);
+      long long counted = 0, line_count = 0;
+      const char* e_end = skip_items(p, end, e.count, &counted, &line_count);
       if (counted < e.count)
         throw std::invalid_argument(name + ": header declares " + std::to_string(e.count) + " " +
                                     e.name + " items, but the file ends after " +
@@ -302,17 +331,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         opt.mapped_fd = o.mapped_file_descriptor;
         opt.name = name;
         opt.progress = o.progress;
-        // Offset from the first vertex.
-        Tokens tokens;
-        const char* nl = static_cast<const char*>(std::memchr(p, '\n', e_end - p));
-        split_tokens(p, nl ? nl : e_end, tokens);
-        double xyz[3] = {0, 0, 0};
-        if (int(tokens.size()) > std::max({L.x, L.y, L.z})) {
-          parse_double(tokens[L.x].first, tokens[L.x].second, xyz[0]);
-          parse_double(tokens[L.y].first, tokens[L.y].second, xyz[1]);
-          parse_double(tokens[L.z].first, tokens[L.z].second, xyz[2]);
-        }
-        opt.offset = choose_offset({xyz[0], xyz[1], xyz[2]}, o);
+        opt.offset = choose_offset(sample_rows(p, e_end, m), o);
         cloud.offset = opt.offset;
         auto rows = parse_text_rows(p, e_end, opt, cloud);
         if (rows.rows != e.count)
@@ -328,6 +347,11 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
           const char* eol = nl ? nl : e_end;
           if (!is_face) { q = nl ? nl + 1 : e_end; continue; }
           split_tokens(q, eol, tokens);
+          if (tokens.empty()) {  // a blank line: not an item
+            q = nl ? nl + 1 : e_end;
+            --i;
+            continue;
+          }
           size_t t = 0;
           auto next = [&](double& v) {
             if (t >= tokens.size())
@@ -361,7 +385,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         }
       }
       p = e_end;
-      line = element_line + counted;
+      line = element_line + line_count;
     }
     // Nothing but blank space may follow the last element.
     for (const char* q = p; q < end; ++q)
@@ -397,8 +421,13 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         const char* base = data + at;
         const long long n = e.count;
         auto value = [&](long long i, int k) { return read_binary(base + i * stride + off[k], e.props[k].type, swap); };
-        Eigen::Vector3d first = n > 0 ? Eigen::Vector3d(value(0, L.x), value(0, L.y), value(0, L.z)) : Eigen::Vector3d::Zero();
-        cloud.offset = choose_offset(first.allFinite() ? first : Eigen::Vector3d::Zero(), o);
+        std::vector<Eigen::Vector3d> samples;
+        const long long sampled = std::min<long long>(n, kOffsetSamples);
+        for (long long s = 0; s < sampled; ++s) {
+          const long long i = (long long)((__int128)s * n / sampled);
+          samples.emplace_back(value(i, L.x), value(i, L.y), value(i, L.z));
+        }
+        cloud.offset = choose_offset(samples, o);
         cloud.positions.resize(n, 3);
         if (L.red >= 0) cloud.colors.resize(n, 3);
         if (L.nx >= 0) cloud.normals.resize(n, 3);
@@ -521,12 +550,15 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
                                       " bytes remain after the last declared element (byte offset " +
                                       std::to_string(at) + ")");
     }
+    if (result.report.dropped_nonfinite > 0 && !faces.empty())
+      throw std::invalid_argument(name + ": a mesh with non-finite vertex coordinates (" +
+                                  std::to_string(result.report.dropped_nonfinite) + " vertices)");
     finish_faces(cloud, faces, name, use_remap ? &remap : nullptr);
   }
   bool has_vertex = false;
   for (const auto& e : h.elements) has_vertex |= e.name == "vertex";
   if (!has_vertex) throw std::invalid_argument(name + ": no vertex element in the header");
-  apply_station_labels(cloud, h.stations);
+  apply_station_labels(cloud, h.stations, name);
   return result;
 }
 
@@ -535,9 +567,6 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
 // ---------------------------------------------------------------------------------------------
 
 namespace {
-struct FileCloser {
-  void operator()(FILE* f) const { if (f) std::fclose(f); }
-};
 template <class T>
 inline char* put(char* p, T v) {
   std::memcpy(p, &v, sizeof(T));
@@ -548,8 +577,7 @@ inline char* put(char* p, T v) {
 void write_ply(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {
   validate(cloud);
   const bool dbl = options.double_precision.value_or(!cloud.offset.isZero());
-  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
-  if (!f) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+  detail::AtomicFile f(path);
   const Eigen::Index n = cloud.size();
   std::string header = "ply\nformat binary_little_endian 1.0\ncomment written by Reliquary\n";
   char line[256];
@@ -571,8 +599,7 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
   if (cloud.faces.rows() > 0)
     header += "element face " + std::to_string(cloud.faces.rows()) + "\nproperty list uchar int vertex_indices\n";
   header += "end_header\n";
-  if (std::fwrite(header.data(), 1, header.size(), f.get()) != header.size())
-    throw std::runtime_error("cannot write '" + path + "'");
+  f.write(header.data(), header.size());
 
   const size_t stride = (dbl ? 24 : 12) + (cloud.has_normals() ? 12 : 0) + (cloud.has_colors() ? 3 : 0) +
                         (cloud.has_intensity() ? 4 : 0) + (cloud.has_stations() ? 4 : 0) + 4 * cloud.labels.size();
@@ -595,8 +622,7 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
       if (cloud.has_stations()) p = put(p, cloud.station[i]);
       for (const VecXi* l : labels) p = put(p, (*l)[i]);
     });
-    if (std::fwrite(buf.data(), 1, buf.size(), f.get()) != buf.size())
-      throw std::runtime_error("cannot write '" + path + "': disk full?");
+    f.write(buf.data(), buf.size());
     report_progress(options.progress, 0.9f * float(b1) / float(n));
   }
   if (cloud.faces.rows() > 0) {
@@ -607,11 +633,10 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
       p = put(p, uint8_t(3));
       for (int k = 0; k < 3; ++k) p = put(p, cloud.faces(i, k));
     });
-    if (std::fwrite(buf.data(), 1, buf.size(), f.get()) != buf.size())
-      throw std::runtime_error("cannot write '" + path + "': disk full?");
+    f.write(buf.data(), buf.size());
   }
-  if (std::fclose(f.release()) != 0) throw std::runtime_error("cannot write '" + path + "'");
   report_progress(options.progress, 1.f);
+  f.commit();
 }
 
 }  // namespace rq

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "detail/point_search.h"
+#include "detail/timed_batches.h"
 
 namespace rq {
 
@@ -56,10 +57,10 @@ void check_k(int k, Eigen::Index n) {
 // Runs body(i) for i in [0, m) in parallel batches, reporting progress between batches.
 template <class Body>
 void batched(Eigen::Index m, const ProgressCallback& progress, Body&& body) {
-  const Eigen::Index batch = std::max<Eigen::Index>(1 << 16, m / 64);
-  for (Eigen::Index start = 0; start < m; start += batch) {
-    const Eigen::Index end = std::min(m, start + batch);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 256), [&](const auto& r) {
+  detail::TimedBatches batches(m);  // ~0.1 s each: cancel lands whatever k costs
+  for (Eigen::Index start = 0, end; start < m; start = end) {
+    end = batches.next(start);
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 16), [&](const auto& r) {
       for (Eigen::Index i = r.begin(); i < r.end(); ++i) body(i);
     });
     report_progress(progress, float(end) / float(m));

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 
+#include "detail/atomic_file.h"
 #include "detail/mapped_file.h"
 #include "detail/scan_formats.h"
 #include "detail/text_rows.h"
@@ -23,13 +24,6 @@ std::string extension_of(const std::string& path) {
   std::string ext = path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
-}
-
-Eigen::Vector3d choose_offset(const Eigen::Vector3d& first, const ReadOptions& o) {
-  if (o.offset) return *o.offset;
-  if (first.cwiseAbs().maxCoeff() <= o.auto_offset_above) return Eigen::Vector3d::Zero();
-  // Round to 100 m so reported offsets are readable and local coordinates stay small.
-  return (first / 100.0).array().round().matrix() * 100.0;
 }
 
 namespace {
@@ -64,7 +58,7 @@ std::vector<double> numbers_of(const Line& l, const std::string& name, const cha
     double x;
     if (!parse_double(b, e, x))
       throw std::invalid_argument(name + ": line " + std::to_string(l.number) + ": " + what +
-                                  ": '" + std::string(b, std::min(e, b + 40)) +
+                                  ": '" + printable(b, e) +
                                   "' is not a number");
     v.push_back(x);
   }
@@ -86,6 +80,12 @@ ColumnMap leica_columns(int n, const std::string& name, long long line) {
                                   std::to_string(n));
   }
   return m;
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
 void empty_error(size_t size, const std::string& name) {
@@ -114,8 +114,8 @@ ReadResult read_pts(const char* data, size_t size, const std::string& name, cons
   result.report.format = "pts";
   detail::TextRowsOptions opt;
   opt.map = leica_columns(int(l.tokens.size()), name, l.number);
-  const auto first = numbers_of(l, name, "column");
-  opt.offset = choose_offset({first[0], first[1], first[2]}, o);
+  numbers_of(l, name, "column");
+  opt.offset = choose_offset(sample_rows(l.begin, end, opt.map), o);
   opt.allow_count_lines = true;
   opt.mapped_fd = o.mapped_file_descriptor;
   opt.name = name;
@@ -179,9 +179,16 @@ ReadResult read_ptx(const char* data, size_t size, const std::string& name, cons
     const double cols = header_numbers(1, "number of columns")[0];
     if (!next_nonblank_line(p, end, line_no, l)) throw header_error(l, "truncated after the column count");
     const double rows_d = header_numbers(1, "number of rows")[0];
-    if (!(cols >= 0 && rows_d >= 0 && cols == std::floor(cols) && rows_d == std::floor(rows_d) &&
-          cols * rows_d < 4e12))
-      throw header_error(l, "columns and rows must be non-negative integers");
+    // Range-checked before any conversion: each count an integer in [0, 2^31), and every cell
+    // needs a line (at least one byte) in what is left of the file.
+    if (!(cols >= 0 && rows_d >= 0 && cols < 2147483648.0 && rows_d < 2147483648.0 &&
+          cols == std::floor(cols) && rows_d == std::floor(rows_d)))
+      throw header_error(l, "expected the numbers of columns and rows as integers from 0 to 2147483647, got " +
+                                short_number(cols) + " and " + short_number(rows_d));
+    if (cols * rows_d > double(end - p))
+      throw header_error(l, std::to_string((long long)cols) + " columns x " + std::to_string((long long)rows_d) +
+                                " rows = " + std::to_string((long long)cols * (long long)rows_d) +
+                                " points, but only " + std::to_string(end - p) + " bytes follow");
     std::vector<std::vector<double>> h;
     const char* what[] = {"scanner position", "scanner x axis", "scanner y axis", "scanner z axis",
                           "transform row 1", "transform row 2", "transform row 3", "transform row 4"};
@@ -214,8 +221,10 @@ ReadResult read_ptx(const char* data, size_t size, const std::string& name, cons
     long long q_line = line_no;
     if (count > 0 && next_nonblank_line(q, data_end, q_line, first)) {
       opt.map = leica_columns(int(first.tokens.size()), name, first.number);
-      if (!have_offset) {
-        cloud.offset = choose_offset(st.position, o);
+      if (!have_offset) {  // from this scan's rows after its transform (the scanner may sit at 0 0 0)
+        auto samples = sample_rows(data_begin, data_end, opt.map, &st.transform, true);
+        if (samples.empty()) samples.push_back(st.transform.block<3, 1>(0, 3));
+        cloud.offset = choose_offset(samples, o);
         have_offset = true;
       }
       opt.offset = cloud.offset;
@@ -318,7 +327,7 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
   if (int(first.size()) != m.columns)
     throw std::invalid_argument(name + ": line " + std::to_string(l.number) + ": expected " +
                                 std::to_string(m.columns) + " columns, got " + std::to_string(first.size()));
-  opt.offset = choose_offset({first[m.x], first[m.y], first[m.z]}, o);
+  opt.offset = choose_offset(sample_rows(data_begin, end, m), o);
   opt.first_line = first_line;
   opt.name = name;
   opt.progress = o.progress;
@@ -337,6 +346,10 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
 ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std::string& name,
                                         const ReadOptions& options) {
   const std::string ext = detail::extension_of(name);
+  if (size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0) {  // a UTF-8 byte order mark
+    data += 3;
+    size -= 3;
+  }
   ReadResult r;
   if (ext == "pts") r = detail::read_pts(data, size, name, options);
   else if (ext == "ptx") r = detail::read_ptx(data, size, name, options);
@@ -345,9 +358,13 @@ ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std
   else
     throw std::invalid_argument(name + ": unsupported file type '." + ext +
                                 "' (expected .pts, .ptx, .xyz, .txt, .csv or .ply)");
-  if (r.cloud.size() == 0 && r.report.dropped_nonfinite + r.report.no_return > 0)
-    throw std::invalid_argument(name + ": no finite points (" +
-                                std::to_string(r.report.dropped_nonfinite) + " rows with NaN or inf)");
+  if (r.cloud.size() == 0 && r.report.dropped_nonfinite + r.report.no_return > 0) {
+    std::string why;
+    if (r.report.no_return > 0) why = std::to_string(r.report.no_return) + " no-return cells (0 0 0)";
+    if (r.report.dropped_nonfinite > 0)
+      why += (why.empty() ? "" : ", ") + std::to_string(r.report.dropped_nonfinite) + " rows with NaN or inf";
+    throw std::invalid_argument(name + ": no points (" + why + ")");
+  }
   report_progress(options.progress, 1.f);
   return r;
 }
@@ -356,7 +373,17 @@ ReadResult read_point_cloud(const std::string& path, const ReadOptions& options)
   detail::MappedFile file(path);
   ReadOptions o = options;
   o.mapped_file_descriptor = file.descriptor();
-  return read_point_cloud_from_memory(file.data(), file.size(), path, o);
+  ReadResult r;
+  try {
+    r = read_point_cloud_from_memory(file.data(), file.size(), path, o);
+  } catch (const Cancelled&) {
+    throw;
+  } catch (...) {
+    file.throw_if_changed();  // a truncated file's zeros make odd errors: say what happened
+    throw;
+  }
+  file.throw_if_changed();
+  return r;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -369,55 +396,76 @@ char* put_double(char* p, char* end, double v, int decimals) {
   return r.ptr;
 }
 
-struct FileCloser {
-  void operator()(FILE* f) const { if (f) std::fclose(f); }
-};
-
 }  // namespace
 
 void write_pts(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {
   validate(cloud);
-  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
-  if (!f) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
   const Eigen::Index n = cloud.size();
-  std::fprintf(f.get(), "%lld\n", static_cast<long long>(n));
+  // One count-line block per station (in station order, so the scans read back as they were);
+  // a cloud without stations is one block.
+  std::vector<Eigen::Index> order;
+  std::vector<Eigen::Index> block_sizes{n};
+  if (cloud.has_stations()) {
+    const int32_t lo = n ? cloud.station.minCoeff() : 0;
+    if (lo < 0) throw std::invalid_argument("write_pts: station ids must be >= 0, got " + std::to_string(lo));
+    const size_t scans = std::max<size_t>(cloud.stations.size(), n ? size_t(cloud.station.maxCoeff()) + 1 : 0);
+    if (scans > 1) {
+      block_sizes.assign(scans, 0);
+      for (Eigen::Index i = 0; i < n; ++i) ++block_sizes[size_t(cloud.station[i])];
+      std::vector<Eigen::Index> at(scans, 0);
+      for (size_t s = 1; s < scans; ++s) at[s] = at[s - 1] + block_sizes[s - 1];
+      order.resize(size_t(n));
+      for (Eigen::Index i = 0; i < n; ++i) order[size_t(at[size_t(cloud.station[i])]++)] = i;
+    }
+  }
+  detail::AtomicFile f(path);
   const Eigen::Index block = 1 << 16;
   std::vector<std::string> bufs(16);
-  for (Eigen::Index b0 = 0; b0 < n; b0 += block * Eigen::Index(bufs.size())) {
-    tbb::parallel_for(size_t(0), bufs.size(), [&](size_t k) {
-      const Eigen::Index s = b0 + Eigen::Index(k) * block, e = std::min(n, s + block);
-      std::string& out = bufs[k];
-      out.resize(std::max<Eigen::Index>(0, e - s) * 120);
-      char* p = out.data();
-      char* pe = out.data() + out.size();
-      for (Eigen::Index i = s; i < e; ++i) {
-        for (int c = 0; c < 3; ++c) {
-          p = put_double(p, pe, double(cloud.positions(i, c)) + cloud.offset[c], 6);
-          *p++ = ' ';
-        }
-        const double intensity = cloud.has_intensity() ? cloud.intensity[i] : 0.0;
-        if (cloud.has_intensity() || cloud.has_colors()) {
-          auto r = std::to_chars(p, pe, static_cast<long long>(std::lround(intensity)));
-          p = r.ptr;
-          *p++ = ' ';
-        }
-        if (cloud.has_colors())
+  char count_line[32];
+  Eigen::Index written = 0;  // rows, over all blocks
+  for (size_t scan = 0; scan < block_sizes.size(); ++scan) {
+    const int len = std::snprintf(count_line, sizeof count_line, "%lld\n", static_cast<long long>(block_sizes[scan]));
+    f.write(count_line, size_t(len));
+    const Eigen::Index first = written, last = written + block_sizes[scan];
+    for (Eigen::Index b0 = first; b0 < last; b0 += block * Eigen::Index(bufs.size())) {
+      tbb::parallel_for(size_t(0), bufs.size(), [&](size_t k) {
+        const Eigen::Index s = b0 + Eigen::Index(k) * block, e = std::min(last, s + block);
+        std::string& out = bufs[k];
+        out.resize(std::max<Eigen::Index>(0, e - s) * 140);
+        char* p = out.data();
+        char* pe = out.data() + out.size();
+        for (Eigen::Index r = s; r < e; ++r) {
+          const Eigen::Index i = order.empty() ? r : order[size_t(r)];
           for (int c = 0; c < 3; ++c) {
-            p = std::to_chars(p, pe, int(cloud.colors(i, c))).ptr;
+            p = put_double(p, pe, double(cloud.positions(i, c)) + cloud.offset[c], 6);
             *p++ = ' ';
           }
-        p[-1] = '\n';
+          if (cloud.has_intensity() || cloud.has_colors()) {
+            // The value as read (954, -1203 or 0.4172): shortest text that reads back exactly.
+            const float intensity = cloud.has_intensity() ? cloud.intensity[i] : 0.f;
+            p = std::to_chars(p, pe, std::isfinite(intensity) ? intensity : 0.f).ptr;
+            *p++ = ' ';
+          }
+          if (cloud.has_colors())
+            for (int c = 0; c < 3; ++c) {
+              p = std::to_chars(p, pe, int(cloud.colors(i, c))).ptr;
+              *p++ = ' ';
+            }
+          p[-1] = '\n';
+        }
+        out.resize(p - out.data());
+      });
+      for (auto& s : bufs) {
+        f.write(s.data(), s.size());
+        s.clear();
       }
-      out.resize(p - out.data());
-    });
-    for (auto& s : bufs) {
-      if (!s.empty() && std::fwrite(s.data(), 1, s.size(), f.get()) != s.size())
-        throw std::runtime_error("cannot write '" + path + "': disk full?");
-      s.clear();
+      report_progress(options.progress,
+                      float(std::min<Eigen::Index>(last, b0 + block * Eigen::Index(bufs.size()))) /
+                          float(std::max<Eigen::Index>(1, n)));
     }
-    report_progress(options.progress, float(std::min<Eigen::Index>(n, b0 + block * bufs.size())) / float(std::max<Eigen::Index>(1, n)));
+    written = last;
   }
-  if (std::fclose(f.release()) != 0) throw std::runtime_error("cannot write '" + path + "'");
+  f.commit();
 }
 
 void write_point_cloud(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "detail/point_grid.h"
+#include "detail/timed_batches.h"
 #include "reliquary/point_index.h"
 
 namespace rq {
@@ -30,10 +31,10 @@ VecXf mean_neighbour_distances(const PointIndex& index, const Eigen::Ref<const R
                                const ProgressCallback& progress) {
   const Eigen::Index n = P.rows();
   VecXf mean(n);
-  const Eigen::Index batch = std::max<Eigen::Index>(1 << 16, n / 32);
-  for (Eigen::Index start = 0; start < n; start += batch) {
-    const Eigen::Index end = std::min(n, start + batch);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 512), [&](const auto& r) {
+  detail::TimedBatches batches(n);  // ~0.1 s each: cancel lands whatever k costs
+  for (Eigen::Index start = 0, end; start < n; start = end) {
+    end = batches.next(start);
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 16), [&](const auto& r) {
       std::vector<int32_t> idx(k + 1);
       std::vector<float> dist(k + 1);
       for (Eigen::Index j = r.begin(); j < r.end(); ++j) {
@@ -115,16 +116,26 @@ void check_sampled(const SpacingOptions& o) {
     throw std::invalid_argument("max_queries: expected >= 0 (0 = all points), got " + std::to_string(o.max_queries));
 }
 
-double finish(const std::vector<double>& d) {
+// The robust mean of the per-point distances (negative = left out): values above
+// kFarFactor x their median are far outliers and do not count. One point 1 km off must not
+// turn a 5 mm spacing into metres.
+constexpr double kFarFactor = 10.0;
+
+double finish(std::vector<double> d) {
+  d.erase(std::remove_if(d.begin(), d.end(), [](double x) { return !(x >= 0); }), d.end());
+  if (d.empty()) throw std::invalid_argument("mean_spacing: no point has " + std::string("distinct neighbours"));
+  std::vector<double> sorted = d;
+  auto mid = sorted.begin() + sorted.size() / 2;
+  std::nth_element(sorted.begin(), mid, sorted.end());
+  const double limit = kFarFactor * *mid;
   double sum = 0;
   long long count = 0;
   for (double x : d)
-    if (x >= 0) {
+    if (x <= limit) {
       sum += x;
       ++count;
     }
-  if (count == 0) throw std::invalid_argument("mean_spacing: no point has " + std::string("distinct neighbours"));
-  return sum / double(count);
+  return count ? sum / double(count) : *mid;
 }
 
 double diagonal(const Eigen::Ref<const RowMatX3f>& P, Eigen::Array3d& lo, Eigen::Array3d& hi) {
@@ -267,7 +278,7 @@ float mean_spacing(const PointIndex& index, const Eigen::Ref<const RowMatX3f>& P
     return float(finish(mean));
   }
   const VecXf d = mean_neighbour_distances(index, P, options.k, progress);
-  return float(d.cast<double>().mean());
+  return float(finish(std::vector<double>(d.data(), d.data() + d.size())));
 }
 
 float mean_spacing(const Eigen::Ref<const RowMatX3f>& P, const SpacingOptions& options,

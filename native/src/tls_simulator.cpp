@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "detail/atomic_file.h"
 #include "reliquary/mesh_index.h"
 #include "reliquary/scan_io.h"
 
@@ -251,10 +252,6 @@ TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vec
 
 namespace {
 
-struct FileCloser {
-  void operator()(FILE* f) const { if (f) std::fclose(f); }
-};
-
 char* put_fixed(char* p, char* end, double v, int decimals) {
   if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.0000"
   return std::to_chars(p, end, v, std::chars_format::fixed, decimals).ptr;
@@ -285,14 +282,14 @@ void write_rows(FILE* f, const std::string& path, int64_t n, size_t max_line, Li
   }
 }
 
-std::unique_ptr<FILE, FileCloser> open_for_writing(const std::string& path) {
-  std::unique_ptr<FILE, FileCloser> f(std::fopen(path.c_str(), "wb"));
-  if (!f) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-  return f;
+// Atomic: a temporary file beside `path`, renamed onto it by close_file only when complete.
+std::unique_ptr<detail::AtomicFile> open_for_writing(const std::string& path) {
+  return std::make_unique<detail::AtomicFile>(path);
 }
 
-void close_file(std::unique_ptr<FILE, FileCloser>& f, const std::string& path) {
-  if (std::fclose(f.release()) != 0) throw std::runtime_error("cannot write '" + path + "'");
+void close_file(std::unique_ptr<detail::AtomicFile>& f, const std::string& path) {
+  (void)path;
+  f->commit();
 }
 
 std::vector<int64_t> station_starts(const TlsScan& scan) {
@@ -315,9 +312,9 @@ void write_scan_pts(const std::string& path, const TlsScan& scan, int station, i
   const PointCloud& c = scan.cloud;
   for (int s = station < 0 ? 0 : station; s < (station < 0 ? K : station + 1); ++s) {
     const int64_t b = start[s], n = start[s + 1] - start[s];
-    std::fprintf(f.get(), "%lld\n", static_cast<long long>(n));
+    std::fprintf(f->file(), "%lld\n", static_cast<long long>(n));
     write_rows(
-        f.get(), path, n, 120,
+        f->file(), path, n, 120,
         [&](int64_t i, char* p, char* pe) {
           const int64_t j = b + i;
           for (int k = 0; k < 3; ++k) {
@@ -352,12 +349,12 @@ void write_station_ptx(const std::string& path, const TlsScan& scan, int station
   const Eigen::Vector3d t = st.pose.block<3, 1>(0, 3);
   // Header: columns, rows, scanner position, scanner axes, then the 4x4 transform in row-vector
   // form (p_world = [x y z 1] M, M = pose transposed).
-  std::fprintf(f.get(), "%d\n%d\n%.6f %.6f %.6f\n", st.columns, st.rows, t.x(), t.y(), t.z());
-  for (int k = 0; k < 3; ++k) std::fprintf(f.get(), "%.9f %.9f %.9f\n", R(0, k), R(1, k), R(2, k));
-  for (int k = 0; k < 3; ++k) std::fprintf(f.get(), "%.9f %.9f %.9f 0\n", R(0, k), R(1, k), R(2, k));
-  std::fprintf(f.get(), "%.6f %.6f %.6f 1\n", t.x(), t.y(), t.z());
+  std::fprintf(f->file(), "%d\n%d\n%.6f %.6f %.6f\n", st.columns, st.rows, t.x(), t.y(), t.z());
+  for (int k = 0; k < 3; ++k) std::fprintf(f->file(), "%.9f %.9f %.9f\n", R(0, k), R(1, k), R(2, k));
+  for (int k = 0; k < 3; ++k) std::fprintf(f->file(), "%.9f %.9f %.9f 0\n", R(0, k), R(1, k), R(2, k));
+  std::fprintf(f->file(), "%.6f %.6f %.6f 1\n", t.x(), t.y(), t.z());
   const PointCloud& c = scan.cloud;
-  write_rows(f.get(), path, cells, 120, [&](int64_t i, char* p, char* pe) {
+  write_rows(f->file(), path, cells, 120, [&](int64_t i, char* p, char* pe) {
     const int64_t j = point_of[size_t(i)];
     if (j < 0) {
       const char* miss = "0 0 0 0.5 0 0 0\n";

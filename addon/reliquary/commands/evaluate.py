@@ -6,27 +6,27 @@ truth sample is visible when a point of the simulated scan lies within the visib
 (default tau) of it; the rest is reported as unseen (a hole filler may cover it). Without
 --visible, the whole true surface counts as visible.
 """
-import json
 import sys
 
 import numpy as np
 
 from .. import cloud as cloud_io
-from .. import native
+from .. import native, safe_write
 from ..progress import TerminalProgress
+from . import _args as A
 
 
 def register(subparsers):
     p = subparsers.add_parser("evaluate", help="score a mesh against a ground-truth mesh")
     p.add_argument("mesh", help="reconstructed mesh (.ply)")
     p.add_argument("--reference", required=True, help="true mesh (e.g. OUT_DIR/truth.ply of simulate)")
-    p.add_argument("--tau", type=float, required=True, help="distance threshold in metres")
+    p.add_argument("--tau", type=A.positive_float, required=True, help="distance threshold in metres")
     p.add_argument("--visible", default=None,
                    help="simulated scan (.ply/.pts/...) deciding which true surface was seen")
-    p.add_argument("--visibility-radius", type=float, default=0.0,
+    p.add_argument("--visibility-radius", type=A.non_negative_float, default=0.0,
                    help="metres; a truth sample with a scan point this near is visible (default tau)")
-    p.add_argument("--samples", type=int, default=1000000, help="samples per surface (default 1e6)")
-    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--samples", type=A.int_range(1, 100000000), default=1000000, help="samples per surface (default 1e6)")
+    p.add_argument("--seed", type=A.seed, default=1)
     p.add_argument("--json", action="store_true", help="print a JSON object")
     p.set_defaults(func=run)
 
@@ -77,7 +77,7 @@ def run(args):
     for n in notes:
         print("reliquary: note: " + n, file=sys.stderr)
     if args.json:
-        print(json.dumps(out, indent=2))
+        print(safe_write.dumps(out, indent=2))  # NaN/inf as null: always valid JSON
         return 0
     print("%s vs %s at tau = %g m" % (args.mesh, args.reference, args.tau))
     print("  precision  %.4f   recall %.4f (%s)   F-score %.4f" % (

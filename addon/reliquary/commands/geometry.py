@@ -4,10 +4,11 @@ import os
 import numpy as np
 
 from .. import cloud as cloud_io
-from .. import native, planes as planes_io
+from .. import native, planes as planes_io, safe_write
 from ..cloud import PointCloud
 from ..progress import TerminalProgress
 from .scan import read_with_progress
+from . import _args as A
 
 
 def register(subparsers):
@@ -15,12 +16,12 @@ def register(subparsers):
     p.add_argument("input")
     p.add_argument("output")
     g = p.add_mutually_exclusive_group(required=True)
-    g.add_argument("--voxel", type=float, metavar="SIZE",
+    g.add_argument("--voxel", type=A.positive_float, metavar="SIZE",
                    help="voxel size (m): one centroid per occupied voxel (colours, intensity, normals "
                         "averaged; station ids and labels dropped)")
-    g.add_argument("--poisson-radius", type=float, metavar="R", help="Poisson-disk: minimum distance between samples (m)")
-    g.add_argument("--poisson-count", type=int, metavar="N", help="Poisson-disk: about N samples (radius search)")
-    p.add_argument("--seed", type=int, default=0, help="Poisson-disk random seed (default 0)")
+    g.add_argument("--poisson-radius", type=A.positive_float, metavar="R", help="Poisson-disk: minimum distance between samples (m)")
+    g.add_argument("--poisson-count", type=A.positive_int, metavar="N", help="Poisson-disk: about N samples (radius search)")
+    p.add_argument("--seed", type=A.seed, default=0, help="Poisson-disk random seed (default 0)")
     p.set_defaults(func=sample)
 
     p = subparsers.add_parser("align", help="PCA pose adjustment: largest-variance axis becomes x")
@@ -109,10 +110,17 @@ def segment(args):
             print("plane %s: fitted (%s), rms %.4g m" % (name, p["method"], p["rms"]))
     with TerminalProgress("segmenting") as progress:
         s = native.load().segment(c.positions, comps, progress=progress)
+    # Never replace an input: a component named like the input (or PLANES.json) in its folder.
+    outputs = [os.path.join(args.out_dir, name + ".ply") for name in [planes_io.REMAINDER] + names]
+    for path in outputs:
+        for role, given in (("input", args.input), ("planes file", args.planes)):
+            if safe_write.same_file(path, given):
+                raise ValueError("%s: would replace the %s %s: choose another output folder" % (
+                    path, role, given))
     os.makedirs(args.out_dir, exist_ok=True)
     labels = s["labels"]
     for k, name in enumerate([planes_io.REMAINDER] + names):
-        path = os.path.join(args.out_dir, name + ".ply")
+        path = outputs[k]
         part = c.subset(np.flatnonzero(labels == k))
         _write(path, part)
         print("wrote %s: %d points" % (path, len(part)))

@@ -4,14 +4,14 @@
 All inputs are read into one local frame (the first input's offset), so survey coordinates keep
 their precision; outputs are written with that offset.
 """
-import json
 import math
 
 import numpy as np
 
 from .. import cloud as cloud_io
-from .. import native
+from .. import native, safe_write
 from ..progress import TerminalProgress
+from . import _args as A
 
 
 def register(subparsers):
@@ -19,17 +19,17 @@ def register(subparsers):
     p.add_argument("source", help="source cloud or mesh (.ply/.pts/...; a mesh's vertices are used)")
     p.add_argument("target", help="target cloud, or mesh (closest points on its triangles)")
     p.add_argument("--point-to-plane", action="store_true", help="point-to-plane (default point-to-point)")
-    p.add_argument("--max-distance", type=float, default=math.inf, help="reject pairs farther apart (m)")
-    p.add_argument("--trim", type=float, default=0.0, help="drop this fraction of the worst pairs")
-    p.add_argument("--iterations", type=int, default=50)
+    p.add_argument("--max-distance", type=A.positive_float_or_inf, default=math.inf, help="reject pairs farther apart (m)")
+    p.add_argument("--trim", type=A.fraction, default=0.0, help="drop this fraction of the worst pairs")
+    p.add_argument("--iterations", type=A.positive_int, default=50)
     p.add_argument("-o", "--output", default=None, help="write the moved source here")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_icp)
 
     p = subparsers.add_parser("holes", help="list the holes (boundary loops) of a mesh")
     p.add_argument("mesh")
-    p.add_argument("--max-small-edges", type=int, default=60)
-    p.add_argument("--max-planarity", type=float, default=0.05)
+    p.add_argument("--max-small-edges", type=A.non_negative_int, default=60)
+    p.add_argument("--max-planarity", type=A.non_negative_float, default=0.05)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_holes)
 
@@ -40,14 +40,14 @@ def register(subparsers):
     p.add_argument("--plane", default="auto", help="'auto' or a box face 0..5 (default auto)")
     p.add_argument("--mode", choices=("holes", "hull"), default="holes",
                    help="holes: only where the mesh has no surface (default); hull: the paper's whole hull")
-    p.add_argument("--spacing", type=float, default=0.0, help="insert grid spacing (m; default mean point spacing)")
-    p.add_argument("--near", type=float, default=0.0, help="points this near the face register it (m)")
-    p.add_argument("--project", type=float, default=0.0, help="points this near the plane are projected (m)")
-    p.add_argument("--coverage", type=float, default=0.0, help="holes mode: mesh within this covers (m)")
+    p.add_argument("--spacing", type=A.non_negative_float, default=0.0, help="insert grid spacing (m; default mean point spacing)")
+    p.add_argument("--near", type=A.non_negative_float, default=0.0, help="points this near the face register it (m)")
+    p.add_argument("--project", type=A.non_negative_float, default=0.0, help="points this near the plane are projected (m)")
+    p.add_argument("--coverage", type=A.non_negative_float, default=0.0, help="holes mode: mesh within this covers (m)")
     p.add_argument("--no-csrbf", action="store_true", help="skip closing the gap by CSRBF")
     p.add_argument("--csrbf-all", action="store_true",
                    help="CSRBF from every insert vertex near the mesh (default: the insert's rim only)")
-    p.add_argument("--hull-margin", type=float, default=-1.0,
+    p.add_argument("--hull-margin", type=A.non_negative_or(-1.0), default=-1.0,
                    help="clip the hull inward by this (m; default -1 = from the noise, 0 = the hull itself)")
     p.add_argument("--no-diffusion", action="store_true", help="colour far vertices by the mean, not diffusion")
     p.add_argument("--insert-only", action="store_true", help="write only the inserted mesh")
@@ -58,12 +58,12 @@ def register(subparsers):
     p.add_argument("patch", help="patch mesh (.ply), roughly placed over the hole")
     p.add_argument("mesh", help="mesh with the hole")
     p.add_argument("-o", "--output", required=True, help="the fitted patch (.ply)")
-    p.add_argument("--support", type=float, default=0.0,
+    p.add_argument("--support", type=A.non_negative_float, default=0.0,
                    help="CSRBF support radius R (m; default 0 = 3 x the patch's mean edge length)")
-    p.add_argument("--max-distance", type=float, default=0.05,
+    p.add_argument("--max-distance", type=A.positive_float, default=0.05,
                    help="CSRBF: pairs farther than this are rejected (m)")
-    p.add_argument("--icp-distance", type=float, default=0.1, help="ICP: pairs farther are rejected (m)")
-    p.add_argument("--trim", type=float, default=0.3, help="ICP: drop this fraction of the worst pairs")
+    p.add_argument("--icp-distance", type=A.positive_float, default=0.1, help="ICP: pairs farther are rejected (m)")
+    p.add_argument("--trim", type=A.fraction, default=0.3, help="ICP: drop this fraction of the worst pairs")
     p.add_argument("--no-icp", action="store_true")
     p.add_argument("--merge", action="store_true", help="write the mesh plus the patch")
     p.add_argument("--json", action="store_true")
@@ -72,7 +72,7 @@ def register(subparsers):
     p = subparsers.add_parser("close-holes", help="close small holes (Liepa 2003)")
     p.add_argument("mesh")
     p.add_argument("-o", "--output", required=True)
-    p.add_argument("--max-edges", type=int, default=60, help="close loops with at most this many edges")
+    p.add_argument("--max-edges", type=A.int_range(3), default=60, help="close loops with at most this many edges")
     p.add_argument("--no-fair", action="store_true")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=run_close)
@@ -92,7 +92,7 @@ def _read(path, origin=None, need_faces=False, role="input"):
 
 def _print(out, as_json, lines):
     if as_json:
-        print(json.dumps(out, indent=2))
+        print(safe_write.dumps(out, indent=2))  # NaN/inf as null: always valid JSON
     else:
         for line in lines:
             print(line)

@@ -2,6 +2,7 @@
 from .. import cloud as cloud_io
 from .. import native
 from ..progress import TerminalProgress
+from . import _args as A
 
 
 def _floats(text, name):
@@ -27,7 +28,7 @@ def register(subparsers):
     p.add_argument("--radius-abs", default=None,
                    help="ball radii as lengths in the cloud's units (metres), e.g. 0.01,0.02; "
                         "overrides --radii")
-    p.add_argument("--min-component", type=int, default=0,
+    p.add_argument("--min-component", type=A.non_negative_int, default=0,
                    help="drop connected pieces with fewer faces than this (default 0: keep all)")
     p.set_defaults(func=mesh)
 

@@ -6,6 +6,7 @@ from .. import cloud as cloud_io
 from .. import native
 from ..progress import TerminalProgress
 from .scan import read_with_progress
+from . import _args as A
 
 ORIENTATIONS = ("auto", "stations", "toward", "mst", "none")
 
@@ -15,8 +16,8 @@ def register(subparsers):
         "normals", help="estimate PCA normals and orient them (stations, a point, or MST propagation)")
     p.add_argument("input")
     p.add_argument("output", help=".ply or .pts; the input's attributes are kept, normals added")
-    p.add_argument("--k", type=int, default=16, help="neighbours per point, itself included (default 16)")
-    p.add_argument("--radius", type=float, default=0.0,
+    p.add_argument("--k", type=A.non_negative_int, default=16, help="neighbours per point, itself included (default 16)")
+    p.add_argument("--radius", type=A.non_negative_float, default=0.0,
                    help="use the neighbours within this distance instead (at most K; K=0 no cap)")
     p.add_argument("--toward", type=_point, metavar="X,Y,Z",
                    help="orient toward this point (the file's world coordinates)")
@@ -28,8 +29,8 @@ def register(subparsers):
     p = subparsers.add_parser("outliers", help="drop points far from their neighbours (statistical outlier removal)")
     p.add_argument("input")
     p.add_argument("output")
-    p.add_argument("--k", type=int, default=16, help="neighbours per point (default 16)")
-    p.add_argument("--std", type=float, default=2.0,
+    p.add_argument("--k", type=A.positive_int, default=16, help="neighbours per point (default 16)")
+    p.add_argument("--std", type=A.non_negative_float, default=2.0,
                    help="drop points whose mean neighbour distance exceeds mean + STD standard deviations")
     p.set_defaults(func=outliers)
 
@@ -38,14 +39,14 @@ def register(subparsers):
     p.add_argument("input", help="the points to move, e.g. a sample made by `sample`; attributes are kept")
     p.add_argument("output")
     p.add_argument("--reference", help="the scan whose surface is fitted (default: the input itself)")
-    p.add_argument("--k", type=int, default=24, help="reference neighbours per point (default 24)")
-    p.add_argument("--radius", type=float, default=0.04,
+    p.add_argument("--k", type=A.positive_int, default=24, help="reference neighbours per point (default 24)")
+    p.add_argument("--radius", type=A.non_negative_float, default=0.04,
                    help="only reference points this close count; with fewer than 10 the point stays "
                         "(default 0.04 m; 0 = no limit)")
-    p.add_argument("--min-neighbours", type=int, default=10,
+    p.add_argument("--min-neighbours", type=A.non_negative_int, default=10,
                    help="fewer reference points than this within --radius: the point stays (default 10, at most K)")
-    p.add_argument("--degree", type=int, choices=(1, 2), default=2, help="1 plane, 2 quadric (default)")
-    p.add_argument("--robust-iterations", type=int, default=2,
+    p.add_argument("--degree", type=A.int_range(1, 2), choices=(1, 2), default=2, help="1 plane, 2 quadric (default)")
+    p.add_argument("--robust-iterations", type=A.non_negative_int, default=2,
                    help="reweighting rounds (Tukey's biweight; default 2, 0 = plain MLS)")
     p.set_defaults(func=smooth)
 

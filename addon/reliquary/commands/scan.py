@@ -1,7 +1,7 @@
 """`info` and `convert`: scan import and export from the command line."""
-import json
 
 from .. import cloud as cloud_io
+from .. import safe_write
 from ..progress import TerminalProgress
 
 
@@ -26,7 +26,7 @@ def info(args):
     c = read_with_progress(args.path)
     s = c.summary()
     if args.json:
-        print(json.dumps(s, indent=2))
+        print(safe_write.dumps(s, indent=2))  # NaN/inf as null: always valid JSON
         return 0
     print("%s: %d points%s (%s)" % (args.path, s["points"],
                                     ", %d faces" % s["faces"] if s["faces"] else "", s["format"]))

@@ -5,41 +5,46 @@ Writes OUT_DIR/scan.ply, scan.pts, truth.ply, scene.json and stations/ (see docs
 import json
 import os
 
-from .. import native
+from .. import native, safe_write
 from ..progress import TerminalProgress
+from . import _args as A
 
 SCENE_FORMAT = "reliquary-chapel-1"
+INCOMPLETE = "INCOMPLETE"  # present in OUT_DIR while a run is unfinished (or was interrupted)
 
 
 def register(subparsers):
     p = subparsers.add_parser(
         "simulate", help="simulate a laser scan of a charnel chapel, with ground truth")
     p.add_argument("out_dir")
-    p.add_argument("--points", type=int, default=1000000,
+    p.add_argument("--points", type=A.positive_int, default=1000000,
                    help="wanted returns over all stations (sets the angular step; default 1e6)")
-    p.add_argument("--stations", type=int, default=None,
+    p.add_argument("--stations", type=A.int_range(1, 10000), default=None,
                    help="number of stations (default 17, or those listed in --scene)")
-    p.add_argument("--seed", type=int, default=None, help="scene and noise seed (default 1)")
+    p.add_argument("--seed", type=A.seed, default=None, help="scene and noise seed (default 1)")
     p.add_argument("--scene", default=None,
                    help="JSON overriding the scene: {'parameters': {...}, 'scanner': {...}, "
                         "'stations': [[x, y, z], ...], 'seed': S} or just the parameters; "
                         "an OUT_DIR/scene.json from an earlier run works")
-    p.add_argument("--angular-step", type=float, default=0.0,
+    p.add_argument("--angular-step", type=A.float_range(0, 90), default=0.0,
                    help="angular step in degrees (overrides --points)")
     p.add_argument("--no-station-files", action="store_true",
                    help="skip stations/*.ptx and *.pts (saves time and disk for big scans)")
     p.add_argument("--no-pts", action="store_true", help="skip scan.pts")
-    p.add_argument("--decimals", type=int, default=4,
+    p.add_argument("--decimals", type=A.int_range(0, 9), default=4,
                    help="decimals of a metre in .pts/.ptx (default 4; 3 = millimetres)")
     p.set_defaults(func=run)
 
 
 def load_scene_file(path):
-    with open(path) as f:
+    with open(path, encoding="utf-8") as f:
         try:
             doc = json.load(f)
         except json.JSONDecodeError as exc:
             raise ValueError("%s: not valid JSON (line %d: %s)" % (path, exc.lineno, exc.msg))
+        except (ValueError, RecursionError) as exc:  # not UTF-8, a 5000-digit integer, [[[[...
+            raise ValueError("%s: not readable JSON: %s" % (path, str(exc).splitlines()[0] if str(exc) else
+                                                              exc.__class__.__name__))
     if not isinstance(doc, dict):
         raise ValueError("%s: expected a JSON object" % path)
     known = {"parameters", "scanner", "stations", "seed"}
@@ -71,6 +76,12 @@ def run(args):
             raise ValueError("--stations must be at least 1, got %d" % args.stations)
         stations = m.chapel_stations(parameters, args.stations, seed)
     os.makedirs(args.out_dir, exist_ok=True)
+    # Until the last file is written the folder says it is incomplete (an interrupted or failed
+    # run leaves the marker; each file itself is written atomically).
+    incomplete = os.path.join(args.out_dir, INCOMPLETE)
+    with safe_write.open_text(incomplete) as f:
+        f.write("a `reliquary simulate` run into this folder has not finished: its files are "
+                "missing or from different runs\n")
     # Scanner parameters actually used (defaults filled in), recorded in scene.json.
     scanner_used = dict(min_range=0.4, max_range=120.0, range_noise=0.002, range_noise_per_m=0.0004,
                         elevation_min_deg=-45.0, elevation_max_deg=90.0)
@@ -112,8 +123,8 @@ def run(args):
         "seconds": summary["seconds"],
         "files": files,
     }
-    with open(os.path.join(args.out_dir, "scene.json"), "w") as f:
-        json.dump(doc, f, indent=1)
+    safe_write.write_json(os.path.join(args.out_dir, "scene.json"), doc, indent=1)
+    os.unlink(incomplete)
     print("wrote %s: %d points from %d stations (step %.4f deg), truth %d triangles; "
           "scan %.1f s, write %.1f s" % (
               args.out_dir, summary["points"], len(stations_out), summary["angular_step_deg"],

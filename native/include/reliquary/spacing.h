@@ -21,7 +21,8 @@ struct SpacingOptions {
 
 // Mean spacing r: the mean over all points (or the subsample) of the mean distance to their k
 // nearest other points (same length unit as P). The unit of ball-pivoting radii (10r, 25r in
-// the paper, 3.3).
+// the paper, 3.3). Robust to far outliers: points whose distance exceeds 10 times the median
+// distance are left out of the mean (without outliers it is the plain mean).
 //   P  #P by 3 positions, #P > k
 // Throws std::invalid_argument on fewer than k + 1 points, non-finite rows, max_queries < 0,
 // or (ignore_duplicates) when no point has k distinct others.

@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "detail/global_offset.h"
 #include "reliquary/scan_io.h"
 
 namespace rq::detail {
@@ -11,9 +12,7 @@ ReadResult read_ptx(const char* data, size_t size, const std::string& name, cons
 ReadResult read_xyz(const char* data, size_t size, const std::string& name, const ReadOptions& o);
 ReadResult read_ply(const char* data, size_t size, const std::string& name, const ReadOptions& o);
 
-// The offset to subtract, given the first point read: the caller's, or a round one when
-// coordinates are too large for float32.
-Eigen::Vector3d choose_offset(const Eigen::Vector3d& first_point, const ReadOptions& o);
+// The offset: choose_offset(world_samples, options) in detail/global_offset.h (every reader).
 
 // Lower-cased extension without the dot ("" when none).
 std::string extension_of(const std::string& path);

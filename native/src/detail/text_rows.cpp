@@ -120,8 +120,8 @@ inline const char* parse_plain_line(const char* p, const char* limit, int column
 
 std::string token_at(const char* p, const char* end) {
   const char* q = p;
-  while (q < end && !is_separator(*q) && q - p < 40) ++q;
-  return std::string(p, q);
+  while (q < end && !is_separator(*q) && *q != '\n' && q - p < 40) ++q;
+  return printable(p, q);
 }
 
 // Lines and positions are relative to the chunk until its batch is done.
@@ -151,6 +151,62 @@ void split_tokens(const char* p, const char* end, std::vector<std::pair<const ch
     tokens.emplace_back(p, q);
     p = q;
   }
+}
+
+std::string printable(const char* begin, const char* end, size_t limit) {
+  std::string s;
+  static const char hex[] = "0123456789abcdef";
+  for (const char* p = begin; p < end && size_t(p - begin) < limit; ++p) {
+    const unsigned char c = static_cast<unsigned char>(*p);
+    if (c >= 0x20 && c < 0x7f) {
+      s += char(c);
+    } else {
+      s += "\\x";
+      s += hex[c >> 4];
+      s += hex[c & 15];
+    }
+  }
+  return s;
+}
+
+std::vector<Eigen::Vector3d> sample_rows(const char* begin, const char* end, const ColumnMap& m,
+                                         const Eigen::Matrix4d* T, bool skip_zero, int count) {
+  std::vector<Eigen::Vector3d> out;
+  if (end <= begin || count <= 0) return out;
+  constexpr int kWindows = 64;
+  const int per_window = std::max(1, count / kWindows);
+  const size_t size = size_t(end - begin);
+  std::vector<std::pair<const char*, const char*>> tokens;
+  std::vector<double> v;
+  const char* resume = begin;  // windows never overlap
+  for (int w = 0; w < kWindows; ++w) {
+    const char* p = begin + size_t(double(size) * w / kWindows);
+    if (p < resume) p = resume;
+    if (w > 0 && p > begin && p[-1] != '\n') {  // start at a line's start
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', end - p));
+      if (!nl) break;
+      p = nl + 1;
+    }
+    for (int taken = 0, lines = 0; taken < per_window && lines < 4 * per_window && p < end; ++lines) {
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', end - p));
+      const char* eol = nl ? nl : end;
+      split_tokens(p, eol, tokens);
+      p = nl ? nl + 1 : end;
+      if (int(tokens.size()) != m.columns) continue;
+      v.resize(tokens.size());
+      bool ok = true;
+      for (size_t k = 0; k < tokens.size() && ok; ++k) ok = parse_double(tokens[k].first, tokens[k].second, v[k]);
+      if (!ok) continue;
+      Eigen::Vector3d q(v[m.x], v[m.y], v[m.z]);
+      if (!q.allFinite()) continue;
+      if (skip_zero && q.isZero(0)) continue;
+      if (T) q = (*T * q.homogeneous()).head<3>();
+      out.push_back(q);
+      ++taken;
+    }
+    resume = p;
+  }
+  return out;
 }
 
 bool parse_double(const char* begin, const char* end, double& value) {

@@ -77,6 +77,18 @@ bool parse_plain_decimal(const char*& p, double& value);
 // Returns its end, or nullptr when [p, end) does not start with such a number.
 const char* parse_number(const char* p, const char* end, double& value);
 
+// Up to `count` data rows of [begin, end) with exactly map.columns numbers, spread evenly over the
+// range (64 windows), as world points: `transform` applied when given, "0 0 0" rows skipped when
+// skip_zero_points. Lines of any other shape are passed over (the full parse reports them). The
+// samples choose_offset (detail/global_offset.h) decides from.
+std::vector<Eigen::Vector3d> sample_rows(const char* begin, const char* end, const ColumnMap& map,
+                                         const Eigen::Matrix4d* transform = nullptr,
+                                         bool skip_zero_points = false, int count = 1024);
+
+// [begin, end) for a message: at most `limit` bytes, anything but printable ASCII as \xNN (no NUL
+// cuts the message short, no invalid UTF-8 reaches Python).
+std::string printable(const char* begin, const char* end, size_t limit = 40);
+
 // Pointer past the end of the `count`-th line starting at `begin` (or `end` if fewer).
 const char* skip_lines(const char* begin, const char* end, long long count, long long* counted);
 
