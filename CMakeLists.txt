@@ -84,10 +84,10 @@ if(RELIQUARY_TESTS)
   set_tests_properties(python PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/addon;RELIQUARY_BUILD_DIR=${CMAKE_BINARY_DIR}")
 
-  # Fuzz each reader for a bounded time (builds an instrumented copy of the core with clang).
+  # Fuzz each reader, seeded and deterministic (builds an instrumented copy of the core with clang).
   find_program(CLANGXX_EXECUTABLE clang++)
   if(CLANGXX_EXECUTABLE)
-    add_test(NAME fuzz.readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 8)
+    add_test(NAME fuzz.readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh ci)  # deterministic: -seed=1, fixed runs
     set_tests_properties(fuzz.readers PROPERTIES LABELS fuzz TIMEOUT 900
       ENVIRONMENT "RELIQUARY_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
   endif()

@@ -936,19 +936,18 @@ BallPivotingResult ball_pivoting(const Eigen::Ref<const RowMatX3f>& P, const Eig
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     const V3 ev = es.eigenvalues();  // ascending
     if (!(ev(1) > 1e-12 * ev(2))) {
-      // Collinear at this scale. Either truly on a line, or a few far points (distant clusters,
-      // outliers) make the rest look like one: say which.
+      // Collinear at this scale: truly on a line, or a few far points (distant clusters,
+      // outliers) make the rest look like one; the message gives both numbers.
       const V3 axis = es.eigenvectors().col(2), centre = p0 + mean;
       double across = 0;
       for (size_t t = 0; t < usable.size(); ++t) {
         const V3 d = pos[usable[t]].cast<double>() - centre;
         across = std::max(across, (d - d.dot(axis) * axis).norm());
       }
-      if (across <= 1e-6 * diag)
-        throw std::invalid_argument("ball_pivoting: the points are collinear (no surface to mesh)");
-      throw std::invalid_argument("ball_pivoting: the points span " + fmt(diag) + " but lie within " + fmt(across) +
-                                  " of one line: distant clusters or far outliers (remove them first, e.g. "
-                                  "with `outliers`, or mesh each cluster on its own)");
+      throw std::invalid_argument("ball_pivoting: the points are collinear at this scale: they span " + fmt(diag) +
+                                  " but lie within " + fmt(across) +
+                                  " of one line (no surface to mesh; if that is far outliers or distant "
+                                  "clusters, remove them first, e.g. with `outliers`, or mesh each cluster on its own)");
     }
   }
 

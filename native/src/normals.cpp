@@ -110,7 +110,7 @@ RowMatX3f estimate(const Eigen::Ref<const RowMatX3f>& P, const NormalOptions& o,
   detail::TimedBatches batches(n);  // ~0.1 s each: cancel lands whatever k costs
   for (Eigen::Index start = 0, end; start < n; start = end) {
     end = batches.next(start);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 16), [&](const auto& r) {
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 1), [&](const auto& r) {
       std::vector<int32_t> idx(std::max(kq, 1));
       std::vector<float> dist(std::max(kq, 1));
       for (Eigen::Index j = r.begin(); j < r.end(); ++j) {

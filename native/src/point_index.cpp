@@ -60,7 +60,7 @@ void batched(Eigen::Index m, const ProgressCallback& progress, Body&& body) {
   detail::TimedBatches batches(m);  // ~0.1 s each: cancel lands whatever k costs
   for (Eigen::Index start = 0, end; start < m; start = end) {
     end = batches.next(start);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 16), [&](const auto& r) {
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 1), [&](const auto& r) {
       for (Eigen::Index i = r.begin(); i < r.end(); ++i) body(i);
     });
     report_progress(progress, float(end) / float(m));

@@ -363,7 +363,7 @@ ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std
     if (r.report.no_return > 0) why = std::to_string(r.report.no_return) + " no-return cells (0 0 0)";
     if (r.report.dropped_nonfinite > 0)
       why += (why.empty() ? "" : ", ") + std::to_string(r.report.dropped_nonfinite) + " rows with NaN or inf";
-    throw std::invalid_argument(name + ": no points (" + why + ")");
+    throw std::invalid_argument(name + (r.report.no_return ? ": no points (" : ": no finite points (") + why + ")");
   }
   report_progress(options.progress, 1.f);
   return r;

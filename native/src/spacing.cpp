@@ -34,7 +34,7 @@ VecXf mean_neighbour_distances(const PointIndex& index, const Eigen::Ref<const R
   detail::TimedBatches batches(n);  // ~0.1 s each: cancel lands whatever k costs
   for (Eigen::Index start = 0, end; start < n; start = end) {
     end = batches.next(start);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 16), [&](const auto& r) {
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(start, end, 1), [&](const auto& r) {
       std::vector<int32_t> idx(k + 1);
       std::vector<float> dist(k + 1);
       for (Eigen::Index j = r.begin(); j < r.end(); ++j) {

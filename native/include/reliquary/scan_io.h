@@ -12,7 +12,9 @@
 namespace rq {
 
 struct ReadOptions {
-  // Global offset to subtract; when unset it is chosen automatically (see auto_offset_above).
+  // Global offset to subtract; when unset it is chosen automatically (see auto_offset_above) from
+  // the per-axis median of up to 1024 finite rows spread over the file, after any scanner
+  // transform: a NaN, inf or far-outlier row cannot decide it.
   std::optional<Eigen::Vector3d> offset;
   // Coordinates whose magnitude exceeds this (metres) get an automatic offset: float32 keeps
   // about 0.1 mm at 1 km, so beyond that precision would be lost.
@@ -52,10 +54,16 @@ struct WriteOptions {
   ProgressCallback progress;
 };
 
+// Writers are atomic: a temporary file in the destination's folder, renamed onto `path` only
+// when complete (a failed or cancelled write leaves the old file; writing onto the file just
+// read is safe). std::runtime_error names the file when it cannot be written.
+
 // Binary little-endian PLY with every attribute the cloud has, and faces when present.
 void write_ply(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {});
 
-// Leica .pts: a count line, then "x y z intensity r g b" (columns the cloud has).
+// Leica .pts: a count line, then "x y z intensity r g b" (columns the cloud has); one count-line
+// block per station when the cloud has several (in station order), intensity as stored (954,
+// 0.4172: the shortest text that reads back the same float).
 void write_pts(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {});
 
 // Writes by extension (.ply or .pts).

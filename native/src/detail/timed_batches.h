@@ -11,8 +11,9 @@ namespace rq::detail {
 
 class TimedBatches {
  public:
-  // Items [0, n); each batch aims at `seconds` (the first holds `first` items).
-  explicit TimedBatches(Eigen::Index n, double seconds = 0.1, Eigen::Index first = 256)
+  // Items [0, n); each batch aims at `seconds` (the first holds `first` items: few, as one item
+  // may cost milliseconds; batches then grow by at most 8x each).
+  explicit TimedBatches(Eigen::Index n, double seconds = 0.1, Eigen::Index first = 8)
       : n_(n), seconds_(seconds), size_(std::max<Eigen::Index>(1, first)) {}
 
   // The end of the batch that starts at `start` (the previous batch's end, or 0).
