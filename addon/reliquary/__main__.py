@@ -1,3 +1,4 @@
+import signal
 import sys
 
 try:
@@ -6,4 +7,6 @@ except KeyboardInterrupt:  # Ctrl-C while the modules load: still no traceback
     sys.stderr.write("reliquary: cancelled\n")
     sys.exit(130)
 
-sys.exit(main())
+code = main()
+signal.signal(signal.SIGINT, signal.SIG_IGN)  # the work is done: a late Ctrl-C must not kill the exit
+sys.exit(code)

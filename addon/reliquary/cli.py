@@ -7,8 +7,9 @@ import importlib
 import sys
 
 from .commands import COMMAND_MODULES
-from .commands._args import harden
+from .commands._args import harden, shown
 from .errors import Cancelled, NativeModuleMissing
+from .progress import deferred_interrupt
 
 
 class _Parser(argparse.ArgumentParser):
@@ -20,13 +21,16 @@ def build_parser():
     parser = _Parser(prog="reliquary", description="Reliquary: laser scans of heritage interiors to clean meshes.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
-    for name in COMMAND_MODULES:
-        importlib.import_module(__package__ + ".commands." + name).register(sub)
+    with deferred_interrupt():  # Ctrl-C inside numpy's C import code prints a traceback
+        for name in COMMAND_MODULES:
+            importlib.import_module(__package__ + ".commands." + name).register(sub)
     return harden(parser)  # no plain int/float option takes 2^31 or nan
 
 
 def _one_line(exc):
     text = str(exc)
+    if isinstance(exc, OSError) and exc.filename is not None and exc.strerror:
+        text = "'%s': %s" % (shown(exc.filename), exc.strerror)  # the name as the user typed it
     if isinstance(exc, KeyError) and exc.args:
         text = "missing key %r" % (exc.args[0],)
     text = text.replace("\0", "\\x00").strip()

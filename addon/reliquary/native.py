@@ -2,6 +2,7 @@
 import importlib
 
 from .errors import NativeModuleMissing
+from .progress import deferred_interrupt
 
 _module = None
 _error = None
@@ -13,7 +14,8 @@ def load():
     if _module is not None:
         return _module
     try:
-        _module = importlib.import_module(__package__ + "._native")
+        with deferred_interrupt():  # Ctrl-C inside numpy's C-API import prints a traceback
+            _module = importlib.import_module(__package__ + "._native")
     except ImportError as exc:  # missing file, or built for another Python
         _error = str(exc)
         raise NativeModuleMissing(

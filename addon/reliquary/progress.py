@@ -48,3 +48,27 @@ class TerminalProgress:
                 now - self._start))
             self.stream.flush()
         return not self.cancelled
+
+
+class deferred_interrupt:
+    """Holds Ctrl-C back while a block runs that must not be cut (an import whose C code prints a
+    traceback when interrupted, a rename); raises KeyboardInterrupt after it if one came.
+    Only on the main thread (elsewhere a no-op)."""
+
+    def __enter__(self):
+        self._pending = False
+        try:
+            self._previous = signal.signal(signal.SIGINT, self._hold)
+        except ValueError:  # not the main thread
+            self._previous = None
+        return self
+
+    def _hold(self, signum, frame):
+        self._pending = True
+
+    def __exit__(self, exc_type, exc, tb):
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+            if self._pending and exc_type is None:
+                raise KeyboardInterrupt
+        return False

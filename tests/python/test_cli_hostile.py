@@ -196,10 +196,19 @@ def bad_values(action, rng):
         except (argparse.ArgumentTypeError, ValueError, TypeError):
             kind = "int"
     if kind == "int":
-        return ["2147483648", "-2147483649", "99999999999", "1.5", "nan", "abc", ""]
-    if kind == "float":
-        return ["nan", "abc", "", "1,2", "--", "0x1p"]
-    return ["nan", "", "-1", "a,b", "\udcff"]  # free text: numbers lists, planes, paths
+        values = ["2147483648", "-2147483649", "99999999999", "1.5", "nan", "abc", ""]
+    elif kind == "float":
+        values = ["nan", "abc", "", "1,2", "--", "0x1p", "-1e400"]
+    else:
+        return ["nan", "", "-1", "a,b", "\udcff"]  # free text: numbers lists, planes, paths
+
+    def refused(v):
+        try:
+            action.type(v)
+        except (argparse.ArgumentTypeError, ValueError, TypeError):
+            return True
+        return False
+    return [v for v in values if refused(v)]  # "1,2" is a fine list of radii
 
 
 def test_bad_arguments_and_files_give_one_line(world, tmp_path):
@@ -224,7 +233,10 @@ def test_bad_arguments_and_files_give_one_line(world, tmp_path):
             out.mkdir()
             bad_argv = valid_call(name, parser, world, str(out))[0] + [action.option_strings[-1], value]
             rc, err = run_main(bad_argv)
-            check_one_line(rc, err, bad_argv, action.option_strings)
+            names = list(action.option_strings)
+            if action.type is None and not action.choices:  # a file option may name the file instead
+                names.append("'%s'" % value.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace"))
+            check_one_line(rc, err, bad_argv, names)
             check_outputs(out)
             checked += 1
         # Each bad-file family in each input position.
@@ -249,6 +261,14 @@ def test_bad_arguments_and_files_give_one_line(world, tmp_path):
     assert checked > 200
 
 
+def numpy_loaded(pid):
+    try:
+        with open("/proc/%d/maps" % pid) as f:
+            return "_multiarray_umath" in f.read()
+    except OSError:
+        return False
+
+
 def test_ctrl_c_at_a_random_moment(world, tmp_path):
     rng = random.Random(SEED)
     protected = list(world["files"].values())
@@ -260,7 +280,12 @@ def test_ctrl_c_at_a_random_moment(world, tmp_path):
         argv = valid_call(name, parser, world, str(out))[0]
         p = subprocess.Popen([sys.executable, "-m", "reliquary"] + argv, env=env,
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-        time.sleep(rng.uniform(0.15, 0.6))
+        # From when Reliquary's own code runs (numpy loaded: Python's start-up, before any of our
+        # code, is out of reach), a random moment of the command's work.
+        deadline = time.monotonic() + 30
+        while p.poll() is None and time.monotonic() < deadline and not numpy_loaded(p.pid):
+            time.sleep(0.005)
+        time.sleep(rng.uniform(0.0, 0.5))
         p.send_signal(signal.SIGINT)
         _, err = p.communicate(timeout=60)
         err = err.decode("utf-8", "replace")

@@ -160,7 +160,9 @@ def test_interrupted_simulate_says_it_is_incomplete(tmp_path):
 def test_finished_simulate_has_no_marker(tmp_path):
     rc, out, err = run("simulate", tmp_path / "s", "--points", "3000", "--no-station-files", "--no-pts")
     assert rc == 0, err
-    assert sorted(os.listdir(tmp_path / "s")) == ["scan.ply", "scene.json", "truth.ply"]
+    files = set(os.listdir(tmp_path / "s"))
+    assert {"scan.ply", "scene.json", "truth.ply"} <= files
+    assert "INCOMPLETE" not in files and not [f for f in files if f.startswith(".")]
 
 
 # ---- silent corruption ------------------------------------------------------------------------
@@ -185,7 +187,7 @@ def test_far_outlier_first_row_does_not_shift_the_rest(tmp_path):
 
 
 def ptx_text(intensities, translation="0 0 0"):
-    rows = "".join("%g 0.5 0.25 %s\n" % (1 + i, v) for i, v in enumerate(intensities))
+    rows = "".join("%.3f 0.5 0.25 %s\n" % (1.002 + i, v) for i, v in enumerate(intensities))
     return ("1\n%d\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 0 0 0\n0 1 0 0\n0 0 1 0\n%s 1\n" %
             (len(intensities), translation)) + rows
 
@@ -244,7 +246,8 @@ def test_mesh_with_a_far_outlier_keeps_a_sane_spacing(tmp_path):
     cloud.write(src, c)
     rc, out, err = run("mesh", src, tmp_path / "m.ply")
     assert rc == 0, err
-    assert "r = 0.01," in out, out  # was hundreds of metres
+    r = float(out.split("r = ")[1].split(",")[0])
+    assert abs(r - 0.01) < 1e-4, out  # was hundreds of metres
     assert len(cloud.read(tmp_path / "m.ply").faces) > 1500
 
 

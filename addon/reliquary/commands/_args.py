@@ -141,3 +141,17 @@ def harden(parser):
             for sub in choices.values():
                 harden(sub)
     return parser
+
+
+def positive_float_list(text):
+    """Comma-separated numbers > 0, e.g. "2,4" (at least one)."""
+    values = []
+    for part in str(text).split(","):
+        if part.strip():
+            v = _number(part)
+            if not (math.isfinite(v) and v > 0):
+                raise argparse.ArgumentTypeError("expected comma-separated numbers > 0, got %r" % (text,))
+            values.append(v)
+    if not values:
+        raise argparse.ArgumentTypeError("expected at least one number, got %r" % (text,))
+    return values

@@ -5,16 +5,6 @@ from ..progress import TerminalProgress
 from . import _args as A
 
 
-def _floats(text, name):
-    try:
-        values = [float(v) for v in text.split(",") if v.strip()]
-    except ValueError:
-        raise ValueError("%s: expected comma-separated numbers, got %r" % (name, text))
-    if not values:
-        raise ValueError("%s: expected at least one number" % name)
-    return values
-
-
 def register(subparsers):
     p = subparsers.add_parser(
         "mesh", help="mesh an oriented point cloud by ball pivoting (writes a PLY mesh)",
@@ -22,10 +12,10 @@ def register(subparsers):
                     "bridges the holes a smaller one left. The input must have normals.")
     p.add_argument("input", help="point cloud with normals (.ply, .pts, ...)")
     p.add_argument("output", help="output mesh (.ply)")
-    p.add_argument("--radii", default=None,
+    p.add_argument("--radii", default=None, type=A.positive_float_list,
                    help="ball radii as multiples of the mean point spacing r, e.g. 2,4 (default) "
                         "or 10,25 as in the paper")
-    p.add_argument("--radius-abs", default=None,
+    p.add_argument("--radius-abs", default=None, type=A.positive_float_list,
                    help="ball radii as lengths in the cloud's units (metres), e.g. 0.01,0.02; "
                         "overrides --radii")
     p.add_argument("--min-component", type=A.non_negative_int, default=0,
@@ -36,8 +26,7 @@ def register(subparsers):
 def mesh(args):
     if not str(args.output).lower().endswith(".ply"):
         raise ValueError("%s: the mesh is written as .ply" % args.output)
-    radii = _floats(args.radii, "--radii") if args.radii else None
-    radii_abs = _floats(args.radius_abs, "--radius-abs") if args.radius_abs else None
+    radii, radii_abs = args.radii, args.radius_abs  # lists of numbers > 0 (A.positive_float_list)
     with TerminalProgress("reading " + str(args.input)) as progress:
         c = cloud_io.read(args.input, progress=progress)
     nat = native.load()

@@ -63,7 +63,7 @@ def load_scene_file(path):
 
 def run(args):
     parameters, scanner, stations, seed = {}, {}, None, None
-    if args.scene:
+    if args.scene is not None:
         parameters, scanner, stations, seed = load_scene_file(args.scene)
     if args.seed is not None:
         seed = args.seed
