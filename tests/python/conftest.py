@@ -25,3 +25,18 @@ def cli():
 @pytest.fixture
 def source_dir():
     return SOURCE_DIR
+
+
+def wait_until_running(process, timeout=30):
+    """Waits until a `python3 -m reliquary` child runs Reliquary's own code (numpy is loaded): a
+    Ctrl-C during Python's start-up, before any of our code, is out of the CLI's reach."""
+    import time
+    deadline = time.monotonic() + timeout
+    while process.poll() is None and time.monotonic() < deadline:
+        try:
+            with open("/proc/%d/maps" % process.pid) as f:
+                if "_multiarray_umath" in f.read():
+                    return
+        except OSError:
+            return
+        time.sleep(0.005)

@@ -23,7 +23,7 @@ import time
 import numpy as np
 import pytest
 
-from conftest import ADDON_DIR
+from conftest import ADDON_DIR, wait_until_running
 from reliquary import cli, cloud
 from reliquary.cloud import PointCloud
 
@@ -261,14 +261,6 @@ def test_bad_arguments_and_files_give_one_line(world, tmp_path):
     assert checked > 200
 
 
-def numpy_loaded(pid):
-    try:
-        with open("/proc/%d/maps" % pid) as f:
-            return "_multiarray_umath" in f.read()
-    except OSError:
-        return False
-
-
 def test_ctrl_c_at_a_random_moment(world, tmp_path):
     rng = random.Random(SEED)
     protected = list(world["files"].values())
@@ -282,9 +274,7 @@ def test_ctrl_c_at_a_random_moment(world, tmp_path):
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE)
         # From when Reliquary's own code runs (numpy loaded: Python's start-up, before any of our
         # code, is out of reach), a random moment of the command's work.
-        deadline = time.monotonic() + 30
-        while p.poll() is None and time.monotonic() < deadline and not numpy_loaded(p.pid):
-            time.sleep(0.005)
+        wait_until_running(p)
         time.sleep(rng.uniform(0.0, 0.5))
         p.send_signal(signal.SIGINT)
         _, err = p.communicate(timeout=60)

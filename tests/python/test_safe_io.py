@@ -15,7 +15,7 @@ import time
 import numpy as np
 import pytest
 
-from conftest import ADDON_DIR, SOURCE_DIR
+from conftest import ADDON_DIR, SOURCE_DIR, wait_until_running
 from reliquary import cloud, safe_write
 from reliquary.cloud import PointCloud
 
@@ -88,7 +88,8 @@ def test_convert_onto_itself_interrupted_leaves_a_whole_file(tmp_path):
     cloud.write(pts, cloud.read(CHAPEL))
     before, n = digest(pts), len(cloud.read(pts))
     p = popen("convert", pts, pts)
-    time.sleep(0.4)
+    wait_until_running(p)
+    time.sleep(0.3)
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
     assert p.returncode in (0, 130), err
@@ -277,6 +278,7 @@ def test_huge_k_cancels_within_a_second(tmp_path):
     src = tmp_path / "r.ply"
     cloud.write(src, PointCloud(positions=rng.random((10000, 3), dtype=np.float32)))
     p = popen("normals", src, tmp_path / "n.ply", "--k", "5000", "--orientation", "none")
+    wait_until_running(p)
     time.sleep(1.5)  # well into the neighbour search (about a minute before the fix)
     t0 = time.monotonic()
     p.send_signal(signal.SIGINT)
@@ -333,7 +335,8 @@ def test_ctrl_c_during_holes_is_exit_130(tmp_path, command):
     cloud.write(src, cloud.read(CHAPEL))  # a cloud without faces: the command fails fast or is cut
     args = [command, src] + (["-o", tmp_path / "o.ply"] if command == "close-holes" else [])
     p = popen(*args)
-    time.sleep(0.15)  # while it starts or reads
+    wait_until_running(p)
+    time.sleep(0.05)  # while it starts or reads
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
     assert p.returncode in (2, 130), err
