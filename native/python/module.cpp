@@ -50,6 +50,10 @@ PYBIND11_MODULE(_native, m) {
     } catch (const rq::Cancelled& e) {
       py::object cls = py::module_::import(errors_module.c_str()).attr("Cancelled");
       PyErr_SetString(cls.ptr(), e.what());
+    } catch (const py::builtin_exception&) {
+      throw;  // py::value_error & co.: pybind11's own translation
+    } catch (const py::error_already_set&) {
+      throw;
     } catch (const std::invalid_argument& e) {
       set_error(PyExc_ValueError, e.what());
     } catch (const std::runtime_error& e) {

@@ -29,7 +29,7 @@ def test_survey_offset_round_trip(tmp_path):
     x = 512345.123456 + np.arange(50) * 0.25
     text = "".join("%.6f %.6f %.6f\n" % (a, 5401234.654321, 98.5) for a in x)
     c = cloud_io.read(write_text(tmp_path, "s.xyz", text))
-    assert c.offset.tolist() == [512300.0, 5401200.0, 100.0]
+    assert c.offset.tolist() == [512400.0, 5401200.0, 100.0]  # the rows' median (512351.2) to 100 m
     for ext in ("ply", "pts"):
         cloud_io.write(tmp_path / ("out." + ext), c)
         back = cloud_io.read(tmp_path / ("out." + ext))

@@ -148,7 +148,10 @@ def positive_float_list(text):
     values = []
     for part in str(text).split(","):
         if part.strip():
-            v = _number(part)
+            try:
+                v = float(part)
+            except ValueError:
+                v = math.nan
             if not (math.isfinite(v) and v > 0):
                 raise argparse.ArgumentTypeError("expected comma-separated numbers > 0, got %r" % (text,))
             values.append(v)

@@ -16,10 +16,10 @@ def register(subparsers):
     p.add_argument("input")
     p.add_argument("output")
     g = p.add_mutually_exclusive_group(required=True)
-    g.add_argument("--voxel", type=A.positive_float, metavar="SIZE",
+    g.add_argument("--voxel", type=A.finite_float, metavar="SIZE",
                    help="voxel size (m): one centroid per occupied voxel (colours, intensity, normals "
                         "averaged; station ids and labels dropped)")
-    g.add_argument("--poisson-radius", type=A.positive_float, metavar="R", help="Poisson-disk: minimum distance between samples (m)")
+    g.add_argument("--poisson-radius", type=A.finite_float, metavar="R", help="Poisson-disk: minimum distance between samples (m)")
     g.add_argument("--poisson-count", type=A.positive_int, metavar="N", help="Poisson-disk: about N samples (radius search)")
     p.add_argument("--seed", type=A.seed, default=0, help="Poisson-disk random seed (default 0)")
     p.set_defaults(func=sample)

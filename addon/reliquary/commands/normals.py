@@ -40,7 +40,7 @@ def register(subparsers):
     p.add_argument("output")
     p.add_argument("--reference", help="the scan whose surface is fitted (default: the input itself)")
     p.add_argument("--k", type=A.positive_int, default=24, help="reference neighbours per point (default 24)")
-    p.add_argument("--radius", type=A.non_negative_float, default=0.04,
+    p.add_argument("--radius", type=A.finite_float, default=0.04,
                    help="only reference points this close count; with fewer than 10 the point stays "
                         "(default 0.04 m; 0 = no limit)")
     p.add_argument("--min-neighbours", type=A.non_negative_int, default=10,
