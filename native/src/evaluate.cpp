@@ -129,6 +129,9 @@ Evaluation evaluate_reconstruction(const Eigen::Ref<const RowMatX3f>& Vr, const 
   if (!(o.tau > 0) || !std::isfinite(o.tau))
     throw std::invalid_argument("evaluate: tau must be a positive distance, got " + std::to_string(o.tau));
   if (o.samples < 1) throw std::invalid_argument("evaluate: samples must be at least 1");
+  if (!(o.visibility_radius >= 0) || !std::isfinite(o.visibility_radius))
+    throw std::invalid_argument("evaluate: visibility_radius must be a distance >= 0 (0 = tau), got " +
+                                std::to_string(o.visibility_radius));
   if (Fr.rows() == 0)
     throw std::invalid_argument("evaluate: the reconstruction is empty (0 triangles): nothing to evaluate");
   if (Ft.rows() == 0) throw std::invalid_argument("evaluate: the reference mesh is empty (0 triangles)");

@@ -222,6 +222,9 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
   // the extremes): shrink it by a robust noise estimate so the insert does not overhang the
   // wall's real edge (into the floor, the vault).
   double margin = o.hull_margin;
+  if (!std::isfinite(margin))
+    throw std::invalid_argument("planar_fill: hull_margin must be finite (< 0 = from the noise), got " +
+                                std::to_string(margin));
   if (margin < 0) {
     std::vector<double> ad(proj_idx.size());
     for (size_t k = 0; k < proj_idx.size(); ++k) ad[k] = std::abs((row3(P, proj_idx[k]) - origin).dot(n));

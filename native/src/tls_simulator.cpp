@@ -142,6 +142,8 @@ TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vec
     throw std::invalid_argument("simulate_tls_scan: expected 0 <= min_range < max_range");
   if (!(o.range_noise >= 0 && o.range_noise_per_m >= 0))
     throw std::invalid_argument("simulate_tls_scan: range noise must be non-negative");
+  if (!std::isfinite(o.angular_step_deg))  // nan passes both tests below and scans nothing
+    throw std::invalid_argument("simulate_tls_scan: angular_step_deg must be finite (0 = from total_points)");
   if (o.angular_step_deg <= 0 && !(o.total_points > 0 && o.total_points <= 4'000'000'000LL))
     throw std::invalid_argument("simulate_tls_scan: total_points must be in [1, 4e9], got " +
                                 std::to_string(o.total_points));
@@ -307,7 +309,8 @@ void write_scan_pts(const std::string& path, const TlsScan& scan, int station, i
   const auto start = station_starts(scan);
   const int K = int(scan.stations.size());
   if (station >= K) throw std::invalid_argument("write_scan_pts: no station " + std::to_string(station));
-  decimals = std::clamp(decimals, 0, 9);
+  if (decimals < 0 || decimals > 9)  // -1 would round to metres
+    throw std::invalid_argument("simulator: decimals must be from 0 to 9, got " + std::to_string(decimals));
   auto f = open_for_writing(path);
   const PointCloud& c = scan.cloud;
   for (int s = station < 0 ? 0 : station; s < (station < 0 ? K : station + 1); ++s) {
@@ -338,7 +341,8 @@ void write_station_ptx(const std::string& path, const TlsScan& scan, int station
   const auto start = station_starts(scan);
   if (station < 0 || station >= int(scan.stations.size()))
     throw std::invalid_argument("write_station_ptx: no station " + std::to_string(station));
-  decimals = std::clamp(decimals, 0, 9);
+  if (decimals < 0 || decimals > 9)  // -1 would round to metres
+    throw std::invalid_argument("simulator: decimals must be from 0 to 9, got " + std::to_string(decimals));
   const ScanStation& st = scan.stations[station];
   const int64_t cells = int64_t(st.columns) * st.rows;
   // Cell -> point (or -1).

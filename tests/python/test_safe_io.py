@@ -372,3 +372,13 @@ def test_distant_clusters_are_not_called_collinear(tmp_path):
     cloud.write(src, c)
     rc, out, err = run("mesh", src, tmp_path / "m.ply")
     one_line_error(rc, err, "collinear at this scale", "far outliers or distant clusters")
+
+
+def test_native_simulator_refuses_nan_step_and_negative_decimals(tmp_path):
+    from reliquary import native
+    m = native.load()
+    with pytest.raises(ValueError, match="angular_step_deg must be finite"):
+        m.simulate_chapel(str(tmp_path / "a"), points=1000, angular_step_deg=float("nan"),
+                          station_files=False, scan_pts=False)
+    with pytest.raises(ValueError, match="decimals must be from 0 to 9, got -1"):
+        m.simulate_chapel(str(tmp_path / "b"), points=1000, decimals=-1, station_files=False)

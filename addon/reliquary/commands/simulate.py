@@ -26,7 +26,7 @@ def register(subparsers):
                    help="JSON overriding the scene: {'parameters': {...}, 'scanner': {...}, "
                         "'stations': [[x, y, z], ...], 'seed': S} or just the parameters; "
                         "an OUT_DIR/scene.json from an earlier run works")
-    p.add_argument("--angular-step", type=A.float_range(0, 90), default=0.0,
+    p.add_argument("--angular-step", type=A.float_range(0, 45), default=0.0,
                    help="angular step in degrees (overrides --points)")
     p.add_argument("--no-station-files", action="store_true",
                    help="skip stations/*.ptx and *.pts (saves time and disk for big scans)")
