@@ -29,7 +29,7 @@ cmake --build "$build_dir" -j"$(nproc)" --target "${targets[@]}"
 
 extensions_of() {  # file extensions each reader's fuzzer is seeded with
   case "$1" in
-    xyz) echo "xyz txt csv asc" ;;
+    xyz) echo "xyz txt csv asc" ;;  # the corpus of each holds any of these
     *) echo "$1" ;;
   esac
 }
