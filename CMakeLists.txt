@@ -57,7 +57,8 @@ if(RELIQUARY_FUZZ)
   add_library(reliquary_fuzz_core STATIC
     native/src/scan_io.cpp native/src/ply_io.cpp native/src/point_cloud.cpp
     native/src/detail/mapped_file.cpp native/src/detail/text_rows.cpp native/src/detail/huge_pages.cpp
-    native/src/e57_io.cpp native/src/detail/e57_xml.cpp)
+    native/src/e57_io.cpp native/src/detail/e57_xml.cpp
+    native/src/detail/global_offset.cpp native/src/detail/atomic_file.cpp)
   target_include_directories(reliquary_fuzz_core PUBLIC native/include PRIVATE native/src ${FAST_FLOAT_INCLUDE})
   target_compile_options(reliquary_fuzz_core PRIVATE ${FUZZ_FLAGS})
   target_link_libraries(reliquary_fuzz_core PUBLIC Eigen3::Eigen TBB::tbb embree pugixml::pugixml)
@@ -85,10 +86,10 @@ if(RELIQUARY_TESTS)
   set_tests_properties(python PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/addon;RELIQUARY_BUILD_DIR=${CMAKE_BINARY_DIR}")
 
-  # Fuzz each reader for a bounded time (builds an instrumented copy of the core with clang).
+  # Fuzz each reader, seeded and deterministic (builds an instrumented copy of the core with clang).
   find_program(CLANGXX_EXECUTABLE clang++)
   if(CLANGXX_EXECUTABLE)
-    add_test(NAME fuzz.readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 8)
+    add_test(NAME fuzz.readers COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh ci)  # deterministic: -seed=1, fixed runs
     set_tests_properties(fuzz.readers PROPERTIES LABELS fuzz TIMEOUT 900
       ENVIRONMENT "RELIQUARY_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
   endif()

@@ -3,6 +3,7 @@
 Positions are float32 relative to a float64 ``offset`` (survey coordinates do not fit float32);
 ``world_positions()`` adds it back in float64.
 """
+import os
 from dataclasses import dataclass, field
 from typing import Optional
 
@@ -89,12 +90,17 @@ def station_arrays(c):
     return c.station.astype(np.int32), positions.astype(np.float32)
 
 
+def _native_path(path):
+    """The path as bytes: any file name the OS allows, UTF-8 or not, reaches the native side."""
+    return os.fsencode(os.fspath(path))
+
+
 def read(path, offset=None, progress=None, scans=None):
     """Reads .pts/.ptx/.xyz/.txt/.csv/.ply/.e57. ``progress(f)`` in [0, 1]; returning False cancels.
     ``scans``: E57 only, the scans to read (names or 0-based indices); None = all."""
     if scans is not None:
         scans = [str(s) for s in scans]
-    d = native.load().read_point_cloud(str(path), offset=offset, progress=progress, scans=scans)
+    d = native.load().read_point_cloud(_native_path(path), offset=offset, progress=progress, scans=scans)
     return PointCloud(**d)
 
 
@@ -102,7 +108,7 @@ def write(path, cloud, progress=None, double_precision=None, e57_resolution=1e-4
     """Writes binary little-endian .ply, Leica .pts or .e57 (by extension; ``e57_resolution``
     is the coordinate quantum in metres)."""
     native.load().write_point_cloud(
-        str(path), cloud.positions, offset=cloud.offset, colors=cloud.colors,
+        _native_path(path), cloud.positions, offset=cloud.offset, colors=cloud.colors,
         intensity=cloud.intensity, normals=cloud.normals, station=cloud.station,
         stations=cloud.stations or None, labels=cloud.labels or None, faces=cloud.faces,
         double_precision=double_precision, progress=progress, e57_resolution=e57_resolution)

@@ -11,6 +11,8 @@ import struct
 
 import numpy as np
 
+from . import safe_write
+
 
 def _pad(data, fill=b"\x00"):
     return data + fill * ((4 - len(data) % 4) % 4)
@@ -91,19 +93,12 @@ def write_glb(path, mesh, name="model"):
     js = _pad(json.dumps(doc, separators=(",", ":")).encode("utf-8"), b" ")
     binary = b"".join(chunks)
     total = 12 + 8 + len(js) + 8 + len(binary)
-    tmp = path + ".tmp"
-    try:
-        with open(tmp, "wb") as out:
-            out.write(struct.pack("<4sII", b"glTF", 2, total))
-            out.write(struct.pack("<II", len(js), 0x4E4F534A))
-            out.write(js)
-            out.write(struct.pack("<II", len(binary), 0x004E4942))
-            out.write(binary)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
+    with safe_write.path(path) as tmp, open(tmp, "wb") as out:
+        out.write(struct.pack("<4sII", b"glTF", 2, total))
+        out.write(struct.pack("<II", len(js), 0x4E4F534A))
+        out.write(js)
+        out.write(struct.pack("<II", len(binary), 0x004E4942))
+        out.write(binary)
     return path
 
 

@@ -43,7 +43,7 @@ import os
 
 import numpy as np
 
-from .jsonfile import plain, write_json
+from . import safe_write
 from .settings import FinishSettings, HolesSettings, MeshSettings
 
 VERSION = 2
@@ -351,9 +351,10 @@ def save(path, project):
             return p
         rel = os.path.relpath(p, base)
         return rel if not rel.startswith("..") else p
-    data = plain(data)
+    data = safe_write.finite_json(data)
     _project_paths(data, relative)
-    return write_json(path, validate(plain(data), source=os.path.basename(path)))
+    safe_write.write_json(path, validate(safe_write.finite_json(data), source=os.path.basename(path)), indent=1)
+    return path
 
 
 def plane_matrices(project, scan_centre=None):

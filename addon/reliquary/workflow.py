@@ -379,10 +379,11 @@ def write_outputs(result, out_dir, name, run, glb=True):
 
 
 def write_report(path, report):
-    """report.json, strict JSON written to a temporary file renamed into place."""
-    from .jsonfile import write_json
+    """report.json, strict JSON (NaN as null) written to a temporary file renamed into place."""
+    from . import safe_write
 
-    return write_json(path, report)
+    safe_write.write_json(path, report, indent=1)
+    return path
 
 
 def reconstruct(project, out_dir, run, name=None):

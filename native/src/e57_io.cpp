@@ -649,26 +649,28 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
     done_records += n;
   }
 
-  // The offset: the reader's common rule, from the first decodable point in file coordinates.
+  // The offset: the readers' common rule (detail/global_offset.h) over the first points of every
+  // scan in world coordinates (after its pose), so one bad point cannot decide it.
   PointCloud& cloud = result.cloud;
-  Eigen::Vector3d first = plans.front().t;
+  std::vector<Eigen::Vector3d> samples;
   for (const ScanPlan& p : plans) {
-    if (p.scan->records == 0) continue;
-    std::vector<double> vals(p.fields.size(), 0.0);
+    const int64_t m = std::min<int64_t>(p.scan->records, std::max<int64_t>(1, kOffsetSamples / int64_t(plans.size())));
+    if (m <= 0) continue;
+    std::vector<std::vector<double>> vals(p.fields.size(), std::vector<double>(size_t(m), 0.0));
     std::vector<const double*> ptr(p.fields.size());
     for (size_t k = 0; k < p.fields.size(); ++k) {
       const Role r = p.fields[k].role;
       if (r == kX || r == kY || r == kZ || r == kRange || r == kAzimuth || r == kElevation)
-        p.fields[k].decode(p.streams[k], 0, 1, &vals[k]);
-      ptr[k] = &vals[k];
+        p.fields[k].decode(p.streams[k], 0, m, vals[k].data());
+      ptr[k] = vals[k].data();
     }
-    double x, y, z;
-    local_coordinates(p, ptr.data(), 0, x, y, z);
-    const Eigen::Vector3d w = p.R * Eigen::Vector3d(x, y, z) + p.t;
-    if (w.allFinite()) first = w;
-    break;
+    for (int64_t i = 0; i < m; ++i) {
+      double x, y, z;
+      local_coordinates(p, ptr.data(), i, x, y, z);
+      samples.push_back(p.R * Eigen::Vector3d(x, y, z) + p.t);
+    }
   }
-  cloud.offset = choose_offset(first, o);
+  cloud.offset = choose_offset(samples, o);
 
   // Allocate the output once, at its exact size.
   cloud.positions.resize(total_kept, 3);

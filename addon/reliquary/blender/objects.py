@@ -6,7 +6,7 @@ import json
 import bpy
 import numpy as np
 
-from ..jsonfile import plain
+from ..safe_write import finite_json
 from ..workflow import insert_name
 
 MESHES = "Meshes"
@@ -124,7 +124,7 @@ def create_mesh_object(context, name, mesh, collection, kind, component=None, pa
     obj["reliquary_offset"] = [float(x) for x in mesh.offset]
     if component is not None:
         obj["reliquary_component"] = component
-    obj["reliquary_report"] = json.dumps(plain(mesh.report))
+    obj["reliquary_report"] = json.dumps(finite_json(mesh.report), default=str)
     obj["reliquary_faces"] = len(mesh.faces)
     for k, val in (extra or {}).items():
         obj[k] = val
