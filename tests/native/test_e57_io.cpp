@@ -455,6 +455,26 @@ TEST(E57, WidthsThroughTheWriter) {
     ASSERT_TRUE((r.cloud.labels.at("row").array() == c.labels["row"].array()).all()) << "width " << w;
     std::remove(path.c_str());
   }
+  // Coordinates of 32..62 bits: a resolution that makes x's range need exactly w bits. (float32
+  // positions cannot show the low bits, which the hand-built test checks exactly; this checks
+  // the writer's packing of wide fields end to end.)
+  for (int w = 32; w <= 62; ++w) {
+    rq::PointCloud c;
+    const int64_t n = 300;
+    c.positions.setZero(n, 3);
+    std::mt19937 rng(w);
+    for (int64_t i = 0; i < n; ++i) c.positions(i, 0) = i == 0 ? 0.f : (i == 1 ? 8.f : float(rng() % 8000) * 0.001f);
+    rq::E57WriteOptions o;
+    o.resolution = 8.0 / (0.75 * double(uint64_t(1) << w));  // max raw 0.75 * 2^w: w bits
+    const std::string path = temp_path("wide.e57");
+    rq::write_e57(path, c, o);
+    ASSERT_EQ(rq::e57_info(path).scans.at(0).fields.at(0).bits, w);
+    auto r = rq::read_point_cloud(path);
+    ASSERT_EQ(r.cloud.size(), n);
+    for (int64_t i = 0; i < n; ++i)
+      ASSERT_NEAR(r.cloud.positions(i, 0), c.positions(i, 0), 1e-6) << "width " << w << " point " << i;
+    std::remove(path.c_str());
+  }
 }
 
 }  // namespace
