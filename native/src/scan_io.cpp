@@ -339,6 +339,8 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
 ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std::string& name,
                                         const ReadOptions& options) {
   const std::string ext = detail::extension_of(name);
+  if (!options.scans.empty() && ext != "e57")
+    throw std::invalid_argument(name + ": choosing scans by name or index works for .e57 files only");
   ReadResult r;
   if (ext == "pts") r = detail::read_pts(data, size, name, options);
   else if (ext == "ptx") r = detail::read_ptx(data, size, name, options);

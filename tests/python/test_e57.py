@@ -157,6 +157,8 @@ def test_round_trip_and_subsets(tmp_path, cli):
     assert chancel.stations[0]["name"] == "chancel"
     with pytest.raises(ValueError, match="no scan named or numbered 'crypt'"):
         cloud_io.read(path, scans=["crypt"])
+    with pytest.raises(ValueError, match="for .e57 files only"):
+        cloud_io.read(os.path.join(SOURCE_DIR, "assets", "sample", "room.pts"), scans=[0])
     # CLI: info (header + XML), info --scan, convert --scan, --e57-resolution
     r = cli("info", path)
     assert r.returncode == 0 and "scan 0 'nave'" in r.stdout and "scan 1 'chancel'" in r.stdout, r.stdout
