@@ -39,70 +39,88 @@ void put_le(std::string& s, uint64_t v, int bytes) {
   for (int i = 0; i < bytes; ++i) s.push_back(char((v >> (8 * i)) & 0xff));
 }
 
-// An E57 file with one scan: the fields' bytestreams (LSB-first bit packing, written here
+struct HandScan {
+  std::vector<HandField> fields;
+  int64_t records = 0;
+  int packets = 3;
+  std::string scan_xml;   // extra children of the vectorChild (pose, limits)
+  int64_t declared = -1;  // recordCount written in the XML (-1: records)
+  std::string name = "hand";
+};
+
+// An E57 file: per scan, the fields' bytestreams (LSB-first bit packing, written here
 // independently of the library's writer) cut into `packets` data packets at byte positions
-// that do not follow record boundaries, then cut into CRC-checked 1024-byte pages.
-std::string hand_e57(const std::vector<HandField>& fields, int64_t records, int packets = 3,
-                     const std::string& scan_xml = "", int64_t declared = -1) {
-  std::vector<std::string> streams;
-  for (const HandField& f : fields) {
-    std::string s;
-    uint64_t acc = 0;
-    int n = 0;
-    for (int64_t i = 0; i < records; ++i) {
-      for (int b = 0; b < f.bits; ++b) {  // bit by bit: slow, obviously right
-        acc |= ((f.raw[size_t(i)] >> b) & 1ull) << n;
-        if (++n == 8) {
-          s.push_back(char(acc));
-          acc = 0, n = 0;
+// that do not follow record boundaries; then the whole cut into CRC-checked 1024-byte pages.
+std::string hand_e57_scans(const std::vector<HandScan>& scans) {
+  std::string logical(48, '\0');
+  std::string children;
+  int index = 0;
+  for (const HandScan& sc : scans) {
+    const auto& fields = sc.fields;
+    const int64_t records = sc.records;
+    const int packets = sc.packets;
+    std::vector<std::string> streams;
+    for (const HandField& f : fields) {
+      std::string s;
+      uint64_t acc = 0;
+      int n = 0;
+      for (int64_t i = 0; i < records; ++i) {
+        for (int b = 0; b < f.bits; ++b) {  // bit by bit: slow, obviously right
+          acc |= ((f.raw[size_t(i)] >> b) & 1ull) << n;
+          if (++n == 8) {
+            s.push_back(char(acc));
+            acc = 0, n = 0;
+          }
         }
       }
+      if (n) s.push_back(char(acc));
+      streams.push_back(s);
     }
-    if (n) s.push_back(char(acc));
-    streams.push_back(s);
-  }
-  std::string logical(48, '\0');
-  const uint64_t section_logical = logical.size();
-  std::string body;
-  for (int p = 0; p < packets; ++p) {
-    std::string packet;
-    packet.push_back(1), packet.push_back(0);
-    put_le(packet, 0, 2);  // length - 1, patched below
-    put_le(packet, fields.size(), 2);
-    std::vector<std::string> parts;
-    for (const std::string& s : streams) {
-      const size_t a = s.size() * p / packets, b = s.size() * (p + 1) / packets;
-      parts.push_back(s.substr(a, b - a));
-      put_le(packet, parts.back().size(), 2);
+    while (logical.size() % 4) logical.push_back(0);
+    const uint64_t section_logical = logical.size();
+    std::string body;
+    for (int p = 0; p < packets; ++p) {
+      std::string packet;
+      packet.push_back(1), packet.push_back(0);
+      put_le(packet, 0, 2);  // length - 1, patched below
+      put_le(packet, fields.size(), 2);
+      std::vector<std::string> parts;
+      for (const std::string& s : streams) {
+        const size_t a = s.size() * p / packets, b = s.size() * (p + 1) / packets;
+        parts.push_back(s.substr(a, b - a));
+        put_le(packet, parts.back().size(), 2);
+      }
+      for (const auto& part : parts) packet += part;
+      while (packet.size() % 4) packet.push_back(0);
+      const uint16_t lm1 = uint16_t(packet.size() - 1);
+      std::memcpy(&packet[2], &lm1, 2);
+      body += packet;
     }
-    for (const auto& part : parts) packet += part;
-    while (packet.size() % 4) packet.push_back(0);
-    const uint16_t lm1 = uint16_t(packet.size() - 1);
-    std::memcpy(&packet[2], &lm1, 2);
-    body += packet;
+    std::string section;
+    section.push_back(1);
+    section.append(7, '\0');
+    put_le(section, 32 + body.size(), 8);
+    put_le(section, physical_of(section_logical + 32), 8);
+    put_le(section, 0, 8);
+    logical += section + body;
+    std::string proto;
+    for (const HandField& f : fields) proto += "      " + f.xml + "\n";
+    children += "<vectorChild type=\"Structure\"><guid type=\"String\"><![CDATA[{scan" +
+                (index ? std::to_string(index) : std::string()) + "}]]></guid>"
+                "<name type=\"String\"><![CDATA[" + sc.name + "]]></name>" + sc.scan_xml +
+                "<points type=\"CompressedVector\" fileOffset=\"" + std::to_string(physical_of(section_logical)) +
+                "\" recordCount=\"" + std::to_string(sc.declared >= 0 ? sc.declared : records) + "\">\n"
+                "    <prototype type=\"Structure\">\n" + proto + "    </prototype>\n"
+                "    <codecs type=\"Vector\" allowHeterogeneousChildren=\"1\"/>\n</points></vectorChild>\n";
+    ++index;
   }
-  std::string section;
-  section.push_back(1);
-  section.append(7, '\0');
-  put_le(section, 32 + body.size(), 8);
-  put_le(section, physical_of(section_logical + 32), 8);
-  put_le(section, 0, 8);
-  logical += section + body;
   while (logical.size() % 4) logical.push_back(0);
-  std::string proto;
-  for (const HandField& f : fields) proto += "      " + f.xml + "\n";
   const std::string xml =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<e57Root type=\"Structure\" "
       "xmlns=\"http://www.astm.org/COMMIT/E57/2010-e57-v1.0\">\n"
       "<formatName type=\"String\"><![CDATA[ASTM E57 3D Imaging Data File]]></formatName>\n"
       "<guid type=\"String\"><![CDATA[{file}]]></guid>\n<versionMajor type=\"Integer\">1</versionMajor>\n"
-      "<versionMinor type=\"Integer\"/>\n<data3D type=\"Vector\" allowHeterogeneousChildren=\"1\">\n"
-      "<vectorChild type=\"Structure\"><guid type=\"String\"><![CDATA[{scan}]]></guid>"
-      "<name type=\"String\"><![CDATA[hand]]></name>" + scan_xml +
-      "<points type=\"CompressedVector\" fileOffset=\"" + std::to_string(physical_of(section_logical)) +
-      "\" recordCount=\"" + std::to_string(declared >= 0 ? declared : records) + "\">\n"
-      "    <prototype type=\"Structure\">\n" + proto + "    </prototype>\n"
-      "    <codecs type=\"Vector\" allowHeterogeneousChildren=\"1\"/>\n</points></vectorChild>\n"
+      "<versionMinor type=\"Integer\"/>\n<data3D type=\"Vector\" allowHeterogeneousChildren=\"1\">\n" + children +
       "</data3D>\n<images2D type=\"Vector\" allowHeterogeneousChildren=\"1\"/>\n</e57Root>\n";
   const uint64_t xml_logical = logical.size();
   logical += xml;
@@ -122,6 +140,13 @@ std::string hand_e57(const std::vector<HandField>& fields, int64_t records, int 
   const uint32_t c = rq::crc32c(file.data(), 1020);
   file[1020] = char(c >> 24), file[1021] = char(c >> 16), file[1022] = char(c >> 8), file[1023] = char(c);
   return file;
+}
+
+std::string hand_e57(const std::vector<HandField>& fields, int64_t records, int packets = 3,
+                     const std::string& scan_xml = "", int64_t declared = -1) {
+  HandScan s;
+  s.fields = fields, s.records = records, s.packets = packets, s.scan_xml = scan_xml, s.declared = declared;
+  return hand_e57_scans({s});
 }
 
 rq::ReadResult read_bytes(const std::string& bytes, const rq::ReadOptions& o = {}) {
@@ -311,6 +336,49 @@ TEST(E57, DamagedPageNamedAndImpossibleCountRefused) {
   EXPECT_NE(lie.find("hand.e57"), std::string::npos) << lie;
   EXPECT_NE(error_of(bytes.substr(0, 2048)).find("truncated"), std::string::npos);
   EXPECT_NE(error_of("ASTM-E58" + bytes.substr(8)).find("signature"), std::string::npos);
+}
+
+// Real exports mix scans with and without colour or intensity, and empty scans: the cloud has
+// the union of attributes (defaults where a scan has none), scans kept apart.
+TEST(E57, ScansWithDifferentFieldsAndAnEmptyScan) {
+  auto xyz = [](int64_t n, double base) {
+    std::vector<HandField> f = {{"<cartesianX type=\"Float\"/>", 64, {}}, {"<cartesianY type=\"Float\"/>", 64, {}},
+                                {"<cartesianZ type=\"Float\"/>", 64, {}}};
+    for (int64_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k) f[size_t(k)].raw.push_back(double_bits(base + double(i) + k));
+    return f;
+  };
+  HandScan a, empty, b;
+  a.fields = xyz(50, 0.0), a.records = 50, a.name = "plain";
+  empty.fields = xyz(0, 0.0), empty.records = 0, empty.name = "nothing", empty.packets = 1;
+  b.fields = xyz(30, 100.0), b.records = 30, b.name = "coloured";
+  for (const char* c : {"colorRed", "colorGreen", "colorBlue"}) {
+    HandField f{std::string("<") + c + " type=\"Integer\" minimum=\"0\" maximum=\"255\"/>", 8, {}};
+    for (int64_t i = 0; i < 30; ++i) f.raw.push_back(uint64_t(i * 8));
+    b.fields.push_back(f);
+  }
+  HandField rowf{"<rowIndex type=\"Integer\" minimum=\"0\" maximum=\"63\"/>", 6, {}};
+  for (int64_t i = 0; i < 30; ++i) rowf.raw.push_back(uint64_t(i));
+  b.fields.push_back(rowf);
+  const std::string bytes = hand_e57_scans({a, empty, b});
+  auto r = read_bytes(bytes);
+  ASSERT_EQ(r.cloud.size(), 80);
+  ASSERT_EQ(r.cloud.stations.size(), 3u);
+  EXPECT_EQ(r.cloud.stations[1].name, "nothing");
+  ASSERT_TRUE(r.cloud.has_colors());
+  for (int64_t k = 0; k < 80; ++k) {
+    const bool second = k >= 50;
+    EXPECT_EQ(r.cloud.station[k], second ? 2 : 0);
+    EXPECT_EQ(int(r.cloud.colors(k, 1)), second ? int((k - 50) * 8) : 0);
+    EXPECT_EQ(r.cloud.labels.at("row")[k], second ? int32_t(k - 50) : -1);
+    EXPECT_FLOAT_EQ(r.cloud.positions(k, 0), float(second ? 100.0 + double(k - 50) : double(k)));
+  }
+  rq::ReadOptions o;
+  o.scans = {"coloured"};
+  auto only = read_bytes(bytes, o);
+  ASSERT_EQ(only.cloud.size(), 30);
+  EXPECT_EQ(only.cloud.station[0], 0);
+  EXPECT_EQ(only.cloud.stations.size(), 1u);
 }
 
 rq::PointCloud two_station_cloud(int64_t per_scan, uint32_t seed) {
