@@ -854,7 +854,7 @@ E57Info e57_info_from_memory(const char* data, size_t size, const std::string& n
 
 E57Info e57_info(const std::string& path) {
   // Mapped, but only the header's and the XML's pages are touched (instant on a 10 GB file).
-  detail::MappedFile file(path);
+  detail::MappedFile file(path, /*whole=*/false);
   return e57_info_from_memory(file.data(), file.size(), path);
 }
 

@@ -12,7 +12,7 @@
 
 namespace rq::detail {
 
-MappedFile::MappedFile(const std::string& path) {
+MappedFile::MappedFile(const std::string& path, bool whole) {
   int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) throw std::runtime_error("cannot open '" + path + "': " + std::strerror(errno));
   struct stat st {};
@@ -27,7 +27,11 @@ MappedFile::MappedFile(const std::string& path) {
       ::close(fd);
       throw std::runtime_error("cannot map '" + path + "': " + std::strerror(errno));
     }
-    ::madvise(p, size_, MADV_SEQUENTIAL | MADV_WILLNEED);
+    if (whole) {
+      ::madvise(p, size_, MADV_SEQUENTIAL | MADV_WILLNEED);
+    } else {
+      ::madvise(p, size_, MADV_RANDOM);
+    }
     data_ = static_cast<const char*>(p);
   }
   fd_ = fd;

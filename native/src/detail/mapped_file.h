@@ -6,7 +6,9 @@ namespace rq::detail {
 
 class MappedFile {
  public:
-  explicit MappedFile(const std::string& path);  // throws std::runtime_error naming the file
+  // throws std::runtime_error naming the file. `whole` = the whole file will be read (the
+  // kernel reads ahead); false for a few scattered pages (E57 info: header and XML only).
+  explicit MappedFile(const std::string& path, bool whole = true);
   ~MappedFile();
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
