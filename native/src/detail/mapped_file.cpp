@@ -84,7 +84,7 @@ const char* kind_of(mode_t mode) {
 
 }  // namespace
 
-MappedFile::MappedFile(const std::string& path) : path_(path) {
+MappedFile::MappedFile(const std::string& path, bool whole) : path_(path) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused below).
   int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error("cannot open '" + path + "': " + std::strerror(errno));
@@ -106,7 +106,11 @@ MappedFile::MappedFile(const std::string& path) : path_(path) {
       ::close(fd);
       throw std::runtime_error("cannot map '" + path + "': " + std::strerror(errno));
     }
-    ::madvise(p, size_, MADV_SEQUENTIAL | MADV_WILLNEED);
+    if (whole) {
+      ::madvise(p, size_, MADV_WILLNEED);  // advice values are not flags: one at a time
+    } else {
+      ::madvise(p, size_, MADV_RANDOM);
+    }
     data_ = static_cast<const char*>(p);
     slot_ = guard(data_, size_);
   }
