@@ -83,6 +83,14 @@ if(RELIQUARY_TESTS)
   set_tests_properties(python PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/addon;RELIQUARY_BUILD_DIR=${CMAKE_BINARY_DIR}")
 
+  # The walkthrough site in headless Chromium (puppeteer-core from addon/reliquary/web/node_modules,
+  # software GL); skipped (exit 77) when chromium is missing.
+  find_program(NODE_EXECUTABLE node)
+  if(NODE_EXECUTABLE)
+    add_test(NAME web.walkthrough COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/web/run_web_test.py)
+    set_tests_properties(web.walkthrough PROPERTIES LABELS web TIMEOUT 180 SKIP_RETURN_CODE 77)
+  endif()
+
   # Fuzz each reader for a bounded time (builds an instrumented copy of the core with clang).
   find_program(CLANGXX_EXECUTABLE clang++)
   if(CLANGXX_EXECUTABLE)

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config clang libclang-rt-dev git
           libeigen3-dev libembree-dev libtbb-dev pybind11-dev libfast-float-dev libnanoflann-dev libmeshoptimizer-dev
           libgtest-dev python3-dev python3-numpy python3-pytest
-          blender xvfb xauth)
+          blender xvfb xauth
+          nodejs chromium)  # the web walkthrough: npm packages bundled below, tested in headless chromium
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -19,6 +20,19 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo_cmd apt-get update -q
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
+if ! command -v npm > /dev/null; then  # Debian's nodejs comes without npm (NodeSource's includes it)
+  sudo_cmd=""
+  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q --no-install-recommends npm
+fi
+
+# The walkthrough viewer (addon/reliquary/web): the locked npm packages, then the esbuild bundle
+# dist/viewer.js that every written site copies. Nothing is fetched when a site is written or shown.
+web_dir=addon/reliquary/web
+if [ ! -f "$web_dir/node_modules/.package-lock.json" ] || [ "$web_dir/package-lock.json" -nt "$web_dir/node_modules/.package-lock.json" ]; then
+  (cd "$web_dir" && npm ci --no-audit --no-fund --loglevel=error)
+fi
+(cd "$web_dir" && npm run --silent build)
 
 build_dir=${RELIQUARY_BUILD_DIR:-build}
 launcher=()

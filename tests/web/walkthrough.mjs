@@ -1,0 +1,163 @@
+// Drives a walkthrough site in headless Chromium (software GL: SwiftShader) through puppeteer-core.
+//   node tests/web/walkthrough.mjs SITE_DIR CHECKS.json [--screenshots DIR] [--bench FRAMES]
+// CHECKS.json (written by run_web_test.py) gives the known points in the site's frame (glTF, y up).
+// Prints one JSON line of results; exits 1 when a check fails, 77 when chromium is missing.
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const webDir = path.resolve(here, '../../addon/reliquary/web');
+const require = createRequire(path.join(webDir, 'package.json'));
+
+const args = process.argv.slice(2);
+const siteDir = path.resolve(args[0]);
+const checks = JSON.parse(fs.readFileSync(args[1], 'utf8'));
+const opt = (name) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : null; };
+const shotDir = opt('--screenshots');
+const benchFrames = Number(opt('--bench') || 0);
+const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
+if (!fs.existsSync(chromiumPath)) { console.log(JSON.stringify({ skipped: 'no chromium at ' + chromiumPath })); process.exit(77); }
+const puppeteer = require('puppeteer-core');
+
+// a static server on the loopback interface: the site folder, nothing else
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.json': 'application/json', '.glb': 'model/gltf-binary' };
+const server = http.createServer((req, res) => {
+  const rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
+  const file = path.join(siteDir, rel);
+  if (!file.startsWith(siteDir) || !fs.existsSync(file) || !fs.statSync(file).isFile()) { res.writeHead(404); res.end(); return; }
+  res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream', 'Content-Length': fs.statSync(file).size });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const origin = `http://127.0.0.1:${server.address().port}/`;
+
+const results = { checks: {} };
+let failed = false;
+function check(name, ok, detail) {
+  results.checks[name] = { ok: !!ok, ...detail };
+  if (!ok) failed = true;
+}
+
+const browser = await puppeteer.launch({
+  executablePath: chromiumPath,
+  headless: true,
+  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    '--disable-background-networking', '--disable-component-update', '--no-first-run', '--mute-audio',
+    '--window-size=1280,800'],
+});
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+try {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1280, height: 800 });
+  const consoleErrors = [], offMachine = [], requests = [];
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(String(e)));
+  page.on('request', (r) => { requests.push(r.url()); if (!r.url().startsWith(origin) && !r.url().startsWith('data:') && !r.url().startsWith('blob:')) offMachine.push(r.url()); });
+
+  const t0 = Date.now();
+  await page.goto(origin + 'index.html', { waitUntil: 'load' });
+  await page.waitForFunction('window.reliquary && window.reliquary.state.ready', { timeout: 30000 });
+  const firstFrameMs = await page.evaluate('window.reliquary.state.firstFrameMs - performance.timeOrigin + performance.timeOrigin');
+  results.first_frame_ms = firstFrameMs;  // since navigation start (performance.now())
+  const levels = (await page.evaluate('window.reliquary.site.levels')).length;
+  if (levels > 1) await page.waitForFunction('window.reliquary.state.level === "full"', { timeout: 60000 });
+  results.full_ms = await page.evaluate('performance.now()');
+  await sleep(300);
+  const stats = await page.evaluate('window.reliquary.frameStats()');
+  check('first_frame_not_blank', stats.colours >= 8 && stats.std > 5, stats);
+  if (shotDir) await page.screenshot({ path: path.join(shotDir, 'walk.png') });
+
+  if (benchFrames) {  // median frame time over benchFrames frames, the view turning slowly
+    const times = await page.evaluate(async (n) => {
+      const out = [];
+      let last = performance.now();
+      for (let i = 0; i < n; i++) {
+        await new Promise((r) => requestAnimationFrame(r));
+        const now = performance.now(); out.push(now - last); last = now;
+      }
+      return out;
+    }, benchFrames);
+    times.sort((a, b) => a - b);
+    results.median_frame_ms = times[Math.floor(times.length / 2)];
+    results.triangles = await page.evaluate('window.reliquary.state.triangles');
+  }
+
+  // annotations: the one ahead shows, the one behind does not
+  const shown = await page.evaluate(() => [...document.querySelectorAll('.hotspot')].map((e) => e.style.display !== 'none'));
+  check('annotations_show', shown.length === checks.annotations_visible.length &&
+    shown.every((s, i) => s === checks.annotations_visible[i]), { shown, expected: checks.annotations_visible });
+
+  // measure between two known points on the wall ahead
+  await page.keyboard.press('KeyM');
+  for (const p of checks.measure) {
+    const [x, y] = await page.evaluate((q) => window.reliquary.project(q), p);
+    await page.mouse.click(x, y);
+  }
+  const measured = await page.evaluate('window.reliquary.state.lastMeasure');
+  const text = await page.$eval('#measure-result', (e) => e.textContent);
+  check('measure_within_1cm', measured !== null && Math.abs(measured - checks.measure_distance) < 0.01,
+    { measured, expected: checks.measure_distance, text });
+  if (shotDir) await page.screenshot({ path: path.join(shotDir, 'measure.png') });
+  await page.keyboard.press('KeyM');
+
+  // hold W: the view moves forward; keep holding: it stops at the wall
+  const start = await page.evaluate('window.reliquary.eye()');
+  await page.keyboard.down('KeyW');
+  await sleep(700);
+  const moving = await page.evaluate('window.reliquary.eye()');
+  const fwd = checks.forward;
+  const along = (a, b) => (b[0] - a[0]) * fwd[0] + (b[1] - a[1]) * fwd[1] + (b[2] - a[2]) * fwd[2];
+  check('w_moves_view', along(start, moving) > 0.3, { start, moving, moved: along(start, moving) });
+  await sleep(checks.hold_ms);
+  const atWall = await page.evaluate('window.reliquary.eye()');
+  await sleep(500);
+  const still = await page.evaluate('window.reliquary.eye()');
+  await page.keyboard.up('KeyW');
+  results.eye_at_wall = still;
+  check('wall_stops', along(atWall, still) < 0.01 && checks.wall_limit[0] <= along(start, still) && along(start, still) <= checks.wall_limit[1],
+    { travelled: along(start, still), limit: checks.wall_limit, after_500ms: along(atWall, still) });
+  check('eye_height_kept', Math.abs(still[1] - checks.eye_y) < 0.05, { eye_y: still[1], expected: checks.eye_y });
+  if (shotDir) await page.screenshot({ path: path.join(shotDir, 'wall.png') });
+
+  // click an annotation: fly to it
+  const before = await page.evaluate('window.reliquary.eye()');
+  await page.keyboard.down('KeyS'); await sleep(1200); await page.keyboard.up('KeyS');
+  const back = await page.evaluate('window.reliquary.eye()');
+  const hs = await page.$('.hotspot[data-index="0"]');
+  const box = hs ? await hs.boundingBox() : null;
+  if (box) {
+    await page.mouse.click(box.x, box.y);  // the dot is centred on the hotspot's anchor
+    await sleep(1600);
+  }
+  const flown = await page.evaluate('window.reliquary.eye()');
+  const target = checks.annotation_position;
+  const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  const note = await page.$eval('#note-title', (e) => e.textContent);
+  check('annotation_click_flies', box && dist(flown, target) < dist(back, target) - 0.3 && note === checks.annotation_label,
+    { before: dist(back, target), after: dist(flown, target), note });
+  if (shotDir) await page.screenshot({ path: path.join(shotDir, 'annotation.png') });
+
+  // orbit mode renders too
+  await page.keyboard.press('KeyO');
+  await page.mouse.move(640, 400); await page.mouse.down(); await page.mouse.move(500, 380, { steps: 5 }); await page.mouse.up();
+  await sleep(300);
+  const orbitStats = await page.evaluate('window.reliquary.frameStats()');
+  check('orbit_renders', orbitStats.std > 5 && (await page.evaluate('window.reliquary.state.mode')) === 'orbit', orbitStats);
+  if (shotDir) await page.screenshot({ path: path.join(shotDir, 'orbit.png') });
+
+  check('no_console_errors', consoleErrors.length === 0, { errors: consoleErrors });
+  check('no_off_machine_request', offMachine.length === 0 && requests.length > 0, { off_machine: offMachine, requests: requests.length });
+  results.wall_seconds = (Date.now() - t0) / 1000;
+} catch (err) {
+  failed = true;
+  results.error = String(err && err.stack ? err.stack : err);
+} finally {
+  await browser.close();
+  server.close();
+}
+results.ok = !failed;
+console.log(JSON.stringify(results));
+process.exit(failed ? 1 : 0);
