@@ -85,7 +85,7 @@ def test_meshopt_roundtrip_with_threejs_decoder(tmp_path):
     assert step < 1e-4
     # the same set of triangles (as coordinate triples, up to rotation of the corners)
     def keyed(v, f):
-        t = np.round(v[f] / (4 * step)).astype(np.int64).reshape(len(f), 9)
+        t = np.round(v[f] / 0.01).astype(np.int64).reshape(len(f), 9)  # room vertices lie on a 0.5 m grid
         rot = [np.roll(t.reshape(-1, 3, 3), k, axis=1).reshape(-1, 9) for k in range(3)]
         return {tuple(min(r[i].tolist() for r in rot)) for i in range(len(f))}
     assert keyed(p, idx) == keyed(full.vertices.astype(np.float64), full.faces)

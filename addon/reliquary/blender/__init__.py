@@ -2,10 +2,10 @@
 import bpy
 
 from . import (cache, components, finish, holes, import_scan, landmarks, meshes, panels, planes, point_draw, pose,
-               props, scene_project)
+               props, scene_project, web)
 
 _modules = (props, cache, import_scan, pose, landmarks, planes, components, meshes, holes, finish, scene_project,
-            panels, point_draw)
+            web, panels, point_draw)
 
 
 def _gltf_numpy_compat():

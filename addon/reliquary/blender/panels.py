@@ -352,6 +352,7 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
         cam = context.scene.camera
         if cam is not None and cam.get("reliquary_kind") == "camera":
             layout.label(text="Walk: Shift+`", icon="MOD_DYNAMICPAINT")
+        layout.operator("reliquary.export_web_site", icon="URL")  # blender/web.py: the walkthrough site
 
 
 classes = (VIEW3D_PT_reliquary_scans, VIEW3D_PT_reliquary_pose, VIEW3D_PT_reliquary_landmarks,
