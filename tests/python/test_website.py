@@ -92,19 +92,27 @@ def test_meshopt_roundtrip_with_threejs_decoder(tmp_path):
 
 
 def test_positions_and_colours_match_per_vertex(tmp_path):
-    full = room(0.5)
+    full = room(0.25)
     data, rep = website.encode_glb(full)
     (tmp_path / "m.glb").write_bytes(data)
     d = decode(tmp_path / "m.glb")
     p = website.from_gltf(np.array(d["positions"]).reshape(-1, 3))
     c = np.array(d["colors"]).reshape(-1, 3)
-    # match decoded vertices back to the input by nearest position (all input vertices are distinct)
+    # match decoded vertices back to the input by position (where the room's surfaces meet, several
+    # vertices share one: those are matched only by position)
     v = full.vertices.astype(np.float64)
-    key = lambda a: np.round(a / 0.01).astype(np.int64)
-    lookup = {tuple(k): i for i, k in enumerate(key(v))}
-    src = np.array([lookup[tuple(k)] for k in key(p)])
+    key = lambda a: [tuple(k) for k in np.round(a / 0.01).astype(np.int64)]
+    lookup, shared = {}, set()
+    for i, k in enumerate(key(v)):
+        if k in lookup:
+            shared.add(k)
+        lookup[k] = i
+    keys = key(p)
+    src = np.array([lookup[k] for k in keys])
     assert np.abs(p - v[src]).max() <= 0.5 * rep["position_step"] * 1.001
-    assert np.array_equal(c, full.colors[src])
+    single = np.array([k not in shared for k in keys])
+    assert single.sum() > 0.5 * len(keys)
+    assert np.array_equal(c[single], full.colors[src[single]])
 
 
 def test_replaces_site_refuses_other_folders(tmp_path):
@@ -168,10 +176,10 @@ def test_read_glb_frame_transform_colours(tmp_path):
     p = tmp_path / "m.glb"
     # glTF (y up) triangle, node moved by +1 along glTF x and +2 along glTF y (= model z)
     _plain_glb(p, [[0, 0, 0], [1, 0, 0], [0, 1, -1]], [[0, 1, 2]],
-               [[0.0, 0, 0, 1], [1, 1, 1, 1], [0.2140, 0.2140, 0.2140, 1]], {"mesh": 0, "translation": [1, 2, 0]})
+               [[0.0, 0, 0, 1], [1, 1, 1, 1], [0.2158, 0.2158, 0.2158, 1]], {"mesh": 0, "translation": [1, 2, 0]})
     m = website.read_glb(p)
     np.testing.assert_allclose(m.vertices, [[1, 0, 2], [2, 0, 2], [1, 1, 3]], atol=1e-6)  # (x, -z, y)
-    assert m.colors.tolist() == [[0, 0, 0], [255, 255, 255], [128, 128, 128]]  # linear 0.214 -> sRGB 128
+    assert m.colors.tolist() == [[0, 0, 0], [255, 255, 255], [128, 128, 128]]  # linear 0.2158 -> sRGB 128
     assert m.faces.tolist() == [[0, 1, 2]]
 
 

@@ -1,38 +1,19 @@
 // Drives a walkthrough site in headless Chromium (software GL: SwiftShader) through puppeteer-core.
-//   node tests/web/walkthrough.mjs SITE_DIR CHECKS.json [--screenshots DIR] [--bench FRAMES]
+//   node tests/web/walkthrough.mjs SITE_DIR CHECKS.json [--screenshots DIR]
 // CHECKS.json (written by run_web_test.py) gives the known points in the site's frame (glTF, y up).
 // Prints one JSON line of results; exits 1 when a check fails, 77 when chromium is missing.
-import { createRequire } from 'node:module';
 import fs from 'node:fs';
-import http from 'node:http';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const webDir = path.resolve(here, '../../addon/reliquary/web');
-const require = createRequire(path.join(webDir, 'package.json'));
+import { chromiumPath, launch, serve, sleep } from './_browser.mjs';
 
 const args = process.argv.slice(2);
 const siteDir = path.resolve(args[0]);
 const checks = JSON.parse(fs.readFileSync(args[1], 'utf8'));
 const opt = (name) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : null; };
 const shotDir = opt('--screenshots');
-const benchFrames = Number(opt('--bench') || 0);
-const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 if (!fs.existsSync(chromiumPath)) { console.log(JSON.stringify({ skipped: 'no chromium at ' + chromiumPath })); process.exit(77); }
-const puppeteer = require('puppeteer-core');
-
-// a static server on the loopback interface: the site folder, nothing else
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.json': 'application/json', '.glb': 'model/gltf-binary' };
-const server = http.createServer((req, res) => {
-  const rel = decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/^\/+/, '') || 'index.html';
-  const file = path.join(siteDir, rel);
-  if (!file.startsWith(siteDir) || !fs.existsSync(file) || !fs.statSync(file).isFile()) { res.writeHead(404); res.end(); return; }
-  res.writeHead(200, { 'Content-Type': types[path.extname(file)] || 'application/octet-stream', 'Content-Length': fs.statSync(file).size });
-  fs.createReadStream(file).pipe(res);
-});
-await new Promise((r) => server.listen(0, '127.0.0.1', r));
-const origin = `http://127.0.0.1:${server.address().port}/`;
+const { server, origin } = await serve(siteDir);
 
 const results = { checks: {} };
 let failed = false;
@@ -41,14 +22,7 @@ function check(name, ok, detail) {
   if (!ok) failed = true;
 }
 
-const browser = await puppeteer.launch({
-  executablePath: chromiumPath,
-  headless: true,
-  args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-    '--disable-background-networking', '--disable-component-update', '--no-first-run', '--mute-audio',
-    '--window-size=1280,800'],
-});
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const browser = await launch(1280, 800);
 try {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 800 });
@@ -60,8 +34,7 @@ try {
   const t0 = Date.now();
   await page.goto(origin + 'index.html', { waitUntil: 'load' });
   await page.waitForFunction('window.reliquary && window.reliquary.state.ready', { timeout: 30000 });
-  const firstFrameMs = await page.evaluate('window.reliquary.state.firstFrameMs - performance.timeOrigin + performance.timeOrigin');
-  results.first_frame_ms = firstFrameMs;  // since navigation start (performance.now())
+  results.first_frame_ms = await page.evaluate('window.reliquary.state.firstFrameMs');  // since navigation start
   const levels = (await page.evaluate('window.reliquary.site.levels')).length;
   if (levels > 1) await page.waitForFunction('window.reliquary.state.level === "full"', { timeout: 60000 });
   results.full_ms = await page.evaluate('performance.now()');
@@ -69,21 +42,6 @@ try {
   const stats = await page.evaluate('window.reliquary.frameStats()');
   check('first_frame_not_blank', stats.colours >= 8 && stats.std > 5, stats);
   if (shotDir) await page.screenshot({ path: path.join(shotDir, 'walk.png') });
-
-  if (benchFrames) {  // median frame time over benchFrames frames, the view turning slowly
-    const times = await page.evaluate(async (n) => {
-      const out = [];
-      let last = performance.now();
-      for (let i = 0; i < n; i++) {
-        await new Promise((r) => requestAnimationFrame(r));
-        const now = performance.now(); out.push(now - last); last = now;
-      }
-      return out;
-    }, benchFrames);
-    times.sort((a, b) => a - b);
-    results.median_frame_ms = times[Math.floor(times.length / 2)];
-    results.triangles = await page.evaluate('window.reliquary.state.triangles');
-  }
 
   // annotations: the one ahead shows, the one behind does not
   const shown = await page.evaluate(() => [...document.querySelectorAll('.hotspot')].map((e) => e.style.display !== 'none'));

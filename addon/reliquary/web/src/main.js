@@ -159,6 +159,7 @@ async function start() {
       $('loading').classList.add('small');
       const full = await load(levels[1], 'full model', (f) => setBar(0.5 + 0.5 * f, 'Loading full detail…'));
       show('full', prepare(full));
+      state.fullMs = performance.now();
     }
     $('loading').classList.add('done');
   } catch (err) {
@@ -362,8 +363,11 @@ function setMode(mode) {
   flight = null;
   if (mode === 'orbit') {
     if (document.pointerLockElement) document.exitPointerLock();
+    // orbit about the surface point at the centre of the view (3 m ahead when there is none)
     const dir = new THREE.Vector3(); camera.getWorldDirection(dir);
-    orbit.target.copy(camera.position).addScaledVector(dir, 3);
+    raycaster.set(camera.position, dir);
+    const hit = collider ? raycaster.intersectObject(collider)[0] : null;
+    orbit.target.copy(camera.position).addScaledVector(dir, hit ? hit.distance : 3);
     orbit.enabled = true;
   } else {
     orbit.enabled = false;
@@ -466,7 +470,8 @@ function frame(now) {
   last = now;
   if (state.ready) {
     if (flight) stepFlight(dt);
-    else if (state.mode === 'walk') {
+    else if (state.mode === 'walk' && !(state.frozen && keys.size === 0)) {
+      state.frozen = false;
       const n = Math.max(1, Math.ceil(dt / WALK.maxStep));
       for (let i = 0; i < n; i++) physics(dt / n);
     }
@@ -504,6 +509,27 @@ window.reliquary = {
     }
     const mean = sum / n;
     return { width: w, height: h, colours: seen.size, mean, std: Math.sqrt(Math.max(0, sum2 / n - mean * mean)) };
+  },
+  // place the walk camera (no physics until the next key press moves it): eye (3,), direction (3,)
+  setView: (eye, dir) => {
+    flight = null;
+    player.eye.fromArray(eye);
+    const d = new THREE.Vector3().fromArray(dir).normalize();
+    player.yaw = Math.atan2(-d.x, -d.z);
+    player.pitch = Math.asin(THREE.MathUtils.clamp(d.y, -1, 1));
+    state.frozen = true;
+    renderOnce();
+  },
+  // the current frame's RGBA pixels, bottom row first, base64 (for image comparisons)
+  pixels: () => {
+    renderOnce();
+    const gl = renderer.getContext();
+    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const px = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    let s = '';
+    for (let i = 0; i < px.length; i += 0x8000) s += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
+    return { width: w, height: h, rgba: btoa(s) };
   },
   setMode,
   setMeasuring,

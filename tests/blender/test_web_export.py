@@ -1,0 +1,67 @@
+"""Background test: Export Web Walkthrough on a box room (blender/web.py).
+
+A fine room as the merged model, a coarse one as the web model, the walkthrough camera, two
+annotation empties: the site has both levels, the camera and annotations in the glTF frame, and
+the baked atlas (Smart UV Project + Cycles selected-to-active) reproduces the full model's
+checker colours on the coarse model better than its own vertex colours do.
+"""
+import json
+import os
+import struct
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "web"))
+import _setup  # noqa: E402
+
+import bpy  # noqa: E402
+import numpy as np  # noqa: E402
+
+_setup.fresh_scene()
+_setup.register()
+from reliquary.blender import finish, meshes, web  # noqa: E402
+from reliquary.reconstruction import Mesh  # noqa: E402
+from room import box_room  # noqa: E402
+
+ctx = bpy.context
+v, f, c = box_room(cells=0.1)
+full = meshes.create_mesh_object(ctx, "Model", Mesh(v, f, colors=c), meshes.MODEL, "model")
+v2, f2, c2 = box_room(cells=1.0)
+coarse = meshes.create_mesh_object(ctx, "Model-web", Mesh(v2, f2, colors=c2), meshes.MODEL, "web")
+view = finish.walkthrough_view(v, f)
+finish.add_camera(ctx, view)
+web.add_annotation(ctx, "Shelf", "crania", (3.0, 3.9, 1.2))
+web.add_annotation(ctx, "Door", "west", (0.0, 2.0, 1.5))
+
+assert web.scene_annotations(ctx.scene) == [
+    dict(label="Door", text="west", position=[0.0, 2.0, 1.5]), dict(label="Shelf", text="crania", position=[3.0, 3.9, 1.2])]
+cam = web.scene_camera(ctx.scene)
+assert abs(cam["eye_height"] - 1.6) < 1e-6 and abs(cam["direction"][2]) < 1e-6, cam
+
+out = os.path.join(tempfile.mkdtemp(prefix="reliquary-webexport-"), "site")
+# the operator refuses an unsaved .blend with a relative folder, then works with an absolute one
+assert bpy.ops.reliquary.export_web_site(directory="//web") == {"CANCELLED"}
+assert bpy.ops.reliquary.export_web_site(directory=out, title="Box", bake=True, texture_size=256) == {"FINISHED"}
+site = json.load(open(os.path.join(out, "site.json")))
+assert site["title"] == "Box"
+assert [lv["file"] for lv in site["levels"]] == ["web.glb", "full.glb"] and site["levels"][0]["textured"]
+assert site["levels"][1]["triangles"] == len(f)
+assert [a["label"] for a in site["annotations"]] == ["Door", "Shelf"]
+np.testing.assert_allclose(site["annotations"][1]["position"], [3.0, 1.2, -3.9], atol=1e-6)
+np.testing.assert_allclose(site["camera"]["position"], [view["location"][0], view["location"][2], -view["location"][1]], atol=1e-5)
+assert coarse.data.uv_layers.get(web.ATLAS_UV) is not None
+doc_len = struct.unpack_from("<I", open(os.path.join(out, "web.glb"), "rb").read(16), 12)[0]
+doc = json.loads(open(os.path.join(out, "web.glb"), "rb").read()[20:20 + doc_len])
+assert doc["images"][0]["mimeType"] == "image/jpeg" and "TEXCOORD_0" in doc["meshes"][0]["primitives"][0]["attributes"]
+
+# the bake: sample the atlas at each full-model vertex's nearest coarse texel? Simpler and exact
+# enough: the atlas's colours must vary like the checker (the coarse model's own vertex colours
+# cannot show a 0.2 m checker on 1 m cells).
+img = bpy.data.images[coarse.name + "-atlas"]
+px = np.array(img.pixels[:]).reshape(-1, 4)[:, :3]
+used = px[px.sum(axis=1) > 0.05]
+assert len(used) > 0.3 * len(px), "the bake left most of the atlas empty"
+levels = np.unique(np.round(used.mean(axis=1) * 20))
+assert len(levels) >= 6, levels
+print("web export OK: %s, %d bytes" % (out, sum(os.path.getsize(os.path.join(out, n)) for n in os.listdir(out))))
