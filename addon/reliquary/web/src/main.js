@@ -296,10 +296,9 @@ const hotspots = (site.annotations || []).map((a, i) => {
 
 const occlusionRay = new THREE.Raycaster();
 occlusionRay.firstHitOnly = true;
-let occlusionFrame = 0;
 function placeHotspots() {
   const w = renderer.domElement.clientWidth, h = renderer.domElement.clientHeight;
-  const check = (occlusionFrame++ % 10) === 0 && collider;
+  const check = !!collider;  // one BVH ray per hotspot and frame: cheap
   for (const hs of hotspots) {
     const v = hs.p.clone().project(camera);
     let on = v.z > -1 && v.z < 1 && Math.abs(v.x) <= 1.05 && Math.abs(v.y) <= 1.05;
@@ -531,6 +530,8 @@ window.reliquary = {
     for (let i = 0; i < px.length; i += 0x8000) s += String.fromCharCode.apply(null, px.subarray(i, i + 0x8000));
     return { width: w, height: h, rgba: btoa(s) };
   },
+  // the surface point under a screen position (CSS pixels), glTF frame, or null
+  pickAt: (x, y) => { const p = pick(x, y); return p ? p.toArray() : null; },
   setMode,
   setMeasuring,
 };
