@@ -34,14 +34,19 @@ finish.add_camera(ctx, view)
 web.add_annotation(ctx, "Shelf", "crania", (3.0, 3.9, 1.2))
 web.add_annotation(ctx, "Door", "west", (0.0, 2.0, 1.5))
 
-assert web.scene_annotations(ctx.scene) == [
-    dict(label="Door", text="west", position=[0.0, 2.0, 1.5]), dict(label="Shelf", text="crania", position=[3.0, 3.9, 1.2])]
+ann = web.scene_annotations(ctx.scene)
+assert [(a["label"], a["text"]) for a in ann] == [("Door", "west"), ("Shelf", "crania")], ann
+np.testing.assert_allclose([a["position"] for a in ann], [[0.0, 2.0, 1.5], [3.0, 3.9, 1.2]], atol=1e-6)
 cam = web.scene_camera(ctx.scene)
 assert abs(cam["eye_height"] - 1.6) < 1e-6 and abs(cam["direction"][2]) < 1e-6, cam
 
 out = os.path.join(tempfile.mkdtemp(prefix="reliquary-webexport-"), "site")
 # the operator refuses an unsaved .blend with a relative folder, then works with an absolute one
-assert bpy.ops.reliquary.export_web_site(directory="//web") == {"CANCELLED"}
+try:
+    bpy.ops.reliquary.export_web_site(directory="//web")
+    raise AssertionError("an unsaved .blend with a relative folder must be refused")
+except RuntimeError as exc:
+    assert "save the .blend first" in str(exc), exc
 assert bpy.ops.reliquary.export_web_site(directory=out, title="Box", bake=True, texture_size=256) == {"FINISHED"}
 site = json.load(open(os.path.join(out, "site.json")))
 assert site["title"] == "Box"

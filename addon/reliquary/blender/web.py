@@ -20,11 +20,18 @@ ANNOTATIONS = "Annotations"
 ATLAS_UV = "reliquary_atlas"
 
 
+def _update(scene):
+    """World matrices up to date (objects placed by script have stale ones until then)."""
+    for layer in scene.view_layers:
+        layer.update()
+
+
 def scene_annotations(scene):
     """[dict(label, text, position)] of the empties in the Annotations collection (scene frame)."""
     coll = bpy.data.collections.get(ANNOTATIONS)
     if coll is None:
         return []
+    _update(scene)
     out = []
     for o in sorted(coll.all_objects, key=lambda o: o.name):
         if o.type != "EMPTY" or o.name not in scene.objects:
@@ -56,6 +63,7 @@ def scene_camera(scene):
         cam = scene.camera
     if cam is None or cam.type != "CAMERA":
         return None
+    _update(scene)
     m = cam.matrix_world
     d = m.to_3x3() @ __import__("mathutils").Vector((0.0, 0.0, -1.0))
     d.z = 0.0 if abs(d.z) < 0.999 else d.z  # walk mode looks level at the start
@@ -86,6 +94,7 @@ def bake_texture(context, web, full, size=2048, samples=4, extrusion=0.02, ray_d
     selected = [o for o in context.view_layer.objects if o.select_get()]
     active = context.view_layer.objects.active
     engine = scene.render.engine
+    denoise = scene.cycles.use_denoising if hasattr(scene, "cycles") else None
     try:
         _select_only(context, [web], web)
         me = web.data
@@ -116,6 +125,7 @@ def bake_texture(context, web, full, size=2048, samples=4, extrusion=0.02, ray_d
         scene.render.engine = "CYCLES"
         scene.cycles.device = "CPU"
         scene.cycles.samples = samples
+        scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise: with it on, the bake comes out black
         bake = scene.render.bake
         bake.use_pass_direct = False
         bake.use_pass_indirect = False
@@ -124,12 +134,14 @@ def bake_texture(context, web, full, size=2048, samples=4, extrusion=0.02, ray_d
         _select_only(context, [full, web], web)
         bpy.ops.object.bake(type="DIFFUSE", pass_filter={"COLOR"}, use_selected_to_active=True,
                             cage_extrusion=extrusion, max_ray_distance=ray_distance, margin=4)
-        img.pack()
+        img.pack()  # the atlas stays in the .blend
         return img
     finally:
         if context.object is not None and context.object.mode != "OBJECT":
             bpy.ops.object.mode_set(mode="OBJECT")
         scene.render.engine = engine
+        if denoise is not None:
+            scene.cycles.use_denoising = denoise
         for o in context.view_layer.objects:
             o.select_set(o in selected)
         context.view_layer.objects.active = active
