@@ -147,10 +147,12 @@ function show(level, prepared) {
 }
 
 async function start() {
-  const levels = site.levels;
+  // ?level=web or ?level=full loads that level only (low-memory kiosks, image comparisons)
+  const only = new URLSearchParams(window.location.search).get('level');
+  const levels = only === 'web' ? site.levels.slice(0, 1) : only === 'full' ? site.levels.slice(-1) : site.levels;
   try {
     const first = await load(levels[0], 'simplified model', (f) => setBar(f * (levels.length > 1 ? 0.5 : 1), 'Loading ' + site.title + '…'));
-    show('web', prepare(first));
+    show(only === 'full' || site.levels.length === 1 ? 'full' : 'web', prepare(first));
     settle();
     state.ready = true;
     renderOnce();
