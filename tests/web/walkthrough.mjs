@@ -98,6 +98,18 @@ try {
     { before: dist(back, target), after: dist(flown, target), note });
   if (shotDir) await page.screenshot({ path: path.join(shotDir, 'annotation.png') });
 
+  // touch: the left half of the screen is a joystick (drag up = forward)
+  const dirNow = await page.evaluate('window.reliquary.direction()');
+  const t0eye = await page.evaluate('window.reliquary.eye()');
+  await page.touchscreen.touchStart(200, 600);
+  await page.touchscreen.touchMove(200, 480);
+  await sleep(500);
+  await page.touchscreen.touchEnd();
+  const t1eye = await page.evaluate('window.reliquary.eye()');
+  const h = Math.hypot(dirNow[0], dirNow[2]);
+  const ahead = ((t1eye[0] - t0eye[0]) * dirNow[0] + (t1eye[2] - t0eye[2]) * dirNow[2]) / h;
+  check('touch_joystick_moves', ahead > 0.2, { moved: ahead });
+
   // orbit mode renders too
   await page.keyboard.press('KeyO');
   await page.mouse.move(640, 400); await page.mouse.down(); await page.mouse.move(500, 380, { steps: 5 }); await page.mouse.up();

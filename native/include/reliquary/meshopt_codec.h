@@ -33,7 +33,8 @@ std::vector<uint8_t> meshopt_encode_vertices(const Eigen::Ref<const RowMatXu8>& 
                                              const ProgressCallback& progress = {});
 
 // Triangles compressed by meshopt_encodeIndexBuffer (EXT_meshopt_compression's TRIANGLES mode;
-// decodes to 2- or 4-byte indices). F #F by 3 into vertex_count vertices; best after meshopt_order.
+// decodes to 2- or 4-byte indices; a triangle may come back rotated, same winding). F #F by 3 into
+// vertex_count vertices; best after meshopt_order.
 // Throws std::invalid_argument for an empty F or indices out of range.
 std::vector<uint8_t> meshopt_encode_triangles(const Eigen::Ref<const RowMatX3i>& F, int64_t vertex_count,
                                               const ProgressCallback& progress = {});
