@@ -88,7 +88,7 @@ def _select_only(context, objs, active):
 def bake_texture(context, web, full, size=2048, samples=4, extrusion=0.02, ray_distance=0.05):
     """Bakes full's colours (its material's base colour: the scan colours) onto a Smart UV Project
     atlas of web (a UV map "reliquary_atlas" and image "<web>-atlas" left in the scene; web gets
-    its own material showing the image). Returns the image."""
+    its own material showing the image). Returns the image (unpacked: image_bytes packs it)."""
     scene = context.scene
     hidden = {o.name: o.hide_get() for o in (web, full)}
     selected = [o for o in context.view_layer.objects if o.select_get()]
@@ -102,13 +102,17 @@ def bake_texture(context, web, full, size=2048, samples=4, extrusion=0.02, ray_d
         me.uv_layers.active = uv
         bpy.ops.object.mode_set(mode="EDIT")
         bpy.ops.mesh.select_all(action="SELECT")
-        bpy.ops.uv.smart_project(angle_limit=math.radians(66), island_margin=0.001)
+        bpy.ops.uv.smart_project(angle_limit=math.radians(66), island_margin=0.004)
         bpy.ops.object.mode_set(mode="OBJECT")
         name = web.name + "-atlas"
         old = bpy.data.images.get(name)
         if old is not None:
             bpy.data.images.remove(old)
         img = bpy.data.images.new(name, size, size, alpha=False)
+        cols = object_mesh(full).colors
+        if cols is not None and len(cols):  # texels no island reaches: the model's mean colour, not black
+            mean = cols.reshape(-1, 3).mean(axis=0) / 255.0
+            img.generated_color = (float(mean[0]), float(mean[1]), float(mean[2]), 1.0)
         mat = bpy.data.materials.get(name) or bpy.data.materials.new(name)
         mat.use_nodes = True
         nodes, links = mat.node_tree.nodes, mat.node_tree.links
@@ -130,11 +134,11 @@ def bake_texture(context, web, full, size=2048, samples=4, extrusion=0.02, ray_d
         bake.use_pass_direct = False
         bake.use_pass_indirect = False
         bake.use_pass_color = True
-        bake.margin = 4
+        bake.use_clear = False  # keep the mean colour where nothing is baked
+        bake.margin = 16  # texels bled past each island: mipmaps then mix island colours, not black
         _select_only(context, [full, web], web)
         bpy.ops.object.bake(type="DIFFUSE", pass_filter={"COLOR"}, use_selected_to_active=True,
-                            cage_extrusion=extrusion, max_ray_distance=ray_distance, margin=4)
-        img.pack()  # the atlas stays in the .blend
+                            cage_extrusion=extrusion, max_ray_distance=ray_distance, margin=16)
         return img
     finally:
         if context.object is not None and context.object.mode != "OBJECT":
@@ -150,20 +154,23 @@ def bake_texture(context, web, full, size=2048, samples=4, extrusion=0.02, ray_d
 
 
 def image_bytes(img, fmt="JPEG", quality=90):
-    """The image encoded as JPEG (or PNG) bytes, through Blender's writer."""
+    """The image encoded as JPEG (or PNG) bytes by Blender's writer; the image is packed from that
+    file afterwards, so the .blend keeps the same compressed atlas."""
     fd, path = tempfile.mkstemp(suffix=".jpg" if fmt == "JPEG" else ".png")
     os.close(fd)
     try:
-        copy = img.copy()
-        copy.file_format = fmt
-        copy.filepath_raw = path
+        if img.packed_file is not None:  # save() would write the packed file as it is
+            img.unpack(method="REMOVE")
+        img.filepath_raw = path
+        img.file_format = fmt
         try:
-            copy.save(filepath=path, quality=quality)
-        except TypeError:  # Blender < 3.4: quality from the file format defaults
-            copy.save()
-        bpy.data.images.remove(copy)
+            img.save(filepath=path, quality=quality)
+        except TypeError:  # Blender < 3.4: the format's default quality
+            img.save()
         with open(path, "rb") as f:
-            return f.read()
+            data = f.read()
+        img.pack()
+        return data
     finally:
         os.remove(path)
 
