@@ -82,7 +82,9 @@ try {
 
   // click an annotation: fly to it
   const before = await page.evaluate('window.reliquary.eye()');
-  await page.keyboard.down('KeyS'); await sleep(1200); await page.keyboard.up('KeyS');
+  await page.keyboard.down('KeyS');  // back off until 1 m from the wall (frames are slow under load)
+  for (let i = 0; i < 200 && along(before, await page.evaluate('window.reliquary.eye()')) > -1.0; i++) await sleep(50);
+  await page.keyboard.up('KeyS');
   const back = await page.evaluate('window.reliquary.eye()');
   const hs = await page.$('.hotspot[data-index="0"]');
   const box = hs ? await hs.boundingBox() : null;
@@ -94,8 +96,10 @@ try {
   const target = checks.annotation_position;
   const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
   const note = await page.$eval('#note-title', (e) => e.textContent);
-  check('annotation_click_flies', box && dist(flown, target) < dist(back, target) - 0.3 && note === checks.annotation_label,
-    { before: dist(back, target), after: dist(flown, target), note });
+  // the flight stops short of the hotspot (horizontally: 1.2 m, less when it was nearer), at eye height
+  const standOff = Math.hypot(Math.min(1.2, Math.max(0.3, dist(back, target) - 0.3)), target[1] - flown[1]);
+  check('annotation_click_flies', box && Math.abs(dist(flown, target) - standOff) < 0.05 && dist(back, target) > standOff + 0.1 &&
+    note === checks.annotation_label, { before: dist(back, target), after: dist(flown, target), expected: standOff, note });
   if (shotDir) await page.screenshot({ path: path.join(shotDir, 'annotation.png') });
 
   // touch: the left half of the screen is a joystick (drag up = forward)
