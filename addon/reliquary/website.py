@@ -400,6 +400,8 @@ def write_site(out_dir, full_model, web_model=None, camera=None, annotations=Non
         items = ([("web", web_model)] if web_model is not None else []) + [("full", full_model)]
         for i, (name, mesh) in enumerate(items):
             tex = texture if (name == "web" and texture is not None) else {}
+            if tex and mesh.colors is not None:  # the texture is the colour: no vertex colours to ship
+                mesh = Mesh(mesh.vertices, mesh.faces, mesh.offset, None)
             check_progress(progress, i / (len(items) + 1))
             data, rep = encode_glb(mesh, shift=mesh.offset - full_model.offset, uv=tex.get("uv"),
                                    image=tex.get("image"), image_mime=tex.get("mime", "image/jpeg"), name=name,

@@ -97,7 +97,7 @@ function prepare(gltf) {
   root.traverse((o) => {
     if (!o.isMesh) return;
     const m = o.material;
-    const mat = new THREE.MeshBasicMaterial({ vertexColors: !!o.geometry.attributes.color, map: m.map || null, side: THREE.DoubleSide });
+    const mat = new THREE.MeshBasicMaterial({ vertexColors: !m.map && !!o.geometry.attributes.color, map: m.map || null, side: THREE.DoubleSide });
     if (mat.map) { mat.map.colorSpace = THREE.NoColorSpace; mat.map.needsUpdate = true; }
     o.material = mat;
     meshes.push(o);
