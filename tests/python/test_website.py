@@ -222,3 +222,33 @@ def test_cli_web_errors(cli, tmp_path):
     r = cli("web", tmp_path / "missing.glb", tmp_path / "s")
     assert r.returncode == 2 and "no such file" in r.stderr
     assert not (tmp_path / "s").exists()
+
+
+def test_textured_level(tmp_path):
+    """A texture on the web level: TEXCOORD_0 (16-bit, v flipped to glTF's top-left origin), the
+    image in the binary chunk, no COLOR_0 (the texture is the colour); the full level unchanged."""
+    web = room(1.0)
+    rng = np.random.default_rng(2)
+    uv = rng.random((len(web.vertices), 2))
+    image = b"\x89PNG\r\n\x1a\n" + bytes(100)  # the writer does not decode it
+    out = tmp_path / "site"
+    website.write_site(out, room(0.5), web, None, [], "t", texture=dict(uv=uv, image=image, mime="image/png"))
+    site = json.loads((out / "site.json").read_text())
+    assert [lv["textured"] for lv in site["levels"]] == [True, False]
+    doc = glb_json(out / "web.glb")
+    attrs = doc["meshes"][0]["primitives"][0]["attributes"]
+    assert "TEXCOORD_0" in attrs and "COLOR_0" not in attrs
+    assert doc["images"][0]["mimeType"] == "image/png"
+    assert doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] == {"index": 0}
+    assert "COLOR_0" in glb_json(out / "full.glb")["meshes"][0]["primitives"][0]["attributes"]
+    d = decode(out / "web.glb")
+    p = website.from_gltf(np.array(d["positions"]).reshape(-1, 3))
+    t = np.array(d["uv"]).reshape(-1, 2)
+    # each decoded vertex's uv is its input vertex's, v flipped, within the 16-bit step
+    v = web.vertices.astype(np.float64)
+    for k in range(0, len(p), 7):
+        i = np.argmin(np.abs(v - p[k]).sum(axis=1) + np.abs(uv - [t[k, 0], 1 - t[k, 1]]).sum(axis=1))
+        assert np.abs(v[i] - p[k]).max() < 1e-3
+        assert abs(uv[i, 0] - t[k, 0]) <= 1 / 65535 and abs(uv[i, 1] - (1 - t[k, 1])) <= 1 / 65535
+    with pytest.raises(ValueError, match="texture coordinates: expected"):
+        website.write_site(tmp_path / "s2", room(0.5), web, None, [], "t", texture=dict(uv=uv[:5], image=image))
