@@ -23,15 +23,16 @@ PY = "/usr/bin/python3"
 
 
 def stand_in(triangles, path, seed=1, noise=0.001):
-    """The simulated chapel's ground-truth mesh (assets/chapel/truth.ply) split 1 -> 4 until it has
-    at least `triangles`, every vertex moved by Gaussian noise (sigma `noise` m per axis) and its
+    """The simulated chapel's ground-truth mesh (assets/chapel/truth.ply) split 1 -> 4 while that
+    stays within `triangles`, then its largest triangles split 1 -> 3 at their centroid up to
+    `triangles`, every vertex moved by Gaussian noise (sigma `noise` m per axis) and its
     colour by +-8: a stand-in for a reconstructed scan model of that size (real scans are noisier
     still, so they compress a little worse)."""
     from reliquary import cloud
 
     c = cloud.read(os.path.join(ROOT, "assets", "chapel", "truth.ply"))
     v, f, col = c.positions.astype(np.float64), c.faces.astype(np.int64), c.colors.astype(np.int64)
-    while len(f) < triangles:
+    while 4 * len(f) <= triangles:
         e = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
         uniq, inv = np.unique(e, axis=0, return_inverse=True)
         mid = len(v) + inv.reshape(3, -1).T  # midpoints of edges 01, 12, 20
@@ -41,6 +42,17 @@ def stand_in(triangles, path, seed=1, noise=0.001):
         m01, m12, m20 = mid[:, 0], mid[:, 1], mid[:, 2]
         f = np.concatenate([np.stack([a, m01, m20], 1), np.stack([m01, b, m12], 1),
                             np.stack([m20, m12, cc], 1), np.stack([m01, m12, m20], 1)])
+    extra = (triangles - len(f)) // 2  # the largest triangles split at their centroid (1 -> 3, no cracks)
+    if extra > 0:
+        area = np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1)
+        pick = np.argsort(-area)[:extra]
+        c = len(v) + np.arange(extra)
+        v = np.concatenate([v, v[f[pick]].mean(axis=1)])
+        col = np.concatenate([col, col[f[pick]].mean(axis=1).astype(np.int64)])
+        a, b, cc = f[pick, 0], f[pick, 1], f[pick, 2]
+        keep = np.ones(len(f), dtype=bool)
+        keep[pick] = False
+        f = np.concatenate([f[keep], np.stack([a, b, c], 1), np.stack([b, cc, c], 1), np.stack([cc, a, c], 1)])
     rng = np.random.default_rng(seed)
     v = v + rng.normal(0, noise, v.shape)
     col = np.clip(col + rng.integers(-8, 9, col.shape), 0, 255)

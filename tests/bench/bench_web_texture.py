@@ -25,7 +25,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "addon"))
 
 
-def bake_mode(model, web_faces, texture, out):
+def bake_mode(model, web_faces, texture, out, extrusion=0.02, ray_distance=0.05):
     """Inside Blender: two sites in out/: textured/ (baked web + full) and plain/ (web, vertex colours)."""
     import bpy
 
@@ -44,7 +44,7 @@ def bake_mode(model, web_faces, texture, out):
     view = finish.walkthrough_view(full.vertices, full.faces)
     finish.add_camera(ctx, view)
     t0 = time.perf_counter()
-    img = web.bake_texture(ctx, web_obj, full_obj, size=texture)
+    img = web.bake_texture(ctx, web_obj, full_obj, size=texture, extrusion=extrusion, ray_distance=ray_distance)
     t_bake = time.perf_counter() - t0
     textured, uv = web.textured_mesh(web_obj)
     jpeg = web.image_bytes(img)
@@ -96,17 +96,20 @@ def main():
     ap.add_argument("--web-faces", type=int, default=30000)
     ap.add_argument("--texture", type=int, default=2048)
     ap.add_argument("--size", default="960x600")
+    ap.add_argument("--extrusion", type=float, default=0.02, help="bake cage extrusion (m)")
+    ap.add_argument("--ray-distance", type=float, default=0.05, help="bake max ray distance (m)")
     ap.add_argument("--bake", default=None, help=argparse.SUPPRESS)  # internal: inside Blender
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]
     args = ap.parse_args(argv)
     if args.bake:
-        return bake_mode(args.model, args.web_faces, args.texture, args.bake)
+        return bake_mode(args.model, args.web_faces, args.texture, args.bake, args.extrusion, args.ray_distance)
     print("load before:", open("/proc/loadavg").read().split()[:3])
     tmp = tempfile.mkdtemp(prefix="bench-webtex-")
     env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "addon"))
     r = subprocess.run(["blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python", os.path.abspath(__file__),
                         "--", "--bake", tmp, "--model", args.model, "--web-faces", str(args.web_faces),
-                        "--texture", str(args.texture)], capture_output=True, text=True, env=env)
+                        "--texture", str(args.texture), "--extrusion", str(args.extrusion),
+                        "--ray-distance", str(args.ray_distance)], capture_output=True, text=True, env=env)
     if r.returncode != 0:
         raise RuntimeError("blender bake failed: " + (r.stdout + r.stderr)[-3000:])
     info = json.load(open(os.path.join(tmp, "bake.json")))

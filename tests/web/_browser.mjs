@@ -31,6 +31,7 @@ export async function launch(width = 1280, height = 800) {
   return puppeteer.launch({
     executablePath: chromiumPath,
     headless: true,
+    protocolTimeout: 1800000,  // frames of a 2.5 M-triangle model in software GL take seconds
     args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
       '--disable-background-networking', '--disable-component-update', '--no-first-run', '--mute-audio',
       `--window-size=${width},${height}`],

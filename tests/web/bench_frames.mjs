@@ -1,6 +1,6 @@
 // Loads a site in headless Chromium (software GL) at 1280x800 and prints JSON: time to the first
 // frame and to the full model since navigation start (ms), and the median frame time over
-// FRAMES animation frames of each level while the view turns.
+// FRAMES animation frames of each level alone (?level=) while the view turns.
 //   node tests/web/bench_frames.mjs SITE_DIR [--frames 60]
 import path from 'node:path';
 
@@ -31,13 +31,18 @@ async function median(page) {
 try {
   const page = await browser.newPage();
   await page.setViewport({ width: 1280, height: 800 });
-  await page.goto(origin + 'index.html');
-  await page.waitForFunction('window.reliquary && window.reliquary.state.ready', { timeout: 300000, polling: 20 });
+  await page.goto(origin + 'index.html');  // as a visitor: first level, then the full model
+  await page.waitForFunction('window.reliquary && window.reliquary.state.ready', { timeout: 600000, polling: 20 });
   out.first_frame_ms = await page.evaluate('window.reliquary.state.firstFrameMs');
-  out.levels = [await median(page)];
-  if ((await page.evaluate('window.reliquary.site.levels.length')) > 1) {
-    await page.waitForFunction('window.reliquary.state.level === "full"', { timeout: 600000, polling: 50 });
+  const nLevels = await page.evaluate('window.reliquary.site.levels.length');
+  if (nLevels > 1) {
+    await page.waitForFunction('window.reliquary.state.level === "full"', { timeout: 1200000, polling: 50 });
     out.full_ms = await page.evaluate('window.reliquary.state.fullMs');
+  }
+  out.levels = [];
+  for (const level of nLevels > 1 ? ['web', 'full'] : ['full']) {  // each level alone: no loading in the frames
+    await page.goto(origin + 'index.html?level=' + level);
+    await page.waitForFunction('window.reliquary && window.reliquary.state.ready', { timeout: 1200000, polling: 50 });
     out.levels.push(await median(page));
   }
 } finally {
