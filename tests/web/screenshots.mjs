@@ -17,12 +17,12 @@ try {
   if ((await page.evaluate('window.reliquary.site.levels.length')) > 1)
     await page.waitForFunction('window.reliquary.state.level === "full"', { timeout: 300000 });
   await sleep(500);
-  await page.screenshot({ path: path.join(outDir, 'web-walk.jpg'), type: 'jpeg', quality: 85 });
+  await page.screenshot({ path: path.join(outDir, 'web-walk.png') });
   await page.keyboard.press('KeyM');
   await page.mouse.click(420, 520);
   await page.mouse.click(860, 520);
   await sleep(300);
-  await page.screenshot({ path: path.join(outDir, 'web-measure.jpg'), type: 'jpeg', quality: 85 });
+  await page.screenshot({ path: path.join(outDir, 'web-measure.png') });
   console.log('measure', await page.evaluate('window.reliquary.state.lastMeasure'));
   await page.keyboard.press('KeyM');
   const hs = await page.$('.hotspot[data-index="0"]');
@@ -30,13 +30,7 @@ try {
     const box = await hs.boundingBox();
     if (box) { await page.mouse.click(box.x, box.y); await sleep(1500); }
   }
-  await page.screenshot({ path: path.join(outDir, 'web-annotation.jpg'), type: 'jpeg', quality: 85 });
-  await page.keyboard.press('KeyO');
-  await page.mouse.move(640, 400);
-  for (let i = 0; i < 3; i++) { await page.mouse.wheel({ deltaY: 300 }); await sleep(60); }
-  await page.mouse.down(); await page.mouse.move(600, 360, { steps: 8 }); await page.mouse.up();
-  await sleep(800);
-  await page.screenshot({ path: path.join(outDir, 'web-orbit.jpg'), type: 'jpeg', quality: 85 });
+  await page.screenshot({ path: path.join(outDir, 'web-annotation.png') });
 } finally {
   await browser.close();
   server.close();
