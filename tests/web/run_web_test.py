@@ -38,7 +38,6 @@ def room_site(out_dir):
     checks = dict(
         forward=g([1, 0, 0]), eye_y=1.6,
         wall_limit=[6.0 - 0.25 - 3.5 - 0.1, 6.0 - 0.25 - 3.5 + 0.01],  # capsule radius 0.25 m from the wall
-        hold_ms=2500,
         measure=[g([6.0, 1.0, 1.2]), g([6.0, 3.0, 1.2])], measure_distance=2.0,
         annotations_visible=[True, False], annotation_position=g([6.0, 2.0, 2.0]), annotation_label="Shelf of crania")
     return report, checks

@@ -61,22 +61,27 @@ try {
   if (shotDir) await page.screenshot({ path: path.join(shotDir, 'measure.png') });
   await page.keyboard.press('KeyM');
 
-  // hold W: the view moves forward; keep holding: it stops at the wall
-  const start = await page.evaluate('window.reliquary.eye()');
-  await page.keyboard.down('KeyW');
-  await sleep(700);
-  const moving = await page.evaluate('window.reliquary.eye()');
+  // hold W: the view moves forward; keep holding: it stops at the wall. Waits count frames and
+  // poll positions, not wall time: under load frames are slow and the walk's time step is capped.
+  const frames = (n) => page.evaluate((k) => new Promise((res) => { let i = 0; const f = () => (++i >= k ? res() : requestAnimationFrame(f)); requestAnimationFrame(f); }), n);
   const fwd = checks.forward;
   const along = (a, b) => (b[0] - a[0]) * fwd[0] + (b[1] - a[1]) * fwd[1] + (b[2] - a[2]) * fwd[2];
+  const start = await page.evaluate('window.reliquary.eye()');
+  await page.keyboard.down('KeyW');
+  let moving = start;
+  for (let i = 0; i < 400 && along(start, moving) <= 0.3; i++) { await sleep(50); moving = await page.evaluate('window.reliquary.eye()'); }
   check('w_moves_view', along(start, moving) > 0.3, { start, moving, moved: along(start, moving) });
-  await sleep(checks.hold_ms);
-  const atWall = await page.evaluate('window.reliquary.eye()');
-  await sleep(500);
-  const still = await page.evaluate('window.reliquary.eye()');
+  let atWall = moving, still = moving;
+  for (let i = 0; i < 200; i++) {  // until 10 frames pass without a millimetre of progress
+    atWall = still;
+    await frames(10);
+    still = await page.evaluate('window.reliquary.eye()');
+    if (along(start, still) > 1.0 && Math.abs(along(atWall, still)) < 0.001) break;
+  }
   await page.keyboard.up('KeyW');
   results.eye_at_wall = still;
-  check('wall_stops', along(atWall, still) < 0.01 && checks.wall_limit[0] <= along(start, still) && along(start, still) <= checks.wall_limit[1],
-    { travelled: along(start, still), limit: checks.wall_limit, after_500ms: along(atWall, still) });
+  check('wall_stops', Math.abs(along(atWall, still)) < 0.001 && checks.wall_limit[0] <= along(start, still) && along(start, still) <= checks.wall_limit[1],
+    { travelled: along(start, still), limit: checks.wall_limit, last_10_frames: along(atWall, still) });
   check('eye_height_kept', Math.abs(still[1] - checks.eye_y) < 0.05, { eye_y: still[1], expected: checks.eye_y });
   if (shotDir) await page.screenshot({ path: path.join(shotDir, 'wall.png') });
 
