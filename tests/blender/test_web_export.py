@@ -70,3 +70,17 @@ assert len(used) > 0.3 * len(px), "the bake left most of the atlas empty"
 levels = np.unique(np.round(used.mean(axis=1) * 20))
 assert len(levels) >= 6, levels
 print("web export OK: %s, %d bytes" % (out, sum(os.path.getsize(os.path.join(out, n)) for n in os.listdir(out))))
+
+# `reliquary web MODEL.glb`: the .glb that Export Web Model writes reads back (website.read_glb)
+# with the model's positions (z up again) and colours
+from reliquary import website  # noqa: E402
+
+glb = finish.export_glb(ctx, coarse, os.path.join(os.path.dirname(out), "coarse.glb"))
+back = website.read_glb(glb)
+assert len(back.faces) == len(f2), (len(back.faces), len(f2))
+src = {tuple(np.round(p, 4)): tuple(col) for p, col in zip(v2.astype(np.float64), c2)}
+got = {tuple(np.round(p, 4)): tuple(col) for p, col in zip(back.vertices.astype(np.float64), back.colors)}
+assert set(got) == set(src), "positions differ"
+worst = max(max(abs(int(a) - int(b)) for a, b in zip(got[k], src[k])) for k in src)
+assert worst <= 1, worst  # sRGB bytes -> the exporter's linear floats -> bytes again
+print("read_glb of Blender's export OK (colour error <= %d)" % worst)
