@@ -95,7 +95,9 @@ try {
   const box = hs ? await hs.boundingBox() : null;
   if (box) {
     await page.mouse.click(box.x, box.y);  // the dot is centred on the hotspot's anchor
-    await sleep(1600);
+    await sleep(200);
+    for (let i = 0; i < 200 && (await page.evaluate('window.reliquary.state.flying')); i++) await sleep(50);
+    await frames(5);
   }
   const flown = await page.evaluate('window.reliquary.eye()');
   const target = checks.annotation_position;

@@ -470,6 +470,7 @@ function frame(now) {
   if (state.frameTimes.length > 600) state.frameTimes.shift();
   last = now;
   if (state.ready) {
+    state.flying = !!flight;
     if (flight) stepFlight(dt);
     else if (state.mode === 'walk' && !(state.frozen && keys.size === 0)) {
       state.frozen = false;
