@@ -224,7 +224,6 @@ def export_site(context, out_dir, title="", bake=True, texture_size=2048):
             texture = dict(uv=uv, image=image_bytes(img), mime="image/jpeg")
         else:
             web = object_mesh(web_obj)
-        web.offset = full.offset.copy() if web.offset is None else web.offset
     camera = scene_camera(scene)
     return website.write_site(out_dir, full, web, camera, scene_annotations(scene),
                               title or bpy.path.display_name_from_filepath(bpy.data.filepath) or "Walkthrough",
