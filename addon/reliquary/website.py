@@ -27,7 +27,7 @@ import numpy as np
 from . import native
 from .pipeline import check_progress, sub_progress
 from .reconstruction import Mesh
-from .viewpoint import EYE_HEIGHT, walkthrough_view
+from .walkthrough import EYE_HEIGHT, walkthrough_view
 
 GENERATOR = "reliquary website"
 WEB_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "web")
@@ -347,7 +347,7 @@ def read_annotations(path, offset=None):
 
 
 def default_camera(mesh, eye_height=EYE_HEIGHT):
-    """The walkthrough camera of a model (viewpoint.walkthrough_view): dict(location, direction, eye_height)."""
+    """The walkthrough camera of a model (walkthrough.walkthrough_view): dict(location, direction, eye_height)."""
     view = walkthrough_view(mesh.vertices, mesh.faces, eye_height=eye_height)
     return dict(location=[float(x) for x in view["location"]], direction=[float(x) for x in view["direction"]],
                 eye_height=float(eye_height))
@@ -371,7 +371,7 @@ def write_site(out_dir, full_model, web_model=None, camera=None, annotations=Non
 
     full_model, web_model: reconstruction.Mesh (web_model None: one level only). camera:
     dict(location (3,), direction (3,), optional eye_height m, fov deg) in full_model's frame (z up,
-    local to its offset), or None for viewpoint.walkthrough_view of the model. annotations: list
+    local to its offset), or None for walkthrough.walkthrough_view of the model. annotations: list
     of dict(label, text, position (3,)) in that frame. texture: dict(uv (N, 2) per web_model vertex,
     image bytes, mime) for the web model. Returns a report dict (files, bytes, triangles).
     """

@@ -31,7 +31,7 @@ def bake_mode(model, web_faces, texture, out, extrusion=0.02, ray_distance=0.05)
 
     import reliquary
     from reliquary import website
-    from reliquary.blender import finish, meshes, web
+    from reliquary.blender import finish, web
     from reliquary.reconstruction import simplify
 
     bpy.ops.wm.read_factory_settings(use_empty=True)
@@ -39,8 +39,8 @@ def bake_mode(model, web_faces, texture, out, extrusion=0.02, ray_distance=0.05)
     ctx = bpy.context
     full = website.read_model(model)
     small = simplify(full, web_faces)
-    full_obj = meshes.create_mesh_object(ctx, "Model", full, meshes.MODEL, "model")
-    web_obj = meshes.create_mesh_object(ctx, "Model-web", small, meshes.MODEL, "web")
+    full_obj = web.create_mesh_object(ctx, "Model", full, web.MODEL, "model")
+    web_obj = web.create_mesh_object(ctx, "Model-web", small, web.MODEL, "web")
     view = finish.walkthrough_view(full.vertices, full.faces)
     finish.add_camera(ctx, view)
     t0 = time.perf_counter()

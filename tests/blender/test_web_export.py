@@ -20,15 +20,15 @@ import numpy as np  # noqa: E402
 
 _setup.fresh_scene()
 _setup.register()
-from reliquary.blender import finish, meshes, web  # noqa: E402
+from reliquary.blender import finish, web  # noqa: E402
 from reliquary.reconstruction import Mesh  # noqa: E402
 from room import box_room  # noqa: E402
 
 ctx = bpy.context
 v, f, c = box_room(cells=0.1)
-full = meshes.create_mesh_object(ctx, "Model", Mesh(v, f, colors=c), meshes.MODEL, "model")
+full = web.create_mesh_object(ctx, "Model", Mesh(v, f, colors=c), web.MODEL, "model")
 v2, f2, c2 = box_room(cells=1.0)
-coarse = meshes.create_mesh_object(ctx, "Model-web", Mesh(v2, f2, colors=c2), meshes.MODEL, "web")
+coarse = web.create_mesh_object(ctx, "Model-web", Mesh(v2, f2, colors=c2), web.MODEL, "web")
 view = finish.walkthrough_view(v, f)
 finish.add_camera(ctx, view)
 web.add_annotation(ctx, "Shelf", "crania", (3.0, 3.9, 1.2))

@@ -14,7 +14,11 @@ import numpy as np
 from bpy.props import BoolProperty, IntProperty, StringProperty
 
 from .finish import CAMERA_NAME
-from .meshes import object_mesh, objects_of
+
+try:  # main's refactor moved the object helpers to blender/objects.py; before it they were in meshes.py
+    from .objects import MODEL, create_mesh_object, object_mesh, objects_of
+except ImportError:
+    from .meshes import MODEL, create_mesh_object, object_mesh, objects_of
 
 ANNOTATIONS = "Annotations"
 ATLAS_UV = "reliquary_atlas"

@@ -1,10 +1,7 @@
-"""Where a walkthrough starts (bpy-free): eye height above the model's floor, looking along the room.
-
-Used by the Blender camera (blender/finish.py) and the web walkthrough (website.py).
-"""
+"""The walkthrough's starting view (bpy-free): where a visitor stands and looks."""
 import numpy as np
 
-EYE_HEIGHT = 1.6
+EYE_HEIGHT = 1.6  # metres above the floor
 
 
 def walkthrough_view(vertices, faces, eye_height=EYE_HEIGHT, bin_size=0.05):
