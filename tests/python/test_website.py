@@ -252,3 +252,19 @@ def test_textured_level(tmp_path):
         assert abs(uv[i, 0] - t[k, 0]) <= 1 / 65535 and abs(uv[i, 1] - (1 - t[k, 1])) <= 1 / 65535
     with pytest.raises(ValueError, match="texture coordinates: expected"):
         website.write_site(tmp_path / "s2", room(0.5), web, None, [], "t", texture=dict(uv=uv[:5], image=image))
+
+
+def test_cli_web_from_glb(cli, tmp_path):
+    """A .glb as Blender exports it (y up, float colours) -> a site whose full level has its triangles."""
+    v, f, c = box_room(cells=1.0)
+    g = tmp_path / "room.glb"
+    lin = np.concatenate([((c / 255.0 + 0.055) / 1.055) ** 2.4, np.ones((len(c), 1))], axis=1)
+    _plain_glb(g, website.to_gltf(v), f, lin, {"mesh": 0})
+    r = cli("web", g, tmp_path / "site", "--web-faces", "0")
+    assert r.returncode == 0, r.stderr
+    site = json.loads((tmp_path / "site" / "site.json").read_text())
+    assert [lv["triangles"] for lv in site["levels"]] == [len(f)]
+    cam = website.from_gltf(site["camera"]["position"])
+    assert abs(cam[2] - 1.6) < 1e-6  # stands on the room's floor (z = 0)
+    r = cli("web", tmp_path / "site" / "full.glb", tmp_path / "again")  # our own compressed output
+    assert r.returncode == 2 and "compressed glTF" in r.stderr
