@@ -208,7 +208,7 @@ def textured_mesh(obj):
 
 # --- the operator -------------------------------------------------------------------------------
 
-def export_site(context, out_dir, title="", bake=True, texture_size=2048):
+def export_site(context, out_dir, title="", bake=False, texture_size=2048):
     """The site from the scene (synchronous). Returns website.write_site's report."""
     from .. import website
 
@@ -243,8 +243,8 @@ class RELIQUARY_OT_export_web_site(bpy.types.Operator):
     directory: StringProperty(name="Folder", subtype="DIR_PATH", default="//web",
                               description="The site folder (an earlier site there is replaced)")
     title: StringProperty(name="Title", default="", description="Page title (empty: the .blend's name)")
-    bake: BoolProperty(name="Bake texture", default=True,
-                       description="Bake the full model's colours onto the web model's UV atlas (Cycles, slow)")
+    bake: BoolProperty(name="Bake texture", default=False,
+                       description="Bake the full model's colours onto the web model's UV atlas (Cycles, slow; not yet better than vertex colours, see docs/benchmarks.md)")
     texture_size: IntProperty(name="Texture size", default=2048, min=256, max=8192)
 
     def execute(self, context):
