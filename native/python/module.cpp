@@ -22,6 +22,7 @@ void bind_mesh_weld(py::module_& m);
 void bind_mesh_simplify(py::module_& m);
 void bind_mls_projection(py::module_& m);
 void bind_e57(py::module_& m);
+void bind_meshopt_codec(py::module_& m);
 }
 
 namespace {
@@ -74,4 +75,5 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_mesh_simplify(m);
   rq::py_bind::bind_mls_projection(m);
   rq::py_bind::bind_e57(m);
+  rq::py_bind::bind_meshopt_codec(m);
 }
