@@ -78,7 +78,7 @@ def run(args):
     if workflow.wants_model(project) and parts:
         result = workflow.reconstruct_model(project, parts, run, interior=interior)
         report.update(result.report)
-        report.update(workflow.write_outputs(result, out, name, run, glb=False))
+        report.update(workflow.write_outputs(result, out, name, run, glb=False, project=project))
         t0 = time.perf_counter()
         scene_model.apply_model(context, result)
         run.step("scene", t0, len(result.model.faces), len(context.scene.objects), counts="triangles in, objects out")

@@ -28,7 +28,8 @@ to the project file's folder.
       "remainder": "remainder",
       "remainder_mesh": {mesh settings},   # optional: mesh the remainder too
       "remainder_holes": {holes settings}, # optional: and close / fill its holes
-      "finish": {"weld": 0.0, "simplify_faces": 0, "camera": true, "truth": "truth.ply", "tau": 0.01},
+      "finish": {"weld": 0.0, "simplify_faces": 0, "camera": true, "web": true, "truth": "truth.ply", "tau": 0.01},
+      "annotations": [{"label": "Shelf", "text": "...", "position": [x, y, z]}],  # hotspots of the site
       "settings": {"pick_tolerance": 0.01}
     }
 
@@ -239,6 +240,14 @@ def validate(data, source="project"):
         out["remainder_holes"] = _holes_settings(data["remainder_holes"], source + ".remainder_holes")
     if "finish" in data:
         out["finish"] = _finish_settings(data["finish"], source + ".finish")
+    annotations = _get(data, "annotations", source, "list", required=False, default=[])
+    if annotations:
+        from .website import check_annotations
+
+        try:
+            out["annotations"] = check_annotations(annotations, where=source + ".annotations")
+        except ValueError as exc:
+            raise ProjectError(str(exc)) from None
     settings = _get(data, "settings", source, "dict", required=False, default={})
     out["settings"] = dict(settings)
     return out

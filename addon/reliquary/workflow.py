@@ -358,9 +358,10 @@ def insert_name(component, kind, key):
 
 # --- outputs ------------------------------------------------------------------------------------
 
-def write_outputs(result, out_dir, name, run, glb=True):
-    """DIR/NAME_model.ply (the full-resolution coloured model) and DIR/NAME.glb (the web model, or
-    the model when there is none); returns {"model_ply": path, "glb": path}."""
+def write_outputs(result, out_dir, name, run, glb=True, project=None):
+    """DIR/NAME_model.ply (the full-resolution coloured model), DIR/NAME.glb (the web model, or
+    the model when there is none) and, when the project's finish asks (finish.web), the
+    walkthrough site DIR/web/ with the project's annotations; returns {"model_ply", "glb", "web"}."""
     from .gltf import write_glb
 
     os.makedirs(out_dir, exist_ok=True)
@@ -375,6 +376,15 @@ def write_outputs(result, out_dir, name, run, glb=True):
         write_glb(paths["glb"], result.web if result.web is not None else result.model)
     run.step("export", t0, len(result.model.faces), sum(os.path.getsize(p) for p in paths.values()),
              counts="triangles in, bytes out")
+    if project is not None and FinishSettings.parse(project.get("finish")).web:
+        from .website import write_site
+
+        t0 = time.perf_counter()
+        paths["web"] = os.path.join(out_dir, "web")
+        site = _with_progress(run, "web site", lambda p: write_site(
+            paths["web"], result.model, result.web, camera=None if result.view is None else dict(result.view),
+            annotations=project.get("annotations") or [], title=project.get("name") or name, progress=p))
+        run.step("web", t0, len(result.model.faces), int(site.get("bytes", 0)), counts="triangles in, bytes out")
     return paths
 
 
@@ -401,7 +411,7 @@ def reconstruct(project, out_dir, run, name=None):
     if wants_model(project) and parts:
         result = reconstruct_model(project, parts, run, interior=interior)
         report.update(result.report)
-        report.update(write_outputs(result, out_dir, name, run))
+        report.update(write_outputs(result, out_dir, name, run, project=project))
     report["process_peak_mb"] = run.meter.process_peak_mb()
     write_report(os.path.join(out_dir, "report.json"), report)
     return report

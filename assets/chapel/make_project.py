@@ -73,7 +73,8 @@ MESH = {"sampling": "poisson", "by": "radius", "size": 0.012, "normals_k": 16, "
 HOLES = {"close_max_edges": 30, "fill": [], "patches": []}
 FILLED = {"close_max_edges": 30, "fill": [{"face": "auto", "mode": "holes"}], "patches": []}
 FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3", "wall-shelf-4", "wall-shelf-5")
-FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "truth": os.path.join(HERE, "truth.ply"), "tau": 0.01}
+FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "web": True, "truth": os.path.join(HERE, "truth.ply"),
+          "tau": 0.01}
 
 
 def snap(index, positions, spots):
@@ -126,6 +127,8 @@ def main():
     draft["components"] = components
     draft["remainder_mesh"] = dict(MESH)
     draft["finish"] = dict(FINISH)
+    with open(os.path.join(HERE, "annotations.json"), encoding="utf-8") as f:  # the site's hotspots
+        draft["annotations"] = json.load(f)
     path = project_io.save(out, draft)
     for name, f in fits.items():
         print("%-10s %d landmarks, RMS %.1f mm" % (name, len(f["residuals"]), 1000 * f["rms"]))
