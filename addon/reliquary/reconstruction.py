@@ -421,15 +421,17 @@ def box_faces(cloud, near_distance=0.0):
     return out
 
 
-def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
+def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None, stations=None):
     """Planar missing region from a bounding-box face (paper Fig. 9; native planar_fill).
 
     face: "auto" or 0..5; mode "holes" (only where the mesh has no surface) or "hull" (the
-    paper). "auto" is the face with most component points near it among the faces that look
-    away from the scanners (outward normal pointing away from the mean position of the
-    component's stations): the occluded surface is behind what the scanners saw, so the wall
-    behind shelves wins over the shelves' front or an end face. Without station positions,
-    among all six. Returns the coloured INSERT.
+    paper). stations: (S, 3) scanner positions in the cloud's local frame; None = the stations
+    of `cloud`'s points (none known: no visibility test). With stations, an insert never hides
+    scanned surface: a cell that a station saw the mesh through (its ray meets the mesh behind
+    the plane) is trimmed, and "auto" is the best-supported face (most points near) whose
+    insert would not hide scanned surface; the report's face_verdicts say why each face was
+    taken or rejected. Without stations "auto" is the face with most points near.
+    Returns the coloured INSERT (empty when every face would hide scanned surface).
     """
     _require_mesh(mesh, "fill from plane")
     if face == "auto" or face == -1:
@@ -444,9 +446,10 @@ def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
         raise ValueError("fill from plane: the component has %d points" % len(cloud))
     if not np.allclose(cloud.offset, mesh.offset):
         raise ValueError("fill from plane: the points and the mesh have different offsets")
-    auto_rule = None
-    if face_index == -1:
-        face_index, auto_rule = _auto_face(cloud)
+    if stations is None:
+        stations = station_positions(cloud)
+    elif len(stations):
+        stations = np.ascontiguousarray(stations, dtype=np.float32).reshape(-1, 3)
     # The insert's grid, coverage and colour radii follow the MESH's spacing, not the scan's:
     # planar_fill's default (the mean spacing of `cloud`) is ~1 mm on a dense scan, which makes
     # a grid of up to 4e6 cells and a colour-diffusion solve over millions of vertices (measured:
@@ -455,29 +458,29 @@ def fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=None):
     if not spacing > 0:
         spacing = float(native.load().mean_spacing(mesh.vertices))
     r = native.load().planar_fill(cloud.positions, cloud.colors, mesh.vertices, mesh.faces, face=face_index,
-                                  mode=mode, spacing=spacing, progress=progress)
-    report = dict(face=int(r["face"]), auto_rule=auto_rule, mode=mode, face_counts=[int(x) for x in r["face_counts"]],
+                                  mode=mode, spacing=spacing, progress=progress,
+                                  stations=stations if stations is not None and len(stations) else None)
+    report = dict(face=int(r["face"]), mode=mode, face_counts=[int(x) for x in r["face_counts"]],
                   icp_rmse=float(r["icp_rmse"]), near_points=int(r["near_points"]),
                   projected_points=int(r["projected_points"]), hull_vertices=int(r["hull_vertices"]),
                   inserted_vertices=int(len(r["vertices"])), inserted_faces=int(len(r["faces"])),
                   diffused_vertices=int(r["diffused_vertices"]), csrbf_constraints=int(r["csrbf_constraints"]),
                   plane_point=np.asarray(r["plane_point"]).tolist(), plane_normal=np.asarray(r["plane_normal"]).tolist())
+    for key in ("stations", "face_open_cells", "face_hiding_cells", "face_verdicts", "hiding_cells",
+                "trimmed_cells", "trimmed_area", "reason"):  # the visibility test (planar_fill.h)
+        report[key] = r[key]
     colors = r["colors"]
     if colors is None or len(colors) != len(r["vertices"]):
         colors = None
     return Mesh(r["vertices"], r["faces"], mesh.offset, colors, report)
 
 
-def _auto_face(cloud):
-    """(face index, rule) for face="auto" (see fill_from_plane); -1 leaves it to planar_fill."""
+def station_positions(cloud):
+    """(S, 3) float32 local positions of the stations that scanned `cloud`'s points, or None."""
     stations = _station_arrays(cloud)
     if stations is None:
-        return -1, "most points near"
-    eye = stations[1][np.unique(stations[0])].astype(np.float64).mean(axis=0)
-    away = [f for f in box_faces(cloud) if np.dot(f["normal"], f["centre"] - eye) > 0 and f["points_near"] > 0]
-    if not away:
-        return -1, "most points near"
-    return int(max(away, key=lambda f: f["points_near"])["index"]), "most points near, facing away from the scanners"
+        return None
+    return np.ascontiguousarray(stations[1][np.unique(stations[0])], dtype=np.float32)
 
 
 def _p95(g):

@@ -240,13 +240,16 @@ void bind_hole_filling(py::module_& m) {
       [](py::handle points, py::handle colors, py::handle mesh_vertices, py::handle mesh_faces, int face,
          const std::string& mode, double spacing, double near_distance, double project_distance,
          double coverage_tolerance, bool diffuse_colour, bool csrbf, double csrbf_support, py::object progress,
-         bool csrbf_rim_only, double hull_margin) {
+         bool csrbf_rim_only, double hull_margin, py::handle stations, bool visibility, double visibility_tolerance,
+         double max_hiding_fraction, double candidate_support, int hiding_dilation) {
         auto P = f3(points, "points");
         py::array_t<uint8_t, py::array::c_style> C(std::vector<py::ssize_t>{0, 3});
         if (!colors.is_none()) C = as_matrix<uint8_t>(colors, "colors", P.a.shape(0), 3);
         Mat3f MV = mesh_vertices.is_none() ? Mat3f{py::array_t<float, py::array::c_style>(std::vector<py::ssize_t>{0, 3})}
                                           : f3(mesh_vertices, "mesh_vertices");
         auto MF = i3(mesh_faces, "mesh_faces");
+        Mat3f S = stations.is_none() ? Mat3f{py::array_t<float, py::array::c_style>(std::vector<py::ssize_t>{0, 3})}
+                                     : f3(stations, "stations");
         PlanarFillOptions o;
         o.face = face;
         if (mode == "holes") o.mode = PlanarFillMode::holes;
@@ -261,9 +264,14 @@ void bind_hole_filling(py::module_& m) {
         o.csrbf_support = csrbf_support;
         o.csrbf_rim_only = csrbf_rim_only;
         o.hull_margin = hull_margin;
+        o.visibility = visibility;
+        o.visibility_tolerance = visibility_tolerance;
+        o.max_hiding_fraction = max_hiding_fraction;
+        o.candidate_support = candidate_support;
+        o.hiding_dilation = hiding_dilation;
         Map3u8 Cm(C.data(), Eigen::Index(C.shape(0)), 3);
         PlanarFillResult r = run_released(progress, [&](ProgressCallback cb) {
-          return planar_fill(P.map(), Cm, MV.map(), MF.map(), o, cb);
+          return planar_fill(P.map(), Cm, MV.map(), MF.map(), S.map(), o, cb);
         });
         py::dict d;
         d["vertices"] = to_numpy(std::move(r.vertices));
@@ -281,6 +289,14 @@ void bind_hole_filling(py::module_& m) {
         d["diffused_vertices"] = r.diffused_vertices;
         d["csrbf_constraints"] = r.csrbf_constraints;
         d["face_counts"] = std::vector<int>(r.face_counts.begin(), r.face_counts.end());
+        d["stations"] = r.stations;
+        d["face_open_cells"] = std::vector<int>(r.face_open_cells.begin(), r.face_open_cells.end());
+        d["face_hiding_cells"] = std::vector<int>(r.face_hiding_cells.begin(), r.face_hiding_cells.end());
+        d["face_verdicts"] = std::vector<std::string>(r.face_verdicts.begin(), r.face_verdicts.end());
+        d["hiding_cells"] = r.hiding_cells;
+        d["trimmed_cells"] = r.trimmed_cells;
+        d["trimmed_area"] = r.trimmed_area;
+        d["reason"] = r.reason;
         return d;
       },
       py::arg("points"), py::arg("colors") = py::none(), py::arg("mesh_vertices") = py::none(),
@@ -288,10 +304,16 @@ void bind_hole_filling(py::module_& m) {
       py::arg("near_distance") = 0.0, py::arg("project_distance") = 0.0, py::arg("coverage_tolerance") = 0.0,
       py::arg("diffuse_colour") = true, py::arg("csrbf") = true, py::arg("csrbf_support") = 0.0,
       py::arg("progress") = py::none(), py::arg("csrbf_rim_only") = true, py::arg("hull_margin") = -1.0,
+      py::arg("stations") = py::none(), py::arg("visibility") = PlanarFillOptions{}.visibility,
+      py::arg("visibility_tolerance") = PlanarFillOptions{}.visibility_tolerance,
+      py::arg("max_hiding_fraction") = PlanarFillOptions{}.max_hiding_fraction,
+      py::arg("candidate_support") = PlanarFillOptions{}.candidate_support,
+      py::arg("hiding_dilation") = PlanarFillOptions{}.hiding_dilation,
       "Bounding-plane fill of a component (paper Fig. 9). face -1 = auto, 0..5 = box face; mode 'holes' (only where\n"
       "the mesh has no surface) or 'hull' (the paper). 0 = default for the distances (see planar_fill.h);\n"
       "csrbf_rim_only: only the insert's boundary pulls onto the mesh; hull_margin: inward clip of the hull\n"
-      "(-1 = auto from the noise, 0 = none).\n"
+      "(-1 = auto from the noise, 0 = none). stations (S, 3) float32: scanner positions for the visibility\n"
+      "test (auto face = best-supported face that hides no scanned surface; cells seen through are trimmed).\n"
       "Returns dict(vertices, faces, colors, face, plane_point, plane_normal, icp_transform, ...).");
 
   m.def(

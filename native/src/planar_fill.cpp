@@ -1,8 +1,10 @@
-// Bounding-plane insertion (paper Fig. 9) with coverage-aware inserts and diffused colour.
+// Bounding-plane insertion (paper Fig. 9) with coverage-aware inserts and diffused colour; the
+// face chosen, and the insert trimmed, by what the stations saw (free space along their rays).
 #include "reliquary/planar_fill.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -10,6 +12,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "reliquary/csrbf.h"
 #include "reliquary/icp.h"
@@ -107,52 +111,69 @@ namespace {
 
 Eigen::Vector3d row3(const Eigen::Ref<const RowMatX3f>& P, Eigen::Index i) { return P.row(i).transpose().cast<double>(); }
 
-}  // namespace
-
-PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3u8>& C,
-                             const Eigen::Ref<const RowMatX3f>& MV, const Eigen::Ref<const RowMatX3i>& MF,
-                             const PlanarFillOptions& o, const ProgressCallback& progress) {
-  if (P.rows() < 3) throw std::invalid_argument("planar_fill: expected at least 3 component points, got " + std::to_string(P.rows()));
-  if (!P.allFinite()) throw std::invalid_argument("planar_fill: the component points are not all finite");
-  if (C.rows() != 0 && C.rows() != P.rows())
-    throw std::invalid_argument("planar_fill: " + std::to_string(C.rows()) + " colours for " + std::to_string(P.rows()) + " points");
-  if (o.face < -1 || o.face > 5) throw std::invalid_argument("planar_fill: face must be -1 (auto) or 0..5, got " + std::to_string(o.face));
-  for (Eigen::Index f = 0; f < MF.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (MF(f, k) < 0 || MF(f, k) >= MV.rows())
-        throw std::invalid_argument("planar_fill: mesh face " + std::to_string(f) + " has an index out of range");
-  const bool has_mesh = MV.rows() > 0 && MF.rows() > 0;
-  if (o.mode == PlanarFillMode::holes && !has_mesh)
-    throw std::invalid_argument("planar_fill: holes mode needs the component's mesh (got an empty mesh); use hull mode");
-
-  PlanarFillResult res;
-  const double spacing = o.spacing > 0 ? o.spacing : double(mean_spacing(P));
-  if (!(spacing > 0)) throw std::invalid_argument("planar_fill: the point spacing is zero (coincident points?)");
-  const OrientedBox box = oriented_bounding_box(P, o.box_trim);
-  const double diagonal = 2 * box.half_extents.norm();
-  const double near = o.near_distance > 0 ? o.near_distance : 0.02 * diagonal;
-  const double project = o.project_distance > 0 ? o.project_distance : 3 * spacing;
-  const double coverage = o.coverage_tolerance > 0 ? o.coverage_tolerance : 2 * spacing;
-  const double colour_radius = o.colour_radius > 0 ? o.colour_radius : 2 * spacing;
-  report_progress(progress, 0.05f);
-
-  // Points near each face.
-  for (int f = 0; f < 6; ++f) {
-    BoxFace bf = box_face(box, f);
-    int n = 0;
-    for (Eigen::Index i = 0; i < P.rows(); ++i)
-      if (std::abs((row3(P, i) - bf.centre).dot(bf.normal)) <= near) ++n;
-    res.face_counts[f] = n;
+// A convex polygon (counter-clockwise) in the plane's (u, v) coordinates.
+bool inside_polygon(const std::vector<Eigen::Vector2d>& poly, double x, double y) {
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const Eigen::Vector2d a = poly[k], b = poly[(k + 1) % poly.size()];
+    if ((b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x()) < 0) return false;
   }
-  res.face = o.face >= 0 ? o.face
-                         : int(std::max_element(res.face_counts.begin(), res.face_counts.end()) - res.face_counts.begin());
-  const BoxFace bf = box_face(box, res.face);
+  return true;
+}
+
+// Nearest point of the polygon (the point itself when inside).
+Eigen::Vector2d clamp_to_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
+  if (inside_polygon(poly, q.x(), q.y())) return q;
+  Eigen::Vector2d best = poly[0];
+  double bd = 1e300;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const Eigen::Vector2d a = poly[k], e = poly[(k + 1) % poly.size()] - a;
+    const double t = std::clamp((q - a).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+    const Eigen::Vector2d c = a + t * e;
+    if ((q - c).squaredNorm() < bd) { bd = (q - c).squaredNorm(); best = c; }
+  }
+  return best;
+}
+
+// One box face taken as far as the cells it would fill: registered plane, clipped hull, grid.
+struct Candidate {
+  int face = -1;
+  BoxFace bf;
+  int near_points = 0;
+  Eigen::Matrix4d inv = Eigen::Matrix4d::Identity();
+  double rmse = 0;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero(), u = Eigen::Vector3d::Zero(),
+                  v = Eigen::Vector3d::Zero();
+  std::vector<int> proj_idx;
+  int hull_vertices = 0;
+  double margin = 0;
+  std::vector<Eigen::Vector2d> poly;
+  Eigen::Vector2d lo = Eigen::Vector2d::Zero();
+  double cs = 0;
+  int cu = 0, cv = 0;
+  std::vector<uint8_t> keep;  // cells meeting the polygon
+  std::vector<uint8_t> open;  // cells the insert fills (holes mode: not covered by the mesh)
+  RowMatX3f centres;          // cell centres clamped onto the polygon
+  std::vector<uint8_t> hiding;  // open cells through which a station saw the mesh
+  int open_cells = 0, hiding_cells = 0;
+};
+
+// Registers box face `face` on the points near it and lays the insert's grid (the paper's steps
+// up to the hull; in holes mode also which cells the mesh leaves open). Throws
+// std::invalid_argument when the face sees too few points.
+Candidate build_candidate(const Eigen::Ref<const RowMatX3f>& P, const OrientedBox& box, int face,
+                          const PlanarFillOptions& o, double spacing, double near, double project, double coverage,
+                          const MeshIndex* mesh, const Eigen::Ref<const RowMatX3f>& MV,
+                          const Eigen::Ref<const RowMatX3i>& MF) {
+  Candidate c;
+  c.face = face;
+  c.bf = box_face(box, face);
+  const BoxFace& bf = c.bf;
   std::vector<int> near_idx;
   for (Eigen::Index i = 0; i < P.rows(); ++i)
     if (std::abs((row3(P, i) - bf.centre).dot(bf.normal)) <= near) near_idx.push_back(int(i));
-  res.near_points = int(near_idx.size());
+  c.near_points = int(near_idx.size());
   if (near_idx.size() < 3)
-    throw std::invalid_argument("planar_fill: box face " + std::to_string(res.face) + " sees " +
+    throw std::invalid_argument("planar_fill: box face " + std::to_string(face) + " sees " +
                                 std::to_string(near_idx.size()) + " points within " + std::to_string(near) +
                                 " (need at least 3): choose another face or a larger near_distance");
 
@@ -169,9 +190,9 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
       GV.row(j * (nu + 1) + i) = (c0 + eu * (double(i) / nu) + ev * (double(j) / nv)).cast<float>().transpose();
   for (int j = 0, t = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
-      int a = j * (nu + 1) + i, b = a + 1, c = a + nu + 2, d = a + nu + 1;
-      GF.row(t++) << a, b, c;
-      GF.row(t++) << a, c, d;
+      int a = j * (nu + 1) + i, b = a + 1, cc = a + nu + 2, d = a + nu + 1;
+      GF.row(t++) << a, b, cc;
+      GF.row(t++) << a, cc, d;
     }
   // Rigid ICP of the near points onto the plane mesh (trimmed: shelf edges are outliers); the
   // plane follows with the inverse motion.
@@ -190,25 +211,22 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
     ir = icp(NP, GV, GF, io, ir.transform);
   } catch (const std::invalid_argument&) {
   }
-  report_progress(progress, 0.3f);
-  const Eigen::Matrix4d inv = ir.transform.inverse();
-  res.icp_transform = inv;
-  res.icp_rmse = ir.rmse;
-  const Eigen::Matrix3d R = inv.topLeftCorner<3, 3>();
-  const Eigen::Vector3d n = (R * bf.normal).normalized();
-  const Eigen::Vector3d origin = R * bf.centre + inv.topRightCorner<3, 1>();
-  const Eigen::Vector3d u = (R * eu).normalized(), v = n.cross(u).normalized();
-  res.plane_point = origin;
-  res.plane_normal = n;
+  c.inv = ir.transform.inverse();
+  c.rmse = ir.rmse;
+  const Eigen::Matrix3d R = c.inv.topLeftCorner<3, 3>();
+  c.n = (R * bf.normal).normalized();
+  c.origin = R * bf.centre + c.inv.topRightCorner<3, 1>();
+  c.u = (R * eu).normalized();
+  c.v = c.n.cross(c.u).normalized();
+  const Eigen::Vector3d origin = c.origin, n = c.n, u = c.u, v = c.v;
 
   // Project the points within the threshold; their 2D convex hull bounds the insert.
-  std::vector<int> proj_idx;
   for (Eigen::Index i = 0; i < P.rows(); ++i)
-    if (std::abs((row3(P, i) - origin).dot(n)) <= project) proj_idx.push_back(int(i));
-  res.projected_points = int(proj_idx.size());
+    if (std::abs((row3(P, i) - origin).dot(n)) <= project) c.proj_idx.push_back(int(i));
+  const std::vector<int>& proj_idx = c.proj_idx;
   if (proj_idx.size() < 3)
     throw std::invalid_argument("planar_fill: fewer than 3 points lie within " + std::to_string(project) +
-                                " of the registered plane");
+                                " of the registered plane of box face " + std::to_string(face));
   Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> uv(proj_idx.size(), 2);
   for (size_t k = 0; k < proj_idx.size(); ++k) {
     Eigen::Vector3d d = row3(P, proj_idx[k]) - origin;
@@ -216,8 +234,10 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
     uv(k, 1) = d.dot(v);
   }
   std::vector<int32_t> hull = convex_hull_2d(uv);
-  res.hull_vertices = int(hull.size());
-  if (hull.size() < 3) throw std::invalid_argument("planar_fill: the projected points are collinear (no area to fill)");
+  c.hull_vertices = int(hull.size());
+  if (hull.size() < 3)
+    throw std::invalid_argument("planar_fill: the points projected onto box face " + std::to_string(face) +
+                                " are collinear (no area to fill)");
   // The hull of noisy points lies outside the true outline by about the noise (its vertices are
   // the extremes): shrink it by a robust noise estimate so the insert does not overhang the
   // wall's real edge (into the floor, the vault).
@@ -228,7 +248,7 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
     std::nth_element(ad.begin(), ad.begin() + ad.size() / 2, ad.end());
     margin = std::min(2 * 1.4826 * ad[ad.size() / 2], spacing);
   }
-  std::vector<Eigen::Vector2d> poly;
+  std::vector<Eigen::Vector2d>& poly = c.poly;
   for (int32_t h : hull) poly.emplace_back(uv(h, 0), uv(h, 1));
   if (margin > 0) {
     // Half-plane clipping (Sutherland-Hodgman) by each hull edge moved inward by the margin:
@@ -255,66 +275,272 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
     if (cur.size() >= 3 && area2 > 0) poly.swap(cur);
     else margin = 0;  // thinner than the noise: keep the hull itself
   }
-  res.hull_margin = margin;
-  auto inside = [&](double x, double y) {
-    for (size_t k = 0; k < poly.size(); ++k) {
-      const Eigen::Vector2d a = poly[k], b = poly[(k + 1) % poly.size()];
-      if ((b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x()) < 0) return false;
-    }
-    return true;
-  };
-  // Nearest point of the polygon (the point itself when inside).
-  auto clamp = [&](const Eigen::Vector2d& q) {
-    if (inside(q.x(), q.y())) return q;
-    Eigen::Vector2d best = poly[0];
-    double bd = 1e300;
-    for (size_t k = 0; k < poly.size(); ++k) {
-      const Eigen::Vector2d a = poly[k], e = poly[(k + 1) % poly.size()] - a;
-      const double t = std::clamp((q - a).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
-      const Eigen::Vector2d c = a + t * e;
-      if ((q - c).squaredNorm() < bd) { bd = (q - c).squaredNorm(); best = c; }
-    }
-    return best;
-  };
+  c.margin = margin;
   Eigen::Vector2d lo = uv.colwise().minCoeff().transpose(), hi = uv.colwise().maxCoeff().transpose();
   double cs = spacing;
   while (((hi - lo).x() / cs) * ((hi - lo).y() / cs) > 4e6) cs *= 1.5;
   const int cu = std::max(1, int(std::ceil((hi - lo).x() / cs))), cv = std::max(1, int(std::ceil((hi - lo).y() / cs)));
-  auto to3 = [&](double x, double y) { return Eigen::Vector3d(origin + u * x + v * y); };
+  c.lo = lo;
+  c.cs = cs;
+  c.cu = cu;
+  c.cv = cv;
   // A cell is kept when it meets the polygon (its centre or a corner inside); its vertices
   // outside are then moved onto the polygon, so the insert ends on the clipped outline.
-  std::vector<uint8_t> keep(size_t(cu) * cv, 0);
-  RowMatX3f centres(Eigen::Index(cu) * cv, 3);
+  c.keep.assign(size_t(cu) * cv, 0);
+  c.centres.resize(Eigen::Index(cu) * cv, 3);
   for (int j = 0; j < cv; ++j)
     for (int i = 0; i < cu; ++i) {
       const double x = lo.x() + (i + 0.5) * cs, y = lo.y() + (j + 0.5) * cs;
-      bool meets = inside(x, y);
-      for (int c = 0; c < 4 && !meets; ++c) meets = inside(x + (c % 2 ? 0.5 : -0.5) * cs, y + (c / 2 ? 0.5 : -0.5) * cs);
-      keep[size_t(j) * cu + i] = meets;
-      const Eigen::Vector2d q = clamp(Eigen::Vector2d(x, y));
-      centres.row(Eigen::Index(j) * cu + i) = to3(q.x(), q.y()).cast<float>().transpose();
+      bool meets = inside_polygon(poly, x, y);
+      for (int k = 0; k < 4 && !meets; ++k)
+        meets = inside_polygon(poly, x + (k % 2 ? 0.5 : -0.5) * cs, y + (k / 2 ? 0.5 : -0.5) * cs);
+      c.keep[size_t(j) * cu + i] = meets;
+      const Eigen::Vector2d q = clamp_to_polygon(poly, Eigen::Vector2d(x, y));
+      c.centres.row(Eigen::Index(j) * cu + i) = (origin + u * q.x() + v * q.y()).cast<float>().transpose();
     }
-  std::unique_ptr<MeshIndex> mesh;
-  if (has_mesh) mesh = std::make_unique<MeshIndex>(MV, MF);
+  c.open = c.keep;
   if (o.mode == PlanarFillMode::holes) {
     ClosestPointOptions co;
     co.max_distance = float(coverage);
-    ClosestPoints cp = mesh->closest_points(centres, co);
+    ClosestPoints cp = mesh->closest_points(c.centres, co);
     // Covered only by surface lying along the plane: a cranium or a shelf board in front of the
     // wall does not cover the wall behind it.
     const double cos_max = std::cos(30.0 * M_PI / 180.0);
-    std::vector<uint8_t> open(keep.size(), 0);
-    for (size_t c = 0; c < keep.size(); ++c) {
-      const int t = cp.triangles(Eigen::Index(c));
+    for (size_t k = 0; k < c.keep.size(); ++k) {
+      const int t = cp.triangles(Eigen::Index(k));
       bool covered = false;
       if (t >= 0) {
         Eigen::Vector3d a = row3(MV, MF(t, 0)), b = row3(MV, MF(t, 1)), cc = row3(MV, MF(t, 2));
         Eigen::Vector3d m = (b - a).cross(cc - a);
-        const double along = std::abs((cp.points.row(Eigen::Index(c)).transpose().cast<double>() - origin).dot(n));
+        const double along = std::abs((cp.points.row(Eigen::Index(k)).transpose().cast<double>() - origin).dot(n));
         covered = m.norm() > 0 && std::abs(m.normalized().dot(n)) >= cos_max && along <= coverage;
       }
-      open[c] = keep[c] && !covered;
+      c.open[k] = c.keep[k] && !covered;
     }
+  }
+  c.open_cells = int(std::count(c.open.begin(), c.open.end(), 1));
+  c.hiding.assign(c.open.size(), 0);
+  return c;
+}
+
+// The visibility test (free space seen by the scanners): the ray from each station S to the
+// centre q of each open cell; when the mesh's first hit along it lies past the plane, farther
+// than `tolerance` behind it, that station looked through q at scanned surface, so a solid
+// insert at q would hide it. Counted per cell; progress from p0 to p1.
+void test_visibility(Candidate& c, const MeshIndex& mesh, const Eigen::Ref<const RowMatX3f>& S, double tolerance,
+                     const ProgressCallback& progress, float p0, float p1) {
+  std::vector<int> cells;
+  for (size_t k = 0; k < c.open.size(); ++k)
+    if (c.open[k]) cells.push_back(int(k));
+  const size_t batch = 4096;
+  for (size_t b0 = 0; b0 < cells.size(); b0 += batch) {
+    const size_t b1 = std::min(cells.size(), b0 + batch);
+    tbb::parallel_for(tbb::blocked_range<size_t>(b0, b1), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t k = r.begin(); k < r.end(); ++k) {
+        const int cell = cells[k];
+        const Eigen::Vector3d q = c.centres.row(cell).transpose().cast<double>();
+        for (Eigen::Index s = 0; s < S.rows(); ++s) {
+          const Eigen::Vector3d o = S.row(s).transpose().cast<double>();
+          Eigen::Vector3d d = q - o;
+          const double dist = d.norm();
+          const double cosine = dist > 0 ? std::abs(d.dot(c.n)) / dist : 0;
+          if (!(dist > 0) || cosine < 1e-3) continue;  // the station lies in the plane: no evidence
+          d /= dist;
+          // Only hits past the plane by more than the tolerance (measured along the normal).
+          const double t_min = dist + tolerance / cosine;
+          MeshIndex::Hit h = mesh.first_hit(o.cast<float>(), d.cast<float>(), 0.f);
+          if (h.triangle >= 0 && double(h.distance) > t_min) {
+            c.hiding[size_t(cell)] = 1;
+            break;
+          }
+        }
+      }
+    });
+    report_progress(progress, p0 + (p1 - p0) * float(b1) / float(cells.size()));
+  }
+  c.hiding_cells = int(std::count(c.hiding.begin(), c.hiding.end(), 1));
+}
+
+std::string percent(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f %%", 100 * x);
+  return buf;
+}
+
+}  // namespace
+
+PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3u8>& C,
+                             const Eigen::Ref<const RowMatX3f>& MV, const Eigen::Ref<const RowMatX3i>& MF,
+                             const PlanarFillOptions& o, const ProgressCallback& progress) {
+  return planar_fill(P, C, MV, MF, RowMatX3f(0, 3), o, progress);
+}
+
+PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3u8>& C,
+                             const Eigen::Ref<const RowMatX3f>& MV, const Eigen::Ref<const RowMatX3i>& MF,
+                             const Eigen::Ref<const RowMatX3f>& S, const PlanarFillOptions& o,
+                             const ProgressCallback& progress) {
+  if (P.rows() < 3) throw std::invalid_argument("planar_fill: expected at least 3 component points, got " + std::to_string(P.rows()));
+  if (!P.allFinite()) throw std::invalid_argument("planar_fill: the component points are not all finite");
+  if (C.rows() != 0 && C.rows() != P.rows())
+    throw std::invalid_argument("planar_fill: " + std::to_string(C.rows()) + " colours for " + std::to_string(P.rows()) + " points");
+  if (o.face < -1 || o.face > 5) throw std::invalid_argument("planar_fill: face must be -1 (auto) or 0..5, got " + std::to_string(o.face));
+  if (!S.allFinite()) throw std::invalid_argument("planar_fill: the station positions are not all finite");
+  if (!(o.max_hiding_fraction >= 0 && o.max_hiding_fraction <= 1))
+    throw std::invalid_argument("planar_fill: max_hiding_fraction must be in [0, 1], got " + std::to_string(o.max_hiding_fraction));
+  if (!(o.candidate_support >= 0 && o.candidate_support <= 1))
+    throw std::invalid_argument("planar_fill: candidate_support must be in [0, 1], got " + std::to_string(o.candidate_support));
+  if (o.hiding_dilation < 0)
+    throw std::invalid_argument("planar_fill: hiding_dilation must be >= 0 cells, got " + std::to_string(o.hiding_dilation));
+  for (Eigen::Index f = 0; f < MF.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (MF(f, k) < 0 || MF(f, k) >= MV.rows())
+        throw std::invalid_argument("planar_fill: mesh face " + std::to_string(f) + " has an index out of range");
+  const bool has_mesh = MV.rows() > 0 && MF.rows() > 0;
+  if (o.mode == PlanarFillMode::holes && !has_mesh)
+    throw std::invalid_argument("planar_fill: holes mode needs the component's mesh (got an empty mesh); use hull mode");
+
+  PlanarFillResult res;
+  const double spacing = o.spacing > 0 ? o.spacing : double(mean_spacing(P));
+  if (!(spacing > 0)) throw std::invalid_argument("planar_fill: the point spacing is zero (coincident points?)");
+  const OrientedBox box = oriented_bounding_box(P, o.box_trim);
+  const double diagonal = 2 * box.half_extents.norm();
+  const double near = o.near_distance > 0 ? o.near_distance : 0.02 * diagonal;
+  const double project = o.project_distance > 0 ? o.project_distance : 3 * spacing;
+  const double coverage = o.coverage_tolerance > 0 ? o.coverage_tolerance : 2 * spacing;
+  const double colour_radius = o.colour_radius > 0 ? o.colour_radius : 2 * spacing;
+  const double tolerance = o.visibility_tolerance > 0 ? o.visibility_tolerance : project;
+  report_progress(progress, 0.05f);
+
+  // Points near each face: the support of each face.
+  for (int f = 0; f < 6; ++f) {
+    BoxFace bf = box_face(box, f);
+    int n = 0;
+    for (Eigen::Index i = 0; i < P.rows(); ++i)
+      if (std::abs((row3(P, i) - bf.centre).dot(bf.normal)) <= near) ++n;
+    res.face_counts[f] = n;
+  }
+  std::unique_ptr<MeshIndex> mesh;
+  if (has_mesh) mesh = std::make_unique<MeshIndex>(MV, MF);
+  const bool visibility = o.visibility && has_mesh && S.rows() > 0;
+  res.stations = visibility ? int(S.rows()) : 0;
+  res.face_open_cells.fill(-1);
+  res.face_hiding_cells.fill(-1);
+
+  // The faces to build: the one asked for; in auto mode with stations every face with enough
+  // support (most support first), else the face with most points near (the support alone).
+  std::vector<int> order;
+  if (o.face >= 0) {
+    order.push_back(o.face);
+  } else {
+    std::vector<int> all = {0, 1, 2, 3, 4, 5};
+    std::stable_sort(all.begin(), all.end(), [&](int a, int b) { return res.face_counts[a] > res.face_counts[b]; });
+    const int best = res.face_counts[all[0]];
+    for (int f : all) {
+      if (!visibility && !order.empty()) {
+        res.face_verdicts[f] = "not tested: no stations, the face with most points near is taken";
+        continue;
+      }
+      if (visibility && (res.face_counts[f] < 3 || res.face_counts[f] < o.candidate_support * best)) {
+        res.face_verdicts[f] = "skipped: " + std::to_string(res.face_counts[f]) + " points near, under " +
+                               percent(o.candidate_support) + " of the best face's " + std::to_string(best);
+        continue;
+      }
+      order.push_back(f);
+    }
+  }
+  // Built in that order; in auto mode the first (best-supported) face whose insert would not hide
+  // scanned surface (at most max_hiding_fraction of its cells seen through) is taken.
+  std::unique_ptr<Candidate> chosen;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const float p0 = 0.05f + 0.45f * float(k) / float(order.size()), p1 = 0.05f + 0.45f * float(k + 1) / float(order.size());
+    const int f = order[k];
+    if (chosen) {
+      res.face_verdicts[f] = "not tested: a better-supported face was taken";
+      continue;
+    }
+    std::unique_ptr<Candidate> c;
+    try {
+      c = std::make_unique<Candidate>(build_candidate(P, box, f, o, spacing, near, project, coverage, mesh.get(), MV, MF));
+    } catch (const std::invalid_argument& e) {
+      if (order.size() == 1) throw;
+      res.face_verdicts[f] = std::string("failed: ") + e.what();
+      continue;
+    }
+    report_progress(progress, p0 + 0.5f * (p1 - p0));
+    res.face_open_cells[f] = c->open_cells;
+    if (visibility) {
+      test_visibility(*c, *mesh, S, tolerance, progress, p0 + 0.5f * (p1 - p0), p1);
+      res.face_hiding_cells[f] = c->hiding_cells;
+    }
+    const double frac = c->open_cells > 0 ? double(c->hiding_cells) / c->open_cells : 0.0;
+    std::string what = std::to_string(c->near_points) + " points near; " + std::to_string(c->open_cells) + " cells to fill";
+    if (visibility) what += ", " + std::to_string(c->hiding_cells) + " (" + percent(frac) + ") seen through from the stations";
+    if (o.face >= 0) {
+      res.face_verdicts[f] = "chosen (asked for): " + what;
+    } else if (visibility && frac > o.max_hiding_fraction) {
+      res.face_verdicts[f] = "rejected, would hide scanned surface: " + what + " (more than " +
+                             percent(o.max_hiding_fraction) + ")";
+      continue;
+    } else {
+      res.face_verdicts[f] = std::string(visibility ? "chosen: the best-supported face that hides no scanned surface: "
+                                                    : "chosen: most points near (no stations: visibility not tested): ") + what;
+    }
+    chosen = std::move(c);
+  }
+  if (!chosen) {
+    // Every face would hide what the scanners saw: no insert (the reason says why).
+    res.face = -1;
+    res.reason = "no insert: every box face with support would hide scanned surface (see face_verdicts)";
+    res.vertices.resize(0, 3);
+    res.faces.resize(0, 3);
+    res.colors.resize(0, 3);
+    report_progress(progress, 1.f);
+    return res;
+  }
+  Candidate& cand = *chosen;
+  res.face = cand.face;
+  res.near_points = cand.near_points;
+  res.icp_transform = cand.inv;
+  res.icp_rmse = cand.rmse;
+  res.plane_point = cand.origin;
+  res.plane_normal = cand.n;
+  res.projected_points = int(cand.proj_idx.size());
+  res.hull_vertices = cand.hull_vertices;
+  res.hull_margin = cand.margin;
+  res.hiding_cells = cand.hiding_cells;
+  const BoxFace bf = cand.bf;
+  const Eigen::Vector3d origin = cand.origin, n = cand.n, u = cand.u, v = cand.v;
+  std::vector<int> proj_idx = cand.proj_idx;
+  const std::vector<Eigen::Vector2d>& poly = cand.poly;
+  const Eigen::Vector2d lo = cand.lo;
+  const double cs = cand.cs;
+  const int cu = cand.cu, cv = cand.cv;
+  std::vector<uint8_t>& keep = cand.keep;
+  const RowMatX3f& centres = cand.centres;
+  auto clamp = [&](const Eigen::Vector2d& q) { return clamp_to_polygon(poly, q); };
+  auto to3 = [&](double x, double y) { return Eigen::Vector3d(origin + u * x + v * y); };
+  // Trim: the cells seen through, grown by hiding_dilation cells, are not filled.
+  std::vector<uint8_t> open = cand.open;
+  if (cand.hiding_cells > 0) {
+    const int g = o.hiding_dilation;
+    for (int j = 0; j < cv; ++j)
+      for (int i = 0; i < cu; ++i) {
+        const size_t k = size_t(j) * cu + i;
+        if (!open[k]) continue;
+        bool near_hiding = false;
+        for (int dj = -g; dj <= g && !near_hiding; ++dj)
+          for (int di = -g; di <= g && !near_hiding; ++di) {
+            const int a = i + di, b = j + dj;
+            near_hiding = a >= 0 && b >= 0 && a < cu && b < cv && cand.hiding[size_t(b) * cu + a];
+          }
+        if (near_hiding) {
+          open[k] = 0;
+          ++res.trimmed_cells;
+        }
+      }
+    res.trimmed_area = res.trimmed_cells * cs * cs;
+  }
+  if (o.mode == PlanarFillMode::holes) {
     // One cell of overlap with the existing surface: the insert's rim lies on the mesh, where
     // CSRBF can pull it tight.
     for (int j = 0; j < cv; ++j)
@@ -327,7 +553,12 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
           }
         keep[size_t(j) * cu + i] = keep[size_t(j) * cu + i] && any;
       }
+  } else {
+    keep = open;
   }
+  if (res.trimmed_cells > 0)
+    res.reason = "trimmed " + std::to_string(res.trimmed_cells) + " cells (" + std::to_string(res.trimmed_area) +
+                 " m^2) the stations saw scanned surface through";
   report_progress(progress, 0.5f);
   std::vector<int> vid(size_t(cu + 1) * (cv + 1), -1);
   std::vector<Eigen::Vector3d> verts;

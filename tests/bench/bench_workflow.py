@@ -50,12 +50,13 @@ def dataset(args):
         d = os.path.join(ROOT, "assets", "chapel")
         return os.path.join(d, "scan.ply"), os.path.join(d, "truth.ply"), os.path.join(d, "project.json")
     n = {"10m": 10_000_000}.get(args.size) or int(float(args.size))
-    d = os.path.join(os.path.abspath(args.scratch), "chapel_%dm" % round(n / 1e6))
+    d = os.path.join(os.path.abspath(args.scratch), "chapel_%dm" % round(n / 1e6) + (
+        "" if args.seed == 1 else "_seed%d" % args.seed))
     scan, truth, project = (os.path.join(d, f) for f in ("scan.ply", "truth.ply", "project.json"))
     env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "addon"))
     if not os.path.exists(scan):
         print("simulating %d points into %s ..." % (n, d), flush=True)
-        subprocess.run([sys.executable, "-m", "reliquary", "simulate", d, "--points", str(n), "--seed", "1",
+        subprocess.run([sys.executable, "-m", "reliquary", "simulate", d, "--points", str(n), "--seed", str(args.seed),
                         "--no-pts", "--no-station-files"], check=True, env=env)
     if not os.path.exists(project):
         subprocess.run([sys.executable, os.path.join(ROOT, "assets", "chapel", "make_project.py"), scan, project],
@@ -150,8 +151,13 @@ def run_ours(c, project_path, meter, fill_input="scan"):
                     # "sample": the plane fill sees the mesh's own points (the Poisson-disk sample),
                     # so its grid follows the mesh spacing, not the scan's (see docs/benchmarks.md)
                     source = cc if fill_input == "scan" else m.to_cloud()
-                    f = rc.fill_from_plane(source, m, face="auto", mode="holes")
+                    # the stations that scanned the component: the sample has none of its own, and
+                    # the visibility test (no insert hides scanned surface) needs them
+                    f = rc.fill_from_plane(source, m, face="auto", mode="holes",
+                                           stations=rc.station_positions(cc))
                     s["faces"] = len(f.faces)
+                    s["fill"] = {k: f.report.get(k) for k in ("face", "stations", "trimmed_cells", "trimmed_area",
+                                                             "reason", "face_verdicts", "plane_point", "plane_normal")}
                     if len(f.faces):
                         own.append(f)
                         inserts.append(f)
@@ -270,6 +276,7 @@ def main():
     ap.add_argument("--size", default="sample", help="sample (assets/chapel, 300 k), 10m, or a point count")
     ap.add_argument("--scratch", default="/work/scratch/reliquary_bench", help="where simulated chapels go")
     ap.add_argument("--methods", default=",".join(METHODS))
+    ap.add_argument("--seed", type=int, default=1, help="scene and noise seed of a simulated chapel (not the sample)")
     ap.add_argument("--taus", default="0.01,0.005", help="metres; the first also scores the walls")
     ap.add_argument("--samples", type=int, default=None,
                     help="evaluator samples per surface (default 300 k for the sample, 1 M above)")
@@ -300,7 +307,8 @@ def main():
     scan, truth_path, project = dataset(args)
     taus = [float(t) for t in args.taus.split(",")]
     methods = [m for m in args.methods.split(",") if m]
-    out_dir = os.path.join(os.path.abspath(args.scratch), "workflow_%s" % args.size)
+    out_dir = os.path.join(os.path.abspath(args.scratch), "workflow_%s" % args.size + (
+        "" if args.seed == 1 else "_seed%d" % args.seed))
     os.makedirs(out_dir, exist_ok=True)
     load = open("/proc/loadavg").read().split()[:3]
     print("uptime load before: %s" % " ".join(load), flush=True)
@@ -343,6 +351,14 @@ def main():
         print("  " + "\n  ".join("%-26s %8.2f s %8.2f cpu %8.0f MB peak" % (s["step"][:26], s["time_s"], s["cpu_s"],
                                                                            s["peak_rss_mb"]) for s in rep["steps"]),
               flush=True)
+        for st in rep["steps"]:  # why each plane fill took its face (the visibility test)
+            if st.get("fill"):
+                fi = st["fill"]
+                print("  %s: face %s, plane point %s normal %s; %s" % (
+                    st["step"], fi["face"], np.round(fi["plane_point"], 3).tolist(),
+                    np.round(fi["plane_normal"], 3).tolist(), fi["reason"] or "nothing trimmed"), flush=True)
+                for k, v in enumerate(fi["face_verdicts"] or []):
+                    print("    face %d: %s" % (k, v), flush=True)
     load_after = open("/proc/loadavg").read().split()[:3]
 
     # scoring (in this process, after the methods ran)

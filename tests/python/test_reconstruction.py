@@ -308,8 +308,18 @@ def test_auto_face_is_the_wall_behind_not_the_busier_front():
     assert busiest["centre"][1] > 0.3  # by points alone the front would win
     wall_only = R.mesh_component(c, {"size": 0.02})
     ins = R.fill_from_plane(both, wall_only, face="auto")
-    assert ins.report["auto_rule"].endswith("facing away from the scanners")
+    verdicts = ins.report["face_verdicts"]
+    assert ins.report["stations"] == 1 and verdicts[ins.report["face"]].startswith("chosen:")
+    front = faces.index(busiest)
+    assert verdicts[front].startswith("rejected, would hide scanned surface"), verdicts[front]
     assert np.abs(ins.vertices[:, 1]).max() < 0.02, "the insert must lie on the wall, not the front"
+    # the sample of a mesh has no stations of its own: they can be given
+    ins2 = R.fill_from_plane(PointCloud(positions=both.positions, colors=both.colors), wall_only, face="auto",
+                             stations=R.station_positions(both))
+    assert ins2.report["face"] == ins.report["face"] and ins2.report["stations"] == 1
+    # without any station the support alone decides (the front), and the report says so
+    blind = R.fill_from_plane(PointCloud(positions=both.positions, colors=both.colors), wall_only, face="auto")
+    assert blind.report["stations"] == 0 and "no stations" in blind.report["face_verdicts"][blind.report["face"]]
 
 
 def test_a_few_stray_points_do_not_move_the_box_faces():

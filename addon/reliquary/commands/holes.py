@@ -159,8 +159,13 @@ def run_fill(args):
             face = -2
         if not 0 <= face <= 5:
             raise ValueError("--plane: expected 'auto' or a box face 0..5, got %r" % args.plane)
+    # the stations that scanned the points (for the visibility test: no insert hides scanned surface)
+    from .normals import station_arrays
+
+    st = station_arrays(pts)
+    S = None if st is None else (st[1][np.unique(st[0])].astype(np.float64) + (pts.offset - origin)).astype(np.float32)
     with TerminalProgress("fill") as progress:
-        r = native.load().planar_fill(P, pts.colors, MV, mesh.faces, face=face, mode=args.mode,
+        r = native.load().planar_fill(P, pts.colors, MV, mesh.faces, face=face, mode=args.mode, stations=S,
                                       spacing=args.spacing, near_distance=args.near,
                                       project_distance=args.project, coverage_tolerance=args.coverage,
                                       diffuse_colour=not args.no_diffusion, csrbf=not args.no_csrbf,
@@ -186,7 +191,9 @@ def run_fill(args):
            "near_points": r["near_points"], "projected_points": r["projected_points"],
            "hull_vertices": r["hull_vertices"], "hull_margin": r["hull_margin"], "inserted_vertices": int(len(iv)),
            "inserted_faces": int(len(if_)), "diffused_vertices": r["diffused_vertices"],
-           "csrbf_constraints": r["csrbf_constraints"]}
+           "csrbf_constraints": r["csrbf_constraints"], "stations": r["stations"],
+           "face_verdicts": r["face_verdicts"], "trimmed_cells": r["trimmed_cells"],
+           "trimmed_area": r["trimmed_area"], "reason": r["reason"]}
     _print(out, args.json, [
         "%s: box face %d (points near each face: %s), ICP rmse %.5f m" % (
             args.mode, r["face"], r["face_counts"], r["icp_rmse"]),
@@ -194,7 +201,10 @@ def run_fill(args):
         "(%d coloured by diffusion, %d CSRBF constraints)" % (
             r["projected_points"], r["hull_vertices"], len(iv), len(if_), r["diffused_vertices"],
             r["csrbf_constraints"]),
-        "  wrote %s" % args.output])
+        "  visibility: %s" % ("%d stations; %s" % (r["stations"], r["reason"] or "nothing hidden, nothing trimmed")
+                              if r["stations"] else "not tested (the points have no stations)")]
+        + ["  face %d: %s" % (k, v) for k, v in enumerate(r["face_verdicts"]) if v]
+        + ["  wrote %s" % args.output])
     return 0
 
 

@@ -4,9 +4,13 @@
 // 2D convex hull -> inserted triangle mesh, coloured from nearby points. Beyond the paper:
 // a `holes` mode that inserts only where the component's mesh has no surface, colour diffused
 // over the plane (Laplacian, seen vertices as Dirichlet constraints) inside big holes, and the
-// gap to the original mesh closed by CSRBF (csrbf.h).
+// gap to the original mesh closed by CSRBF (csrbf.h), and a visibility test: the scanners saw
+// through free space, so an insert that a station's ray passes on its way to scanned surface
+// would hide that surface; the auto face is chosen by that test (then by support), and the
+// cells seen through are trimmed from any face's insert.
 #pragma once
 #include <array>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -47,7 +51,10 @@ enum class PlanarFillMode {
 };
 
 struct PlanarFillOptions {
-  int face = -1;                 // 0..5, or -1 = auto: the face with most points within near_distance
+  // 0..5, or -1 = auto: with station positions, the face with most points within near_distance
+  // among those whose insert hides at most max_hiding_fraction of its cells (visibility test);
+  // without stations, the face with most points near.
+  int face = -1;
   double box_trim = 0.001;       // oriented_bounding_box's trim: stray points do not inflate the box
   PlanarFillMode mode = PlanarFillMode::holes;
   double spacing = 0;            // grid spacing of the plane mesh; 0 = mean point spacing
@@ -74,6 +81,15 @@ struct PlanarFillOptions {
   // (1.4826 * median absolute distance) of the projected points about the plane, at most one
   // spacing; 0 = the hull itself.
   double hull_margin = -1;
+  // Visibility test (needs the mesh and station positions): a cell of the insert hides scanned
+  // surface when the ray from a station through its centre first meets the mesh more than
+  // visibility_tolerance (metres, along the plane's normal) behind the plane.
+  bool visibility = true;
+  double visibility_tolerance = 0;   // 0 = project_distance (3 * spacing)
+  double max_hiding_fraction = 0.02; // auto: a face hiding more of its cells than this is rejected
+  double candidate_support = 0.1;    // auto: faces with fewer points near than this fraction of
+                                     // the best face's are not considered
+  int hiding_dilation = 1;           // cells around a hiding cell trimmed with it (cells)
 };
 
 // The inserted mesh and what led to it.
@@ -92,13 +108,30 @@ struct PlanarFillResult {
   int diffused_vertices = 0;     // vertices coloured by diffusion
   int csrbf_constraints = 0;
   std::array<int, 6> face_counts{};  // points near each box face
+  int stations = 0;              // stations the visibility test used (0: not tested)
+  std::array<int, 6> face_open_cells{};    // cells each face's insert would fill (-1: not built)
+  std::array<int, 6> face_hiding_cells{};  // of those, cells seen through (-1: not tested)
+  std::array<std::string, 6> face_verdicts;  // per face: chosen / rejected / skipped, and why
+  int hiding_cells = 0;          // cells of the chosen face seen through (all trimmed)
+  int trimmed_cells = 0;         // cells trimmed: the hiding ones grown by hiding_dilation
+  double trimmed_area = 0;       // m^2 of those cells
+  std::string reason;            // why the insert was trimmed or is empty ("" otherwise)
 };
 
 // Fills the planar missing region of a component.
 //   P   #P by 3 component points;  C  #P by 3 colours or empty
-//   MV, MF  the component's mesh (holes mode and CSRBF; may be empty in hull mode)
-// Throws std::invalid_argument when the plane sees no points (fewer than 3 near it), when
-// holes mode gets no mesh, or on malformed input.
+//   MV, MF  the component's mesh (holes mode, CSRBF and the visibility test; may be empty in hull mode)
+//   S   #S by 3 positions of the stations that scanned the component (same frame as P), or
+//       empty: no visibility test
+// An insert never covers what a station saw through: when every supported face (auto) would,
+// the result is empty and `reason` says so. Throws std::invalid_argument when the face asked
+// for sees no points (fewer than 3 near it), when holes mode gets no mesh, or on malformed input.
+PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3u8>& C,
+                             const Eigen::Ref<const RowMatX3f>& MV, const Eigen::Ref<const RowMatX3i>& MF,
+                             const Eigen::Ref<const RowMatX3f>& S, const PlanarFillOptions& options,
+                             const ProgressCallback& progress = {});
+
+// The same without stations (no visibility test).
 PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Ref<const RowMatX3u8>& C,
                              const Eigen::Ref<const RowMatX3f>& MV, const Eigen::Ref<const RowMatX3i>& MF,
                              const PlanarFillOptions& options = {}, const ProgressCallback& progress = {});
