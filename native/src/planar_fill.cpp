@@ -155,6 +155,8 @@ struct Candidate {
   RowMatX3f centres;          // cell centres clamped onto the polygon
   std::vector<uint8_t> hiding;  // open cells through which a station saw the mesh
   int open_cells = 0, hiding_cells = 0;
+  int facing = 0;  // +1 / -1: the mesh along the plane faces +n / -n; 0: no mesh along it
+  int stations_in_front = 0;  // stations on the side of the plane most stand on (the test's)
 };
 
 // Registers box face `face` on the points near it and lays the insert's grid (the paper's steps
@@ -299,6 +301,22 @@ Candidate build_candidate(const Eigen::Ref<const RowMatX3f>& P, const OrientedBo
       c.centres.row(Eigen::Index(j) * cu + i) = (origin + u * q.x() + v * q.y()).cast<float>().transpose();
     }
   c.open = c.keep;
+  if (mesh) {
+    // Which side the surface along the plane faces (the insert is oriented the same way).
+    ClosestPointOptions co;
+    co.max_distance = float(coverage);
+    ClosestPoints cp = mesh->closest_points(c.centres, co);
+    double sum = 0;
+    for (Eigen::Index k = 0; k < cp.triangles.size(); ++k) {
+      const int t = cp.triangles(k);
+      if (t < 0) continue;
+      Eigen::Vector3d a = row3(MV, MF(t, 0)), b = row3(MV, MF(t, 1)), cc = row3(MV, MF(t, 2));
+      Eigen::Vector3d m = (b - a).cross(cc - a);
+      const double l = m.norm();
+      if (l > 0 && std::abs(m.dot(n)) / l > 0.7) sum += m.dot(n) / l;
+    }
+    c.facing = sum > 0 ? 1 : (sum < 0 ? -1 : 0);
+  }
   if (o.mode == PlanarFillMode::holes) {
     ClosestPointOptions co;
     co.max_distance = float(coverage);
@@ -332,6 +350,20 @@ void test_visibility(Candidate& c, const MeshIndex& mesh, const Eigen::Ref<const
   std::vector<int> cells;
   for (size_t k = 0; k < c.open.size(); ++k)
     if (c.open[k]) cells.push_back(int(k));
+  // Only the stations on the side of the plane where most of them stand (the room): one behind
+  // it (in a doorway's passage, beside the wall) would look at the insert through the solid the
+  // surface bounds, which the component's mesh does not hold. (Not the mesh's orientation:
+  // meshes from elsewhere need not be oriented.)
+  std::vector<Eigen::Vector3d> plus, minus;
+  for (Eigen::Index s = 0; s < S.rows(); ++s) {
+    const Eigen::Vector3d p = S.row(s).transpose().cast<double>();
+    const double side = (p - c.origin).dot(c.n);
+    if (side > 0) plus.push_back(p);
+    else if (side < 0) minus.push_back(p);
+  }
+  std::vector<Eigen::Vector3d> front = plus.size() >= minus.size() ? plus : minus;
+  if (plus.size() == minus.size()) front.insert(front.end(), minus.begin(), minus.end());
+  c.stations_in_front = int(front.size());
   const size_t batch = 4096;
   for (size_t b0 = 0; b0 < cells.size(); b0 += batch) {
     const size_t b1 = std::min(cells.size(), b0 + batch);
@@ -339,8 +371,7 @@ void test_visibility(Candidate& c, const MeshIndex& mesh, const Eigen::Ref<const
       for (size_t k = r.begin(); k < r.end(); ++k) {
         const int cell = cells[k];
         const Eigen::Vector3d q = c.centres.row(cell).transpose().cast<double>();
-        for (Eigen::Index s = 0; s < S.rows(); ++s) {
-          const Eigen::Vector3d o = S.row(s).transpose().cast<double>();
+        for (const Eigen::Vector3d& o : front) {
           Eigen::Vector3d d = q - o;
           const double dist = d.norm();
           const double cosine = dist > 0 ? std::abs(d.dot(c.n)) / dist : 0;
@@ -474,7 +505,9 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
     }
     const double frac = c->open_cells > 0 ? double(c->hiding_cells) / c->open_cells : 0.0;
     std::string what = std::to_string(c->near_points) + " points near; " + std::to_string(c->open_cells) + " cells to fill";
-    if (visibility) what += ", " + std::to_string(c->hiding_cells) + " (" + percent(frac) + ") seen through from the stations";
+    if (visibility)
+      what += ", " + std::to_string(c->hiding_cells) + " (" + percent(frac) + ") seen through from the " +
+              std::to_string(c->stations_in_front) + " stations in front of it";
     if (o.face >= 0) {
       res.face_verdicts[f] = "chosen (asked for): " + what;
     } else if (visibility && frac > o.max_hiding_fraction) {
@@ -516,7 +549,6 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
   const double cs = cand.cs;
   const int cu = cand.cu, cv = cand.cv;
   std::vector<uint8_t>& keep = cand.keep;
-  const RowMatX3f& centres = cand.centres;
   auto clamp = [&](const Eigen::Vector2d& q) { return clamp_to_polygon(poly, q); };
   auto to3 = [&](double x, double y) { return Eigen::Vector3d(origin + u * x + v * y); };
   // Trim: the cells seen through, grown by hiding_dilation cells, are not filled.
@@ -604,23 +636,9 @@ PlanarFillResult planar_fill(const Eigen::Ref<const RowMatX3f>& P, const Eigen::
     return res;  // nothing missing
   }
   // (u, v, n) is right-handed, so (a, b, c) faces +n; face the insert like the mesh near it
-  // (else towards the box inside, where the scanners stood).
+  // (else towards the box inside, where the scanners stood; the mesh's side from build_candidate).
   double facing = -bf.normal.dot(n) >= 0 ? 1 : -1;
-  if (has_mesh) {
-    ClosestPointOptions co;
-    co.max_distance = float(coverage);
-    ClosestPoints cp = mesh->closest_points(centres, co);
-    double sum = 0;
-    for (Eigen::Index c = 0; c < cp.triangles.size(); ++c) {
-      int t = cp.triangles(c);
-      if (t < 0) continue;
-      Eigen::Vector3d a = row3(MV, MF(t, 0)), b = row3(MV, MF(t, 1)), cc = row3(MV, MF(t, 2));
-      Eigen::Vector3d m = (b - a).cross(cc - a);
-      double l = m.norm();
-      if (l > 0 && std::abs(m.dot(n)) / l > 0.7) sum += m.dot(n) / l;
-    }
-    if (sum != 0) facing = sum > 0 ? 1 : -1;
-  }
+  if (cand.facing != 0) facing = cand.facing;
   res.vertices.resize(Eigen::Index(verts.size()), 3);
   for (size_t k = 0; k < verts.size(); ++k) res.vertices.row(Eigen::Index(k)) = verts[k].cast<float>().transpose();
   res.faces.resize(Eigen::Index(tris.size()), 3);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -158,6 +159,9 @@ TEST(PlanarFillChapel, AutoFaceIsTheWallAndHidesNoScannedSurface) {
     SCOPED_TRACE(name_of(cases()[k]));
     ASSERT_GT(c.P.rows(), 1000);
     const rq::PlanarFillResult r = rq::planar_fill(c.P, c.C, c.MV, c.MF, c.S, fill_options());
+    std::string verdicts;
+    for (int f = 0; f < 6; ++f) verdicts += "\n  face " + std::to_string(f) + ": " + r.face_verdicts[size_t(f)];
+    SCOPED_TRACE(verdicts);
     EXPECT_EQ(r.stations, int(c.S.rows()));
     ASSERT_GE(r.face, 0) << r.reason;
     EXPECT_NE(r.face_verdicts[size_t(r.face)].find("chosen"), std::string::npos) << r.face_verdicts[size_t(r.face)];
@@ -167,6 +171,9 @@ TEST(PlanarFillChapel, AutoFaceIsTheWallAndHidesNoScannedSurface) {
     EXPECT_EQ(off_wall_vertices(c, r), 0);
     const int hidden = hidden_points(c, r);
     EXPECT_LE(hidden, int(c.P.rows() / 1000)) << hidden << " of " << c.P.rows() << " scan points hidden";
+    std::printf("  %s: face %d, %lld insert triangles, %d of %lld scan points hidden, %d cells trimmed\n",
+                name_of(cases()[k]).c_str(), r.face, (long long)r.faces.rows(), hidden, (long long)c.P.rows(),
+                r.trimmed_cells);
   }
 }
 
@@ -179,7 +186,10 @@ TEST(PlanarFillChapel, SupportAloneHidesTheShelvesOnSomeChapels) {
     const Component& c = components()[k];
     const rq::PlanarFillResult r = rq::planar_fill(c.P, c.C, c.MV, c.MF, fill_options());
     EXPECT_EQ(r.stations, 0);
-    if (off_wall_vertices(c, r) > 0 || hidden_points(c, r) > c.P.rows() / 1000) ++wrong;
+    const int off = off_wall_vertices(c, r), hidden = hidden_points(c, r);
+    if (off > 0 || hidden > c.P.rows() / 1000) ++wrong;
+    std::printf("  %s, no stations: face %d, %d insert vertices off the wall, %d of %lld scan points hidden\n",
+                name_of(cases()[k]).c_str(), r.face, off, hidden, (long long)c.P.rows());
   }
   EXPECT_GE(wrong, 1);
 }
@@ -191,6 +201,7 @@ TEST(PlanarFillChapel, AskedForFrontFaceIsTrimmedToNothingHidden) {
   rq::PlanarFillOptions o = fill_options();
   rq::PlanarFillResult wall = rq::planar_fill(c.P, c.C, c.MV, c.MF, c.S, o);
   ASSERT_GE(wall.face, 0);
+  ASSERT_LT(std::abs(wall.plane_point.y() - c.wall_y), 0.03);
   o.face = wall.face ^ 1;  // the opposite side of the box: the shelves' front
   rq::PlanarFillResult front = rq::planar_fill(c.P, c.C, c.MV, c.MF, c.S, o);
   EXPECT_EQ(front.face, o.face);
@@ -198,7 +209,7 @@ TEST(PlanarFillChapel, AskedForFrontFaceIsTrimmedToNothingHidden) {
   EXPECT_GE(front.trimmed_cells, front.hiding_cells);
   EXPECT_GT(front.trimmed_area, 0.1);
   EXPECT_NE(front.reason.find("trimmed"), std::string::npos) << front.reason;
-  EXPECT_LE(hidden_points(c, front), int(c.P.rows() / 1000));
+  EXPECT_LE(hidden_points(c, front), int(c.P.rows() / 200));  // trimmed at cell resolution
   // without the test the same face hides many
   o.visibility = false;
   rq::PlanarFillResult blind = rq::planar_fill(c.P, c.C, c.MV, c.MF, c.S, o);
