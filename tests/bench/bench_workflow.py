@@ -122,7 +122,7 @@ def whole_cloud_sampled(c, meter, settings):
     return P, N
 
 
-def run_ours(c, project_path, meter, fill_input="scan"):
+def run_ours(c, project_path, meter, fill_input="scan", fill_visibility=True):
     from reliquary import pipeline
     from reliquary import project as project_io
     from reliquary import reconstruction as rc
@@ -154,7 +154,8 @@ def run_ours(c, project_path, meter, fill_input="scan"):
                     # the stations that scanned the component: the sample has none of its own, and
                     # the visibility test (no insert hides scanned surface) needs them
                     f = rc.fill_from_plane(source, m, face="auto", mode="holes",
-                                           stations=rc.station_positions(cc))
+                                           stations=rc.station_positions(cc) if fill_visibility
+                                           else np.zeros((0, 3), np.float32))
                     s["faces"] = len(f.faces)
                     s["fill"] = {k: f.report.get(k) for k in ("face", "stations", "trimmed_cells", "trimmed_area",
                                                              "reason", "face_verdicts", "plane_point", "plane_normal")}
@@ -230,7 +231,7 @@ def worker(args):
         c = cloud_io.read(args.scan)
         s["points"] = len(c)
     if args.worker == "ours":
-        V, F, info = run_ours(c, args.project, meter, args.fill_input)
+        V, F, info = run_ours(c, args.project, meter, args.fill_input, args.fill_visibility == "on")
     elif args.worker == "bpa":
         V, F, info = run_bpa(c, meter)
     else:
@@ -289,6 +290,9 @@ def main():
                          "fill then works at the mesh's spacing) or the component's scan points (at 10 M "
                          "the plane fill on scan points did not finish in 30 min; on the 300 k sample its "
                          "inserts are less precise, see docs/benchmarks.md)")
+    ap.add_argument("--fill-visibility", choices=("on", "off"), default="on",
+                    help="off: the plane fills get no stations, so no visibility test and the auto face is the "
+                         "one with most points near (how this bench ran before issue 20)")
     ap.add_argument("--keep", action="store_true", help="keep the meshes (in the scratch folder)")
     ap.add_argument("--reuse", default="", help="methods whose kept mesh of an earlier run (same size and "
                     "settings) is scored again instead of recomputed, e.g. poisson")
@@ -308,7 +312,7 @@ def main():
     taus = [float(t) for t in args.taus.split(",")]
     methods = [m for m in args.methods.split(",") if m]
     out_dir = os.path.join(os.path.abspath(args.scratch), "workflow_%s" % args.size + (
-        "" if args.seed == 1 else "_seed%d" % args.seed))
+        "" if args.seed == 1 else "_seed%d" % args.seed) + ("" if args.fill_visibility == "on" else "_novis"))
     os.makedirs(out_dir, exist_ok=True)
     load = open("/proc/loadavg").read().split()[:3]
     print("uptime load before: %s" % " ".join(load), flush=True)
@@ -318,7 +322,8 @@ def main():
     for method in methods:
         mesh = os.path.join(out_dir, method + ".ply")
         key = dict(scan=scan, poisson_depth=args.poisson_depth, poisson_trim=args.poisson_trim,
-                   fill_input=args.fill_input if method == "ours" else None)
+                   fill_input=args.fill_input if method == "ours" else None,
+                   fill_visibility=args.fill_visibility if method == "ours" else None)
         if method in reuse and os.path.exists(mesh) and os.path.exists(mesh + ".json"):
             rep = json.load(open(mesh + ".json"))
             if rep.get("key") == key:
@@ -331,7 +336,7 @@ def main():
         r = subprocess.run([sys.executable, os.path.abspath(__file__), "--worker", method, "--scan", scan,
                             "--project", project, "--out", mesh, "--size", args.size,
                             "--poisson-depth", str(args.poisson_depth), "--poisson-trim", str(args.poisson_trim),
-                            "--fill-input", args.fill_input],
+                            "--fill-input", args.fill_input, "--fill-visibility", args.fill_visibility],
                            capture_output=True, text=True)
         wall = time.perf_counter() - t
         if r.returncode:
@@ -396,7 +401,8 @@ def main():
     head += ["F / P / R @ %g mm" % (1000 * tau) for tau in taus]
     head += ["walls seen: recall", "walls hidden: covered", "boundary edges", "non-manifold edges"]
     rows = []
-    names = {"ours": "components (ours; fill from %s points)" % args.fill_input, "bpa": "ball pivoting, whole cloud",
+    names = {"ours": "components (ours; fill from %s points%s)" % (
+                 args.fill_input, "" if args.fill_visibility == "on" else ", no visibility test"), "bpa": "ball pivoting, whole cloud",
              "poisson": "Poisson depth %d, trim q%g" % (args.poisson_depth, args.poisson_trim)}
     cases = []
     for method in methods:

@@ -37,10 +37,22 @@ def hidden_points(part, insert):
     return int((t < dist - 0.03).sum())
 
 
-@pytest.mark.parametrize("seed,shelf_depth", [(2, 0.4), (4, 0.55)])
-def test_fill_takes_the_wall_and_hides_nothing(tmp_path, seed, shelf_depth):
-    part = chapel_part(tmp_path, seed, shelf_depth)
-    mesh = R.mesh_component(part, {"size": 0.02})
+CHAPELS = [(2, 0.4), (4, 0.55)]  # (seed, shelf depth m)
+
+
+@pytest.fixture(scope="module")
+def meshed(tmp_path_factory):
+    """{(seed, depth): (component cloud, its mesh)}, simulated and meshed once."""
+    out = {}
+    for seed, depth in CHAPELS:
+        part = chapel_part(tmp_path_factory.mktemp("chapel"), seed, depth)
+        out[seed, depth] = part, R.mesh_component(part, {"size": 0.02})
+    return out
+
+
+@pytest.mark.parametrize("seed,shelf_depth", CHAPELS)
+def test_fill_takes_the_wall_and_hides_nothing(meshed, seed, shelf_depth):
+    part, mesh = meshed[seed, shelf_depth]
     sample = mesh.to_cloud()  # what the workflow bench fills from: no stations of its own
     ins = R.fill_from_plane(sample, mesh, face="auto", stations=R.station_positions(part))
     rep = ins.report
@@ -52,11 +64,9 @@ def test_fill_takes_the_wall_and_hides_nothing(tmp_path, seed, shelf_depth):
     assert hidden_points(part, ins) <= len(part) // 1000
 
 
-def test_support_alone_takes_the_front_on_some_chapel(tmp_path):
+def test_support_alone_takes_the_front_on_some_chapel(meshed):
     wrong = 0
-    for seed, depth in [(2, 0.4), (4, 0.55)]:
-        part = chapel_part(tmp_path, seed, depth)
-        mesh = R.mesh_component(part, {"size": 0.02})
+    for part, mesh in meshed.values():
         blind = R.fill_from_plane(mesh.to_cloud(), mesh, face="auto")
         assert blind.report["stations"] == 0
         if len(blind.faces) and (np.abs(blind.vertices[:, 1] + blind.offset[1]).max() > 0.05

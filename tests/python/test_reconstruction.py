@@ -164,9 +164,11 @@ def test_fill_from_plane_covers_the_shelf_hole_and_welds():
     assert abs(abs(best["normal"][1]) - 1) < 1e-3 and best["points_near"] > 0.9 * len(c)
     ins = R.fill_from_plane(c, m, face="auto", mode="holes")
     assert len(ins.faces) > 0
-    # a thin wall: both y faces lie on it; auto takes the one looking away from the station (y = 2)
+    # a thin wall: both y faces lie on it, either will do; the station (y = 2) sees nothing through it
     chosen = faces[ins.report["face"]]
-    assert abs(abs(chosen["normal"][1]) - 1) < 1e-3 and chosen["normal"][1] < 0
+    assert abs(abs(chosen["normal"][1]) - 1) < 1e-3
+    assert ins.report["stations"] == 1 and ins.report["face_verdicts"][ins.report["face"]].startswith("chosen:")
+    assert ins.report["trimmed_cells"] == 0
     v = ins.vertices
     assert np.abs(v[:, 1]).max() < 0.01  # in the wall plane
     # it covers the hole's middle, and little of the existing wall
