@@ -56,7 +56,8 @@ for c in project["components"]:
 project["components"][0]["holes"]["fill"] = [{"face": "auto", "mode": "holes"}]
 project["components"][1]["holes"]["patches"] = [{"path": "patch.ply", "support": 0.2}]
 project["remainder_mesh"] = {"sampling": "none", "radii": [1.5, 3.0], "min_component": 10}
-project["finish"] = {"simplify_faces": 20000, "camera": True, "truth": "truth.ply", "tau": 0.01}
+project["finish"] = {"simplify_faces": 20000, "camera": True, "truth": "truth.ply", "tau": 0.01, "web": True}
+project["annotations"] = [{"label": "Plinth", "text": "the block in the middle", "position": [2.0, 1.5, -9.5]}]
 path = os.path.join(tmp, "room2.json")
 json.dump(project, open(path, "w"), indent=1)
 
@@ -68,7 +69,7 @@ report = json.load(open(os.path.join(out, "report.json")))
 steps = [s["step"] for s in report["steps"]]
 names = ["ground", "wall-west", "wall-east", "wall-south", "wall-north", "plinth"]
 expected = ["import", "pose", "planes", "segment"] + [x for n in names for x in ("mesh " + n, "holes " + n)] + [
-    "merge", "simplify", "camera", "evaluate", "export", "scene", "export glb"]
+    "merge", "simplify", "camera", "evaluate", "export", "web", "scene", "export glb"]
 assert steps == expected, steps
 for s in report["steps"]:
     assert s["time_s"] >= 0 and s.get("peak_mb", 1) > 0, s
@@ -85,6 +86,8 @@ assert ev["ground"]["recall"] > 0.9, ev["ground"]
 glb = os.path.join(out, "room.glb")
 assert report["glb"] == glb and os.path.getsize(glb) > 10000
 assert report["model_ply"] == os.path.join(out, "room_model.ply")
+site = json.load(open(os.path.join(out, "web", "site.json")))  # the walkthrough site, as finish.web asks
+assert [a["label"] for a in site["annotations"]] == ["Plinth"] and os.path.isfile(os.path.join(out, "web", "index.html"))
 
 # `reliquary reconstruct` (no Blender) on the same project: the same model, the same report schema
 cli_out = os.path.join(tmp, "cli")

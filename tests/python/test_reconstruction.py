@@ -179,9 +179,11 @@ def test_fill_from_plane_covers_the_shelf_hole_and_welds():
     assert abs(abs(best["normal"][1]) - 1) < 1e-3 and best["points_near"] > 0.9 * len(c)
     ins = R.fill_from_plane(c, m, face="auto", mode="holes")
     assert len(ins.faces) > 0
-    # a thin wall: both y faces lie on it; auto takes the one looking away from the station (y = 2)
+    # a thin wall: both y faces lie on it, either will do; the station (y = 2) sees nothing through it
     chosen = faces[ins.report["face"]]
-    assert abs(abs(chosen["normal"][1]) - 1) < 1e-3 and chosen["normal"][1] < 0
+    assert abs(abs(chosen["normal"][1]) - 1) < 1e-3
+    assert ins.report["stations"] == 1 and ins.report["face_verdicts"][ins.report["face"]].startswith("chosen:")
+    assert ins.report["trimmed_cells"] == 0
     v = ins.vertices
     assert np.abs(v[:, 1]).max() < 0.01  # in the wall plane
     # it covers the hole's middle, and little of the existing wall
@@ -323,8 +325,18 @@ def test_auto_face_is_the_wall_behind_not_the_busier_front():
     assert busiest["centre"][1] > 0.3  # by points alone the front would win
     wall_only = R.mesh_component(c, {"size": 0.02})
     ins = R.fill_from_plane(both, wall_only, face="auto")
-    assert ins.report["auto_rule"].endswith("facing away from the scanners")
+    verdicts = ins.report["face_verdicts"]
+    assert ins.report["stations"] == 1 and verdicts[ins.report["face"]].startswith("chosen:")
+    front = faces.index(busiest)
+    assert verdicts[front].startswith("rejected, would hide scanned surface"), verdicts[front]
     assert np.abs(ins.vertices[:, 1]).max() < 0.02, "the insert must lie on the wall, not the front"
+    # the sample of a mesh has no stations of its own: they can be given
+    ins2 = R.fill_from_plane(PointCloud(positions=both.positions, colors=both.colors), wall_only, face="auto",
+                             stations=R.station_positions(both))
+    assert ins2.report["face"] == ins.report["face"] and ins2.report["stations"] == 1
+    # without any station the support alone decides (the front), and the report says so
+    blind = R.fill_from_plane(PointCloud(positions=both.positions, colors=both.colors), wall_only, face="auto")
+    assert blind.report["stations"] == 0 and "no stations" in blind.report["face_verdicts"][blind.report["face"]]
 
 
 def test_a_few_stray_points_do_not_move_the_box_faces():
