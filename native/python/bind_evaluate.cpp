@@ -7,23 +7,12 @@
 namespace rq::py_bind {
 
 namespace {
-Eigen::Map<const RowMatX3f> mapf(const py::array_t<float, py::array::c_style>& a) {
-  return {a.data(), Eigen::Index(a.shape(0)), 3};
-}
-Eigen::Map<const RowMatX3i> mapi(const py::array_t<int32_t, py::array::c_style>& a) {
-  return {a.data(), Eigen::Index(a.shape(0)), 3};
-}
+
 py::dict topology_dict(const MeshTopology& t) {
-  py::dict d;
-  d["vertices"] = t.vertices;
-  d["triangles"] = t.triangles;
-  d["degenerate_triangles"] = t.degenerate_triangles;
-  d["edges"] = t.edges;
-  d["boundary_edges"] = t.boundary_edges;
-  d["nonmanifold_edges"] = t.nonmanifold_edges;
-  d["components"] = t.components;
-  d["area"] = t.area;
-  return d;
+  return py::dict("vertices"_a = t.vertices, "triangles"_a = t.triangles,
+                  "degenerate_triangles"_a = t.degenerate_triangles, "edges"_a = t.edges,
+                  "boundary_edges"_a = t.boundary_edges, "nonmanifold_edges"_a = t.nonmanifold_edges,
+                  "components"_a = t.components, "area"_a = t.area);
 }
 }  // namespace
 
@@ -33,7 +22,7 @@ void bind_evaluate(py::module_& m) {
       [](py::object V, py::object F) {
         auto v = as_matrix<float>(V, "vertices", -1, 3);
         auto f = as_matrix<int32_t>(F, "faces", -1, 3);
-        return topology_dict(mesh_topology(mapf(v), mapi(f)));
+        return topology_dict(mesh_topology(rows3(v), rows3(f)));
       },
       py::arg("vertices"), py::arg("faces"),
       "dict(vertices, triangles, degenerate_triangles, edges, boundary_edges, nonmanifold_edges, components, area).");
@@ -46,12 +35,9 @@ void bind_evaluate(py::module_& m) {
         SurfaceSamples s;
         {
           py::gil_scoped_release release;
-          s = sample_surface(mapf(v), mapi(f), count, seed);
+          s = sample_surface(rows3(v), rows3(f), count, seed);
         }
-        py::dict d;
-        d["points"] = to_numpy(std::move(s.points));
-        d["triangles"] = to_numpy(std::move(s.triangles));
-        return d;
+        return py::dict("points"_a = to_numpy(std::move(s.points)), "triangles"_a = to_numpy(std::move(s.triangles)));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("count"), py::arg("seed") = 1,
       "Area-uniform seeded samples: dict(points, triangles).");
@@ -73,26 +59,17 @@ void bind_evaluate(py::module_& m) {
         o.seed = seed;
         o.visibility_radius = visibility_radius;
         Evaluation e = run_released(progress, [&](ProgressCallback cb) {
-          return evaluate_reconstruction(mapf(vr), mapi(fr), mapf(vt), mapi(ft), mapf(sc), o, cb);
+          return evaluate_reconstruction(rows3(vr), rows3(fr), rows3(vt), rows3(ft), rows3(sc), o, cb);
         });
-        py::dict d;
-        d["precision"] = e.precision;
-        d["recall"] = e.recall;
-        d["fscore"] = e.fscore;
-        d["chamfer"] = e.chamfer;
-        d["hausdorff"] = e.hausdorff;
-        d["accuracy"] = e.accuracy;
-        d["completeness"] = e.completeness;
-        d["recall_all"] = e.recall_all;
-        d["unseen_fraction"] = e.unseen_fraction;
-        d["unseen_covered"] = e.unseen_covered;
-        d["visibility_known"] = e.visibility_known;
-        d["reconstruction_samples"] = e.reconstruction_samples;
-        d["reference_samples"] = e.reference_samples;
-        d["visible_samples"] = e.visible_samples;
-        d["reconstruction"] = topology_dict(e.reconstruction);
-        d["reference"] = topology_dict(e.reference);
-        return d;
+        return py::dict("precision"_a = e.precision, "recall"_a = e.recall, "fscore"_a = e.fscore,
+                        "chamfer"_a = e.chamfer, "hausdorff"_a = e.hausdorff, "accuracy"_a = e.accuracy,
+                        "completeness"_a = e.completeness, "recall_all"_a = e.recall_all,
+                        "unseen_fraction"_a = e.unseen_fraction, "unseen_covered"_a = e.unseen_covered,
+                        "visibility_known"_a = e.visibility_known,
+                        "reconstruction_samples"_a = e.reconstruction_samples,
+                        "reference_samples"_a = e.reference_samples, "visible_samples"_a = e.visible_samples,
+                        "reconstruction"_a = topology_dict(e.reconstruction),
+                        "reference"_a = topology_dict(e.reference));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
       py::arg("tau"), py::arg("samples") = 1000000, py::arg("seed") = 1, py::arg("scan") = py::none(),
@@ -117,11 +94,9 @@ void bind_evaluate(py::module_& m) {
         std::vector<uint8_t> r;
         {
           py::gil_scoped_release release;
-          r = visible_from_stations(mapf(v), mapi(f), mapf(p), st, o);
+          r = visible_from_stations(rows3(v), rows3(f), rows3(p), st, o);
         }
-        py::array_t<bool> out(py::ssize_t(r.size()));
-        std::copy(r.begin(), r.end(), out.mutable_data());
-        return out;
+        return bool_array(r);
       },
       py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("stations"), py::arg("tolerance") = 0.005,
       py::arg("min_range") = 0.4, py::arg("max_range") = 120.0, py::arg("elevation_min_deg") = -45.0,

@@ -6,21 +6,14 @@
 
 namespace rq::py_bind {
 
-namespace {
-Eigen::Map<const RowMatX3f> map3f(const py::array_t<float, py::array::c_style>& a) {
-  return {a.data(), Eigen::Index(a.shape(0)), 3};
-}
-}  // namespace
-
 void bind_mesh_index(py::module_& m) {
   py::class_<MeshIndex>(m, "MeshIndex",
                         "Spatial index over a triangle mesh (Embree): closest points and ray casts.")
       .def(py::init([](py::object vertices, py::object faces) {
              auto V = as_matrix<float>(vertices, "vertices", -1, 3);
              auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
-             Eigen::Map<const RowMatX3i> Fm(F.data(), Eigen::Index(F.shape(0)), 3);
              py::gil_scoped_release release;
-             return std::make_unique<MeshIndex>(map3f(V), Fm);
+             return std::make_unique<MeshIndex>(rows3(V), rows3(F));
            }),
            py::arg("vertices"), py::arg("faces"))
       .def_property_readonly("num_vertices", &MeshIndex::num_vertices)
@@ -33,14 +26,11 @@ void bind_mesh_index(py::module_& m) {
               ClosestPointOptions o;
               o.max_distance = max_distance;
               o.progress = cb;
-              return self.closest_points(map3f(Q), o);
+              return self.closest_points(rows3(Q), o);
             });
-            py::dict d;
-            d["points"] = to_numpy(std::move(r.points));
-            d["distances"] = to_numpy(std::move(r.distances));
-            d["triangles"] = to_numpy(std::move(r.triangles));
-            d["barycentrics"] = to_numpy(std::move(r.barycentrics));
-            return d;
+            return py::dict("points"_a = to_numpy(std::move(r.points)), "distances"_a = to_numpy(std::move(r.distances)),
+                            "triangles"_a = to_numpy(std::move(r.triangles)),
+                            "barycentrics"_a = to_numpy(std::move(r.barycentrics)));
           },
           py::arg("queries"), py::arg("max_distance") = std::numeric_limits<float>::infinity(),
           py::arg("progress") = py::none(),
@@ -57,13 +47,11 @@ void bind_mesh_index(py::module_& m) {
               o.t_min = t_min;
               o.t_max = t_max;
               o.progress = cb;
-              return self.ray_cast(map3f(O), map3f(D), o);
+              return self.ray_cast(rows3(O), rows3(D), o);
             });
-            py::dict d;
-            d["distances"] = to_numpy(std::move(r.distances));
-            d["triangles"] = to_numpy(std::move(r.triangles));
-            d["barycentrics"] = to_numpy(std::move(r.barycentrics));
-            return d;
+            return py::dict("distances"_a = to_numpy(std::move(r.distances)),
+                            "triangles"_a = to_numpy(std::move(r.triangles)),
+                            "barycentrics"_a = to_numpy(std::move(r.barycentrics)));
           },
           py::arg("origins"), py::arg("directions"),
           py::arg("t_max") = std::numeric_limits<float>::infinity(), py::arg("t_min") = 0.f,

@@ -11,21 +11,15 @@ void bind_mesh_simplify(py::module_& m) {
          py::object progress) {
         auto V = as_matrix<float>(vertices, "vertices", -1, 3);
         auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
-        Eigen::Map<const RowMatX3f> Vm(V.data(), V.shape(0), 3);
-        Eigen::Map<const RowMatX3i> Fm(F.data(), F.shape(0), 3);
         SimplifyOptions o;
         o.target_faces = target_faces;
         o.max_error = max_error;
         o.lock_border = lock_border;
-        SimplifyResult r = run_released(progress, [&](ProgressCallback cb) { return simplify_mesh(Vm, Fm, o, cb); });
-        py::dict d;
-        d["vertices"] = to_numpy(std::move(r.vertices));
-        d["faces"] = to_numpy(std::move(r.faces));
-        d["vertex_map"] = to_numpy(std::move(r.vertex_map));
-        d["error"] = r.error;
-        d["reached_target"] = r.reached_target;
-        d["nonmanifold_faces_dropped"] = r.nonmanifold_faces_dropped;
-        return d;
+        SimplifyResult r = run_released(progress, [&](ProgressCallback cb) { return simplify_mesh(rows3(V), rows3(F), o, cb); });
+        return py::dict("vertices"_a = to_numpy(std::move(r.vertices)), "faces"_a = to_numpy(std::move(r.faces)),
+                        "vertex_map"_a = to_numpy(std::move(r.vertex_map)), "error"_a = r.error,
+                        "reached_target"_a = r.reached_target,
+                        "nonmanifold_faces_dropped"_a = r.nonmanifold_faces_dropped);
       },
       py::arg("vertices"), py::arg("faces"), py::arg("target_faces") = 100000, py::arg("max_error") = 0.0,
       py::arg("lock_border") = false, py::arg("progress") = py::none(),

@@ -11,21 +11,13 @@ void bind_mesh_weld(py::module_& m) {
         auto V = as_matrix<float>(vertices, "vertices", -1, 3);
         auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
         auto P = as_matrix<int32_t>(piece, "piece", V.shape(0), 1);
-        Eigen::Map<const RowMatX3f> Vm(V.data(), V.shape(0), 3);
-        Eigen::Map<const RowMatX3i> Fm(F.data(), F.shape(0), 3);
-        Eigen::Map<const VecXi> Pm(P.data(), P.shape(0));
         WeldOptions o;
         o.distance = distance;
-        WeldResult r = run_released(progress, [&](ProgressCallback cb) { return weld_pieces(Vm, Fm, Pm, o, cb); });
-        py::dict d;
-        d["vertices"] = to_numpy(std::move(r.vertices));
-        d["faces"] = to_numpy(std::move(r.faces));
-        d["vertex_map"] = to_numpy(std::move(r.vertex_map));
-        d["distance"] = r.distance;
-        d["welded_vertices"] = r.welded_vertices;
-        d["rejected_welds"] = r.rejected_welds;
-        d["removed_faces"] = r.removed_faces;
-        return d;
+        WeldResult r = run_released(progress, [&](ProgressCallback cb) { return weld_pieces(rows3(V), rows3(F), column(P), o, cb); });
+        return py::dict("vertices"_a = to_numpy(std::move(r.vertices)), "faces"_a = to_numpy(std::move(r.faces)),
+                        "vertex_map"_a = to_numpy(std::move(r.vertex_map)), "distance"_a = r.distance,
+                        "welded_vertices"_a = r.welded_vertices, "rejected_welds"_a = r.rejected_welds,
+                        "removed_faces"_a = r.removed_faces);
       },
       py::arg("vertices"), py::arg("faces"), py::arg("piece"), py::arg("distance") = 0.0,
       py::arg("progress") = py::none(),

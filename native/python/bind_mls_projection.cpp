@@ -11,7 +11,6 @@ void bind_mls_projection(py::module_& m) {
          double max_radius, int min_neighbours, double max_shift, py::object progress) {
         auto P = as_matrix<float>(reference, "reference", -1, 3);
         auto Q = as_matrix<float>(points, "points", -1, 3);
-        Eigen::Map<const RowMatX3f> Pm(P.data(), P.shape(0), 3), Qm(Q.data(), Q.shape(0), 3);
         MlsProjectionOptions o;
         o.k = k;
         o.degree = degree;
@@ -20,13 +19,9 @@ void bind_mls_projection(py::module_& m) {
         o.max_radius = max_radius;
         o.min_neighbours = min_neighbours;
         o.max_shift = max_shift;
-        MlsProjectionResult r = run_released(progress, [&](ProgressCallback cb) { return mls_project(Pm, Qm, o, cb); });
-        py::dict d;
-        d["positions"] = to_numpy(std::move(r.positions));
-        d["moved"] = r.moved;
-        d["plane_fallbacks"] = r.plane_fallbacks;
-        d["mean_shift"] = r.mean_shift;
-        return d;
+        MlsProjectionResult r = run_released(progress, [&](ProgressCallback cb) { return mls_project(rows3(P), rows3(Q), o, cb); });
+        return py::dict("positions"_a = to_numpy(std::move(r.positions)), "moved"_a = r.moved,
+                        "plane_fallbacks"_a = r.plane_fallbacks, "mean_shift"_a = r.mean_shift);
       },
       py::arg("reference"), py::arg("points"), py::arg("k") = 24, py::arg("degree") = 2,
       py::arg("robust_iterations") = 2, py::arg("kernel_scale") = 0.7, py::arg("max_radius") = 0.0,

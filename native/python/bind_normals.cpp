@@ -23,7 +23,6 @@ void bind_normals(py::module_& m) {
       [](py::handle positions, int k, float radius, py::handle station, py::handle station_positions,
          py::handle toward, const std::string& orientation, py::object progress, int graph_k) {
         auto p = as_matrix<float>(positions, "positions", -1, 3);
-        const Eigen::Map<const RowMatX3f> P(p.data(), p.shape(0), 3);
         NormalOptions o;
         o.k = k;
         o.radius = radius;
@@ -39,12 +38,10 @@ void bind_normals(py::module_& m) {
         if (!station.is_none()) {
           auto s = as_matrix<int32_t>(station, "station", p.shape(0), 1);
           auto sp = as_matrix<float>(station_positions, "station_positions", -1, 3);
-          const Eigen::Map<const VecXi> S(s.data(), s.shape(0));
-          const Eigen::Map<const RowMatX3f> SP(sp.data(), sp.shape(0), 3);
-          RowMatX3f n = run_released(progress, [&](const ProgressCallback& cb) { return estimate_normals(P, S, SP, o, cb); });
+          RowMatX3f n = run_released(progress, [&](const ProgressCallback& cb) { return estimate_normals(rows3(p), column(s), rows3(sp), o, cb); });
           return to_numpy(std::move(n));
         }
-        RowMatX3f n = run_released(progress, [&](const ProgressCallback& cb) { return estimate_normals(P, o, cb); });
+        RowMatX3f n = run_released(progress, [&](const ProgressCallback& cb) { return estimate_normals(rows3(p), o, cb); });
         return to_numpy(std::move(n));
       },
       py::arg("positions"), py::arg("k") = 16, py::arg("radius") = 0.0f, py::arg("station") = py::none(),

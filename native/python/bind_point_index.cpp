@@ -9,12 +9,6 @@ namespace rq::py_bind {
 
 namespace {
 
-using ConstMap = Eigen::Map<const RowMatX3f>;
-
-ConstMap map_rows(const py::array_t<float, py::array::c_style>& a) {
-  return ConstMap(a.data(), a.shape(0), 3);
-}
-
 PointIndexBackend parse_backend(const std::string& s) {
   if (s == "auto") return PointIndexBackend::automatic;
   if (s == "nanoflann") return PointIndexBackend::nanoflann;
@@ -44,7 +38,7 @@ void bind_point_index(py::module_& m) {
              PointIndexOptions o;
              o.backend = parse_backend(backend);
              py::gil_scoped_release release;
-             return std::make_unique<PointIndex>(map_rows(p), o);
+             return std::make_unique<PointIndex>(rows3(p), o);
            }),
            py::arg("positions"), py::arg("backend") = "auto")
       .def_property_readonly("size", [](const PointIndex& self) { return self.size(); })
@@ -54,7 +48,7 @@ void bind_point_index(py::module_& m) {
           "knn",
           [](const PointIndex& self, py::handle queries, int k, py::object progress) {
             auto q = as_matrix<float>(queries, "queries", -1, 3);
-            KnnResult r = run_released(progress, [&](const ProgressCallback& cb) { return self.knn(map_rows(q), k, cb); });
+            KnnResult r = run_released(progress, [&](const ProgressCallback& cb) { return self.knn(rows3(q), k, cb); });
             return py::make_tuple(to_numpy(std::move(r.indices)), to_numpy(std::move(r.distances)));
           },
           py::arg("queries"), py::arg("k"), py::arg("progress") = py::none(),
@@ -77,7 +71,7 @@ void bind_point_index(py::module_& m) {
           "nearest",
           [](const PointIndex& self, py::handle queries, py::object progress) {
             auto q = as_matrix<float>(queries, "queries", -1, 3);
-            NearestResult r = run_released(progress, [&](const ProgressCallback& cb) { return self.nearest(map_rows(q), cb); });
+            NearestResult r = run_released(progress, [&](const ProgressCallback& cb) { return self.nearest(rows3(q), cb); });
             return py::make_tuple(to_numpy(std::move(r.indices)), to_numpy(std::move(r.distances)));
           },
           py::arg("queries"), py::arg("progress") = py::none(),
@@ -89,7 +83,7 @@ void bind_point_index(py::module_& m) {
         auto p = as_matrix<float>(positions, "positions", -1, 3);
         SpacingOptions o;
         o.k = k;
-        return run_released(progress, [&](const ProgressCallback& cb) { return mean_spacing(map_rows(p), o, cb); });
+        return run_released(progress, [&](const ProgressCallback& cb) { return mean_spacing(rows3(p), o, cb); });
       },
       py::arg("positions"), py::arg("k") = 1, py::arg("progress") = py::none(),
       "Mean over points of the mean distance to the k nearest other points (the spacing r).");
@@ -102,11 +96,9 @@ void bind_point_index(py::module_& m) {
         o.k = k;
         o.std_ratio = std_ratio;
         std::vector<uint8_t> keep = run_released(progress, [&](const ProgressCallback& cb) {
-          return statistical_outlier_mask(map_rows(p), o, cb);
+          return statistical_outlier_mask(rows3(p), o, cb);
         });
-        py::array_t<bool> a(py::ssize_t(keep.size()));
-        std::memcpy(a.mutable_data(), keep.data(), keep.size());
-        return a;
+        return bool_array(keep);
       },
       py::arg("positions"), py::arg("k") = 16, py::arg("std_ratio") = 2.0, py::arg("progress") = py::none(),
       "(N,) bool, True = keep: mean distance to k nearest others <= mean + std_ratio * std over all points.");

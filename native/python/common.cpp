@@ -1,5 +1,7 @@
 #include "common.h"
 
+#include <algorithm>
+
 namespace rq::py_bind {
 
 std::string describe(const py::array& a) {
@@ -7,6 +9,12 @@ std::string describe(const py::array& a) {
   for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
   if (a.ndim() == 1) s += ",";
   return s + ") " + std::string(py::str(a.dtype()));
+}
+
+py::array_t<bool> bool_array(const std::vector<uint8_t>& mask) {
+  py::array_t<bool> a(py::ssize_t(mask.size()));
+  std::copy(mask.begin(), mask.end(), a.mutable_data());
+  return a;
 }
 
 ProgressCallback PythonProgress::callback() {

@@ -6,12 +6,15 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "reliquary/types.h"
 
 namespace rq::py_bind {
 
 namespace py = pybind11;
+// Results are built as py::dict("field"_a = value, ...): the keys are the C++ field names.
+using namespace pybind11::literals;
 
 // Moves an Eigen matrix to the heap and returns a numpy array that owns it (no copy).
 template <class M>
@@ -31,6 +34,21 @@ py::array to_numpy(M&& matrix) {
 }
 
 std::string describe(const py::array& a);  // "(N, 4) float64"
+
+// Eigen views of arrays from as_matrix (no copy; valid while the array lives), so the bindings
+// hand numpy data to the rq functions' `const Eigen::Ref<const ...>&` inputs.
+inline Eigen::Map<const RowMatX3f> rows3(const py::array_t<float, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0)), 3};
+}
+inline Eigen::Map<const RowMatX3i> rows3(const py::array_t<int32_t, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0)), 3};
+}
+inline Eigen::Map<const VecXi> column(const py::array_t<int32_t, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0))};
+}
+
+// (N,) bool array of a 0/1 mask (the rq functions return masks as std::vector<uint8_t>).
+py::array_t<bool> bool_array(const std::vector<uint8_t>& mask);
 
 // A C-contiguous (rows, cols) array of T, converting dtype when needed; `rows` -1 = any.
 // Errors say what arrived: "positions: expected (N, 3) float32, got (1000, 4) float64".

@@ -6,19 +6,11 @@
 namespace py = pybind11;
 
 namespace rq::py_bind {
-void bind_scan_io(py::module_& m);
-void bind_point_index(py::module_& m);
-void bind_normals(py::module_& m);
-void bind_mesh_index(py::module_& m);
-void bind_tls_simulator(py::module_& m);
-void bind_evaluate(py::module_& m);
-void bind_hole_filling(py::module_& m);
-void bind_geometry(py::module_& m);
-void bind_ball_pivoting(py::module_& m);
-void bind_mesh_weld(py::module_& m);
-void bind_mesh_simplify(py::module_& m);
-void bind_mls_projection(py::module_& m);
-}
+// One bind_<area>(module) per bind_<area>.cpp.
+using Bind = void(py::module_&);
+Bind bind_scan_io, bind_point_index, bind_normals, bind_mesh_index, bind_tls_simulator, bind_evaluate,
+    bind_hole_filling, bind_geometry, bind_ball_pivoting, bind_mesh_weld, bind_mesh_simplify, bind_mls_projection;
+}  // namespace rq::py_bind
 
 PYBIND11_MODULE(_native, m) {
   m.doc() = "Reliquary native library (C++): scan I/O and geometry algorithms.";
@@ -34,16 +26,9 @@ PYBIND11_MODULE(_native, m) {
       PyErr_SetString(cls.ptr(), e.what());
     }
   });
-  rq::py_bind::bind_scan_io(m);
-  rq::py_bind::bind_point_index(m);
-  rq::py_bind::bind_normals(m);
-  rq::py_bind::bind_mesh_index(m);
-  rq::py_bind::bind_tls_simulator(m);
-  rq::py_bind::bind_evaluate(m);
-  rq::py_bind::bind_hole_filling(m);
-  rq::py_bind::bind_geometry(m);
-  rq::py_bind::bind_ball_pivoting(m);
-  rq::py_bind::bind_mesh_weld(m);
-  rq::py_bind::bind_mesh_simplify(m);
-  rq::py_bind::bind_mls_projection(m);
+  namespace b = rq::py_bind;
+  for (b::Bind* bind : {b::bind_scan_io, b::bind_point_index, b::bind_normals, b::bind_mesh_index, b::bind_tls_simulator,
+                        b::bind_evaluate, b::bind_hole_filling, b::bind_geometry, b::bind_ball_pivoting,
+                        b::bind_mesh_weld, b::bind_mesh_simplify, b::bind_mls_projection})
+    bind(m);
 }
