@@ -8,6 +8,8 @@
 
 #include "reliquary/tls_simulator.h"
 
+#include "detail/sphere_mesh.h"
+
 namespace rq {
 
 const char* chapel_part_name(int part) {
@@ -184,32 +186,8 @@ struct Builder {
 
 // Unit icosphere (vertices, faces) at a subdivision level.
 void icosphere(int level, std::vector<Vec3>& v, std::vector<Eigen::Vector3i>& f) {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-       {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  for (auto& p : v) p.normalize();
-  f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-       {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-       {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  for (int l = 0; l < level; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto midpoint = [&](int a, int b) {
-      auto key = std::minmax(a, b);
-      auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      return mid[key] = int(v.size()) - 1;
-    };
-    std::vector<Eigen::Vector3i> g;
-    for (auto& tri : f) {
-      const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
-      g.push_back({tri[0], a, c});
-      g.push_back({tri[1], b, a});
-      g.push_back({tri[2], c, b});
-      g.push_back({a, b, c});
-    }
-    f = std::move(g);
-  }
+  detail::icosahedron(v, f);
+  detail::subdivide_sphere(v, f, level);
 }
 
 Eigen::Matrix3d rotation(double yaw, double pitch, double roll) {
@@ -275,18 +253,12 @@ void validate(const ChapelParameters& P) {
     if (!(v > 0) || !std::isfinite(v))
       throw std::invalid_argument(std::string("chapel: ") + name + " must be a positive number, got " + std::to_string(v));
   };
-  positive(P.length, "length");
-  positive(P.width, "width");
-  positive(P.wall_height, "wall_height");
-  positive(P.vault_rise, "vault_rise");
-  positive(P.grid, "grid");
-  positive(P.shelf_depth, "shelf_depth");
-  positive(P.shelf_thickness, "shelf_thickness");
-  positive(P.cranium_length, "cranium_length");
-  positive(P.cranium_spacing, "cranium_spacing");
-  positive(P.door_width, "door_width");
-  positive(P.door_height, "door_height");
-  positive(P.wall_thickness, "wall_thickness");
+  const std::pair<double, const char*> sizes[] = {
+      {P.length, "length"}, {P.width, "width"}, {P.wall_height, "wall_height"}, {P.vault_rise, "vault_rise"},
+      {P.grid, "grid"}, {P.shelf_depth, "shelf_depth"}, {P.shelf_thickness, "shelf_thickness"},
+      {P.cranium_length, "cranium_length"}, {P.cranium_spacing, "cranium_spacing"}, {P.door_width, "door_width"},
+      {P.door_height, "door_height"}, {P.wall_thickness, "wall_thickness"}};
+  for (const auto& [v, name] : sizes) positive(v, name);
   for (double s : P.box_size) positive(s, "box_size");
   if (P.grid > 1.0 || P.length / P.grid > 5000 || P.width / P.grid > 5000)
     throw std::invalid_argument("chapel: grid must be in (0, 1] m and give at most 5000 cells per wall");
