@@ -4,6 +4,7 @@
 #include <random>
 
 #include "reliquary/csrbf.h"
+#include "test_helpers.h"
 
 namespace {
 
@@ -60,13 +61,7 @@ void grid(int n, float h, float z, RowMatX3f& V, RowMatX3i& F) {
   V.resize((n + 1) * (n + 1), 3);
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) << i * h, j * h, z;
-  F.resize(2 * n * n, 3);
-  for (int j = 0, t = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      int a = j * (n + 1) + i;
-      F.row(t++) << a, a + 1, a + n + 2;
-      F.row(t++) << a, a + n + 2, a + n + 1;
-    }
+  F = rq::test::grid_faces(n);
 }
 
 TEST(Csrbf, DeformPullsInsertOntoTheSurface) {

@@ -1,6 +1,7 @@
 // The evaluator: known answers on spheres and the chapel truth, topology counts, sampling.
 #include <gtest/gtest.h>
 
+#include "../../native/src/detail/sphere_mesh.h"
 #include "reliquary/evaluate.h"
 #include "reliquary/tls_simulator.h"
 
@@ -13,25 +14,7 @@ using rq::RowMatX3i;
 void sphere(float r, int levels, RowMatX3f& V, RowMatX3i& F) {
   std::vector<Eigen::Vector3f> v = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   std::vector<Eigen::Vector3i> f = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto m = [&](int a, int b) {
-      auto k = std::minmax(a, b);
-      auto it = mid.find(k);
-      if (it != mid.end()) return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      return mid[k] = int(v.size()) - 1;
-    };
-    std::vector<Eigen::Vector3i> g;
-    for (auto& t : f) {
-      int a = m(t[0], t[1]), b = m(t[1], t[2]), c = m(t[2], t[0]);
-      g.push_back({t[0], a, c});
-      g.push_back({t[1], b, a});
-      g.push_back({t[2], c, b});
-      g.push_back({a, b, c});
-    }
-    f = g;
-  }
+  rq::detail::subdivide_sphere(v, f, levels);
   V.resize(v.size(), 3);
   F.resize(f.size(), 3);
   for (size_t i = 0; i < v.size(); ++i) V.row(i) = r * v[i].normalized().transpose();

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "reliquary/icp.h"
+#include "test_helpers.h"
 
 namespace {
 
@@ -21,13 +22,7 @@ void bumpy_mesh(int n, RowMatX3f& V, RowMatX3i& F) {
       float x = -1.f + 2.f * i / n, y = -1.f + 2.f * j / n;
       V.row(j * (n + 1) + i) << x, y, 0.15f * std::sin(3 * x) * std::cos(2 * y) + 0.1f * x * x - 0.05f * y;
     }
-  F.resize(2 * n * n, 3);
-  for (int j = 0, t = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      int a = j * (n + 1) + i;
-      F.row(t++) << a, a + 1, a + n + 2;
-      F.row(t++) << a, a + n + 2, a + n + 1;
-    }
+  F = rq::test::grid_faces(n);
 }
 
 RowMatX3f sample_on(const RowMatX3f& V, const RowMatX3i& F, int count, unsigned seed) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "../../native/src/detail/sphere_mesh.h"
 #include "reliquary/mesh_holes.h"
 
 namespace {
@@ -79,32 +80,10 @@ TEST(MeshHoles, CurvedLoopIsCurved) {
 
 // An icosphere of radius 1.
 void icosphere(int levels, RowMatX3f& V, RowMatX3i& F) {
-  const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  for (auto& p : v) p.normalize();
-  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                       {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                                       {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto m = [&](int a, int b) {
-      auto k = std::make_pair(std::min(a, b), std::max(a, b));
-      auto it = mid.find(k);
-      if (it != mid.end()) return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      return mid[k] = int(v.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> g;
-    for (auto& tr : f) {
-      int a = m(tr[0], tr[1]), b = m(tr[1], tr[2]), c = m(tr[2], tr[0]);
-      g.push_back({tr[0], a, c});
-      g.push_back({tr[1], b, a});
-      g.push_back({tr[2], c, b});
-      g.push_back({a, b, c});
-    }
-    f = g;
-  }
+  std::vector<Eigen::Vector3d> v;
+  std::vector<std::array<int, 3>> f;
+  rq::detail::icosahedron(v, f);
+  rq::detail::subdivide_sphere(v, f, levels);
   V.resize(v.size(), 3);
   for (size_t i = 0; i < v.size(); ++i) V.row(i) = v[i].cast<float>().transpose();
   F.resize(f.size(), 3);

@@ -65,13 +65,19 @@ int edges_with(const RowMatX3i& F, bool over) {
 int boundary_edges(const RowMatX3i& F) { return edges_with(F, false); }
 int nonmanifold_edges(const RowMatX3i& F) { return edges_with(F, true); }
 
+// simplify_mesh to target_faces, with an error limit when max_error > 0.
+rq::SimplifyResult simplify(const RowMatX3f& V, const RowMatX3i& F, int64_t target_faces, double max_error = 0.0) {
+  rq::SimplifyOptions o;
+  o.target_faces = target_faces;
+  o.max_error = max_error;
+  return rq::simplify_mesh(V, F, o);
+}
+
 TEST(MeshSimplify, ReachesTheTargetAndStaysOnTheSphere) {
   RowMatX3f V;
   RowMatX3i F;
   sphere(200, 400, false, V, F);  // ~160 k triangles
-  rq::SimplifyOptions o;
-  o.target_faces = 8000;
-  const rq::SimplifyResult r = rq::simplify_mesh(V, F, o);
+  const rq::SimplifyResult r = simplify(V, F, 8000);
   EXPECT_TRUE(r.reached_target);
   EXPECT_LE(r.faces.rows(), 8000);
   EXPECT_GT(r.faces.rows(), 7000);
@@ -100,13 +106,9 @@ TEST(MeshSimplify, TheErrorLimitScalesWithTheMesh) {
   RowMatX3f V;
   RowMatX3i F;
   sphere(100, 200, false, V, F);
-  rq::SimplifyOptions o;
-  o.target_faces = 100;
-  o.max_error = 1e-3;
-  const rq::SimplifyResult a = rq::simplify_mesh(V, F, o);
+  const rq::SimplifyResult a = simplify(V, F, 100, 1e-3);
   const RowMatX3f V100 = 100.0f * V;
-  o.max_error = 0.1;  // the same limit on a sphere 100 times larger
-  const rq::SimplifyResult b = rq::simplify_mesh(V100, F, o);
+  const rq::SimplifyResult b = simplify(V100, F, 100, 0.1);  // the same limit on a sphere 100 times larger
   EXPECT_NEAR(static_cast<double>(b.faces.rows()), static_cast<double>(a.faces.rows()), 0.02 * a.faces.rows());
   EXPECT_NEAR(b.error, 100 * a.error, 2 * a.error);
 }
@@ -117,9 +119,7 @@ TEST(MeshSimplify, FoldsAndStackedTrianglesAreDropped) {
   V << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1, 0.5, 0, -1;
   RowMatX3i F(5, 3);
   F << 0, 1, 2, 1, 0, 3, 0, 1, 4, 1, 0, 5, 1, 0, 2;
-  rq::SimplifyOptions o;
-  o.target_faces = 100;  // no collapse: only the clean-up acts
-  const rq::SimplifyResult r = rq::simplify_mesh(V, F, o);
+  const rq::SimplifyResult r = simplify(V, F, 100);  // no collapse: only the clean-up acts
   EXPECT_EQ(nonmanifold_edges(r.faces), 0);
   EXPECT_EQ(r.faces.rows(), 2);  // two pages remain, of opposite orientation along 0-1
   std::map<std::pair<int, int>, int> directed;
@@ -134,10 +134,7 @@ TEST(MeshSimplify, MaxErrorStopsEarly) {
   RowMatX3f V;
   RowMatX3i F;
   sphere(100, 200, false, V, F);
-  rq::SimplifyOptions o;
-  o.target_faces = 100;
-  o.max_error = 1e-4;  // far tighter than 100 triangles allow
-  const rq::SimplifyResult r = rq::simplify_mesh(V, F, o);
+  const rq::SimplifyResult r = simplify(V, F, 100, 1e-4);  // far tighter than 100 triangles allow
   EXPECT_FALSE(r.reached_target);
   EXPECT_GT(r.faces.rows(), 100);
   EXPECT_LE(r.error, 1e-4 * 1.01);

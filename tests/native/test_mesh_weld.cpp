@@ -52,6 +52,13 @@ struct Soup {
   VecXi P() const { return Eigen::Map<const VecXi>(piece.data(), piece.size()); }
 };
 
+// weld_pieces of the whole soup with an explicit weld distance.
+rq::WeldResult weld(const Soup& s, double distance) {
+  rq::WeldOptions o;
+  o.distance = distance;
+  return rq::weld_pieces(s.V(), s.F(), s.P(), o);
+}
+
 TEST(MeshWeld, TwoHalvesOfAGridBecomeOneSheet) {
   Soup s;
   s.grid(0, 5, 0, 10, 0.1f, 0, 0.002f);  // seam at x = 0.5, rims jittered by up to 2 mm
@@ -71,9 +78,7 @@ TEST(MeshWeld, TwoHalvesOfAGridBecomeOneSheet) {
 TEST(MeshWeld, VerticesOfOnePieceAreNeverWeldedTogether) {
   Soup s;
   s.grid(0, 10, 0, 10, 0.01f, 0);
-  rq::WeldOptions o;
-  o.distance = 0.5;  // far larger than the grid: still nothing to weld within one piece
-  rq::WeldResult r = rq::weld_pieces(s.V(), s.F(), s.P(), o);
+  rq::WeldResult r = weld(s, 0.5);  // far larger than the grid: still nothing to weld within one piece
   EXPECT_EQ(r.welded_vertices, 0);
   EXPECT_EQ(r.vertices.rows(), static_cast<Eigen::Index>(s.v.size()));
 }
@@ -116,9 +121,7 @@ TEST(MeshWeld, AFaceTwoPiecesBothCarryIsKeptOnce) {
   s.v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   s.piece = {0, 0, 0, 1, 1, 1};
   s.f = {{0, 1, 2}, {3, 4, 5}};
-  rq::WeldOptions o;
-  o.distance = 0.01;
-  rq::WeldResult r = rq::weld_pieces(s.V(), s.F(), s.P(), o);
+  rq::WeldResult r = weld(s, 0.01);
   EXPECT_EQ(r.welded_vertices, 3);
   EXPECT_EQ(r.removed_faces, 1);
   EXPECT_EQ(r.faces.rows(), 1);
@@ -133,9 +136,7 @@ TEST(MeshWeld, AWeldThatWouldPinchAVertexIsUndone) {
   for (int k = 0; k < 4; ++k) s.piece.push_back(1);
   s.f.push_back({4, 5, 6});
   s.f.push_back({4, 6, 7});
-  rq::WeldOptions o;
-  o.distance = 0.01;
-  rq::WeldResult r = rq::weld_pieces(s.V(), s.F(), s.P(), o);
+  rq::WeldResult r = weld(s, 0.01);
   EXPECT_EQ(r.welded_vertices, 0);
   EXPECT_EQ(r.rejected_welds, 1);
   EXPECT_EQ(r.vertices.rows(), 8);
@@ -147,9 +148,7 @@ TEST(MeshWeld, ThreeSheetsOnOneEdgeStayManifold) {
   s.v = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0, 0, 0}, {1, 0, 0}, {0.5f, -1, 0}, {0, 0, 0}, {1, 0, 0}, {0.5f, 0, 1}};
   s.piece = {0, 0, 0, 1, 1, 1, 2, 2, 2};
   s.f = {{0, 1, 2}, {4, 3, 5}, {6, 7, 8}};
-  rq::WeldOptions o;
-  o.distance = 0.01;
-  rq::WeldResult r = rq::weld_pieces(s.V(), s.F(), s.P(), o);
+  rq::WeldResult r = weld(s, 0.01);
   rq::MeshTopology t = rq::mesh_topology(r.vertices, r.faces);
   EXPECT_EQ(t.nonmanifold_edges, 0);
   EXPECT_GE(r.rejected_welds, 1);

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "reliquary/normals.h"
+#include "test_helpers.h"
 
 namespace {
 
@@ -117,14 +118,7 @@ TEST(Normals, StationsOrientEachPointTowardItsScanner) {
   for (int i = 1; i < n; i += 2) EXPECT_GT(M(i, 2), 0.99f) << i;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using rq::test::error_of;
 
 TEST(Normals, DegenerateInputs) {
   EXPECT_EQ(rq::estimate_normals(RowMatX3f(0, 3)).rows(), 0);

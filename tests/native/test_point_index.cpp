@@ -7,6 +7,7 @@
 #include <random>
 
 #include "reliquary/point_index.h"
+#include "test_helpers.h"
 
 namespace {
 
@@ -142,14 +143,7 @@ INSTANTIATE_TEST_SUITE_P(PointIndex, Engines,
                            return std::string(info.param == PointIndexBackend::embree ? "embree" : "nanoflann");
                          });
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using rq::test::error_of;
 
 TEST(PointIndexErrors, NonFiniteRowsAreNamed) {
   RowMatX3f P = random_points(10, 11);

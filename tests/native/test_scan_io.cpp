@@ -7,6 +7,7 @@
 #include <string>
 
 #include "reliquary/scan_io.h"
+#include "test_helpers.h"
 
 namespace {
 
@@ -16,13 +17,9 @@ rq::ReadResult read_text(const std::string& text, const std::string& name) {
   return read_point_cloud_from_memory(text.data(), text.size(), name);
 }
 
+// Any exception: the reader's parse errors are std::runtime_error, its argument errors std::invalid_argument.
 std::string error_of(const std::string& text, const std::string& name) {
-  try {
-    read_text(text, name);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
+  return rq::test::error_of<std::exception>([&] { read_text(text, name); });
 }
 
 std::string temp_path(const std::string& file) {

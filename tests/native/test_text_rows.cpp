@@ -13,6 +13,7 @@
 
 #include "../../native/src/detail/text_rows.h"
 #include "reliquary/scan_io.h"
+#include "test_helpers.h"
 
 namespace {
 
@@ -139,13 +140,9 @@ rq::ReadResult read_text(const std::string& text, const std::string& name) {
   return rq::read_point_cloud_from_memory(text.data(), text.size(), name, o);
 }
 
+// Any exception: the reader's parse errors are std::runtime_error, its argument errors std::invalid_argument.
 std::string error_of(const std::string& text, const std::string& name) {
-  try {
-    read_text(text, name);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
+  return rq::test::error_of<std::exception>([&] { read_text(text, name); });
 }
 
 // Rows mixing plain decimals with exponents, long mantissas, signs and odd separators: every value

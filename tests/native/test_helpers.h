@@ -1,0 +1,35 @@
+// Small helpers shared by the native tests (one place, so a fix reaches every test).
+#pragma once
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "reliquary/types.h"
+
+namespace rq::test {
+
+// The message of the E that f throws, or "no error": tests compare messages to the letter.
+template <class E = std::invalid_argument>
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Faces of an n x n cell grid whose (n + 1)^2 vertices are numbered row by row (j * (n + 1) + i),
+// two triangles a cell, counter-clockwise seen from +z.
+inline RowMatX3i grid_faces(int n) {
+  RowMatX3i F(2 * n * n, 3);
+  for (int j = 0, t = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i;
+      F.row(t++) << a, a + 1, a + n + 2;
+      F.row(t++) << a, a + n + 2, a + n + 1;
+    }
+  return F;
+}
+
+}  // namespace rq::test
