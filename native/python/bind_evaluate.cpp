@@ -20,9 +20,8 @@ void bind_evaluate(py::module_& m) {
   m.def(
       "mesh_topology",
       [](py::object V, py::object F) {
-        auto v = as_matrix<float>(V, "vertices", -1, 3);
-        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
-        return topology_dict(mesh_topology(rows3(v), rows3(f)));
+        const MeshArrays mesh = mesh_arrays(V, F);
+        return topology_dict(mesh_topology(mesh.V(), mesh.F()));
       },
       py::arg("vertices"), py::arg("faces"),
       "dict(vertices, triangles, degenerate_triangles, edges, boundary_edges, nonmanifold_edges, components, area).");
@@ -30,12 +29,11 @@ void bind_evaluate(py::module_& m) {
   m.def(
       "sample_surface",
       [](py::object V, py::object F, int64_t count, uint64_t seed) {
-        auto v = as_matrix<float>(V, "vertices", -1, 3);
-        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
+        const MeshArrays mesh = mesh_arrays(V, F);
         SurfaceSamples s;
         {
           py::gil_scoped_release release;
-          s = sample_surface(rows3(v), rows3(f), count, seed);
+          s = sample_surface(mesh.V(), mesh.F(), count, seed);
         }
         return py::dict("points"_a = to_numpy(std::move(s.points)), "triangles"_a = to_numpy(std::move(s.triangles)));
       },
@@ -46,10 +44,7 @@ void bind_evaluate(py::module_& m) {
       "evaluate",
       [](py::object Vr, py::object Fr, py::object Vt, py::object Ft, double tau, int64_t samples, uint64_t seed,
          py::object scan, double visibility_radius, py::object progress) {
-        auto vr = as_matrix<float>(Vr, "reconstruction vertices", -1, 3);
-        auto fr = as_matrix<int32_t>(Fr, "reconstruction faces", -1, 3);
-        auto vt = as_matrix<float>(Vt, "reference vertices", -1, 3);
-        auto ft = as_matrix<int32_t>(Ft, "reference faces", -1, 3);
+        const MeshArrays rec = mesh_arrays(Vr, Fr, "reconstruction "), ref = mesh_arrays(Vt, Ft, "reference ");
         py::array_t<float, py::array::c_style> sc =
             scan.is_none() ? py::array_t<float, py::array::c_style>(std::vector<py::ssize_t>{0, 3})
                            : as_matrix<float>(scan, "scan", -1, 3);
@@ -59,7 +54,7 @@ void bind_evaluate(py::module_& m) {
         o.seed = seed;
         o.visibility_radius = visibility_radius;
         Evaluation e = run_released(progress, [&](ProgressCallback cb) {
-          return evaluate_reconstruction(rows3(vr), rows3(fr), rows3(vt), rows3(ft), rows3(sc), o, cb);
+          return evaluate_reconstruction(rec.V(), rec.F(), ref.V(), ref.F(), rows3(sc), o, cb);
         });
         return py::dict("precision"_a = e.precision, "recall"_a = e.recall, "fscore"_a = e.fscore,
                         "chamfer"_a = e.chamfer, "hausdorff"_a = e.hausdorff, "accuracy"_a = e.accuracy,
@@ -80,8 +75,7 @@ void bind_evaluate(py::module_& m) {
       "visible_from_stations",
       [](py::object V, py::object F, py::object points, py::object stations, double tolerance, double min_range,
          double max_range, double elevation_min_deg) {
-        auto v = as_matrix<float>(V, "vertices", -1, 3);
-        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
+        const MeshArrays mesh = mesh_arrays(V, F);
         auto p = as_matrix<float>(points, "points", -1, 3);
         auto s = as_matrix<double>(stations, "stations", -1, 3);
         std::vector<Eigen::Vector3d> st;
@@ -94,7 +88,7 @@ void bind_evaluate(py::module_& m) {
         std::vector<uint8_t> r;
         {
           py::gil_scoped_release release;
-          r = visible_from_stations(rows3(v), rows3(f), rows3(p), st, o);
+          r = visible_from_stations(mesh.V(), mesh.F(), rows3(p), st, o);
         }
         return bool_array(r);
       },

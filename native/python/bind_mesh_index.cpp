@@ -10,10 +10,9 @@ void bind_mesh_index(py::module_& m) {
   py::class_<MeshIndex>(m, "MeshIndex",
                         "Spatial index over a triangle mesh (Embree): closest points and ray casts.")
       .def(py::init([](py::object vertices, py::object faces) {
-             auto V = as_matrix<float>(vertices, "vertices", -1, 3);
-             auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
+             const MeshArrays mesh = mesh_arrays(vertices, faces);
              py::gil_scoped_release release;
-             return std::make_unique<MeshIndex>(rows3(V), rows3(F));
+             return std::make_unique<MeshIndex>(mesh.V(), mesh.F());
            }),
            py::arg("vertices"), py::arg("faces"))
       .def_property_readonly("num_vertices", &MeshIndex::num_vertices)

@@ -9,13 +9,12 @@ void bind_mesh_simplify(py::module_& m) {
       "simplify_mesh",
       [](py::handle vertices, py::handle faces, int64_t target_faces, double max_error, bool lock_border,
          py::object progress) {
-        auto V = as_matrix<float>(vertices, "vertices", -1, 3);
-        auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
+        const MeshArrays mesh = mesh_arrays(vertices, faces);
         SimplifyOptions o;
         o.target_faces = target_faces;
         o.max_error = max_error;
         o.lock_border = lock_border;
-        SimplifyResult r = run_released(progress, [&](ProgressCallback cb) { return simplify_mesh(rows3(V), rows3(F), o, cb); });
+        SimplifyResult r = run_released(progress, [&](ProgressCallback cb) { return simplify_mesh(mesh.V(), mesh.F(), o, cb); });
         return py::dict("vertices"_a = to_numpy(std::move(r.vertices)), "faces"_a = to_numpy(std::move(r.faces)),
                         "vertex_map"_a = to_numpy(std::move(r.vertex_map)), "error"_a = r.error,
                         "reached_target"_a = r.reached_target,

@@ -8,12 +8,11 @@ void bind_mesh_weld(py::module_& m) {
   m.def(
       "weld_pieces",
       [](py::handle vertices, py::handle faces, py::handle piece, double distance, py::object progress) {
-        auto V = as_matrix<float>(vertices, "vertices", -1, 3);
-        auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
-        auto P = as_matrix<int32_t>(piece, "piece", V.shape(0), 1);
+        const MeshArrays mesh = mesh_arrays(vertices, faces);
+        auto P = as_matrix<int32_t>(piece, "piece", mesh.vertices.shape(0), 1);
         WeldOptions o;
         o.distance = distance;
-        WeldResult r = run_released(progress, [&](ProgressCallback cb) { return weld_pieces(rows3(V), rows3(F), column(P), o, cb); });
+        WeldResult r = run_released(progress, [&](ProgressCallback cb) { return weld_pieces(mesh.V(), mesh.F(), column(P), o, cb); });
         return py::dict("vertices"_a = to_numpy(std::move(r.vertices)), "faces"_a = to_numpy(std::move(r.faces)),
                         "vertex_map"_a = to_numpy(std::move(r.vertex_map)), "distance"_a = r.distance,
                         "welded_vertices"_a = r.welded_vertices, "rejected_welds"_a = r.rejected_welds,

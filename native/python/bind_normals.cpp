@@ -4,19 +4,6 @@
 
 namespace rq::py_bind {
 
-namespace {
-
-NormalOrientation parse_orientation(const std::string& s) {
-  if (s == "auto") return NormalOrientation::automatic;
-  if (s == "stations") return NormalOrientation::stations;
-  if (s == "toward") return NormalOrientation::toward;
-  if (s == "mst") return NormalOrientation::mst;
-  if (s == "none") return NormalOrientation::none;
-  throw py::value_error("orientation: expected 'auto', 'stations', 'toward', 'mst' or 'none', got '" + s + "'");
-}
-
-}  // namespace
-
 void bind_normals(py::module_& m) {
   m.def(
       "estimate_normals",
@@ -26,7 +13,12 @@ void bind_normals(py::module_& m) {
         NormalOptions o;
         o.k = k;
         o.radius = radius;
-        o.orientation = parse_orientation(orientation);
+        o.orientation = parse_choice<NormalOrientation>(orientation, "orientation",
+                                                        {{"auto", NormalOrientation::automatic},
+                                                         {"stations", NormalOrientation::stations},
+                                                         {"toward", NormalOrientation::toward},
+                                                         {"mst", NormalOrientation::mst},
+                                                         {"none", NormalOrientation::none}});
         o.graph_k = graph_k;
         if (!toward.is_none()) {
           auto t = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(toward);

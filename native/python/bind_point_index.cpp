@@ -10,10 +10,9 @@ namespace rq::py_bind {
 namespace {
 
 PointIndexBackend parse_backend(const std::string& s) {
-  if (s == "auto") return PointIndexBackend::automatic;
-  if (s == "nanoflann") return PointIndexBackend::nanoflann;
-  if (s == "embree") return PointIndexBackend::embree;
-  throw py::value_error("backend: expected 'auto', 'nanoflann' or 'embree', got '" + s + "'");
+  return parse_choice<PointIndexBackend>(s, "backend", {{"auto", PointIndexBackend::automatic},
+                                                        {"nanoflann", PointIndexBackend::nanoflann},
+                                                        {"embree", PointIndexBackend::embree}});
 }
 
 const char* backend_name(PointIndexBackend b) {

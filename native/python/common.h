@@ -5,7 +5,9 @@
 
 #include <memory>
 #include <optional>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reliquary/types.h"
@@ -65,6 +67,34 @@ py::array_t<T, py::array::c_style> as_matrix(py::handle h, const char* name, py:
                           (rows >= 0 ? (cols == 1 ? "(" + std::to_string(rows) + ",)" : "(" + std::to_string(rows) + ", " + std::to_string(cols) + ")") : shape) +
                           " " + want + ", got " + describe(a));
   return py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
+}
+
+// A triangle mesh from Python, checked as (N, 3) float32 vertices and (M, 3) int32 faces; errors
+// name them `what` + "vertices" / "faces" (what = "reference " gives "reference vertices: ...").
+struct MeshArrays {
+  py::array_t<float, py::array::c_style> vertices;
+  py::array_t<int32_t, py::array::c_style> faces;
+  Eigen::Map<const RowMatX3f> V() const { return rows3(vertices); }
+  Eigen::Map<const RowMatX3i> F() const { return rows3(faces); }
+};
+inline MeshArrays mesh_arrays(py::handle vertices, py::handle faces, const std::string& what = "") {
+  return {as_matrix<float>(vertices, (what + "vertices").c_str(), -1, 3),
+          as_matrix<int32_t>(faces, (what + "faces").c_str(), -1, 3)};
+}
+
+// Parses a string option: `choices` in the order the error lists them, e.g.
+// "backend: expected 'auto', 'nanoflann' or 'embree', got 'x'".
+template <class E>
+E parse_choice(const std::string& s, const char* name, std::initializer_list<std::pair<const char*, E>> choices) {
+  std::string expected;
+  size_t k = 0;
+  for (const auto& [word, value] : choices) {
+    if (s == word) return value;
+    expected += k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ";
+    expected += "'" + std::string(word) + "'";
+    ++k;
+  }
+  throw py::value_error(std::string(name) + ": expected " + expected + ", got '" + s + "'");
 }
 
 // Wraps a Python callable as a ProgressCallback that may be called with the GIL released.
