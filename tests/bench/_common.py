@@ -47,6 +47,16 @@ def room_cloud(n, seed=0, truth=False):
     return pts, normals, label
 
 
+def error_colours(d, limits, below):
+    """(N, 3) uint8 colours of distances d for the benchmarks' error meshes: `below` under
+    limits[0], then yellow, orange, and red from limits[2] on (limits ascending, metres)."""
+    c = np.empty((len(d), 3), np.uint8)
+    c[:] = below
+    for limit, colour in zip(limits, [(235, 200, 40), (240, 120, 20), (210, 20, 20)]):
+        c[d >= limit] = colour
+    return c
+
+
 def cached_cloud(n, seed=0):
     """Path of an .npz with P (n, 3) float32, normals (outward truth) and label; made once."""
     path = "/tmp/reliquary_bench_room_%d_%d.npz" % (n, seed)

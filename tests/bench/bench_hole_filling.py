@@ -40,12 +40,7 @@ def boundary_vertices(F):
 
 def error_colours(d):
     """Distance to the truth as colour: grey < 2.5 mm, yellow < 5 mm, orange < 10 mm, red beyond."""
-    c = np.empty((len(d), 3), np.uint8)
-    c[:] = (190, 190, 190)
-    c[d >= 0.0025] = (235, 200, 40)
-    c[d >= 0.005] = (240, 120, 20)
-    c[d >= 0.01] = (210, 20, 20)
-    return c
+    return _common.error_colours(d, (0.0025, 0.005, 0.01), below=(190, 190, 190))
 
 
 def icp_peer(rq, P):

@@ -74,12 +74,7 @@ def vault_scene(rq):
 
 def error_colours(d):
     """Distance to the truth as colour: green < 5 mm, yellow < 10 mm, orange < 20 mm, red beyond."""
-    c = np.empty((len(d), 3), np.uint8)
-    c[:] = (60, 170, 80)
-    c[d >= 0.005] = (235, 200, 40)
-    c[d >= 0.01] = (240, 120, 20)
-    c[d >= 0.02] = (210, 20, 20)
-    return c
+    return _common.error_colours(d, (0.005, 0.01, 0.02), below=(60, 170, 80))
 
 
 def place(PV, deg, axis, offset):
