@@ -3,6 +3,7 @@
 
 #include <array>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "reliquary/evaluate.h"
@@ -51,6 +52,15 @@ struct Soup {
   }
   VecXi P() const { return Eigen::Map<const VecXi>(piece.data(), piece.size()); }
 };
+
+// A soup given as its vertices, the piece of each vertex, and faces.
+Soup soup(std::vector<Eigen::Vector3f> v, std::vector<int32_t> piece, std::vector<std::array<int32_t, 3>> f) {
+  Soup s;
+  s.v = std::move(v);
+  s.piece = std::move(piece);
+  s.f = std::move(f);
+  return s;
+}
 
 // weld_pieces of the whole soup with an explicit weld distance.
 rq::WeldResult weld(const Soup& s, double distance) {
@@ -117,10 +127,8 @@ TEST(MeshWeld, InsertWithCopiedRimClosesTheHole) {
 }
 
 TEST(MeshWeld, AFaceTwoPiecesBothCarryIsKeptOnce) {
-  Soup s;
-  s.v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  s.piece = {0, 0, 0, 1, 1, 1};
-  s.f = {{0, 1, 2}, {3, 4, 5}};
+  const Soup s = soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 0, 0, 1, 1, 1},
+                      {{0, 1, 2}, {3, 4, 5}});
   rq::WeldResult r = weld(s, 0.01);
   EXPECT_EQ(r.welded_vertices, 3);
   EXPECT_EQ(r.removed_faces, 1);
@@ -144,10 +152,9 @@ TEST(MeshWeld, AWeldThatWouldPinchAVertexIsUndone) {
 
 TEST(MeshWeld, ThreeSheetsOnOneEdgeStayManifold) {
   // pieces 1 and 2 both share piece 0's rim edge: welding both would give an edge with 3 faces
-  Soup s;
-  s.v = {{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0, 0, 0}, {1, 0, 0}, {0.5f, -1, 0}, {0, 0, 0}, {1, 0, 0}, {0.5f, 0, 1}};
-  s.piece = {0, 0, 0, 1, 1, 1, 2, 2, 2};
-  s.f = {{0, 1, 2}, {4, 3, 5}, {6, 7, 8}};
+  const Soup s = soup({{0, 0, 0}, {1, 0, 0}, {0.5f, 1, 0}, {0, 0, 0}, {1, 0, 0}, {0.5f, -1, 0}, {0, 0, 0}, {1, 0, 0},
+                       {0.5f, 0, 1}},
+                      {0, 0, 0, 1, 1, 1, 2, 2, 2}, {{0, 1, 2}, {4, 3, 5}, {6, 7, 8}});
   rq::WeldResult r = weld(s, 0.01);
   rq::MeshTopology t = rq::mesh_topology(r.vertices, r.faces);
   EXPECT_EQ(t.nonmanifold_edges, 0);
