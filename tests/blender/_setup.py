@@ -52,6 +52,17 @@ def towards_minus_x(y, z):
     return ((2.0, y, z), (-1.0, 0.0, 0.0))
 
 
+def floor_and_wall_planes(floor_rays):
+    """Landmark groups "floor" (from floor_rays) and "wall-x0" (three rays onto the x = 0 wall), and
+    a plane fitted to each with the default method."""
+    import bpy
+
+    add_landmarks("floor", floor_rays)
+    add_landmarks("wall-x0", [towards_minus_x(0.5, -9.5), towards_minus_x(2.5, -9.5), towards_minus_x(1.5, -8.0)])
+    assert bpy.ops.reliquary.plane_from_landmarks(group="floor") == {"FINISHED"}
+    assert bpy.ops.reliquary.plane_from_landmarks(group="wall-x0") == {"FINISHED"}
+
+
 def full_cloud(obj):
     """The full-resolution cloud behind a preview (positions local to the scene offset)."""
     import bpy

@@ -15,12 +15,8 @@ _setup.register()
 scene = bpy.context.scene
 room = _setup.import_sample(preview_points=3000)
 room.rotation_euler.z = 0.01
-_setup.add_landmarks("floor", [_setup.down(0.5, 0.5), _setup.down(3.5, 0.6), _setup.down(3.4, 2.5),
-                               _setup.down(0.7, 2.6)])
-_setup.add_landmarks("wall-x0", [_setup.towards_minus_x(0.5, -9.5), _setup.towards_minus_x(2.5, -9.5),
-                                 _setup.towards_minus_x(1.5, -8.0)])
-assert bpy.ops.reliquary.plane_from_landmarks(group="floor") == {"FINISHED"}
-assert bpy.ops.reliquary.plane_from_landmarks(group="wall-x0") == {"FINISHED"}
+_setup.floor_and_wall_planes([_setup.down(0.5, 0.5), _setup.down(3.5, 0.6), _setup.down(3.4, 2.5),
+                              _setup.down(0.7, 2.6)])
 assert bpy.ops.reliquary.offset_plane(plane="floor", distance=1.0, name="waist") == {"FINISHED"}
 assert bpy.ops.reliquary.flip_plane(plane="waist") == {"FINISHED"}
 bpy.data.objects["wall-x0"].location.x += 0.02  # a user nudge: the saved matrix must win over the fit

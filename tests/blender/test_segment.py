@@ -13,11 +13,7 @@ _setup.register()
 scene = bpy.context.scene
 room = _setup.import_sample(preview_points=5000)
 full = _setup.full_cloud(room)
-_setup.add_landmarks("floor", [_setup.down(0.5, 0.5), _setup.down(3.5, 0.6), _setup.down(3.4, 2.5)])
-_setup.add_landmarks("wall-x0", [_setup.towards_minus_x(0.5, -9.5), _setup.towards_minus_x(2.5, -9.5),
-                                 _setup.towards_minus_x(1.5, -8.0)])
-assert bpy.ops.reliquary.plane_from_landmarks(group="floor") == {"FINISHED"}
-assert bpy.ops.reliquary.plane_from_landmarks(group="wall-x0") == {"FINISHED"}
+_setup.floor_and_wall_planes([_setup.down(0.5, 0.5), _setup.down(3.5, 0.6), _setup.down(3.4, 2.5)])
 assert bpy.ops.reliquary.offset_plane(plane="wall-x0", distance=0.05, name="wall-x0-in") == {"FINISHED"}
 
 # plinth: a manual-only component from an edit-mode style selection on the preview
