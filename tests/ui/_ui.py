@@ -1,6 +1,9 @@
 """Helpers shared by the UI tests that drive a real Blender window (under Xvfb): the largest 3D
 view, a context override for it, screenshots, simulated clicks and a polling wait."""
+import os
+import sys
 import time
+import traceback
 
 import bpy
 
@@ -37,3 +40,96 @@ def wait_for(pred, timeout=120.0, step=0.2):
         if time.monotonic() - t0 > timeout:
             raise AssertionError("timed out waiting")
         yield step
+
+
+def arguments(default_out):
+    """The script's arguments after "--": (OUT made absolute and created, the other arguments)."""
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    out = os.path.abspath(argv[argv.index("--out") + 1]) if "--out" in argv else default_out
+    rest = [a for i, a in enumerate(argv) if a != "--out" and (i == 0 or argv[i - 1] != "--out")]
+    os.makedirs(out, exist_ok=True)
+    return out, rest
+
+
+def record_draws(classes, drawn):
+    """Wraps each panel's draw to note when it last drew in `drawn` (a sidebar tab only draws its
+    panels when it is the active one)."""
+    def wrap(cls):
+        orig = cls.draw
+
+        def draw(self, context):
+            drawn[cls.__name__] = time.monotonic()
+            return orig(self, context)
+        cls.draw = draw
+
+    for cls in classes:
+        wrap(cls)
+
+
+def look(centre, eye, lens, clip_start=None):
+    """Perspective view from `eye` at `centre` with a lens (mm); clip_start (m) when given."""
+    import numpy as np
+    from mathutils import Vector
+
+    _, area, _ = view3d()
+    rv3d = area.spaces.active.region_3d
+    rv3d.view_perspective = "PERSP"
+    centre, eye = np.asarray(centre, dtype=float), np.asarray(eye, dtype=float)
+    rv3d.view_location = Vector(centre)
+    rv3d.view_rotation = Vector(centre - eye).to_track_quat("-Z", "Y")
+    rv3d.view_distance = float(np.linalg.norm(centre - eye))
+    area.spaces.active.lens = lens
+    if clip_start is not None:
+        area.spaces.active.clip_start = clip_start
+
+
+def open_sidebar(drawn, panel, widen):
+    """A generator: closes the first-run splash (it takes all input), drags the sidebar's left edge
+    `widen` px wider (the panels are readable at ~400 px) and clicks down its tab strip until
+    `panel` draws (see record_draws). Returns the sidebar region."""
+    win, area, _ = view3d()
+    sidebar = [r for r in area.regions if r.type == "UI"][0]
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=area.x + 20, y=area.y + 20)
+    win.event_simulate(type="ESC", value="PRESS", x=area.x + 20, y=area.y + 20)
+    win.event_simulate(type="ESC", value="RELEASE", x=area.x + 20, y=area.y + 20)
+    yield 0.5
+    y = sidebar.y + sidebar.height // 2
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1, y=y)
+    yield 0.2
+    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=sidebar.x + 1, y=y)
+    yield 0.2
+    for step in range(1, widen // 15 + 1):
+        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1 - 15 * step, y=y)
+        yield 0.05
+    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=sidebar.x + 1 - widen, y=y)
+    yield 0.5
+    sidebar = [r for r in area.regions if r.type == "UI"][0]
+    # the tab strip is the sidebar's right edge
+    for dy in range(15, 400, 15):
+        if panel in drawn:
+            break
+        click(sidebar.x + sidebar.width - 8, sidebar.y + sidebar.height - dy)
+        yield 0.3
+    assert panel in drawn, "the Reliquary tab never drew"
+    return sidebar
+
+
+def run(steps, log, screenshot, failed="failed"):
+    """Runs a generator of waits (seconds) on Blender's timers; exits 0 when it ends, 1 (after a
+    screenshot named `failed`) when it raises."""
+    def runner():
+        try:
+            return next(steps)
+        except StopIteration:
+            log("OK")
+            os._exit(0)
+        except Exception:
+            traceback.print_exc()
+            try:
+                screenshot(failed)
+            except Exception:
+                pass
+            log("FAILED")
+            os._exit(1)
+
+    bpy.app.timers.register(runner, first_interval=1.0)

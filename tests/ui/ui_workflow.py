@@ -11,8 +11,6 @@ worked, 1 otherwise (messages on stdout).
 """
 import os
 import sys
-import time
-import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(os.path.dirname(HERE))
@@ -24,11 +22,8 @@ import numpy as np  # noqa: E402
 
 import _ui as ui  # noqa: E402
 
-argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-OUT = os.path.abspath(argv[argv.index("--out") + 1]) if "--out" in argv else os.path.join(SOURCE, "out", "ui")
-rest = [a for i, a in enumerate(argv) if a != "--out" and (i == 0 or argv[i - 1] != "--out")]
+OUT, rest = ui.arguments(os.path.join(SOURCE, "out", "ui"))
 PROJECT = os.path.abspath(rest[0]) if rest else os.path.join(SOURCE, "assets", "sample", "room_project.json")
-os.makedirs(OUT, exist_ok=True)
 LOG = []
 drawn = {}
 
@@ -46,20 +41,13 @@ def screenshot(name):
 
 def frame():
     """An overview from above a corner, looking at the clouds' centre."""
-    from mathutils import Vector
-
     from reliquary.blender.planes import scene_centre_and_size
 
     centre, size = scene_centre_and_size(bpy.context)
     if centre is None:
         return
-    _, area, _ = ui.view3d()
-    rv3d = area.spaces.active.region_3d
-    rv3d.view_perspective = "PERSP"
-    area.spaces.active.lens = 35.0
-    rv3d.view_location = Vector(centre)
-    rv3d.view_rotation = Vector((1.0, 1.3, -1.1)).to_track_quat("-Z", "Y")
-    rv3d.view_distance = 1.6 * size
+    direction = np.array([1.0, 1.3, -1.1])
+    ui.look(centre, np.asarray(centre) - 1.6 * size * direction / np.linalg.norm(direction), lens=35.0)
 
 
 def wait_for(pred, timeout=120.0):
@@ -73,17 +61,7 @@ def workflow():
 
     from reliquary.blender import panels
 
-    # record which Reliquary panels draw (a sidebar tab only draws when it is the active one)
-    def wrap(cls):
-        orig = cls.draw
-
-        def draw(self, context):
-            drawn[cls.__name__] = time.monotonic()
-            return orig(self, context)
-        cls.draw = draw
-
-    for cls in panels.classes:
-        wrap(cls)
+    ui.record_draws(panels.classes, drawn)
     reliquary.register()
     project = project_io.load(PROJECT)
     log("registered; project %s" % PROJECT)
@@ -100,32 +78,8 @@ def workflow():
     space.shading.type = "SOLID"
     yield 0.5
     log("tabs")
-    sidebar = [r for r in area.regions if r.type == "UI"][0]
-    # close the first-run splash (it takes all input)
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=area.x + 20, y=area.y + 20)
-    win.event_simulate(type="ESC", value="PRESS", x=area.x + 20, y=area.y + 20)
-    win.event_simulate(type="ESC", value="RELEASE", x=area.x + 20, y=area.y + 20)
-    yield 0.5
-    # drag the sidebar's left edge to make it wider (the panels are readable at ~400 px)
-    y = sidebar.y + sidebar.height // 2
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1, y=y)
-    yield 0.2
-    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=sidebar.x + 1, y=y)
-    yield 0.2
-    for step in range(1, 11):
-        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1 - 15 * step, y=y)
-        yield 0.05
-    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=sidebar.x + 1 - 150, y=y)
-    yield 0.5
-    sidebar = [r for r in area.regions if r.type == "UI"][0]
+    sidebar = yield from ui.open_sidebar(drawn, "VIEW3D_PT_reliquary_scans", widen=150)
     log("sidebar width %d" % sidebar.width)
-    # click down the sidebar's tab strip (right edge) until the Reliquary tab is the one drawn
-    for dy in range(15, 400, 15):
-        if "VIEW3D_PT_reliquary_scans" in drawn:
-            break
-        ui.click(sidebar.x + sidebar.width - 8, sidebar.y + sidebar.height - dy)
-        yield 0.3
-    assert "VIEW3D_PT_reliquary_scans" in drawn, "the Reliquary tab never drew"
     screenshot("01-empty")
 
     # import (modal: worker thread, progress in the status bar)
@@ -162,16 +116,8 @@ def workflow():
         win, area, region = ui.view3d()
         rv3d = area.spaces.active.region_3d
         # look at the group's landmarks from inside the room, so the clicked surface is in front
-        from mathutils import Vector
-
         centre = np.mean(pts, axis=0)
-        eye = np.asarray(room_centre) + 0.3 * (np.asarray(room_centre) - centre)
-        rv3d.view_perspective = "PERSP"
-        rv3d.view_location = Vector(centre)
-        rv3d.view_rotation = Vector(centre - eye).to_track_quat("-Z", "Y")
-        rv3d.view_distance = float(np.linalg.norm(centre - eye))
-        area.spaces.active.lens = 18.0
-        area.spaces.active.clip_start = 0.01
+        ui.look(centre, np.asarray(room_centre) + 0.3 * (np.asarray(room_centre) - centre), lens=18.0, clip_start=0.01)
         yield 0.5
         with ui.override():
             r = bpy.ops.reliquary.place_landmarks("INVOKE_DEFAULT")
@@ -254,21 +200,4 @@ def workflow():
     screenshot("05-components")
 
 
-def runner(gen=workflow()):
-    try:
-        delay = next(gen)
-        return delay
-    except StopIteration:
-        log("OK")
-        os._exit(0)
-    except Exception:
-        traceback.print_exc()
-        try:
-            screenshot("failed")
-        except Exception:
-            pass
-        log("FAILED")
-        os._exit(1)
-
-
-bpy.app.timers.register(runner, first_interval=1.0)
+ui.run(workflow(), log, screenshot)

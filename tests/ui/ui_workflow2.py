@@ -11,8 +11,6 @@ camera; a screenshot at each stage. Exits 0 when every step worked, 1 otherwise.
 """
 import os
 import sys
-import time
-import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(os.path.dirname(HERE))
@@ -24,12 +22,9 @@ import numpy as np  # noqa: E402
 
 import _ui as ui  # noqa: E402
 
-argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-OUT = os.path.abspath(argv[argv.index("--out") + 1]) if "--out" in argv else os.path.join(SOURCE, "out", "ui2")
-rest = [a for i, a in enumerate(argv) if a != "--out" and (i == 0 or argv[i - 1] != "--out")]
+OUT, rest = ui.arguments(os.path.join(SOURCE, "out", "ui2"))
 PROJECT = os.path.abspath(rest[0]) if rest else os.path.join(SOURCE, "assets", "chapel", "project.json")
 FOCUS = rest[1] if len(rest) > 1 else None  # the component the holes steps show
-os.makedirs(OUT, exist_ok=True)
 drawn = {}
 
 
@@ -44,17 +39,7 @@ def screenshot(name):
 
 
 def look(centre, eye, lens=24.0):
-    from mathutils import Vector
-
-    _, area, _ = ui.view3d()
-    rv3d = area.spaces.active.region_3d
-    rv3d.view_perspective = "PERSP"
-    centre, eye = np.asarray(centre, dtype=float), np.asarray(eye, dtype=float)
-    rv3d.view_location = Vector(centre)
-    rv3d.view_rotation = Vector(centre - eye).to_track_quat("-Z", "Y")
-    rv3d.view_distance = float(np.linalg.norm(centre - eye))
-    area.spaces.active.lens = lens
-    area.spaces.active.clip_start = 0.02
+    ui.look(centre, eye, lens, clip_start=0.02)
 
 
 def overview():
@@ -98,17 +83,8 @@ def workflow():
     import reliquary
     from reliquary.blender import objects as meshes, panels
 
-    # Workflow I panels start closed, so panels 5-7 are in view
-    def wrap(cls):
-        orig = cls.draw
-
-        def draw(self, context):
-            drawn[cls.__name__] = time.monotonic()
-            return orig(self, context)
-        cls.draw = draw
-
-    for cls in panels.classes:
-        wrap(cls)
+    ui.record_draws(panels.classes, drawn)
+    for cls in panels.classes:  # Workflow I panels start closed, so panels 5-7 are in view
         if cls.bl_label[0] in "1234":
             cls.bl_options = {"DEFAULT_CLOSED"}
     reliquary.register()
@@ -121,28 +97,7 @@ def workflow():
     space.overlay.show_floor = False
     space.overlay.show_axis_x = space.overlay.show_axis_y = False
     yield 0.5
-    sidebar = [r for r in area.regions if r.type == "UI"][0]
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=area.x + 20, y=area.y + 20)
-    win.event_simulate(type="ESC", value="PRESS", x=area.x + 20, y=area.y + 20)
-    win.event_simulate(type="ESC", value="RELEASE", x=area.x + 20, y=area.y + 20)
-    yield 0.5
-    y = sidebar.y + sidebar.height // 2
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1, y=y)
-    yield 0.2
-    win.event_simulate(type="LEFTMOUSE", value="PRESS", x=sidebar.x + 1, y=y)
-    yield 0.2
-    for step in range(1, 13):
-        win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=sidebar.x + 1 - 15 * step, y=y)
-        yield 0.05
-    win.event_simulate(type="LEFTMOUSE", value="RELEASE", x=sidebar.x + 1 - 180, y=y)
-    yield 0.5
-    sidebar = [r for r in area.regions if r.type == "UI"][0]
-    for dy in range(15, 400, 15):
-        if "VIEW3D_PT_reliquary_meshes" in drawn:
-            break
-        ui.click(sidebar.x + sidebar.width - 8, sidebar.y + sidebar.height - dy)
-        yield 0.3
-    assert "VIEW3D_PT_reliquary_meshes" in drawn, "the Reliquary tab never drew"
+    sidebar = yield from ui.open_sidebar(drawn, "VIEW3D_PT_reliquary_meshes", widen=180)
     log("sidebar width %d" % sidebar.width)
 
     # Workflow I from the project: load (modal), segment (modal)
@@ -243,20 +198,4 @@ def workflow():
         os.path.getsize(os.path.join(OUT, "model.glb"))))
 
 
-def runner(gen=workflow()):
-    try:
-        return next(gen)
-    except StopIteration:
-        log("OK")
-        os._exit(0)
-    except Exception:
-        traceback.print_exc()
-        try:
-            screenshot("w2-failed")
-        except Exception:
-            pass
-        log("FAILED")
-        os._exit(1)
-
-
-bpy.app.timers.register(runner, first_interval=1.0)
+ui.run(workflow(), log, screenshot, "w2-failed")
