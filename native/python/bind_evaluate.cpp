@@ -7,23 +7,12 @@
 namespace rq::py_bind {
 
 namespace {
-Eigen::Map<const RowMatX3f> mapf(const py::array_t<float, py::array::c_style>& a) {
-  return {a.data(), Eigen::Index(a.shape(0)), 3};
-}
-Eigen::Map<const RowMatX3i> mapi(const py::array_t<int32_t, py::array::c_style>& a) {
-  return {a.data(), Eigen::Index(a.shape(0)), 3};
-}
+
 py::dict topology_dict(const MeshTopology& t) {
-  py::dict d;
-  d["vertices"] = t.vertices;
-  d["triangles"] = t.triangles;
-  d["degenerate_triangles"] = t.degenerate_triangles;
-  d["edges"] = t.edges;
-  d["boundary_edges"] = t.boundary_edges;
-  d["nonmanifold_edges"] = t.nonmanifold_edges;
-  d["components"] = t.components;
-  d["area"] = t.area;
-  return d;
+  return py::dict("vertices"_a = t.vertices, "triangles"_a = t.triangles,
+                  "degenerate_triangles"_a = t.degenerate_triangles, "edges"_a = t.edges,
+                  "boundary_edges"_a = t.boundary_edges, "nonmanifold_edges"_a = t.nonmanifold_edges,
+                  "components"_a = t.components, "area"_a = t.area);
 }
 }  // namespace
 
@@ -31,9 +20,8 @@ void bind_evaluate(py::module_& m) {
   m.def(
       "mesh_topology",
       [](py::object V, py::object F) {
-        auto v = as_matrix<float>(V, "vertices", -1, 3);
-        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
-        return topology_dict(mesh_topology(mapf(v), mapi(f)));
+        const MeshArrays mesh = mesh_arrays(V, F);
+        return topology_dict(mesh_topology(mesh.V(), mesh.F()));
       },
       py::arg("vertices"), py::arg("faces"),
       "dict(vertices, triangles, degenerate_triangles, edges, boundary_edges, nonmanifold_edges, components, area).");
@@ -41,17 +29,13 @@ void bind_evaluate(py::module_& m) {
   m.def(
       "sample_surface",
       [](py::object V, py::object F, int64_t count, uint64_t seed) {
-        auto v = as_matrix<float>(V, "vertices", -1, 3);
-        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
+        const MeshArrays mesh = mesh_arrays(V, F);
         SurfaceSamples s;
         {
           py::gil_scoped_release release;
-          s = sample_surface(mapf(v), mapi(f), count, seed);
+          s = sample_surface(mesh.V(), mesh.F(), count, seed);
         }
-        py::dict d;
-        d["points"] = to_numpy(std::move(s.points));
-        d["triangles"] = to_numpy(std::move(s.triangles));
-        return d;
+        return py::dict("points"_a = to_numpy(std::move(s.points)), "triangles"_a = to_numpy(std::move(s.triangles)));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("count"), py::arg("seed") = 1,
       "Area-uniform seeded samples: dict(points, triangles).");
@@ -60,10 +44,7 @@ void bind_evaluate(py::module_& m) {
       "evaluate",
       [](py::object Vr, py::object Fr, py::object Vt, py::object Ft, double tau, int64_t samples, uint64_t seed,
          py::object scan, double visibility_radius, py::object progress) {
-        auto vr = as_matrix<float>(Vr, "reconstruction vertices", -1, 3);
-        auto fr = as_matrix<int32_t>(Fr, "reconstruction faces", -1, 3);
-        auto vt = as_matrix<float>(Vt, "reference vertices", -1, 3);
-        auto ft = as_matrix<int32_t>(Ft, "reference faces", -1, 3);
+        const MeshArrays rec = mesh_arrays(Vr, Fr, "reconstruction "), ref = mesh_arrays(Vt, Ft, "reference ");
         py::array_t<float, py::array::c_style> sc =
             scan.is_none() ? py::array_t<float, py::array::c_style>(std::vector<py::ssize_t>{0, 3})
                            : as_matrix<float>(scan, "scan", -1, 3);
@@ -73,26 +54,17 @@ void bind_evaluate(py::module_& m) {
         o.seed = seed;
         o.visibility_radius = visibility_radius;
         Evaluation e = run_released(progress, [&](ProgressCallback cb) {
-          return evaluate_reconstruction(mapf(vr), mapi(fr), mapf(vt), mapi(ft), mapf(sc), o, cb);
+          return evaluate_reconstruction(rec.V(), rec.F(), ref.V(), ref.F(), rows3(sc), o, cb);
         });
-        py::dict d;
-        d["precision"] = e.precision;
-        d["recall"] = e.recall;
-        d["fscore"] = e.fscore;
-        d["chamfer"] = e.chamfer;
-        d["hausdorff"] = e.hausdorff;
-        d["accuracy"] = e.accuracy;
-        d["completeness"] = e.completeness;
-        d["recall_all"] = e.recall_all;
-        d["unseen_fraction"] = e.unseen_fraction;
-        d["unseen_covered"] = e.unseen_covered;
-        d["visibility_known"] = e.visibility_known;
-        d["reconstruction_samples"] = e.reconstruction_samples;
-        d["reference_samples"] = e.reference_samples;
-        d["visible_samples"] = e.visible_samples;
-        d["reconstruction"] = topology_dict(e.reconstruction);
-        d["reference"] = topology_dict(e.reference);
-        return d;
+        return py::dict("precision"_a = e.precision, "recall"_a = e.recall, "fscore"_a = e.fscore,
+                        "chamfer"_a = e.chamfer, "hausdorff"_a = e.hausdorff, "accuracy"_a = e.accuracy,
+                        "completeness"_a = e.completeness, "recall_all"_a = e.recall_all,
+                        "unseen_fraction"_a = e.unseen_fraction, "unseen_covered"_a = e.unseen_covered,
+                        "visibility_known"_a = e.visibility_known,
+                        "reconstruction_samples"_a = e.reconstruction_samples,
+                        "reference_samples"_a = e.reference_samples, "visible_samples"_a = e.visible_samples,
+                        "reconstruction"_a = topology_dict(e.reconstruction),
+                        "reference"_a = topology_dict(e.reference));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
       py::arg("tau"), py::arg("samples") = 1000000, py::arg("seed") = 1, py::arg("scan") = py::none(),
@@ -103,8 +75,7 @@ void bind_evaluate(py::module_& m) {
       "visible_from_stations",
       [](py::object V, py::object F, py::object points, py::object stations, double tolerance, double min_range,
          double max_range, double elevation_min_deg) {
-        auto v = as_matrix<float>(V, "vertices", -1, 3);
-        auto f = as_matrix<int32_t>(F, "faces", -1, 3);
+        const MeshArrays mesh = mesh_arrays(V, F);
         auto p = as_matrix<float>(points, "points", -1, 3);
         auto s = as_matrix<double>(stations, "stations", -1, 3);
         std::vector<Eigen::Vector3d> st;
@@ -117,11 +88,9 @@ void bind_evaluate(py::module_& m) {
         std::vector<uint8_t> r;
         {
           py::gil_scoped_release release;
-          r = visible_from_stations(mapf(v), mapi(f), mapf(p), st, o);
+          r = visible_from_stations(mesh.V(), mesh.F(), rows3(p), st, o);
         }
-        py::array_t<bool> out(py::ssize_t(r.size()));
-        std::copy(r.begin(), r.end(), out.mutable_data());
-        return out;
+        return bool_array(r);
       },
       py::arg("vertices"), py::arg("faces"), py::arg("points"), py::arg("stations"), py::arg("tolerance") = 0.005,
       py::arg("min_range") = 0.4, py::arg("max_range") = 120.0, py::arg("elevation_min_deg") = -45.0,

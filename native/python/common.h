@@ -5,13 +5,18 @@
 
 #include <memory>
 #include <optional>
+#include <initializer_list>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "reliquary/types.h"
 
 namespace rq::py_bind {
 
 namespace py = pybind11;
+// Results are built as py::dict("field"_a = value, ...): the keys are the C++ field names.
+using namespace pybind11::literals;
 
 // Moves an Eigen matrix to the heap and returns a numpy array that owns it (no copy).
 template <class M>
@@ -32,6 +37,21 @@ py::array to_numpy(M&& matrix) {
 
 std::string describe(const py::array& a);  // "(N, 4) float64"
 
+// Eigen views of arrays from as_matrix (no copy; valid while the array lives), so the bindings
+// hand numpy data to the rq functions' `const Eigen::Ref<const ...>&` inputs.
+inline Eigen::Map<const RowMatX3f> rows3(const py::array_t<float, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0)), 3};
+}
+inline Eigen::Map<const RowMatX3i> rows3(const py::array_t<int32_t, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0)), 3};
+}
+inline Eigen::Map<const VecXi> column(const py::array_t<int32_t, py::array::c_style>& a) {
+  return {a.data(), Eigen::Index(a.shape(0))};
+}
+
+// (N,) bool array of a 0/1 mask (the rq functions return masks as std::vector<uint8_t>).
+py::array_t<bool> bool_array(const std::vector<uint8_t>& mask);
+
 // A C-contiguous (rows, cols) array of T, converting dtype when needed; `rows` -1 = any.
 // Errors say what arrived: "positions: expected (N, 3) float32, got (1000, 4) float64".
 template <class T>
@@ -47,6 +67,34 @@ py::array_t<T, py::array::c_style> as_matrix(py::handle h, const char* name, py:
                           (rows >= 0 ? (cols == 1 ? "(" + std::to_string(rows) + ",)" : "(" + std::to_string(rows) + ", " + std::to_string(cols) + ")") : shape) +
                           " " + want + ", got " + describe(a));
   return py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
+}
+
+// A triangle mesh from Python, checked as (N, 3) float32 vertices and (M, 3) int32 faces; errors
+// name them `what` + "vertices" / "faces" (what = "reference " gives "reference vertices: ...").
+struct MeshArrays {
+  py::array_t<float, py::array::c_style> vertices;
+  py::array_t<int32_t, py::array::c_style> faces;
+  Eigen::Map<const RowMatX3f> V() const { return rows3(vertices); }
+  Eigen::Map<const RowMatX3i> F() const { return rows3(faces); }
+};
+inline MeshArrays mesh_arrays(py::handle vertices, py::handle faces, const std::string& what = "") {
+  return {as_matrix<float>(vertices, (what + "vertices").c_str(), -1, 3),
+          as_matrix<int32_t>(faces, (what + "faces").c_str(), -1, 3)};
+}
+
+// Parses a string option: `choices` in the order the error lists them, e.g.
+// "backend: expected 'auto', 'nanoflann' or 'embree', got 'x'".
+template <class E>
+E parse_choice(const std::string& s, const char* name, std::initializer_list<std::pair<const char*, E>> choices) {
+  std::string expected;
+  size_t k = 0;
+  for (const auto& [word, value] : choices) {
+    if (s == word) return value;
+    expected += k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ";
+    expected += "'" + std::string(word) + "'";
+    ++k;
+  }
+  throw py::value_error(std::string(name) + ": expected " + expected + ", got '" + s + "'");
 }
 
 // Wraps a Python callable as a ProgressCallback that may be called with the GIL released.
