@@ -328,6 +328,10 @@ def load(path):
             data = json.load(f)
     except json.JSONDecodeError as exc:
         raise ProjectError("%s: not valid JSON: line %d column %d: %s" % (path, exc.lineno, exc.colno, exc.msg)) from None
+    except UnicodeDecodeError as exc:
+        raise ProjectError("%s: not UTF-8 text (byte %d)" % (path, exc.start)) from None
+    except ValueError as exc:  # e.g. a number too long to convert
+        raise ProjectError("%s: %s" % (path, str(exc).splitlines()[0])) from None
     except OSError as exc:
         raise ProjectError("%s: %s" % (path, exc.strerror or exc)) from None
     base = os.path.dirname(path)

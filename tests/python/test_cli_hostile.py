@@ -37,7 +37,7 @@ UB_PTX = ("DTMzMzMzMzMzMzMzMzMzMzMwMzMyCjAKMCAwIDAKMSAwIDAKMCAxIDAKMCAwIDEKMSAwI
 ROLE = {
     "path": "cloud", "input": "cloud", "source": "cloud", "target": "mesh", "mesh": "mesh",
     "points": "cloud", "patch": "mesh", "planes": "planes", "output": "out.ply", "out_dir": "dir",
-    "reference": "mesh", "tau": "0.02",
+    "reference": "mesh", "tau": "0.02", "project": "project", "out": "dir", "model": "mesh",
 }
 # Extra options that keep a valid call quick.
 QUICK = {
@@ -46,7 +46,8 @@ QUICK = {
     "sample": ["--voxel", "0.05"],
     "smooth": ["--radius", "0.2"],
 }
-INPUT_ROLES = {"cloud", "mesh", "planes"}
+INPUT_ROLES = {"cloud", "mesh", "planes", "project"}
+JSON_ROLES = {"planes", "project"}
 
 
 def grid(side=12, step=0.05):
@@ -75,6 +76,12 @@ def world(tmp_path_factory):
     with open(files["planes"], "w") as f:
         json.dump({"planes": {"cut": {"point": [0.25, 0, 0], "normal": [1, 0, 0]}},
                    "components": {"left": [{"plane": "cut", "keep": "negative"}]}}, f)
+    files["project"] = str(d / "project.json")  # Workflow I only: one scan, one component
+    with open(files["project"], "w") as f:
+        json.dump({"version": 2, "name": "grid", "scans": [{"name": "grid", "path": files["cloud"]}],
+                   "landmarks": {"cut": [[0.25, 0, 0], [0.25, 1, 0], [0.25, 0, 1]]},
+                   "planes": [{"name": "cut", "landmarks": "cut"}],
+                   "components": [{"name": "left", "planes": [{"plane": "cut", "keep": "negative"}]}]}, f)
     bad = d / "bad"
     bad.mkdir()
     fam = {}
@@ -244,9 +251,9 @@ def test_bad_arguments_and_files_give_one_line(world, tmp_path):
             if role not in INPUT_ROLES:
                 continue
             for family, path in sorted(world["bad"].items()):
-                if role == "planes" and not family.endswith(".json") and family != "missing.ply":
+                if role in JSON_ROLES and not family.endswith(".json") and family != "missing.ply":
                     continue
-                if role != "planes" and family.endswith(".json"):
+                if role not in JSON_ROLES and family.endswith(".json"):
                     continue
                 out = tmp_path / ("%s-%d" % (name, checked))
                 out.mkdir()

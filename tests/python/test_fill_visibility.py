@@ -9,6 +9,7 @@ import pytest
 from reliquary import cloud as cloud_io
 from reliquary import native
 from reliquary import reconstruction as R
+from reliquary.cloud import station_arrays
 
 SOUTH_EAST = 6  # wall-shelf-4: south wall (y = 0) east of the door
 
@@ -27,7 +28,7 @@ def hidden_points(part, insert):
     """Scan points behind the insert seen from their own station (crossing > 3 cm before them)."""
     if len(insert.faces) == 0:
         return 0
-    st, pos = R._station_arrays(part)
+    st, pos = station_arrays(part)
     O = pos[st].astype(np.float32)
     D = part.positions - O
     dist = np.linalg.norm(D, axis=1)

@@ -128,14 +128,21 @@ def any_float(text):
     return v
 
 
+FILE_OPTIONS = {"reference", "visible", "scene", "annotations", "output", "poses", "planes"}
+
+
 def harden(parser):
     """Replaces plain ``type=int``/``type=float`` in ``parser`` and its subparsers by any_int /
-    any_float, so no command can take 2^31 or nan by accident (specific types stay)."""
+    any_float, so no command can take 2^31 or nan by accident (specific types stay); options
+    naming a file (FILE_OPTIONS) without a type get ``path`` (an empty name is refused)."""
     for action in parser._actions:
         if action.type is int:
             action.type = any_int
         elif action.type is float:
             action.type = any_float
+        elif action.type is None and action.option_strings and action.dest in FILE_OPTIONS and not action.choices \
+                and action.nargs is None:
+            action.type = path
         choices = getattr(action, "choices", None)
         if isinstance(choices, dict):  # subparsers
             for sub in choices.values():

@@ -61,7 +61,7 @@ def e57_info(args):
     if args.json:
         if picked is not None:
             d["scans"] = [s for i, s in enumerate(d["scans"]) if i in picked]
-        print(json.dumps(d, indent=2))
+        print(safe_write.dumps(d, indent=2))
         return 0
     print("\n".join(e57.lines(args.path, d, picked)))
     return 0
