@@ -34,6 +34,11 @@ def _one_line(exc):
     if isinstance(exc, KeyError) and exc.args:
         text = "missing key %r" % (exc.args[0],)
     text = text.replace("\0", "\\x00").strip()
+    # a file name that is not UTF-8 (surrogate escapes) shows as its bytes, \xNN, wherever it is quoted
+    try:
+        text = text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
+    except UnicodeError:  # a surrogate that is no escaped byte
+        text = text.encode("utf-8", "backslashreplace").decode("utf-8")
     return text.splitlines()[0] if text else exc.__class__.__name__
 
 

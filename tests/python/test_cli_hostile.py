@@ -46,6 +46,7 @@ QUICK = {
     "sample": ["--voxel", "0.05"],
     "smooth": ["--radius", "0.2"],
 }
+FREE_TEXT = {"title"}  # options where any text is a fine value
 INPUT_ROLES = {"cloud", "mesh", "planes", "project"}
 JSON_ROLES = {"planes", "project"}
 
@@ -232,7 +233,7 @@ def test_bad_arguments_and_files_give_one_line(world, tmp_path):
         check_outputs(base_out)
         # Random bad option values.
         options = [a for a in parser._actions if a.option_strings and a.nargs is None
-                   and not isinstance(a, argparse._HelpAction) and a.dest not in ROLE]
+                   and not isinstance(a, argparse._HelpAction) and a.dest not in ROLE and a.dest not in FREE_TEXT]
         for _ in range(TRIALS_PER_COMMAND if options else 0):
             action = rng.choice(options)
             value = rng.choice(bad_values(action, rng))

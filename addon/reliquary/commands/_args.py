@@ -88,6 +88,14 @@ def path(text):
     return text
 
 
+def file_stem(text):
+    """A name for output files (NAME.glb, NAME_model.ply): not empty, no folder separator."""
+    text = path(text)
+    if "/" in text or text in (".", ".."):
+        raise argparse.ArgumentTypeError("expected a plain name without '/', got %r" % text)
+    return text
+
+
 def shown(p):
     """A path for a message, printable whatever its bytes (surrogate escapes as \\xNN)."""
     p = os.fspath(p)

@@ -3,6 +3,7 @@ import os
 
 from .. import project as project_io
 from ..progress import TerminalProgress
+from . import _args as A
 
 
 def register(subparsers):
@@ -13,7 +14,7 @@ def register(subparsers):
                     "and the same model as the headless Blender run (scripts/reconstruct.py).")
     p.add_argument("project", help="the project file (see docs/project-file.md)")
     p.add_argument("--out", required=True, help="output folder")
-    p.add_argument("--name", help="output name (default: the project's name)")
+    p.add_argument("--name", type=A.file_stem, help="output name (default: the project's name)")
     p.set_defaults(func=reconstruct)
 
 
