@@ -61,7 +61,8 @@ class Target {
         }
       }
     } else {
-      points_ = std::make_unique<PointIndex>(T);
+      owned_ = std::make_unique<PointIndex>(T);
+      points_ = owned_.get();
       T_ = T;
       if (o.method == IcpMethod::point_to_plane) {
         if (T.rows() < 3) throw std::invalid_argument("icp: point-to-plane on a target cloud needs at least 3 points");
@@ -72,6 +73,10 @@ class Target {
       }
     }
   }
+
+  // A cloud target whose index and normals were prepared by the caller.
+  Target(const PointIndex& index, const Eigen::Ref<const RowMatX3f>& T, const Eigen::Ref<const RowMatX3f>& TN)
+      : points_(&index), T_(T), N_(TN) {}
 
   std::vector<Pair> pairs(const RowMatX3f& S, float max_distance) const {
     std::vector<Pair> out;
@@ -106,7 +111,8 @@ class Target {
   std::unique_ptr<MeshIndex> mesh_;
   std::unique_ptr<detail::MeshRim> rim_;
   RowMatX3i F_;
-  std::unique_ptr<PointIndex> points_;
+  std::unique_ptr<PointIndex> owned_;
+  const PointIndex* points_ = nullptr;
   RowMatX3f T_;
   RowMatX3f N_;
 };
@@ -162,6 +168,9 @@ Eigen::Matrix4d step(const RowMatX3f& S, const std::vector<Pair>& pairs, IcpMeth
   return M;
 }
 
+IcpResult run_icp(const Eigen::Ref<const RowMatX3f>& S, const Target& target, const IcpOptions& o,
+                  const Eigen::Matrix4d& initial, const ProgressCallback& progress);
+
 }  // namespace
 
 IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const Eigen::Ref<const RowMatX3f>& T,
@@ -184,6 +193,35 @@ IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const Eigen::Ref<const RowMa
     throw std::invalid_argument("icp: max_correspondence_distance must be > 0");
 
   Target target(T, TF, o);
+  return run_icp(S, target, o, initial, progress);
+}
+
+IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const PointIndex& index,
+              const Eigen::Ref<const RowMatX3f>& T, const Eigen::Ref<const RowMatX3f>& TN,
+              const IcpOptions& o, const Eigen::Matrix4d& initial, const ProgressCallback& progress) {
+  if (S.rows() == 0) throw std::invalid_argument("icp: the source is empty (expected #S by 3 points, got 0)");
+  if (T.rows() == 0) throw std::invalid_argument("icp: the target is empty (expected #T by 3 points, got 0)");
+  if (index.size() != T.rows())
+    throw std::invalid_argument("icp: the target index holds " + std::to_string(index.size()) +
+                                " points, expected #T = " + std::to_string(T.rows()));
+  if (o.method == IcpMethod::point_to_plane && TN.rows() != T.rows())
+    throw std::invalid_argument("icp: expected target normals (" + std::to_string(T.rows()) + ", 3), got (" +
+                                std::to_string(TN.rows()) + ", 3)");
+  require_finite(S, "icp source");
+  if (!initial.allFinite()) throw std::invalid_argument("icp: the initial transform is not finite");
+  if (!(o.trim_fraction >= 0.f && o.trim_fraction < 1.f))
+    throw std::invalid_argument("icp: trim_fraction must be in [0, 1), got " + std::to_string(o.trim_fraction));
+  if (o.max_iterations < 1) throw std::invalid_argument("icp: max_iterations must be >= 1");
+  if (!(o.max_correspondence_distance > 0.f))
+    throw std::invalid_argument("icp: max_correspondence_distance must be > 0");
+  Target target(index, T, o.method == IcpMethod::point_to_plane ? RowMatX3f(TN) : RowMatX3f());
+  return run_icp(S, target, o, initial, progress);
+}
+
+namespace {
+
+IcpResult run_icp(const Eigen::Ref<const RowMatX3f>& S, const Target& target, const IcpOptions& o,
+                  const Eigen::Matrix4d& initial, const ProgressCallback& progress) {
   IcpResult res;
   res.transform = initial;
   double previous_rmse = -1;
@@ -229,5 +267,7 @@ IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const Eigen::Ref<const RowMa
   report_progress(progress, 1.f);
   return res;
 }
+
+}  // namespace
 
 }  // namespace rq

@@ -2,4 +2,4 @@
 
 A module's register() adds its subparsers and sets ``func`` (args -> exit code) on each.
 """
-COMMAND_MODULES = ("scan", "normals", "geometry", "simulate", "evaluate", "mesh", "holes")
+COMMAND_MODULES = ("scan", "normals", "geometry", "simulate", "evaluate", "mesh", "holes", "register")

@@ -31,6 +31,9 @@ def register(subparsers):
     p.add_argument("--no-pts", action="store_true", help="skip scan.pts")
     p.add_argument("--decimals", type=int, default=4,
                    help="decimals of a metre in .pts/.ptx (default 4; 3 = millimetres)")
+    p.add_argument("--unregistered", default=None, metavar="DEG,M",
+                   help="also write each station to OUT/unregistered/ in its own scanner frame, "
+                        "turned by up to DEG degrees and moved up to M metres; true poses in scene.json")
     p.set_defaults(func=run)
 
 
@@ -112,6 +115,11 @@ def run(args):
         "seconds": summary["seconds"],
         "files": files,
     }
+    if args.unregistered:
+        from ..simulate_unregistered import parse, write_unregistered
+        deg, metres = parse(args.unregistered)
+        doc["unregistered"] = write_unregistered(args.out_dir, [s["pose"] for s in stations_out],
+                                                 deg, metres, seed)
     with open(os.path.join(args.out_dir, "scene.json"), "w") as f:
         json.dump(doc, f, indent=1)
     print("wrote %s: %d points from %d stations (step %.4f deg), truth %d triangles; "

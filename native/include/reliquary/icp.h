@@ -11,6 +11,8 @@
 
 namespace rq {
 
+class PointIndex;
+
 enum class IcpMethod {
   point_to_point,  // closed-form (Kabsch/Umeyama) step on point pairs
   point_to_plane,  // linearised least squares on distances along the target normals
@@ -58,6 +60,16 @@ struct IcpResult {
 IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const Eigen::Ref<const RowMatX3f>& T,
               const Eigen::Ref<const RowMatX3i>& TF, const IcpOptions& options = {},
               const Eigen::Matrix4d& initial = Eigen::Matrix4d::Identity(),
+              const ProgressCallback& progress = {});
+
+// The same onto a target cloud prepared once for many runs (multi-station registration):
+//   index  a PointIndex built over T
+//   TN     #T by 3 target unit normals for point-to-plane (zero rows: such pairs are skipped);
+//          may have 0 rows for point-to-point
+// Same errors, plus an index whose size differs from #T or normals whose row count differs.
+IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const PointIndex& index,
+              const Eigen::Ref<const RowMatX3f>& T, const Eigen::Ref<const RowMatX3f>& TN,
+              const IcpOptions& options, const Eigen::Matrix4d& initial = Eigen::Matrix4d::Identity(),
               const ProgressCallback& progress = {});
 
 // Applies a 4 by 4 rigid transform to #P by 3 points (in double, stored as float).

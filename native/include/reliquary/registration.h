@@ -1,0 +1,92 @@
+// Target-less multi-station registration: scanner stations in, one frame out, no initial poses.
+//
+// The paper's 17 stations were registered in ReCap before anything else (section 3.1); this does
+// it from the scans alone. Per scan: voxel downsampling at two scales, PCA normals (normals.h),
+// FPFH descriptors (fpfh.h, Rusu et al. 2009). Per pair of scans: a robust global match
+// (global_match.h: mutual nearest descriptors, geometric-consistency cliques as in TEASER, Yang
+// et al. 2020), each hypothesis refined by trimmed point-to-plane ICP (icp.h) and judged by its
+// refined overlap, so symmetric rooms (two hypotheses that fit about as well) and planar scenes
+// (a refined fit that leaves a motion unconstrained) are rejected instead of guessed. Then a pose
+// graph over every accepted pair, optimised jointly on SE(3) with a line process (pose_graph.h,
+// Choi et al. 2015): loop closures spread the error and wrong links are switched off.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "reliquary/types.h"
+
+namespace rq {
+
+struct RegistrationOptions {
+  // Scales (metres for scanner data; any length unit works if all are given in it).
+  float fine_voxel = 0.02f;       // cloud for the final ICP and the reported figures
+  float feature_voxel = 0.1f;     // cloud for normals, descriptors and the coarse ICP
+  float normal_radius = 0.25f;    // PCA neighbourhood of the feature cloud's normals
+  float feature_radius = 0.5f;    // FPFH support
+  float keypoint_voxel = 0.2f;    // descriptors are matched at one point per such voxel
+  int max_keypoints = 5000;       // per scan (a seeded subset when more)
+  float match_tolerance = 0.25f;  // global match: consistency and inlier distance
+  int hypotheses = 4;             // global-match hypotheses refined per pair
+  int fine_points = 20000;        // ICP source points sampled from the fine cloud per pair
+  float overlap_distance = 0.05f; // a fine point with a partner this close overlaps
+  // Acceptance of a pair (a link):
+  float min_overlap = 0.1f;       // overlap (fraction of the smaller fine sample) needed
+  float ambiguity_ratio = 0.9f;   // a distinct hypothesis this close in refined inliers makes
+                                  // the pair ambiguous (symmetry), rejected
+  float min_constraint = 0.002f;  // smallest / largest eigenvalue of the refined point-to-plane
+                                  // information (rotation scaled by the extent) needed; below
+                                  // it a motion is unconstrained (planar / corridor), rejected
+  // Pose graph (pose_graph.h):
+  double line_process_distance = 0.03;  // residual displacement at which a link starts to lose weight
+  double switch_off_weight = 0.25;
+  int reference = 0;              // scan whose frame is the output frame
+  uint64_t seed = 1;              // sampling; the result is the same for a seed and any thread count
+};
+
+// One scan's result. matrix maps the scan's coordinates into the reference scan's.
+struct RegisteredScan {
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+  bool registered = false;  // joined to the reference through used links
+  double rms = 0;           // point-to-plane RMS over the scan's used links, at the final poses
+  double overlap = 0;       // fraction of its fine sample within overlap_distance of another registered scan
+  int points = 0;           // fine-cloud points (after downsampling)
+};
+
+// One link between scans a < b that was tried.
+struct RegistrationLink {
+  int a = 0, b = 0;
+  Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();  // b -> a, as measured by the pair
+  double rms = 0;       // point-to-plane RMS of the pairs within overlap_distance (final poses when used)
+  double overlap = 0;   // overlapping fraction of the smaller fine sample
+  int inliers = 0;      // fine pairs within overlap_distance
+  bool used = false;    // accepted and kept by the pose graph
+  double weight = 0;    // line-process weight (0 when never in the graph)
+  std::string status;   // "used", "switched off", "ambiguous", "unconstrained", "low overlap", "no match"
+};
+
+struct RegistrationResult {
+  std::vector<RegisteredScan> scans;   // input order
+  std::vector<RegistrationLink> links; // (a, b) in lexicographic order
+  int reference = 0;
+};
+
+// Registers scans into the frame of scan `options.reference`.
+//   scans       #scans point sets, each #P_i by 3 in its own coordinates
+//   viewpoints  #scans by 3 scanner positions in each scan's coordinates (normals are oriented
+//               toward them; descriptors need a consistent side), or 0 rows: each scan's centroid;
+//               a non-finite row: that scan's centroid
+//   initial     empty, or #scans 4 by 4 starting poses (scan -> common frame): then no global
+//               match, pairs that overlap at these poses are only refined
+// Throws std::invalid_argument for fewer than 2 scans, an empty scan (names its index), non-finite
+// points, a reference outside the scans, viewpoints/initial of the wrong size, bad options.
+// Runs in parallel (TBB); progress on the calling thread, cancel within about a pair's work.
+RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>& scans,
+                                  const Eigen::Ref<const RowMatX3f>& viewpoints,
+                                  const std::vector<Eigen::Matrix4d>& initial,
+                                  const RegistrationOptions& options = {},
+                                  const ProgressCallback& progress = {});
+
+}  // namespace rq

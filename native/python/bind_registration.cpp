@@ -1,0 +1,133 @@
+// Bindings for registration.h (target-less multi-station registration) and its parts: fpfh.h,
+// global_match.h, pose_graph.h.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "common.h"
+#include "reliquary/fpfh.h"
+#include "reliquary/registration.h"
+
+namespace rq::py_bind {
+
+namespace {
+
+using Map3f = Eigen::Map<const RowMatX3f>;
+
+Eigen::Matrix4d as_matrix4(py::handle h, const std::string& name) {
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
+  if (!a || a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+    throw py::value_error(name + ": expected a (4, 4) matrix");
+  Eigen::Matrix4d M;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) M(i, j) = a.at(i, j);
+  return M;
+}
+
+void set_options(RegistrationOptions& o, const py::dict& d) {
+  for (auto item : d) {
+    const std::string k = py::str(item.first);
+    py::handle v = item.second;
+    if (k == "fine_voxel") o.fine_voxel = v.cast<float>();
+    else if (k == "feature_voxel") o.feature_voxel = v.cast<float>();
+    else if (k == "normal_radius") o.normal_radius = v.cast<float>();
+    else if (k == "feature_radius") o.feature_radius = v.cast<float>();
+    else if (k == "keypoint_voxel") o.keypoint_voxel = v.cast<float>();
+    else if (k == "max_keypoints") o.max_keypoints = v.cast<int>();
+    else if (k == "match_tolerance") o.match_tolerance = v.cast<float>();
+    else if (k == "hypotheses") o.hypotheses = v.cast<int>();
+    else if (k == "fine_points") o.fine_points = v.cast<int>();
+    else if (k == "overlap_distance") o.overlap_distance = v.cast<float>();
+    else if (k == "min_overlap") o.min_overlap = v.cast<float>();
+    else if (k == "ambiguity_ratio") o.ambiguity_ratio = v.cast<float>();
+    else if (k == "min_constraint") o.min_constraint = v.cast<float>();
+    else if (k == "line_process_distance") o.line_process_distance = v.cast<double>();
+    else if (k == "switch_off_weight") o.switch_off_weight = v.cast<double>();
+    else if (k == "reference") o.reference = v.cast<int>();
+    else if (k == "seed") o.seed = v.cast<uint64_t>();
+    else throw py::value_error("register_scans: unknown option '" + k + "'");
+  }
+}
+
+}  // namespace
+
+void bind_registration(py::module_& m) {
+  m.def(
+      "register_scans",
+      [](py::sequence scans, py::handle viewpoints, py::handle initial, py::dict options, py::object progress) {
+        std::vector<py::array_t<float, py::array::c_style>> arrays;
+        for (size_t i = 0; i < scans.size(); ++i)
+          arrays.push_back(as_matrix<float>(scans[i], ("scans[" + std::to_string(i) + "]").c_str(), -1, 3));
+        std::vector<Map3f> maps;
+        for (const auto& a : arrays) maps.emplace_back(a.data(), Eigen::Index(a.shape(0)), 3);
+        std::vector<Eigen::Ref<const RowMatX3f>> refs;
+        for (const Map3f& mp : maps) refs.emplace_back(mp);
+        RowMatX3f vp(0, 3);
+        if (!viewpoints.is_none()) {
+          auto v = as_matrix<float>(viewpoints, "viewpoints", py::ssize_t(scans.size()), 3);
+          vp = Map3f(v.data(), v.shape(0), 3);
+        }
+        std::vector<Eigen::Matrix4d> init;
+        if (!initial.is_none()) {
+          py::sequence seq = py::reinterpret_borrow<py::sequence>(initial);
+          for (size_t i = 0; i < seq.size(); ++i) init.push_back(as_matrix4(seq[i], "initial[" + std::to_string(i) + "]"));
+        }
+        RegistrationOptions o;
+        set_options(o, options);
+        RegistrationResult r = run_released(progress, [&](const ProgressCallback& cb) {
+          return register_scans(refs, vp, init, o, cb);
+        });
+        py::list out_scans, out_links;
+        for (const RegisteredScan& s : r.scans) {
+          py::dict d;
+          d["matrix"] = Eigen::Matrix4d(s.matrix);
+          d["registered"] = s.registered;
+          d["rms"] = s.rms;
+          d["overlap"] = s.overlap;
+          d["points"] = s.points;
+          out_scans.append(d);
+        }
+        for (const RegistrationLink& l : r.links) {
+          py::dict d;
+          d["a"] = l.a;
+          d["b"] = l.b;
+          d["transform"] = Eigen::Matrix4d(l.transform);
+          d["rms"] = l.rms;
+          d["overlap"] = l.overlap;
+          d["inliers"] = l.inliers;
+          d["used"] = l.used;
+          d["weight"] = l.weight;
+          d["status"] = l.status;
+          out_links.append(d);
+        }
+        py::dict res;
+        res["scans"] = out_scans;
+        res["links"] = out_links;
+        res["reference"] = r.reference;
+        return res;
+      },
+      py::arg("scans"), py::arg("viewpoints") = py::none(), py::arg("initial") = py::none(),
+      py::arg("options") = py::dict(), py::arg("progress") = py::none(),
+      "Target-less registration of scans (list of (N_i, 3) float32, each in its own coordinates).\n"
+      "viewpoints: (S, 3) scanner positions in each scan's coordinates (NaN row: unknown) or None;\n"
+      "initial: S (4, 4) starting poses (then pairs are only refined) or None; options: dict of\n"
+      "RegistrationOptions fields (fine_voxel, feature_voxel, ..., reference, seed).\n"
+      "Returns {'scans': [{matrix, registered, rms, overlap, points}], 'links': [{a, b, transform,\n"
+      "rms, overlap, inliers, used, weight, status}], 'reference'}; matrix maps scan -> reference.");
+
+  m.def(
+      "compute_fpfh",
+      [](py::handle positions, py::handle normals, float radius, int max_neighbours, py::object progress) {
+        auto p = as_matrix<float>(positions, "positions", -1, 3);
+        auto n = as_matrix<float>(normals, "normals", p.shape(0), 3);
+        const Map3f P(p.data(), p.shape(0), 3), N(n.data(), n.shape(0), 3);
+        FpfhOptions o;
+        o.radius = radius;
+        o.max_neighbours = max_neighbours;
+        RowMatXf f = run_released(progress, [&](const ProgressCallback& cb) { return compute_fpfh(P, N, o, cb); });
+        return to_numpy(std::move(f));
+      },
+      py::arg("positions"), py::arg("normals"), py::arg("radius") = 0.5f, py::arg("max_neighbours") = 100,
+      py::arg("progress") = py::none(), "FPFH descriptors (N, 33) float32 (Rusu et al. 2009).");
+}
+
+}  // namespace rq::py_bind

@@ -1,0 +1,502 @@
+// register_scans: prepare every scan (two voxel scales, normals, FPFH, samples), match and refine
+// every pair in parallel, keep the pairs that pass the overlap / ambiguity / constraint checks,
+// initialise along a maximum spanning tree, optimise the pose graph, refine once more from the
+// graph's poses, and report per scan and per link.
+#include "reliquary/registration.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+#include <queue>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "reliquary/fpfh.h"
+#include "reliquary/global_match.h"
+#include "reliquary/icp.h"
+#include "reliquary/normals.h"
+#include "reliquary/point_index.h"
+#include "reliquary/pose_graph.h"
+#include "reliquary/voxel_downsample.h"
+
+namespace rq {
+
+namespace {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+struct Prepared {
+  bool usable = false;
+  RowMatX3f fine, fine_normals;
+  std::unique_ptr<PointIndex> fine_index;
+  RowMatX3f feature, feature_normals;
+  std::unique_ptr<PointIndex> feature_index;
+  RowMatX3f keypoints;
+  RowMatXf descriptors;
+  RowMatX3f sample;         // of the fine cloud: ICP source and figures
+  RowMatX3f coarse_sample;  // of the feature cloud: coarse ICP source
+};
+
+RowMatX3f random_rows(const RowMatX3f& P, int count, uint64_t seed) {
+  if (P.rows() <= count) return P;
+  std::vector<int32_t> idx(P.rows());
+  std::iota(idx.begin(), idx.end(), 0);
+  std::mt19937_64 rng(seed);
+  for (int i = 0; i < count; ++i) {  // partial Fisher-Yates, then sorted (memory order)
+    std::uniform_int_distribution<int64_t> pick(i, int64_t(idx.size()) - 1);
+    std::swap(idx[i], idx[pick(rng)]);
+  }
+  idx.resize(count);
+  std::sort(idx.begin(), idx.end());
+  RowMatX3f out(count, 3);
+  for (int i = 0; i < count; ++i) out.row(i) = P.row(idx[i]);
+  return out;
+}
+
+Eigen::Matrix4d inverse_rigid(const Eigen::Matrix4d& M) {
+  Eigen::Matrix4d I = Eigen::Matrix4d::Identity();
+  I.topLeftCorner<3, 3>() = M.topLeftCorner<3, 3>().transpose();
+  I.topRightCorner<3, 1>() = -M.topLeftCorner<3, 3>().transpose() * M.topRightCorner<3, 1>();
+  return I;
+}
+
+double rotation_angle(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
+  return Eigen::AngleAxisd(Eigen::Matrix3d(a.topLeftCorner<3, 3>() * b.topLeftCorner<3, 3>().transpose())).angle();
+}
+
+// Figures of b's sample against a's fine cloud at x_a = T x_b.
+struct PairFigures {
+  int inliers = 0;          // b's sample points with a partner within overlap_distance
+  double fraction = 0;      // inliers / sample size
+  double rms = 0;           // point-to-plane
+  Mat6 information = Mat6::Zero();  // mean J J' in b's frame, J = (p x n, n)
+  double constraint = 0;    // smallest / largest eigenvalue of the centred, scaled information
+};
+
+PairFigures figures(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, float distance) {
+  PairFigures f;
+  const RowMatX3f moved = transform_points(B.sample, T);
+  const NearestResult nr = A.fine_index->nearest(moved);
+  const Eigen::Matrix3d Rt = T.topLeftCorner<3, 3>().transpose();
+  std::vector<int> keep;
+  double sq = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < moved.rows(); ++i) {
+    if (!(nr.distances(i) <= distance)) continue;
+    const Eigen::Vector3f n = A.fine_normals.row(nr.indices(i)).transpose();
+    if (n.squaredNorm() == 0) continue;
+    const double r = n.dot(moved.row(i).transpose() - A.fine.row(nr.indices(i)).transpose());
+    sq += r * r;
+    keep.push_back(int(i));
+    centre += B.sample.row(i).transpose().cast<double>();
+  }
+  f.inliers = int(keep.size());
+  f.fraction = B.sample.rows() ? double(keep.size()) / double(B.sample.rows()) : 0;
+  if (keep.size() < 6) return f;
+  f.rms = std::sqrt(sq / double(keep.size()));
+  centre /= double(keep.size());
+  double radius2 = 0;
+  for (int i : keep) radius2 += (B.sample.row(i).transpose().cast<double>() - centre).squaredNorm();
+  const double L = std::sqrt(radius2 / double(keep.size())) + 1e-12;
+  Mat6 C = Mat6::Zero();
+  for (int i : keep) {
+    const Eigen::Vector3d p = B.sample.row(i).transpose().cast<double>();
+    const Eigen::Vector3d n = Rt * A.fine_normals.row(nr.indices(i)).transpose().cast<double>();
+    Eigen::Matrix<double, 6, 1> J, Jc;
+    J << p.cross(n), n;
+    Jc << (p - centre).cross(n) / L, n;
+    f.information += J * J.transpose();
+    C += Jc * Jc.transpose();
+  }
+  f.information /= double(keep.size());
+  Eigen::SelfAdjointEigenSolver<Mat6> es(C);
+  const double top = es.eigenvalues().maxCoeff();
+  f.constraint = top > 0 ? std::max(0.0, es.eigenvalues().minCoeff()) / top : 0;
+  return f;
+}
+
+IcpOptions icp_options(float distance, int iterations) {
+  IcpOptions o;
+  o.method = IcpMethod::point_to_plane;
+  o.max_iterations = iterations;
+  o.max_correspondence_distance = distance;
+  o.trim_fraction = 0.05f;
+  o.rotation_tolerance = 1e-6;
+  o.translation_tolerance = 1e-5;
+  o.relative_rmse_tolerance = 1e-4;
+  o.min_correspondences = 10;
+  return o;
+}
+
+// Coarse then fine ICP from `start`; false when ICP found too few pairs on the way.
+bool refine(const Prepared& A, const Prepared& B, const RegistrationOptions& o, Eigen::Matrix4d start,
+            bool coarse, Eigen::Matrix4d& out) {
+  try {
+    Eigen::Matrix4d M = start;
+    if (coarse) {
+      M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
+              icp_options(o.match_tolerance, 30), M).transform;
+      M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
+              icp_options(o.feature_voxel, 30), M).transform;
+    }
+    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, icp_options(2.f * o.overlap_distance, 30), M).transform;
+    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, icp_options(o.overlap_distance, 40), M).transform;
+    out = M;
+    return out.allFinite();
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
+
+struct PairOutcome {
+  RegistrationLink link;
+  bool accepted = false;
+  Mat6 information = Mat6::Identity();
+  double constraint = 0;
+};
+
+double link_overlap(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, float distance,
+                    const PairFigures& fb) {
+  const PairFigures fa = figures(B, A, inverse_rigid(T), distance);
+  return std::max(fa.fraction, fb.fraction);
+}
+
+PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, const RegistrationOptions& o,
+                         const Eigen::Matrix4d* initial_guess) {
+  PairOutcome out;
+  out.link.a = a;
+  out.link.b = b;
+  out.link.status = "no match";
+  if (!A.usable || !B.usable) {
+    out.link.status = "too few points";
+    return out;
+  }
+  struct Candidate {
+    Eigen::Matrix4d T;
+    PairFigures f;
+  };
+  std::vector<Candidate> candidates;
+  if (initial_guess) {
+    Eigen::Matrix4d T;
+    if (refine(A, B, o, *initial_guess, true, T)) candidates.push_back({T, figures(A, B, T, o.overlap_distance)});
+  } else {
+    GlobalMatchOptions go;
+    go.tolerance = o.match_tolerance;
+    go.hypotheses = o.hypotheses;
+    const GlobalMatchResult gm = global_match(B.keypoints, B.descriptors, A.keypoints, A.descriptors, go);
+    for (const MatchHypothesis& h : gm.hypotheses) {
+      Eigen::Matrix4d T;
+      if (!refine(A, B, o, h.transform, true, T)) continue;
+      bool same = false;
+      for (const Candidate& c : candidates)
+        if (rotation_angle(c.T, T) < 0.5 * M_PI / 180 &&
+            (c.T.topRightCorner<3, 1>() - T.topRightCorner<3, 1>()).norm() < 2 * o.overlap_distance)
+          same = true;
+      if (!same) candidates.push_back({T, figures(A, B, T, o.overlap_distance)});
+    }
+  }
+  if (candidates.empty()) return out;
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.f.inliers > y.f.inliers; });
+  const Candidate& best = candidates[0];
+  out.link.transform = best.T;
+  out.link.inliers = best.f.inliers;
+  out.link.rms = best.f.rms;
+  out.link.overlap = link_overlap(A, B, best.T, o.overlap_distance, best.f);
+  out.information = best.f.information;
+  out.constraint = best.f.constraint;
+  if (out.link.overlap < o.min_overlap || best.f.inliers < 30) {
+    out.link.status = "low overlap";
+  } else if (candidates.size() > 1 && double(candidates[1].f.inliers) >= double(o.ambiguity_ratio) * best.f.inliers) {
+    out.link.status = "ambiguous";
+  } else if (best.f.constraint < o.min_constraint) {
+    out.link.status = "unconstrained";
+  } else {
+    out.link.status = "accepted";
+    out.accepted = true;
+  }
+  return out;
+}
+
+void prepare(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f* viewpoint, const RegistrationOptions& o,
+             uint64_t seed, Prepared& s) {
+  VoxelDownsampleOptions vo;
+  vo.voxel_size = o.fine_voxel;
+  s.fine = voxel_downsample(P, vo).positions;
+  if (s.fine.rows() < 50) return;
+  s.fine_index = std::make_unique<PointIndex>(s.fine);
+  NormalOptions fno;
+  fno.k = 16;
+  fno.orientation = NormalOrientation::none;
+  s.fine_normals = estimate_normals(s.fine, fno);
+  vo.voxel_size = o.feature_voxel;
+  s.feature = voxel_downsample(s.fine, vo).positions;
+  if (s.feature.rows() < 20) return;
+  s.feature_index = std::make_unique<PointIndex>(s.feature);
+  NormalOptions no;
+  no.k = 30;
+  no.radius = o.normal_radius;
+  no.orientation = NormalOrientation::toward;
+  no.toward = viewpoint ? *viewpoint : Eigen::Vector3f(s.fine.colwise().mean().transpose());
+  s.feature_normals = estimate_normals(s.feature, no);
+  FpfhOptions fo;
+  fo.radius = o.feature_radius;
+  const RowMatXf fpfh = compute_fpfh(s.feature, s.feature_normals, *s.feature_index, fo);
+  // Keypoints: the feature point nearest each keypoint voxel's centroid, with a descriptor.
+  vo.voxel_size = o.keypoint_voxel;
+  const RowMatX3f centroids = voxel_downsample(s.feature, vo).positions;
+  const NearestResult nr = s.feature_index->nearest(centroids);
+  std::vector<int32_t> pick(nr.indices.data(), nr.indices.data() + nr.indices.size());
+  std::sort(pick.begin(), pick.end());
+  pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
+  pick.erase(std::remove_if(pick.begin(), pick.end(),
+                            [&](int32_t i) { return s.feature_normals.row(i).squaredNorm() == 0 || fpfh.row(i).sum() == 0; }),
+             pick.end());
+  if (int(pick.size()) > o.max_keypoints) {
+    std::mt19937_64 rng(seed);
+    std::shuffle(pick.begin(), pick.end(), rng);
+    pick.resize(o.max_keypoints);
+    std::sort(pick.begin(), pick.end());
+  }
+  s.keypoints.resize(pick.size(), 3);
+  s.descriptors.resize(pick.size(), kFpfhBins);
+  for (size_t k = 0; k < pick.size(); ++k) {
+    s.keypoints.row(k) = s.feature.row(pick[k]);
+    s.descriptors.row(k) = fpfh.row(pick[k]);
+  }
+  s.sample = random_rows(s.fine, o.fine_points, seed * 2654435761u + 1);
+  s.coarse_sample = random_rows(s.feature, 5000, seed * 2654435761u + 2);
+  s.usable = s.keypoints.rows() >= 10;
+}
+
+void validate_options(const RegistrationOptions& o) {
+  auto positive = [](float v, const char* name) {
+    if (!(v > 0.f) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("register_scans: ") + name + " must be > 0, got " + std::to_string(v));
+  };
+  positive(o.fine_voxel, "fine_voxel");
+  positive(o.feature_voxel, "feature_voxel");
+  positive(o.normal_radius, "normal_radius");
+  positive(o.feature_radius, "feature_radius");
+  positive(o.keypoint_voxel, "keypoint_voxel");
+  positive(o.match_tolerance, "match_tolerance");
+  positive(o.overlap_distance, "overlap_distance");
+  if (o.max_keypoints < 10) throw std::invalid_argument("register_scans: max_keypoints must be >= 10");
+  if (o.fine_points < 100) throw std::invalid_argument("register_scans: fine_points must be >= 100");
+  if (o.hypotheses < 1) throw std::invalid_argument("register_scans: hypotheses must be >= 1");
+}
+
+}  // namespace
+
+RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>& scans,
+                                  const Eigen::Ref<const RowMatX3f>& viewpoints,
+                                  const std::vector<Eigen::Matrix4d>& initial,
+                                  const RegistrationOptions& o, const ProgressCallback& progress) {
+  const int n = int(scans.size());
+  if (n < 2) throw std::invalid_argument("register_scans: expected at least 2 scans, got " + std::to_string(n));
+  for (int i = 0; i < n; ++i) {
+    if (scans[i].rows() == 0) throw std::invalid_argument("register_scans: scan " + std::to_string(i) + " is empty");
+    require_finite_rows(scans[i], ("register_scans scan " + std::to_string(i)).c_str());
+  }
+  if (o.reference < 0 || o.reference >= n)
+    throw std::invalid_argument("register_scans: reference " + std::to_string(o.reference) + " outside [0, " +
+                                std::to_string(n) + ")");
+  if (viewpoints.rows() != 0 && viewpoints.rows() != n)
+    throw std::invalid_argument("register_scans: expected viewpoints (" + std::to_string(n) + ", 3) or none, got (" +
+                                std::to_string(viewpoints.rows()) + ", 3)");
+  if (!initial.empty() && int(initial.size()) != n)
+    throw std::invalid_argument("register_scans: expected " + std::to_string(n) + " initial poses or none, got " +
+                                std::to_string(initial.size()));
+  for (const Eigen::Matrix4d& M : initial)
+    if (!M.allFinite()) throw std::invalid_argument("register_scans: an initial pose is not finite");
+  validate_options(o);
+  const bool guided = !initial.empty();
+
+  // 1. Per scan (each step parallel inside).
+  std::vector<Prepared> prep(n);
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3f vp;
+    const bool has_vp = viewpoints.rows() == n && viewpoints.row(i).allFinite();
+    if (has_vp) vp = viewpoints.row(i).transpose();
+    prepare(scans[i], has_vp ? &vp : nullptr, o, o.seed + uint64_t(i) * 7919u, prep[i]);
+    report_progress(progress, 0.3f * float(i + 1) / float(n));
+  }
+
+  // 2. Every pair (a < b), in parallel batches so progress and cancel come between them.
+  std::vector<std::pair<int, int>> pairs;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) pairs.emplace_back(a, b);
+  std::vector<PairOutcome> outcome(pairs.size());
+  std::vector<Eigen::Matrix4d> guess(pairs.size());
+  if (guided)
+    for (size_t k = 0; k < pairs.size(); ++k) guess[k] = inverse_rigid(initial[pairs[k].first]) * initial[pairs[k].second];
+  const size_t batch = size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+  for (size_t start = 0; start < pairs.size(); start += batch) {
+    const size_t end = std::min(pairs.size(), start + batch);
+    tbb::parallel_for(start, end, [&](size_t k) {
+      const int a = pairs[k].first, b = pairs[k].second;
+      outcome[k] = process_pair(prep[a], prep[b], a, b, o, guided ? &guess[k] : nullptr);
+    });
+    report_progress(progress, 0.3f + 0.55f * float(end) / float(pairs.size()));
+  }
+
+  // 3. Spanning tree over accepted links (most inliers first) from the reference: initial poses.
+  std::vector<Eigen::Matrix4d> pose(n, Eigen::Matrix4d::Identity());
+  std::vector<bool> reached(n, false);
+  reached[o.reference] = true;
+  if (guided) {
+    const Eigen::Matrix4d ref_inv = inverse_rigid(initial[o.reference]);
+    for (int i = 0; i < n; ++i) pose[i] = ref_inv * initial[i];
+  }
+  {
+    std::vector<size_t> order;
+    for (size_t k = 0; k < pairs.size(); ++k)
+      if (outcome[k].accepted) order.push_back(k);
+    // Prim's: repeatedly take the strongest accepted link from the reached set outward.
+    bool grew = true;
+    while (grew) {
+      grew = false;
+      size_t best = pairs.size();
+      for (size_t k : order) {
+        const int a = pairs[k].first, b = pairs[k].second;
+        if (reached[a] == reached[b]) continue;
+        if (best == pairs.size() || outcome[k].link.inliers > outcome[best].link.inliers) best = k;
+      }
+      if (best == pairs.size()) break;
+      const int a = pairs[best].first, b = pairs[best].second;
+      const Eigen::Matrix4d& Z = outcome[best].link.transform;  // b -> a
+      if (!guided) {
+        if (reached[a]) pose[b] = pose[a] * Z;
+        else pose[a] = pose[b] * inverse_rigid(Z);
+      }
+      reached[a] = reached[b] = true;
+      grew = true;
+    }
+  }
+
+  // 4. Pose graph over accepted links between reached scans; then once more from its poses.
+  std::vector<size_t> graph_links;
+  for (size_t k = 0; k < pairs.size(); ++k)
+    if (outcome[k].accepted && reached[pairs[k].first] && reached[pairs[k].second]) graph_links.push_back(k);
+  PoseGraphOptions po;
+  po.line_process_distance = o.line_process_distance;
+  po.switch_off_weight = o.switch_off_weight;
+  PoseGraphResult pg;
+  for (int round = 0; round < 2; ++round) {
+    std::vector<PoseGraphLink> links;
+    for (size_t k : graph_links) {
+      PoseGraphLink l;
+      l.a = pairs[k].first;
+      l.b = pairs[k].second;
+      l.transform = outcome[k].link.transform;
+      l.information = outcome[k].information;
+      links.push_back(l);
+    }
+    pg = optimize_pose_graph(pose, links, o.reference, po);
+    pose = pg.poses;
+    report_progress(progress, 0.85f + 0.05f * float(round + 1));
+    if (round == 1) break;
+    // Re-measure each kept link from the graph's poses (fine ICP only): closer starts, better pairs.
+    tbb::parallel_for(size_t(0), graph_links.size(), [&](size_t q) {
+      if (!pg.used[q]) return;
+      const size_t k = graph_links[q];
+      const int a = pairs[k].first, b = pairs[k].second;
+      Eigen::Matrix4d T;
+      if (refine(prep[a], prep[b], o, inverse_rigid(pose[a]) * pose[b], false, T)) {
+        const PairFigures f = figures(prep[a], prep[b], T, o.overlap_distance);
+        if (f.inliers >= 30) {
+          outcome[k].link.transform = T;
+          outcome[k].information = f.information;
+        }
+      }
+    });
+    report_progress(progress, 0.93f);
+  }
+
+  // 5. Which scans are joined to the reference through used links.
+  RegistrationResult res;
+  res.reference = o.reference;
+  res.scans.resize(n);
+  std::vector<std::vector<int>> adjacent(n);
+  std::vector<bool> used(pairs.size(), false);
+  std::vector<double> weight(pairs.size(), 0.0);
+  for (size_t q = 0; q < graph_links.size(); ++q) {
+    used[graph_links[q]] = pg.used[q];
+    weight[graph_links[q]] = pg.weights[q];
+    if (pg.used[q]) {
+      adjacent[pairs[graph_links[q]].first].push_back(pairs[graph_links[q]].second);
+      adjacent[pairs[graph_links[q]].second].push_back(pairs[graph_links[q]].first);
+    }
+  }
+  std::vector<bool> joined(n, false);
+  std::queue<int> todo;
+  joined[o.reference] = true;
+  todo.push(o.reference);
+  while (!todo.empty()) {
+    const int i = todo.front();
+    todo.pop();
+    for (int j : adjacent[i])
+      if (!joined[j]) {
+        joined[j] = true;
+        todo.push(j);
+      }
+  }
+  for (int i = 0; i < n; ++i) {
+    res.scans[i].registered = joined[i];
+    res.scans[i].matrix = joined[i] ? pose[i] : (guided ? pose[i] : Eigen::Matrix4d::Identity());
+    res.scans[i].points = int(prep[i].fine.rows());
+  }
+
+  // 6. Figures at the final poses: per link, per scan.
+  std::vector<double> sum_sq(n, 0.0);
+  std::vector<int> used_count(n, 0);
+  tbb::parallel_for(size_t(0), pairs.size(), [&](size_t k) {
+    RegistrationLink& l = outcome[k].link;
+    l.weight = weight[k];
+    l.used = used[k] && joined[l.a] && joined[l.b];
+    if (l.status == "accepted") l.status = l.used ? "used" : "switched off";
+    if (joined[l.a] && joined[l.b] && (outcome[k].accepted || l.overlap > 0)) {
+      const Eigen::Matrix4d T = inverse_rigid(pose[l.a]) * pose[l.b];
+      const PairFigures f = figures(prep[l.a], prep[l.b], T, o.overlap_distance);
+      if (l.used) {
+        l.rms = f.rms;
+        l.inliers = f.inliers;
+        l.overlap = link_overlap(prep[l.a], prep[l.b], T, o.overlap_distance, f);
+      }
+    }
+  });
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const RegistrationLink& l = outcome[k].link;
+    if (!l.used) continue;
+    for (int e : {l.a, l.b}) {
+      sum_sq[e] += l.rms * l.rms;
+      ++used_count[e];
+    }
+  }
+  tbb::parallel_for(0, n, [&](int i) {
+    RegisteredScan& s = res.scans[i];
+    if (used_count[i]) s.rms = std::sqrt(sum_sq[i] / used_count[i]);
+    if (!joined[i] || !prep[i].usable) return;
+    std::vector<bool> near(prep[i].sample.rows(), false);
+    for (int j = 0; j < n; ++j) {
+      if (j == i || !joined[j] || !prep[j].usable) continue;
+      const RowMatX3f moved = transform_points(prep[i].sample, inverse_rigid(pose[j]) * pose[i]);
+      const NearestResult nr = prep[j].fine_index->nearest(moved);
+      for (Eigen::Index p = 0; p < moved.rows(); ++p)
+        if (nr.distances(p) <= o.overlap_distance) near[p] = true;
+    }
+    s.overlap = near.empty() ? 0 : double(std::count(near.begin(), near.end(), true)) / double(near.size());
+  });
+  for (size_t k = 0; k < pairs.size(); ++k) res.links.push_back(outcome[k].link);
+  report_progress(progress, 1.f);
+  return res;
+}
+
+}  // namespace rq
