@@ -2,9 +2,9 @@
 import bpy
 
 from . import (cache, components, finish, holes, import_scan, landmarks, meshes, panels, planes, point_draw, pose,
-               props, scene_project)
+               props, registration, scene_project)
 
-_modules = (props, cache, import_scan, pose, landmarks, planes, components, meshes, holes, finish, scene_project,
+_modules = (props, cache, import_scan, pose, registration, landmarks, planes, components, meshes, holes, finish, scene_project,
             panels, point_draw)
 
 

@@ -63,6 +63,9 @@ class VIEW3D_PT_reliquary_scans(_Panel, bpy.types.Panel):
             col.label(text="%s: %s (%s shown)" % (o.name, _count(o.get("reliquary_points", 0)),
                                                   _count(o.get("reliquary_preview_points", 0))),
                       icon="OUTLINER_OB_POINTCLOUD")
+        from .registration import draw_panel as draw_registration
+
+        draw_registration(layout, context)
         col = layout.column(align=True)
         col.operator("reliquary.load_project", icon="FILE_FOLDER", text="Load Project")
         col.operator("reliquary.save_project", icon="FILE_TICK", text="Save Project")
