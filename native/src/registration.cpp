@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <queue>
@@ -42,6 +43,62 @@ struct Prepared {
   RowMatXf descriptors;
   RowMatX3f sample;         // of the fine cloud: ICP source and figures
   RowMatX3f coarse_sample;  // of the feature cloud: coarse ICP source
+  // Free space seen from the scanner: per direction cell the nearest range (3 x 3 cells dilated),
+  // +inf where nothing returned. Empty when the scanner position is unknown.
+  Eigen::Vector3f view = Eigen::Vector3f::Zero();
+  std::vector<float> nearest_range;
+  int azimuth_cells = 0, elevation_cells = 0;
+  float cell = 0;
+
+  int cell_of(const Eigen::Vector3f& d) const {
+    const float r = d.norm();
+    if (!(r > 0)) return -1;
+    const float az = std::atan2(d.y(), d.x()) + float(M_PI);
+    const float el = std::asin(std::max(-1.f, std::min(1.f, d.z() / r))) + float(M_PI / 2);
+    const int a = std::min(azimuth_cells - 1, int(az / cell)), e = std::min(elevation_cells - 1, int(el / cell));
+    return e * azimuth_cells + a;
+  }
+
+  void build_free_space(const Eigen::Vector3f& v, float cell_deg) {
+    view = v;
+    cell = cell_deg * float(M_PI / 180);
+    azimuth_cells = int(std::ceil(2 * M_PI / cell));
+    elevation_cells = int(std::ceil(M_PI / cell));
+    std::vector<float> raw(size_t(azimuth_cells) * elevation_cells, std::numeric_limits<float>::infinity());
+    for (Eigen::Index i = 0; i < fine.rows(); ++i) {
+      const Eigen::Vector3f d = fine.row(i).transpose() - view;
+      const int c = cell_of(d);
+      if (c >= 0) raw[c] = std::min(raw[c], d.norm());
+    }
+    nearest_range = raw;
+    for (int e = 0; e < elevation_cells; ++e)
+      for (int a = 0; a < azimuth_cells; ++a) {
+        float m = raw[size_t(e) * azimuth_cells + a];
+        for (int de = -1; de <= 1; ++de)
+          for (int da = -1; da <= 1; ++da) {
+            const int ee = e + de, aa = (a + da + azimuth_cells) % azimuth_cells;
+            if (ee < 0 || ee >= elevation_cells) continue;
+            m = std::min(m, raw[size_t(ee) * azimuth_cells + aa]);
+          }
+        nearest_range[size_t(e) * azimuth_cells + a] = m;
+      }
+  }
+
+  // Share of `P` (in this scan's frame) lying in space this scanner saw through (a return more
+  // than `margin` behind the point in every nearby direction): 0 for a right alignment, large
+  // for a symmetric twin. -1 when unknown (no scanner position, nothing checkable).
+  double free_space_violation(const RowMatX3f& P, float margin) const {
+    if (nearest_range.empty()) return -1;
+    int checked = 0, violating = 0;
+    for (Eigen::Index i = 0; i < P.rows(); ++i) {
+      const Eigen::Vector3f d = P.row(i).transpose() - view;
+      const int c = cell_of(d);
+      if (c < 0 || !std::isfinite(nearest_range[c])) continue;
+      ++checked;
+      if (nearest_range[c] > d.norm() + margin) ++violating;
+    }
+    return checked >= 50 ? double(violating) / checked : -1;
+  }
 };
 
 RowMatX3f random_rows(const RowMatX3f& P, int count, uint64_t seed) {
@@ -74,32 +131,38 @@ double rotation_angle(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
 // Figures of b's sample against a's fine cloud at x_a = T x_b.
 struct PairFigures {
   int inliers = 0;          // b's sample points with a partner within overlap_distance
+  int tight = 0;            // ... of which the point-to-plane residual is within `fit`
   double fraction = 0;      // inliers / sample size
   double rms = 0;           // point-to-plane
   Mat6 information = Mat6::Zero();  // mean J J' in b's frame, J = (p x n, n)
   double constraint = 0;    // smallest / largest eigenvalue of the centred, scaled information
 };
 
-PairFigures figures(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, float distance) {
+PairFigures figures(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, float distance,
+                    float fit = 0.f, bool coarse = false) {
   PairFigures f;
-  const RowMatX3f moved = transform_points(B.sample, T);
-  const NearestResult nr = A.fine_index->nearest(moved);
+  const RowMatX3f& src = coarse ? B.coarse_sample : B.sample;
+  const RowMatX3f& tgt = coarse ? A.feature : A.fine;
+  const RowMatX3f& tn = coarse ? A.feature_normals : A.fine_normals;
+  const RowMatX3f moved = transform_points(src, T);
+  const NearestResult nr = (coarse ? A.feature_index : A.fine_index)->nearest(moved);
   const Eigen::Matrix3d Rt = T.topLeftCorner<3, 3>().transpose();
   std::vector<int> keep;
   double sq = 0;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (Eigen::Index i = 0; i < moved.rows(); ++i) {
     if (!(nr.distances(i) <= distance)) continue;
-    const Eigen::Vector3f n = A.fine_normals.row(nr.indices(i)).transpose();
+    const Eigen::Vector3f n = tn.row(nr.indices(i)).transpose();
     if (n.squaredNorm() == 0) continue;
-    const double r = n.dot(moved.row(i).transpose() - A.fine.row(nr.indices(i)).transpose());
+    const double r = n.dot(moved.row(i).transpose() - tgt.row(nr.indices(i)).transpose());
     sq += r * r;
+    if (std::abs(r) <= fit) ++f.tight;
     keep.push_back(int(i));
-    centre += B.sample.row(i).transpose().cast<double>();
+    centre += src.row(i).transpose().cast<double>();
   }
   f.inliers = int(keep.size());
-  f.fraction = B.sample.rows() ? double(keep.size()) / double(B.sample.rows()) : 0;
-  if (keep.size() < 6) return f;
+  f.fraction = src.rows() ? double(keep.size()) / double(src.rows()) : 0;
+  if (keep.size() < 6 || coarse) return f;
   f.rms = std::sqrt(sq / double(keep.size()));
   centre /= double(keep.size());
   double radius2 = 0;
@@ -135,6 +198,21 @@ IcpOptions icp_options(float distance, int iterations) {
   return o;
 }
 
+// Coarse ICP (feature clouds) from `start`; false when ICP found too few pairs on the way.
+bool refine_coarse(const Prepared& A, const Prepared& B, const RegistrationOptions& o, const Eigen::Matrix4d& start,
+                   Eigen::Matrix4d& out) {
+  try {
+    Eigen::Matrix4d M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
+                            icp_options(o.match_tolerance, 30), start).transform;
+    M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals, icp_options(o.feature_voxel, 30), M)
+            .transform;
+    out = M;
+    return out.allFinite();
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+}
+
 // Coarse then fine ICP from `start`; false when ICP found too few pairs on the way.
 bool refine(const Prepared& A, const Prepared& B, const RegistrationOptions& o, Eigen::Matrix4d start,
             bool coarse, Eigen::Matrix4d& out) {
@@ -155,9 +233,19 @@ bool refine(const Prepared& A, const Prepared& B, const RegistrationOptions& o, 
   }
 }
 
+// Free-space conflict of the alignment x_a = T x_b, seen from both scanners (the larger share).
+double free_space(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, float margin, bool coarse) {
+  const RowMatX3f& sb = coarse ? B.coarse_sample : B.sample;
+  const RowMatX3f& sa = coarse ? A.coarse_sample : A.sample;
+  const double ab = A.free_space_violation(transform_points(sb, T), margin);
+  const double ba = B.free_space_violation(transform_points(sa, inverse_rigid(T)), margin);
+  return std::max(ab, ba);
+}
+
 struct PairOutcome {
   RegistrationLink link;
   bool accepted = false;
+  int conflicts = 0;  // hypotheses dropped for putting points where a scanner saw through
   Mat6 information = Mat6::Identity();
   double constraint = 0;
 };
@@ -182,29 +270,52 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
     Eigen::Matrix4d T;
     PairFigures f;
   };
+  auto distinct = [&](const std::vector<Candidate>& list, const Eigen::Matrix4d& T) {
+    for (const Candidate& c : list)
+      if (rotation_angle(c.T, T) < 0.5 * M_PI / 180 &&
+          (c.T.topRightCorner<3, 1>() - T.topRightCorner<3, 1>()).norm() < 2 * o.overlap_distance)
+        return false;
+    return true;
+  };
   std::vector<Candidate> candidates;
   if (initial_guess) {
     Eigen::Matrix4d T;
-    if (refine(A, B, o, *initial_guess, true, T)) candidates.push_back({T, figures(A, B, T, o.overlap_distance)});
+    if (refine(A, B, o, *initial_guess, true, T)) candidates.push_back({T, figures(A, B, T, o.overlap_distance, o.fit_tolerance)});
   } else {
     GlobalMatchOptions go;
     go.tolerance = o.match_tolerance;
     go.hypotheses = o.hypotheses;
     const GlobalMatchResult gm = global_match(B.keypoints, B.descriptors, A.keypoints, A.descriptors, go);
+    // Every hypothesis through the coarse ICP, ranked by its tight coarse fit; the best few through
+    // the fine ICP, ranked by their tight fine fit (walls fit a symmetric twin too; clutter does not).
+    std::vector<Candidate> coarse;
     for (const MatchHypothesis& h : gm.hypotheses) {
       Eigen::Matrix4d T;
-      if (!refine(A, B, o, h.transform, true, T)) continue;
-      bool same = false;
-      for (const Candidate& c : candidates)
-        if (rotation_angle(c.T, T) < 0.5 * M_PI / 180 &&
-            (c.T.topRightCorner<3, 1>() - T.topRightCorner<3, 1>()).norm() < 2 * o.overlap_distance)
-          same = true;
-      if (!same) candidates.push_back({T, figures(A, B, T, o.overlap_distance)});
+      if (!refine_coarse(A, B, o, h.transform, T) || !distinct(coarse, T)) continue;
+      if (free_space(A, B, T, 2.f * o.match_tolerance, true) > 2 * o.max_free_space) {
+        ++out.conflicts;
+        continue;
+      }
+      coarse.push_back({T, figures(A, B, T, o.feature_voxel, 0.25f * o.feature_voxel, true)});
+    }
+    std::stable_sort(coarse.begin(), coarse.end(),
+                     [](const Candidate& x, const Candidate& y) { return x.f.tight > y.f.tight; });
+    for (size_t c = 0; c < coarse.size() && c < size_t(o.fine_hypotheses); ++c) {
+      Eigen::Matrix4d T;
+      if (!refine(A, B, o, coarse[c].T, false, T) || !distinct(candidates, T)) continue;
+      if (free_space(A, B, T, 2.f * o.overlap_distance, false) > o.max_free_space) {
+        ++out.conflicts;
+        continue;
+      }
+      candidates.push_back({T, figures(A, B, T, o.overlap_distance, o.fit_tolerance)});
     }
   }
-  if (candidates.empty()) return out;
+  if (candidates.empty()) {
+    if (out.conflicts) out.link.status = "free-space conflict";
+    return out;
+  }
   std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& x, const Candidate& y) { return x.f.inliers > y.f.inliers; });
+                   [](const Candidate& x, const Candidate& y) { return x.f.tight > y.f.tight; });
   const Candidate& best = candidates[0];
   out.link.transform = best.T;
   out.link.inliers = best.f.inliers;
@@ -214,7 +325,7 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
   out.constraint = best.f.constraint;
   if (out.link.overlap < o.min_overlap || best.f.inliers < 30) {
     out.link.status = "low overlap";
-  } else if (candidates.size() > 1 && double(candidates[1].f.inliers) >= double(o.ambiguity_ratio) * best.f.inliers) {
+  } else if (candidates.size() > 1 && double(candidates[1].f.tight) >= double(o.ambiguity_ratio) * best.f.tight) {
     out.link.status = "ambiguous";
   } else if (best.f.constraint < o.min_constraint) {
     out.link.status = "unconstrained";
@@ -271,6 +382,7 @@ void prepare(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f* viewpo
     s.keypoints.row(k) = s.feature.row(pick[k]);
     s.descriptors.row(k) = fpfh.row(pick[k]);
   }
+  if (viewpoint && o.max_free_space < 1.f) s.build_free_space(*viewpoint, o.free_space_cell_deg);
   s.sample = random_rows(s.fine, o.fine_points, seed * 2654435761u + 1);
   s.coarse_sample = random_rows(s.feature, 5000, seed * 2654435761u + 2);
   s.usable = s.keypoints.rows() >= 10;
@@ -291,6 +403,11 @@ void validate_options(const RegistrationOptions& o) {
   if (o.max_keypoints < 10) throw std::invalid_argument("register_scans: max_keypoints must be >= 10");
   if (o.fine_points < 100) throw std::invalid_argument("register_scans: fine_points must be >= 100");
   if (o.hypotheses < 1) throw std::invalid_argument("register_scans: hypotheses must be >= 1");
+  if (o.fine_hypotheses < 1) throw std::invalid_argument("register_scans: fine_hypotheses must be >= 1");
+  positive(o.fit_tolerance, "fit_tolerance");
+  positive(o.free_space_cell_deg, "free_space_cell_deg");
+  if (!(o.max_free_space >= 0.f && o.max_free_space <= 1.f))
+    throw std::invalid_argument("register_scans: max_free_space must be in [0, 1], got " + std::to_string(o.max_free_space));
 }
 
 }  // namespace

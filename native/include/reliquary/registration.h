@@ -5,7 +5,8 @@
 // FPFH descriptors (fpfh.h, Rusu et al. 2009). Per pair of scans: a robust global match
 // (global_match.h: mutual nearest descriptors, geometric-consistency cliques as in TEASER, Yang
 // et al. 2020), each hypothesis refined by trimmed point-to-plane ICP (icp.h) and judged by its
-// refined overlap, so symmetric rooms (two hypotheses that fit about as well) and planar scenes
+// refined fit and by free space (a hypothesis that puts one scan's points where the other scanner
+// saw through is dropped), so symmetric rooms (two hypotheses that fit about as well) and planar scenes
 // (a refined fit that leaves a motion unconstrained) are rejected instead of guessed. Then a pose
 // graph over every accepted pair, optimised jointly on SE(3) with a line process (pose_graph.h,
 // Choi et al. 2015): loop closures spread the error and wrong links are switched off.
@@ -29,16 +30,23 @@ struct RegistrationOptions {
   float keypoint_voxel = 0.2f;    // descriptors are matched at one point per such voxel
   int max_keypoints = 5000;       // per scan (a seeded subset when more)
   float match_tolerance = 0.25f;  // global match: consistency and inlier distance
-  int hypotheses = 4;             // global-match hypotheses refined per pair
+  int hypotheses = 8;             // global-match hypotheses through the coarse ICP per pair
+  int fine_hypotheses = 3;        // the best of them (tight coarse fit) through the fine ICP
   int fine_points = 20000;        // ICP source points sampled from the fine cloud per pair
   float overlap_distance = 0.05f; // a fine point with a partner this close overlaps
+  float fit_tolerance = 0.01f;    // ... and fits tightly when its point-to-plane residual is within
+                                  // this: hypotheses are ranked by tight fits, not by overlap
   // Acceptance of a pair (a link):
   float min_overlap = 0.1f;       // overlap (fraction of the smaller fine sample) needed
-  float ambiguity_ratio = 0.9f;   // a distinct hypothesis this close in refined inliers makes
+  float ambiguity_ratio = 0.9f;   // a distinct hypothesis this close in tight fits makes
                                   // the pair ambiguous (symmetry), rejected
   float min_constraint = 0.002f;  // smallest / largest eigenvalue of the refined point-to-plane
                                   // information (rotation scaled by the extent) needed; below
                                   // it a motion is unconstrained (planar / corridor), rejected
+  float max_free_space = 0.05f;   // a hypothesis putting more than this share of one scan's points
+                                  // where the other scanner saw through (free space; needs the
+                                  // scanner positions) is dropped; 1 = no check
+  float free_space_cell_deg = 0.5f;  // direction cells of that check
   // Pose graph (pose_graph.h):
   double line_process_distance = 0.03;  // residual displacement at which a link starts to lose weight
   double switch_off_weight = 0.25;
@@ -64,7 +72,8 @@ struct RegistrationLink {
   int inliers = 0;      // fine pairs within overlap_distance
   bool used = false;    // accepted and kept by the pose graph
   double weight = 0;    // line-process weight (0 when never in the graph)
-  std::string status;   // "used", "switched off", "ambiguous", "unconstrained", "low overlap", "no match"
+  std::string status;   // "used", "switched off", "ambiguous", "unconstrained", "low overlap",
+                        // "free-space conflict", "no match", "too few points"
 };
 
 struct RegistrationResult {
