@@ -59,14 +59,15 @@ struct Prepared {
     return e * azimuth_cells + a;
   }
 
-  void build_free_space(const Eigen::Vector3f& v, float cell_deg) {
+  // From the scan as captured (not downsampled: near the scanner a voxel spans several cells).
+  void build_free_space(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f& v, float cell_deg) {
     view = v;
     cell = cell_deg * float(M_PI / 180);
     azimuth_cells = int(std::ceil(2 * M_PI / cell));
     elevation_cells = int(std::ceil(M_PI / cell));
     std::vector<float> raw(size_t(azimuth_cells) * elevation_cells, std::numeric_limits<float>::infinity());
-    for (Eigen::Index i = 0; i < fine.rows(); ++i) {
-      const Eigen::Vector3f d = fine.row(i).transpose() - view;
+    for (Eigen::Index i = 0; i < P.rows(); ++i) {
+      const Eigen::Vector3f d = P.row(i).transpose() - view;
       const int c = cell_of(d);
       if (c >= 0) raw[c] = std::min(raw[c], d.norm());
     }
@@ -382,7 +383,7 @@ void prepare(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f* viewpo
     s.keypoints.row(k) = s.feature.row(pick[k]);
     s.descriptors.row(k) = fpfh.row(pick[k]);
   }
-  if (viewpoint && o.max_free_space < 1.f) s.build_free_space(*viewpoint, o.free_space_cell_deg);
+  if (viewpoint && o.max_free_space < 1.f) s.build_free_space(P, *viewpoint, o.free_space_cell_deg);
   s.sample = random_rows(s.fine, o.fine_points, seed * 2654435761u + 1);
   s.coarse_sample = random_rows(s.feature, 5000, seed * 2654435761u + 2);
   s.usable = s.keypoints.rows() >= 10;
