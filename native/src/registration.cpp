@@ -579,7 +579,10 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
     RegistrationLink& l = outcome[k].link;
     l.weight = weight[k];
     l.used = used[k] && joined[l.a] && joined[l.b];
-    if (l.status == "accepted") l.status = l.used ? "used" : "switched off";
+    if (l.status == "accepted") {
+      const bool in_graph = reached[l.a] && reached[l.b];
+      l.status = l.used ? "used" : (in_graph ? "switched off" : "not joined to the reference");
+    }
     if (joined[l.a] && joined[l.b] && (outcome[k].accepted || l.overlap > 0)) {
       const Eigen::Matrix4d T = inverse_rigid(pose[l.a]) * pose[l.b];
       const PairFigures f = figures(prep[l.a], prep[l.b], T, o.overlap_distance);

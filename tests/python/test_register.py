@@ -23,8 +23,8 @@ def _motion(axis, deg, shift):
     return M
 
 
-def _room(rng, count):
-    """Points on a 6 x 4 x 3 m room with boxes and balls at seeded spots (no symmetry)."""
+def _primitives():
+    """A 6 x 4 x 3 m room with boxes and balls at seeded spots and a slanted board (no symmetry)."""
     rects = [((0, 0, 0), (6, 0, 0), (0, 4, 0)), ((0, 0, 3), (6, 0, 0), (0, 4, 0)),
              ((0, 0, 0), (6, 0, 0), (0, 0, 3)), ((0, 4, 0), (6, 0, 0), (0, 0, 3)),
              ((0, 0, 0), (0, 4, 0), (0, 0, 3)), ((6, 0, 0), (0, 4, 0), (0, 0, 3))]
@@ -34,37 +34,53 @@ def _room(rng, count):
         d = np.array([layout.uniform(0.2, 0.7), layout.uniform(0.2, 0.7), layout.uniform(0.4, 1.4)])
         X, Y, Z = np.diag(d)
         rects += [(lo, X, Y), (lo + Z, X, Y), (lo, X, Z), (lo + Y, X, Z), (lo, Y, Z), (lo + X, Y, Z)]
-    # a slanted board across one corner: the room has no rotational symmetry
     rects.append(((0.0, 2.5, 0.0), (1.5, 1.5, 0.0), (0.3, -0.3, 2.0)))
     balls = [(np.array([layout.uniform(0.3, 5.3), layout.uniform(0.3, 3.3), layout.uniform(0.5, 2.5)]),
               layout.uniform(0.15, 0.3)) for _ in range(10)]
-    areas = [np.linalg.norm(np.cross(u, v)) for _, u, v in rects] + [4 * np.pi * r * r for _, r in balls]
-    p = np.array(areas) / np.sum(areas)
-    which = rng.choice(len(areas), size=count, p=p)
-    out = np.empty((count, 3))
-    for k in range(len(areas)):
-        sel = np.flatnonzero(which == k)
-        if k < len(rects):
-            o, u, v = (np.asarray(x, float) for x in rects[k])
-            a, b = rng.uniform(size=(2, len(sel), 1))
-            out[sel] = o + a * u + b * v
-        else:
-            c, r = balls[k - len(rects)]
-            d = rng.normal(size=(len(sel), 3))
-            out[sel] = c + r * d / np.linalg.norm(d, axis=1, keepdims=True)
-    return out + rng.normal(scale=0.001, size=out.shape)
+    return [tuple(np.asarray(x, float) for x in r) for r in rects], balls
+
+
+def scan_room(rng, station, step_deg=0.5, noise=0.001):
+    """A scanner at `station`: rays on an azimuth x elevation grid (-60..90 deg), the nearest hit
+    beyond 0.4 m, range noise; returns world points (a real scan's visibility and density)."""
+    rects, balls = _primitives()
+    az = np.radians(np.arange(0, 360, step_deg) + rng.uniform(0, step_deg))
+    el = np.radians(np.arange(-60, 90, step_deg))
+    A, E = np.meshgrid(az, el)
+    d = np.stack([np.cos(E) * np.cos(A), np.cos(E) * np.sin(A), np.sin(E)], -1).reshape(-1, 3)
+    c = np.asarray(station, float)
+    best = np.full(len(d), np.inf)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for o, u, v in rects:
+            n = np.cross(u, v)
+            t = ((o - c) @ n) / (d @ n)
+            p = c + t[:, None] * d - o
+            a, b = p @ u / (u @ u), p @ v / (v @ v)
+            ok = (t > 0.4) & (a >= 0) & (a <= 1) & (b >= 0) & (b <= 1)
+            best = np.where(ok & (t < best), t, best)
+        for centre, r in balls:
+            oc = c - centre
+            bq = d @ oc
+            disc = bq * bq - (oc @ oc - r * r)
+            t = -bq - np.sqrt(disc)
+            ok = (disc >= 0) & (t > 0.4)
+            best = np.where(ok & (t < best), t, best)
+    hit = np.isfinite(best)
+    t = best[hit] + rng.normal(scale=noise, size=hit.sum())
+    return c + t[:, None] * d[hit]
 
 
 TRUTH = [np.eye(4), _motion((0.1, 0.2, 1), 75, (1.5, -0.7, 0.2)), _motion((0, 0.1, 1), 170, (-2, 1, 0.1))]
-CUTS = [(0, 3.5), (2, 5.5), (3, 6)]
+STATIONS = [(1.2, 1.0, 1.5), (3.0, 2.9, 1.6), (4.8, 1.2, 1.4)]
+STEPS = [0.5, 0.6, 0.75]  # different densities per station
 
 
-def _write_station(path, world, pose):
-    # No scanner position: this sampler has no occlusion and no scanner-like angular density, so
-    # the free-space check (which needs both) is off; positions are tested with the simulator.
+def _write_station(path, world, pose, station):
     inv = np.linalg.inv(pose)
     local = world @ inv[:3, :3].T + inv[:3, 3]
-    cloud_io.write(path, PointCloud(positions=local.astype(np.float32)))
+    s = inv[:3, :3] @ np.asarray(station, float) + inv[:3, 3]
+    cloud_io.write(path, PointCloud(positions=local.astype(np.float32), station=np.zeros(len(local), np.int32),
+                                    stations=[{"position": s}]))
 
 
 @pytest.fixture(scope="module")
@@ -72,11 +88,9 @@ def stations(tmp_path_factory):
     d = tmp_path_factory.mktemp("stations")
     rng = np.random.default_rng(1)
     paths = []
-    for i, ((lo, hi), pose) in enumerate(zip(CUTS, TRUTH)):
-        pts = _room(rng, 120000 - 25000 * i)  # different densities per station
-        pts = pts[(pts[:, 0] >= lo) & (pts[:, 0] <= hi)]
+    for i, (st, step, pose) in enumerate(zip(STATIONS, STEPS, TRUTH)):
         paths.append(d / ("s%d.ply" % i))
-        _write_station(paths[-1], pts, pose)
+        _write_station(paths[-1], scan_room(rng, st, step), pose, st)
     return paths
 
 
@@ -104,6 +118,10 @@ def test_register_recovers_the_poses(cli, stations, tmp_path):
     merged = cloud_io.read(out)
     assert sorted(np.unique(merged.station)) == [0, 1, 2]
     assert len(merged) == sum(len(cloud_io.read(p)) for p in stations)
+    # the station positions land where the scanners stood (the reference's frame is the world here)
+    assert len(merged.stations) == 3
+    for st, want in zip(merged.stations, STATIONS):
+        assert np.linalg.norm(np.asarray(st["position"]) - want) < 0.01, (st, want)
 
     # A multi-station file contributes each scan; --use-poses starts from its (identity) poses.
     r = cli("register", out, "-o", tmp_path / "again.ply", "--poses", tmp_path / "again.json",
