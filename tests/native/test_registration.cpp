@@ -85,11 +85,13 @@ struct Scene {
   }
 };
 
-// A 6 x 4 x 3 m room with clutter placed at seeded random spots: no symmetry.
+// A 6 x 4 x 3 m room with clutter placed at seeded random spots and a sloping ceiling: no symmetry
+// (this sampler has no occlusion and no scanner position, so the free-space check is off).
 Scene cluttered_room(unsigned seed) {
   Scene s;
   s.rects.push_back({{0, 0, 0}, {6, 0, 0}, {0, 4, 0}});  // floor
-  s.rects.push_back({{0, 0, 3}, {6, 0, 0}, {0, 4, 0}});  // ceiling
+  s.rects.push_back({{0, 0, 3}, {6, 0, 0.8}, {0, 4, 0}});  // a ceiling rising to the east: no
+                                                           // symmetry even without visibility
   s.rects.push_back({{0, 0, 0}, {6, 0, 0}, {0, 0, 3}});
   s.rects.push_back({{0, 4, 0}, {6, 0, 0}, {0, 0, 3}});
   s.rects.push_back({{0, 0, 0}, {0, 4, 0}, {0, 0, 3}});
