@@ -36,7 +36,6 @@ void set_options(RegistrationOptions& o, const py::dict& d) {
     else if (k == "match_tolerance") o.match_tolerance = v.cast<float>();
     else if (k == "hypotheses") o.hypotheses = v.cast<int>();
     else if (k == "fine_hypotheses") o.fine_hypotheses = v.cast<int>();
-    else if (k == "fit_tolerance") o.fit_tolerance = v.cast<float>();
     else if (k == "max_free_space") o.max_free_space = v.cast<float>();
     else if (k == "free_space_cell_deg") o.free_space_cell_deg = v.cast<float>();
     else if (k == "fine_points") o.fine_points = v.cast<int>();

@@ -132,7 +132,6 @@ double rotation_angle(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
 // Figures of b's sample against a's fine cloud at x_a = T x_b.
 struct PairFigures {
   int inliers = 0;          // b's sample points with a partner within overlap_distance
-  int tight = 0;            // ... of which the point-to-plane residual is within `fit`
   double fraction = 0;      // inliers / sample size
   double rms = 0;           // point-to-plane
   Mat6 information = Mat6::Zero();  // mean J J' in b's frame, J = (p x n, n)
@@ -140,7 +139,7 @@ struct PairFigures {
 };
 
 PairFigures figures(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, float distance,
-                    float fit = 0.f, bool coarse = false) {
+                    bool coarse = false) {
   PairFigures f;
   const RowMatX3f& src = coarse ? B.coarse_sample : B.sample;
   const RowMatX3f& tgt = coarse ? A.feature : A.fine;
@@ -157,7 +156,6 @@ PairFigures figures(const Prepared& A, const Prepared& B, const Eigen::Matrix4d&
     if (n.squaredNorm() == 0) continue;
     const double r = n.dot(moved.row(i).transpose() - tgt.row(nr.indices(i)).transpose());
     sq += r * r;
-    if (std::abs(r) <= fit) ++f.tight;
     keep.push_back(int(i));
     centre += src.row(i).transpose().cast<double>();
   }
@@ -281,14 +279,14 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
   std::vector<Candidate> candidates;
   if (initial_guess) {
     Eigen::Matrix4d T;
-    if (refine(A, B, o, *initial_guess, true, T)) candidates.push_back({T, figures(A, B, T, o.overlap_distance, o.fit_tolerance)});
+    if (refine(A, B, o, *initial_guess, true, T)) candidates.push_back({T, figures(A, B, T, o.overlap_distance)});
   } else {
     GlobalMatchOptions go;
     go.tolerance = o.match_tolerance;
     go.hypotheses = o.hypotheses;
     const GlobalMatchResult gm = global_match(B.keypoints, B.descriptors, A.keypoints, A.descriptors, go);
-    // Every hypothesis through the coarse ICP, ranked by its tight coarse fit; the best few through
-    // the fine ICP, ranked by their tight fine fit (walls fit a symmetric twin too; clutter does not).
+    // Every hypothesis through the coarse ICP, ranked by its refined overlap (inliers); the best few
+    // through the fine ICP, ranked the same way. Symmetric twins are told apart by free space.
     std::vector<Candidate> coarse;
     for (const MatchHypothesis& h : gm.hypotheses) {
       Eigen::Matrix4d T;
@@ -297,10 +295,10 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
         ++out.conflicts;
         continue;
       }
-      coarse.push_back({T, figures(A, B, T, o.feature_voxel, 0.25f * o.feature_voxel, true)});
+      coarse.push_back({T, figures(A, B, T, o.feature_voxel, true)});
     }
     std::stable_sort(coarse.begin(), coarse.end(),
-                     [](const Candidate& x, const Candidate& y) { return x.f.tight > y.f.tight; });
+                     [](const Candidate& x, const Candidate& y) { return x.f.inliers > y.f.inliers; });
     for (size_t c = 0; c < coarse.size() && c < size_t(o.fine_hypotheses); ++c) {
       Eigen::Matrix4d T;
       if (!refine(A, B, o, coarse[c].T, false, T) || !distinct(candidates, T)) continue;
@@ -308,7 +306,7 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
         ++out.conflicts;
         continue;
       }
-      candidates.push_back({T, figures(A, B, T, o.overlap_distance, o.fit_tolerance)});
+      candidates.push_back({T, figures(A, B, T, o.overlap_distance)});
     }
   }
   if (candidates.empty()) {
@@ -316,7 +314,7 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
     return out;
   }
   std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& x, const Candidate& y) { return x.f.tight > y.f.tight; });
+                   [](const Candidate& x, const Candidate& y) { return x.f.inliers > y.f.inliers; });
   const Candidate& best = candidates[0];
   out.link.transform = best.T;
   out.link.inliers = best.f.inliers;
@@ -326,7 +324,7 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
   out.constraint = best.f.constraint;
   if (out.link.overlap < o.min_overlap || best.f.inliers < 30) {
     out.link.status = "low overlap";
-  } else if (candidates.size() > 1 && double(candidates[1].f.tight) >= double(o.ambiguity_ratio) * best.f.tight) {
+  } else if (candidates.size() > 1 && double(candidates[1].f.inliers) >= double(o.ambiguity_ratio) * best.f.inliers) {
     out.link.status = "ambiguous";
   } else if (best.f.constraint < o.min_constraint) {
     out.link.status = "unconstrained";
@@ -405,7 +403,6 @@ void validate_options(const RegistrationOptions& o) {
   if (o.fine_points < 100) throw std::invalid_argument("register_scans: fine_points must be >= 100");
   if (o.hypotheses < 1) throw std::invalid_argument("register_scans: hypotheses must be >= 1");
   if (o.fine_hypotheses < 1) throw std::invalid_argument("register_scans: fine_hypotheses must be >= 1");
-  positive(o.fit_tolerance, "fit_tolerance");
   positive(o.free_space_cell_deg, "free_space_cell_deg");
   if (!(o.max_free_space >= 0.f && o.max_free_space <= 1.f))
     throw std::invalid_argument("register_scans: max_free_space must be in [0, 1], got " + std::to_string(o.max_free_space));

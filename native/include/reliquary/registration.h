@@ -5,7 +5,7 @@
 // FPFH descriptors (fpfh.h, Rusu et al. 2009). Per pair of scans: a robust global match
 // (global_match.h: mutual nearest descriptors, geometric-consistency cliques as in TEASER, Yang
 // et al. 2020), each hypothesis refined by trimmed point-to-plane ICP (icp.h) and judged by its
-// refined fit and by free space (a hypothesis that puts one scan's points where the other scanner
+// refined overlap and by free space (a hypothesis that puts one scan's points where the other scanner
 // saw through is dropped), so symmetric rooms (two hypotheses that fit about as well) and planar scenes
 // (a refined fit that leaves a motion unconstrained) are rejected instead of guessed. Then a pose
 // graph over every accepted pair, optimised jointly on SE(3) with a line process (pose_graph.h,
@@ -34,11 +34,9 @@ struct RegistrationOptions {
   int fine_hypotheses = 3;        // the best of them (tight coarse fit) through the fine ICP
   int fine_points = 20000;        // ICP source points sampled from the fine cloud per pair
   float overlap_distance = 0.05f; // a fine point with a partner this close overlaps
-  float fit_tolerance = 0.01f;    // ... and fits tightly when its point-to-plane residual is within
-                                  // this: hypotheses are ranked by tight fits, not by overlap
   // Acceptance of a pair (a link):
   float min_overlap = 0.1f;       // overlap (fraction of the smaller fine sample) needed
-  float ambiguity_ratio = 0.9f;   // a distinct hypothesis this close in tight fits makes
+  float ambiguity_ratio = 0.9f;   // a distinct hypothesis this close in refined inliers makes
                                   // the pair ambiguous (symmetry), rejected
   float min_constraint = 0.002f;  // smallest / largest eigenvalue of the refined point-to-plane
                                   // information (rotation scaled by the extent) needed; below
