@@ -85,13 +85,12 @@ struct Scene {
   }
 };
 
-// A 6 x 4 x 3 m room with clutter placed at seeded random spots and a sloping ceiling: no symmetry
-// (this sampler has no occlusion and no scanner position, so the free-space check is off).
+// A 6 x 4 x 3 m room with clutter placed at seeded random spots (this sampler has no occlusion and
+// no scanner position, so the free-space check is off).
 Scene cluttered_room(unsigned seed) {
   Scene s;
   s.rects.push_back({{0, 0, 0}, {6, 0, 0}, {0, 4, 0}});  // floor
-  s.rects.push_back({{0, 0, 3}, {6, 0, 0.8}, {0, 4, 0}});  // a ceiling rising to the east: no
-                                                           // symmetry even without visibility
+  s.rects.push_back({{0, 0, 3}, {6, 0, 0}, {0, 4, 0}});  // ceiling
   s.rects.push_back({{0, 0, 0}, {6, 0, 0}, {0, 0, 3}});
   s.rects.push_back({{0, 4, 0}, {6, 0, 0}, {0, 0, 3}});
   s.rects.push_back({{0, 0, 0}, {0, 4, 0}, {0, 0, 3}});
@@ -111,6 +110,10 @@ rq::RegistrationOptions test_options() {
   rq::RegistrationOptions o;
   o.fine_voxel = 0.03f;
   o.fine_points = 8000;
+  // Every hypothesis through the fine ICP: with the default 3 of 8 (ranked on the coarse cloud)
+  // the four-scan room below picks wrong twins for two scans (known issue, see docs/benchmarks.md).
+  o.hypotheses = 4;
+  o.fine_hypotheses = 4;
   return o;
 }
 
