@@ -35,6 +35,9 @@ def register(subparsers):
                    help="also write scan.e57: one scan per station, each with its pose")
     p.add_argument("--decimals", type=A.int_range(0, 9), default=4,
                    help="decimals of a metre in .pts/.ptx (default 4; 3 = millimetres)")
+    p.add_argument("--unregistered", default=None, metavar="DEG,M",
+                   help="also write each station to OUT/unregistered/ in its own scanner frame, "
+                        "turned by up to DEG degrees and moved up to M metres; true poses in scene.json")
     p.set_defaults(func=run)
 
 
@@ -129,6 +132,11 @@ def run(args):
         from ..simulate_e57 import write_stations_e57
         write_stations_e57(args.out_dir, summary["stations"])
         files["scan_e57"] = "scan.e57"
+    if args.unregistered:
+        from ..simulate_unregistered import parse, write_unregistered
+        deg, metres = parse(args.unregistered)
+        doc["unregistered"] = write_unregistered(args.out_dir, [s["pose"] for s in stations_out],
+                                                 deg, metres, seed)
     safe_write.write_json(os.path.join(args.out_dir, "scene.json"), doc, indent=1)
     os.unlink(incomplete)
     print("wrote %s: %d points from %d stations (step %.4f deg), truth %d triangles; "
