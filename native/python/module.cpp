@@ -18,6 +18,7 @@ void bind_ball_pivoting(py::module_& m);
 void bind_mesh_weld(py::module_& m);
 void bind_mesh_simplify(py::module_& m);
 void bind_mls_projection(py::module_& m);
+void bind_screened_poisson(py::module_& m);
 }
 
 PYBIND11_MODULE(_native, m) {
@@ -46,4 +47,5 @@ PYBIND11_MODULE(_native, m) {
   rq::py_bind::bind_mesh_weld(m);
   rq::py_bind::bind_mesh_simplify(m);
   rq::py_bind::bind_mls_projection(m);
+  rq::py_bind::bind_screened_poisson(m);
 }

@@ -1,0 +1,71 @@
+// Bindings for reliquary/screened_poisson.h.
+#include <pybind11/stl.h>
+
+#include "common.h"
+#include "reliquary/screened_poisson.h"
+
+namespace rq::py_bind {
+
+void bind_screened_poisson(py::module_& m) {
+  m.def(
+      "screened_poisson",
+      [](py::object positions, py::object normals, py::object colors, int depth, double spacing, double scale,
+         double point_weight, int full_depth, int band, int iterations, int full_iterations, double tolerance,
+         double trim_quantile, double trim_density, py::object progress) {
+        auto p = as_matrix<float>(positions, "positions", -1, 3);
+        auto n = as_matrix<float>(normals, "normals", p.shape(0), 3);
+        py::array_t<uint8_t, py::array::c_style> c;
+        if (!colors.is_none()) c = as_matrix<uint8_t>(colors, "colors", p.shape(0), 3);
+        ScreenedPoissonOptions o;
+        o.depth = depth;
+        o.spacing = spacing;
+        o.scale = scale;
+        o.point_weight = point_weight;
+        o.full_depth = full_depth;
+        o.band = band;
+        o.iterations = iterations;
+        o.full_iterations = full_iterations;
+        o.tolerance = tolerance;
+        o.trim_quantile = trim_quantile;
+        o.trim_density = trim_density;
+        Eigen::Map<const RowMatX3f> P(p.data(), p.shape(0), 3), N(n.data(), n.shape(0), 3);
+        Eigen::Map<const RowMatX3u8> C(colors.is_none() ? nullptr : c.data(), colors.is_none() ? 0 : c.shape(0), 3);
+        ScreenedPoissonResult r = run_released(progress, [&](ProgressCallback cb) {
+          return screened_poisson(P, N, C, o, cb);
+        });
+        const ScreenedPoissonReport& rep = r.report;
+        py::dict d, rd;
+        rd["depth"] = rep.depth;
+        rd["cell"] = rep.cell;
+        rd["iso_value"] = rep.iso_value;
+        rd["samples"] = rep.samples;
+        rd["unusable_normals"] = rep.unusable_normals;
+        rd["sample_cells"] = rep.sample_cells;
+        rd["level_nodes"] = rep.level_nodes;
+        rd["level_iterations"] = rep.level_iterations;
+        rd["level_residuals"] = rep.level_residuals;
+        rd["vertices"] = rep.vertices;
+        rd["faces"] = rep.faces;
+        rd["trimmed_vertices"] = rep.trimmed_vertices;
+        rd["trimmed_faces"] = rep.trimmed_faces;
+        rd["trim_threshold"] = rep.trim_threshold;
+        d["vertices"] = to_numpy(std::move(r.vertices));
+        d["faces"] = to_numpy(std::move(r.faces));
+        d["density"] = to_numpy(std::move(r.density));
+        d["colors"] = colors.is_none() ? py::object(py::none()) : py::object(to_numpy(std::move(r.colors)));
+        d["report"] = rd;
+        return d;
+      },
+      py::arg("positions"), py::arg("normals"), py::arg("colors") = py::none(), py::arg("depth") = 8,
+      py::arg("spacing") = 0.0, py::arg("scale") = 1.1, py::arg("point_weight") = 4.0, py::arg("full_depth") = 5,
+      py::arg("band") = 1, py::arg("iterations") = 16, py::arg("full_iterations") = 100,
+      py::arg("tolerance") = 1e-5, py::arg("trim_quantile") = 0.0, py::arg("trim_density") = 0.0,
+      py::arg("progress") = py::none(),
+      "Screened Poisson reconstruction (Kazhdan & Hoppe 2013) of oriented points. depth: octree "
+      "depth (finest cell = scale x bbox side / 2^depth), or spacing > 0: the finest cell size in "
+      "metres. trim_quantile: drop vertices below this quantile of density. Returns dict(vertices "
+      "(V, 3) float32, faces (F, 3) int32, density (V,) float32, colors (V, 3) uint8 or None, "
+      "report dict). The mesh is watertight and edge-manifold.");
+}
+
+}  // namespace rq::py_bind

@@ -1,0 +1,274 @@
+// Screened Poisson on analytic surfaces: a closed genus-0 sphere of the right radius, a genus-1
+// torus, no non-manifold edge, identical output for 1 and 2 threads, trimming of the surface the
+// solve invents over a gap, colours carried from the points, clear errors and cancellation.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#include "reliquary/screened_poisson.h"
+
+namespace {
+
+using rq::RowMatX3f;
+using rq::RowMatX3i;
+using rq::RowMatX3u8;
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Cloud {
+  RowMatX3f P, N;
+  RowMatX3u8 C;
+};
+
+// Points uniformly on a sphere of radius `radius`, outward normals; red above z = 0, blue below.
+// Points with z > zmax are left out (a gap the solve closes).
+Cloud sphere(int n, unsigned seed, double radius = 1.0, double zmax = 2.0) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Eigen::Vector3d> pts;
+  while (int(pts.size()) < n) {
+    Eigen::Vector3d v(g(rng), g(rng), g(rng));
+    v.normalize();
+    if (v.z() > zmax) continue;
+    pts.push_back(v);
+  }
+  Cloud c{RowMatX3f(n, 3), RowMatX3f(n, 3), RowMatX3u8(n, 3)};
+  for (int i = 0; i < n; ++i) {
+    c.P.row(i) = (radius * pts[size_t(i)]).cast<float>().transpose();
+    c.N.row(i) = pts[size_t(i)].cast<float>().transpose();
+    c.C.row(i) = pts[size_t(i)].z() > 0 ? Eigen::Matrix<uint8_t, 1, 3>(220, 30, 30) : Eigen::Matrix<uint8_t, 1, 3>(30, 30, 220);
+  }
+  return c;
+}
+
+Cloud torus(int n, unsigned seed, double R = 1.0, double r = 0.35) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Cloud c{RowMatX3f(n, 3), RowMatX3f(n, 3), RowMatX3u8(0, 3)};
+  int i = 0;
+  while (i < n) {
+    const double a = 2 * kPi * u(rng), b = 2 * kPi * u(rng);
+    if (u(rng) > (R + r * std::cos(b)) / (R + r)) continue;
+    const Eigen::Vector3d nn(std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b));
+    const Eigen::Vector3d p(std::cos(a) * R, std::sin(a) * R, 0.0);
+    c.P.row(i) = (p + r * nn).cast<float>().transpose();
+    c.N.row(i) = nn.cast<float>().transpose();
+    ++i;
+  }
+  return c;
+}
+
+struct Topology {
+  long long boundary_edges = 0, nonmanifold_edges = 0, inconsistent_edges = 0, components = 0;
+  long long euler = 0;  // V - E + F over the vertices faces use
+};
+
+Topology topology(const RowMatX3i& F) {
+  std::map<std::pair<int, int>, std::pair<int, int>> edges;  // undirected -> (faces, signed count)
+  std::set<int> used;
+  std::vector<int> parent;
+  std::map<int, int> id;
+  auto find = [&](int a) {
+    while (parent[size_t(a)] != a) a = parent[size_t(a)] = parent[size_t(parent[size_t(a)])];
+    return a;
+  };
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      auto& e = edges[{std::min(a, b), std::max(a, b)}];
+      e.first += 1;
+      e.second += a < b ? 1 : -1;
+      used.insert(a);
+      if (!id.count(a)) {
+        id[a] = int(parent.size());
+        parent.push_back(int(parent.size()));
+      }
+    }
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 1; k < 3; ++k) {
+      const int a = find(id[F(f, 0)]), b = find(id[F(f, k)]);
+      if (a != b) parent[size_t(a)] = b;
+    }
+  Topology t;
+  for (const auto& [e, v] : edges) {
+    if (v.first == 1) ++t.boundary_edges;
+    if (v.first > 2) ++t.nonmanifold_edges;
+    if (v.first == 2 && v.second != 0) ++t.inconsistent_edges;
+  }
+  for (size_t i = 0; i < parent.size(); ++i)
+    if (find(int(i)) == int(i)) ++t.components;
+  t.euler = (long long)used.size() - (long long)edges.size() + (long long)F.rows();
+  return t;
+}
+
+TEST(ScreenedPoisson, SphereIsClosedGenusZeroWithTheRightRadius) {
+  const Cloud c = sphere(40000, 1);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 7;
+  const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
+  ASSERT_GT(r.faces.rows(), 1000);
+  const Topology t = topology(r.faces);
+  EXPECT_EQ(t.boundary_edges, 0);
+  EXPECT_EQ(t.nonmanifold_edges, 0);
+  EXPECT_EQ(t.inconsistent_edges, 0);
+  EXPECT_EQ(t.components, 1);
+  EXPECT_EQ(t.euler, 2);  // genus 0
+  double mean = 0, worst = 0;
+  for (Eigen::Index i = 0; i < r.vertices.rows(); ++i) {
+    const double e = std::abs(double(r.vertices.row(i).norm()) - 1.0);
+    mean += e;
+    worst = std::max(worst, e);
+  }
+  mean /= double(r.vertices.rows());
+  // the finest cell is 2.2 / 128 = 0.017: the surface lies well within a cell of the truth
+  EXPECT_LT(mean, 0.004) << "cell " << r.report.cell;
+  EXPECT_LT(worst, 0.02);
+  // outward orientation: the faces' normals point away from the centre
+  double outward = 0;
+  for (Eigen::Index f = 0; f < r.faces.rows(); ++f) {
+    const Eigen::Vector3f a = r.vertices.row(r.faces(f, 0)), b = r.vertices.row(r.faces(f, 1)),
+                          cc = r.vertices.row(r.faces(f, 2));
+    outward += double((b - a).cross(cc - a).dot(a + b + cc));
+  }
+  EXPECT_GT(outward, 0);
+}
+
+TEST(ScreenedPoisson, TorusIsGenusOneAndManifold) {
+  const Cloud c = torus(60000, 2);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 7;
+  const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
+  const Topology t = topology(r.faces);
+  EXPECT_EQ(t.boundary_edges, 0);
+  EXPECT_EQ(t.nonmanifold_edges, 0);
+  EXPECT_EQ(t.components, 1);
+  EXPECT_EQ(t.euler, 0);  // genus 1
+  EXPECT_EQ(r.colors.rows(), 0);
+}
+
+TEST(ScreenedPoisson, SameOutputForOneAndTwoThreads) {
+  const Cloud c = torus(30000, 3);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 7;
+  rq::ScreenedPoissonResult a, b;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    a = rq::screened_poisson(c.P, c.N, c.C, o);
+  }
+  {
+    tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+    b = rq::screened_poisson(c.P, c.N, c.C, o);
+  }
+  ASSERT_EQ(a.vertices.rows(), b.vertices.rows());
+  ASSERT_EQ(a.faces.rows(), b.faces.rows());
+  EXPECT_TRUE(a.vertices == b.vertices);
+  EXPECT_TRUE(a.faces == b.faces);
+  EXPECT_TRUE(a.density == b.density);
+}
+
+TEST(ScreenedPoisson, TrimmingRemovesTheSurfaceFarFromTheData) {
+  // No points above z = 0.6: the solve closes the gap with a cap no point supports.
+  const Cloud c = sphere(40000, 4, 1.0, 0.6);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 7;
+  const auto full = rq::screened_poisson(c.P, c.N, c.C, o);
+  EXPECT_EQ(topology(full.faces).boundary_edges, 0);
+  long long cap = 0;
+  for (Eigen::Index i = 0; i < full.vertices.rows(); ++i) cap += full.vertices(i, 2) > 0.8f;
+  ASSERT_GT(cap, 50);  // the closed cap exists before trimming
+  o.trim_quantile = 0.1;
+  const auto trimmed = rq::screened_poisson(c.P, c.N, c.C, o);
+  long long cap_left = 0, data_side = 0;
+  for (Eigen::Index i = 0; i < trimmed.vertices.rows(); ++i) {
+    cap_left += trimmed.vertices(i, 2) > 0.8f;
+    data_side += trimmed.vertices(i, 2) < 0.4f;
+  }
+  long long data_side_full = 0;
+  for (Eigen::Index i = 0; i < full.vertices.rows(); ++i) data_side_full += full.vertices(i, 2) < 0.4f;
+  EXPECT_EQ(cap_left, 0);
+  EXPECT_GT(double(data_side), 0.99 * double(data_side_full));  // the supported surface stays
+  EXPECT_GT(trimmed.report.trimmed_vertices, 0);
+  EXPECT_EQ(topology(trimmed.faces).nonmanifold_edges, 0);
+  EXPECT_GT(topology(trimmed.faces).boundary_edges, 0);  // the cap's rim is now open
+}
+
+TEST(ScreenedPoisson, ColoursComeFromTheNearestPoints) {
+  const Cloud c = sphere(20000, 5);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 6;
+  const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
+  ASSERT_EQ(r.colors.rows(), r.vertices.rows());
+  long long checked = 0, right = 0;
+  for (Eigen::Index i = 0; i < r.vertices.rows(); ++i) {
+    const float z = r.vertices(i, 2);
+    if (std::abs(z) < 0.1f) continue;
+    ++checked;
+    right += (z > 0) == (r.colors(i, 0) > r.colors(i, 2));
+  }
+  ASSERT_GT(checked, 100);
+  EXPECT_EQ(right, checked);
+}
+
+TEST(ScreenedPoisson, SpacingPicksTheDepth) {
+  const Cloud c = sphere(5000, 6);
+  rq::ScreenedPoissonOptions o;
+  o.spacing = 0.02;  // cube side 2.2 -> 2.2 / 2^7 = 0.017 <= 0.02 < 2.2 / 2^6
+  const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
+  EXPECT_EQ(r.report.depth, 7);
+  EXPECT_LE(r.report.cell, 0.02);
+}
+
+TEST(ScreenedPoisson, BadInputIsRejectedWithAReason) {
+  const Cloud c = sphere(1000, 7);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 5;
+  auto msg = [&](const RowMatX3f& P, const RowMatX3f& N, const RowMatX3u8& C, const rq::ScreenedPoissonOptions& oo) {
+    try {
+      rq::screened_poisson(P, N, C, oo);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(msg(c.P, c.N.topRows(10), c.C, o).find("normals: expected (1000, 3)"), std::string::npos);
+  EXPECT_NE(msg(c.P, c.N, c.C.topRows(3), o).find("colors"), std::string::npos);
+  RowMatX3f bad = c.P;
+  bad(17, 1) = NAN;
+  EXPECT_NE(msg(bad, c.N, c.C, o).find("row 17"), std::string::npos);
+  EXPECT_NE(msg(c.P, RowMatX3f::Zero(1000, 3), c.C, o).find("normal"), std::string::npos);
+  EXPECT_NE(msg(RowMatX3f(0, 3), RowMatX3f(0, 3), RowMatX3u8(0, 3), o).find("at least 1 point"), std::string::npos);
+  rq::ScreenedPoissonOptions deep = o;
+  deep.depth = 12;
+  EXPECT_NE(msg(c.P, c.N, c.C, deep).find("depth must be in 1..11, got 12"), std::string::npos);
+  rq::ScreenedPoissonOptions trim = o;
+  trim.trim_quantile = 1.0;
+  EXPECT_NE(msg(c.P, c.N, c.C, trim).find("trim_quantile"), std::string::npos);
+  rq::ScreenedPoissonOptions fine = o;
+  fine.depth = 8;
+  fine.spacing = 1e-6;
+  EXPECT_NE(msg(c.P, c.N, c.C, fine).find("at most depth 11"), std::string::npos);
+}
+
+TEST(ScreenedPoisson, ProgressRisesAndCancelStops) {
+  const Cloud c = sphere(20000, 8);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 7;
+  std::vector<float> seen;
+  rq::screened_poisson(c.P, c.N, c.C, o, [&](float f) { seen.push_back(f); return true; });
+  ASSERT_GT(seen.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_FLOAT_EQ(seen.back(), 1.f);
+  int calls = 0;
+  EXPECT_THROW(rq::screened_poisson(c.P, c.N, c.C, o, [&](float) { return ++calls < 8; }), rq::Cancelled);
+  EXPECT_EQ(calls, 8);
+}
+
+}  // namespace
