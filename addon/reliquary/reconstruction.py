@@ -30,6 +30,9 @@ DEFAULT_MESH_SETTINGS = {
     "smooth": True,          # project the sampled points onto the full cloud's robust MLS surface
     "smooth_radius": 0.04,   # metres: only scan points this close count (fewer than 10: the point
                              # stays), so a scan too sparse for its detail is not flattened
+    "method": "ball_pivoting",  # "ball_pivoting" | "poisson" (screened Poisson, mesh_poisson.py)
+    "poisson_depth": 0,      # octree depth; 0: the finest cell is `size`
+    "poisson_trim": 0.0,     # density quantile of the vertices removed (0 keeps the closed surface)
 }
 
 
@@ -128,6 +131,9 @@ def mesh_settings(settings=None, where="mesh"):
     if radii[-1] > 100:
         raise ValueError("%s.radii: %g r is absurd (at most 100 r)" % (where, radii[-1]))
     s["radii"] = radii
+    from .mesh_poisson import check_poisson_settings
+
+    check_poisson_settings(s, where)
     return s
 
 
@@ -309,6 +315,10 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         report["smoothed_points"], report["smooth_mean_shift"] = int(sm["moved"]), float(sm["mean_shift"])
         times["smooth"] = time.perf_counter() - t0
     check_progress(progress, 0.5)
+    if s["method"] == "poisson":
+        from .mesh_poisson import poisson_mesh
+
+        return poisson_mesh(sampled, s, report, times, sub_progress(progress, 0.5, 1.0))
     t0 = time.perf_counter()
     r = nat.ball_pivoting(sampled.positions, sampled.normals, radii=s["radii"], min_component=s["min_component"],
                           progress=sub_progress(progress, 0.5, 1.0))

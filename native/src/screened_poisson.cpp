@@ -942,11 +942,11 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     thr = std::max(thr, double(sorted[q]));
   }
   rep.trim_threshold = thr;
-  if (thr > 0) {
+  if (opt.trim_quantile > 0 || opt.trim_density > 0) {  // unsupported vertices (density 0) go too
     std::vector<int32_t> remap(size_t(nv), -1);
     Eigen::Index kept = 0;
     for (Eigen::Index i = 0; i < nv; ++i)
-      if (double(dens[i]) >= thr) remap[size_t(i)] = int32_t(kept++);
+      if (double(dens[i]) >= thr && dens[i] > 0.f) remap[size_t(i)] = int32_t(kept++);
     Eigen::Index kf = 0;
     for (Eigen::Index f = 0; f < nf; ++f) {
       const int32_t a = remap[size_t(F(f, 0))], b = remap[size_t(F(f, 1))], c = remap[size_t(F(f, 2))];

@@ -179,6 +179,7 @@ TEST(ScreenedPoisson, TrimmingRemovesTheSurfaceFarFromTheData) {
   const Cloud c = sphere(40000, 4, 1.0, 0.6);
   rq::ScreenedPoissonOptions o;
   o.depth = 7;
+  o.scale = 1.5;  // the cube must hold the cap the points leave out (it reaches z = 1)
   const auto full = rq::screened_poisson(c.P, c.N, c.C, o);
   EXPECT_EQ(topology(full.faces).boundary_edges, 0);
   long long cap = 0;

@@ -1,4 +1,4 @@
-"""`mesh`: ball pivoting of an oriented point cloud into a PLY mesh (paper section 3.3)."""
+"""`mesh`: ball pivoting (paper section 3.3) or screened Poisson of an oriented point cloud into a PLY mesh."""
 from .. import cloud as cloud_io
 from .. import native
 from ..progress import TerminalProgress
@@ -29,12 +29,27 @@ def register(subparsers):
                         "overrides --radii")
     p.add_argument("--min-component", type=int, default=0,
                    help="drop connected pieces with fewer faces than this (default 0: keep all)")
+    p.add_argument("--method", choices=("ball_pivoting", "poisson"), default="ball_pivoting",
+                   help="ball_pivoting (default; the mesh's vertices are the points) or poisson "
+                        "(screened Poisson, Kazhdan & Hoppe 2013: a watertight surface)")
+    p.add_argument("--depth", type=int, default=None,
+                   help="poisson: octree depth, finest cell = 1.1 x bounding-box side / 2^depth "
+                        "(default 8)")
+    p.add_argument("--spacing", type=float, default=None,
+                   help="poisson: finest cell size in metres instead of --depth")
+    p.add_argument("--trim", type=float, default=0.0,
+                   help="poisson: remove vertices below this density quantile, e.g. 0.02, with the "
+                        "unsupported surface (default 0: keep the closed surface)")
     p.set_defaults(func=mesh)
 
 
 def mesh(args):
     if not str(args.output).lower().endswith(".ply"):
         raise ValueError("%s: the mesh is written as .ply" % args.output)
+    if args.method == "poisson":
+        from .mesh_poisson import mesh_poisson
+
+        return mesh_poisson(args)
     radii = _floats(args.radii, "--radii") if args.radii else None
     radii_abs = _floats(args.radius_abs, "--radius-abs") if args.radius_abs else None
     with TerminalProgress("reading " + str(args.input)) as progress:

@@ -46,7 +46,9 @@ struct ScreenedPoissonOptions {
   // Trimming: vertices whose density is below this quantile of all vertex densities are removed
   // with their faces (0 = keep all; e.g. 0.05 drops the 5 % least supported). In [0, 1).
   double trim_quantile = 0.0;
-  // ... and vertices whose density is below this absolute value (samples; 0 = off).
+  // ... and vertices whose density is below this absolute value (samples; 0 = off). With either
+  // trim on, vertices no sample supports at all (density 0: surface the solve invented far from
+  // the data) are removed too.
   double trim_density = 0.0;
 };
 

@@ -1,0 +1,156 @@
+#!/usr/bin/python3
+"""Screened Poisson: ours (`reliquary mesh --method poisson`) against Open3D's
+create_from_point_cloud_poisson, in the same run, at the same depth, on the same oriented points.
+
+Each side is a whole process a user would run: start Python, read the oriented points (.ply),
+reconstruct, write the mesh (.ply). Reported per side: wall time of the process, the method's own
+time inside it, peak memory (ru_maxrss of the process), F-score against the analytic surface at two
+tolerances, boundary and non-manifold edges (native mesh_topology).
+
+  /usr/bin/python3 tests/bench/bench_poisson.py                       # 1 M noisy torus, depth 9
+  /usr/bin/python3 tests/bench/bench_poisson.py --points 200000 --depth 8   # quicker
+
+The torus: R = 1 m, r = 0.35 m, area-uniform samples, Gaussian noise along the normal (default
+2 mm), exact normals; seed fixed. Both sides run untrimmed (the torus is closed).
+"""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+from _common import SOURCE_DIR, run_case  # noqa: E402
+
+from reliquary import cloud as cloud_io  # noqa: E402
+from reliquary import native  # noqa: E402
+
+R_MAJOR, R_MINOR = 1.0, 0.35
+
+
+def noisy_torus(n, noise, seed=0):
+    rng = np.random.default_rng(seed)
+    out_p, out_n, have = [], [], 0
+    while have < n:
+        m = 2 * (n - have) + 1000
+        a = rng.uniform(0, 2 * np.pi, m)
+        b = rng.uniform(0, 2 * np.pi, m)
+        keep = rng.uniform(0, 1, m) < (R_MAJOR + R_MINOR * np.cos(b)) / (R_MAJOR + R_MINOR)
+        a, b = a[keep], b[keep]
+        nn = np.stack([np.cos(a) * np.cos(b), np.sin(a) * np.cos(b), np.sin(b)], axis=1)
+        e = rng.normal(0, noise, len(a))[:, None]
+        p = np.stack([np.cos(a) * R_MAJOR, np.sin(a) * R_MAJOR, np.zeros_like(a)], axis=1) + (R_MINOR + e) * nn
+        out_p.append(p)
+        out_n.append(nn)
+        have += len(a)
+    return (np.concatenate(out_p)[:n].astype(np.float32), np.concatenate(out_n)[:n].astype(np.float32))
+
+
+def torus_mesh(nu=3000, nv=1000):
+    """The analytic torus as a fine closed grid mesh (the reference of the F-score)."""
+    a = np.linspace(0, 2 * np.pi, nu, endpoint=False)
+    b = np.linspace(0, 2 * np.pi, nv, endpoint=False)
+    A, B = np.meshgrid(a, b, indexing="ij")
+    V = np.stack([(R_MAJOR + R_MINOR * np.cos(B)) * np.cos(A), (R_MAJOR + R_MINOR * np.cos(B)) * np.sin(A),
+                  R_MINOR * np.sin(B)], axis=-1).reshape(-1, 3).astype(np.float32)
+    i, j = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
+    v00 = i * nv + j
+    v10 = ((i + 1) % nu) * nv + j
+    v01 = i * nv + (j + 1) % nv
+    v11 = ((i + 1) % nu) * nv + (j + 1) % nv
+    F = np.concatenate([np.stack([v00, v10, v11], -1).reshape(-1, 3), np.stack([v00, v11, v01], -1).reshape(-1, 3)])
+    return V, F.astype(np.int32)
+
+
+OURS = """
+from reliquary.cli import main
+t = time.perf_counter()
+rc = main(["mesh", %(inp)r, %(out)r, "--method", "poisson", "--depth", "%(depth)d"])
+result = dict(rc=rc, method_seconds=time.perf_counter() - t)
+"""
+
+OPEN3D = """
+import numpy as np
+import open3d as o3d
+t = time.perf_counter()
+pc = o3d.io.read_point_cloud(%(inp)r)
+assert pc.has_normals() and len(pc.points) > 0
+t1 = time.perf_counter()
+mesh, density = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(pc, depth=%(depth)d)
+t2 = time.perf_counter()
+o3d.io.write_triangle_mesh(%(out)r, mesh)
+result = dict(rc=0, method_seconds=time.perf_counter() - t, poisson_seconds=t2 - t1)
+"""
+
+
+def timed_case(code):
+    import time
+
+    t = time.perf_counter()
+    r = run_case(code)
+    r["seconds"] = time.perf_counter() - t
+    return r
+
+
+def score(path, TV, TF, taus):
+    nat = native.load()
+    m = cloud_io.read(path)
+    V = np.ascontiguousarray(m.positions + m.offset.astype(np.float32), dtype=np.float32)
+    F = np.ascontiguousarray(m.faces, dtype=np.int32)
+    topo = nat.mesh_topology(V, F)
+    out = dict(vertices=len(V), faces=len(F), boundary_edges=int(topo["boundary_edges"]),
+               nonmanifold_edges=int(topo["nonmanifold_edges"]))
+    for tau in taus:
+        e = nat.evaluate(V, F, TV, TF, tau=tau, samples=1000000, seed=1)
+        out["f@%g" % tau] = float(e["fscore"])
+        out["p@%g" % tau] = float(e["precision"])
+        out["r@%g" % tau] = float(e["recall"])
+        out["chamfer"] = float(e["chamfer"])
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--points", type=int, default=1000000)
+    ap.add_argument("--depth", type=int, default=9)
+    ap.add_argument("--noise", type=float, default=0.002, help="normal noise sigma, metres")
+    ap.add_argument("--tau", default="0.005,0.0025", help="F-score tolerances, metres")
+    ap.add_argument("--keep", default=None, help="folder to keep the input and both meshes in")
+    args = ap.parse_args()
+    taus = [float(t) for t in args.tau.split(",")]
+    work = args.keep or tempfile.mkdtemp(prefix="bench_poisson_")
+    os.makedirs(work, exist_ok=True)
+    inp = os.path.join(work, "torus_%d.ply" % args.points)
+    P, N = noisy_torus(args.points, args.noise)
+    cloud_io.write(inp, cloud_io.PointCloud(positions=P, normals=N))
+    TV, TF = torus_mesh()
+    print("uptime:", subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip())
+    print("%d points on a torus (R %g, r %g), noise %g m, depth %d; nproc %d" % (
+        args.points, R_MAJOR, R_MINOR, args.noise, args.depth, os.cpu_count()))
+    rows = {}
+    for name, code in (("ours", OURS), ("open3d", OPEN3D)):
+        out = os.path.join(work, "%s_d%d.ply" % (name, args.depth))
+        r = timed_case(code % dict(inp=inp, out=out, depth=args.depth))
+        if r.get("status") != "ok" or r.get("rc"):
+            print("%s: %s" % (name, r.get("status"), ))
+            continue
+        r.update(score(out, TV, TF, taus))
+        rows[name] = r
+        print("%-7s process %.2f s (method %.2f s), peak %.2f GB, %d faces, F %s, chamfer %.3g mm, "
+              "%d boundary / %d non-manifold edges" % (
+                  name, r["seconds"], r["method_seconds"], r["max_rss_gb"], r["faces"],
+                  " ".join("%.4f@%gmm" % (r["f@%g" % t], 1000 * t) for t in taus), 1000 * r["chamfer"],
+                  r["boundary_edges"], r["nonmanifold_edges"]))
+    if len(rows) == 2:
+        o, p = rows["ours"], rows["open3d"]
+        print("ratio (open3d / ours): process time %.2fx, method time %.2fx, peak memory %.2fx" % (
+            p["seconds"] / o["seconds"], p["method_seconds"] / o["method_seconds"], p["max_rss_gb"] / o["max_rss_gb"]))
+        print("F-score ours - open3d: %s" % " ".join("%+.4f@%gmm" % (o["f@%g" % t] - p["f@%g" % t], 1000 * t)
+                                                      for t in taus))
+    print("uptime:", subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip())
+
+
+if __name__ == "__main__":
+    main()
