@@ -7,9 +7,6 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -394,17 +391,6 @@ class Extractor {
   int D_, n_;
 };
 
-struct Timer {
-  std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
-  bool on = std::getenv("RQ_SP_TIMING") != nullptr;
-  void lap(const char* what) {
-    if (!on) return;
-    const auto n = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "  %-12s %.3f s\n", what, std::chrono::duration<double>(n - t).count());
-    t = n;
-  }
-};
-
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("screened_poisson: " + what);
 }
@@ -431,7 +417,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   require(opt.trim_quantile >= 0 && opt.trim_quantile < 1, "trim_quantile must be in [0, 1), got " + std::to_string(opt.trim_quantile));
   require(opt.trim_density >= 0, "trim_density must be >= 0, got " + std::to_string(opt.trim_density));
   report_progress(progress, 0.f);
-  Timer timer;
 
   // ---- bounding cube
   Eigen::Array3d lo = Eigen::Array3d::Constant(INFINITY), hi = Eigen::Array3d::Constant(-INFINITY);
@@ -553,7 +538,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     });
   }
   report_progress(progress, 0.1f);
-  timer.lap("aggregate");
 
   // ---- active bricks, finest first (a coarse level covers what its finer level prolongs from)
   for (int d = D; d >= dmin; --d) {
@@ -654,13 +638,16 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     rep.level_nodes[size_t(d)] = nodes;
   }
   report_progress(progress, 0.15f);
-  timer.lap("bricks");
 
   // ---- right-hand side: V splatted on the finest nodes, b = integral grad B_i . V, restricted
   {
     Level& L = levels[size_t(D)];
     std::vector<float> v[3];
     for (auto& a : v) a.assign(L.slots(), 0.f);
+    const int smooth_passes = 1;  // 0 passes: 2x the mean error on a torus, with or without noise
+    std::vector<float> tmp[3];
+    if (smooth_passes > 0)
+      for (auto& a : tmp) a.assign(L.slots(), 0.f);
     const float inv_vol = float(double(L.n) * L.n * L.n);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
       for (size_t bi = r.begin(); bi != r.end(); ++bi)
@@ -677,6 +664,30 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
           }
         }
     });
+    // V smoothed by [1 2 1] / 4 along each axis: the splat becomes a quadratic B-spline kernel
+    // (three cells wide, like Kazhdan & Hoppe's degree-2 splat), which keeps cell-scale noise
+    // of the points out of chi.
+    for (int pass = 0; pass < smooth_passes; ++pass) {
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
+        std::vector<float> buf(kPS);
+        for (size_t bi = r.begin(); bi != r.end(); ++bi)
+          for (int a = 0; a < 3; ++a) {
+            gather(L, v[a], bi, buf.data());
+            for (int lz = 0; lz < kB; ++lz)
+              for (int ly = 0; ly < kB; ++ly)
+                for (int lx = 0; lx < kB; ++lx) {
+                  const int c = pad_index(lx + 1, ly + 1, lz + 1);
+                  float acc = 0.f;
+                  for (int t = 0; t < 27; ++t) {
+                    const int dx = t % 3 - 1, dy = (t / 3) % 3 - 1, dz = t / 9 - 1;
+                    acc += float((dx ? 1 : 2) * (dy ? 1 : 2) * (dz ? 1 : 2)) * buf[c + stencil_offset(t)];
+                  }
+                  tmp[a][bi * kBS + lx + kB * (ly + kB * lz)] = acc / 64.f;
+                }
+          }
+      });
+      for (int a = 0; a < 3; ++a) v[a].swap(tmp[a]);
+    }
     L.b.assign(L.slots(), 0.f);
     float Kc[27], Dc[3][27];
     const int mid[3] = {1, 1, 1};
@@ -737,7 +748,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     });
   }
   report_progress(progress, 0.2f);
-  timer.lap("rhs");
 
   // ---- cascadic solve, coarse to fine
   rep.level_iterations.assign(size_t(D + 1), 0);
@@ -769,7 +779,9 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     node_stencils(mid, std::max(L.n, 2), L.h, Kc, nullptr);
     Stencils S;
     std::copy(Kc, Kc + 27, S.K);
-    const double alpha = opt.point_weight * double(1 << d);
+    // The paper's energy as written: alpha x (sample area) x chi^2 at every level. Scaling alpha
+    // by 2^d (stronger screening on finer levels) fitted the noise: 3x the mean error on a noisy torus.
+    const double alpha = opt.point_weight;
     std::vector<float> r(ns), p(ns), q(ns);
     apply(L, S, alpha, L.u, q);
     for_slots(L, [&](size_t a, size_t b) {
@@ -811,7 +823,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     if (d > dmin && d - 1 != d0) std::vector<float>().swap(levels[size_t(d - 1)].u);
   }
   report_progress(progress, 0.7f);
-  timer.lap("solve");
 
   // ---- iso value: the weighted mean of chi over the samples
   {
@@ -854,7 +865,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     }
   }
   report_progress(progress, 0.85f);
-  timer.lap("extract");
   std::vector<size_t> voff(top + 1, 0), toff(top + 1, 0);
   for (size_t c = 0; c < top; ++c) {
     voff[c + 1] = voff[c] + outs[c].verts.size();
@@ -876,7 +886,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   verts.erase(std::unique(verts.begin(), verts.end(), [](const VertRec& a, const VertRec& b) { return a.key == b.key; }),
               verts.end());
   report_progress(progress, 0.9f);
-  timer.lap("sort");
   const Eigen::Index nv = Eigen::Index(verts.size()), nf = Eigen::Index(tris.size());
   RowMatX3f V(nv, 3);
   RowMatX3i F(nf, 3);
@@ -982,7 +991,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     res.faces = std::move(F);
   }
   report_progress(progress, 0.95f);
-  timer.lap("density+trim");
 
   // ---- colours: the nearest input point's
   if (C.rows() > 0 && res.vertices.rows() > 0) {
@@ -1001,7 +1009,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   } else {
     res.colors.resize(0, 3);
   }
-  timer.lap("colours");
   rep.vertices = res.vertices.rows();
   rep.faces = res.faces.rows();
   report_progress(progress, 1.f);

@@ -69,6 +69,8 @@ from reliquary.cli import main
 t = time.perf_counter()
 rc = main(["mesh", %(inp)r, %(out)r, "--method", "poisson", "--depth", "%(depth)d"])
 result = dict(rc=rc, method_seconds=time.perf_counter() - t)
+ru = resource.getrusage(resource.RUSAGE_SELF)
+result["cpu_seconds"] = ru.ru_utime + ru.ru_stime
 """
 
 OPEN3D = """
@@ -82,6 +84,8 @@ mesh, density = o3d.geometry.TriangleMesh.create_from_point_cloud_poisson(pc, de
 t2 = time.perf_counter()
 o3d.io.write_triangle_mesh(%(out)r, mesh)
 result = dict(rc=0, method_seconds=time.perf_counter() - t, poisson_seconds=t2 - t1)
+ru = resource.getrusage(resource.RUSAGE_SELF)
+result["cpu_seconds"] = ru.ru_utime + ru.ru_stime
 """
 
 
@@ -138,15 +142,16 @@ def main():
             continue
         r.update(score(out, TV, TF, taus))
         rows[name] = r
-        print("%-7s process %.2f s (method %.2f s), peak %.2f GB, %d faces, F %s, chamfer %.3g mm, "
+        print("%-7s process %.2f s (method %.2f s, CPU %.2f s), peak %.2f GB, %d faces, F %s, chamfer %.3g mm, "
               "%d boundary / %d non-manifold edges" % (
-                  name, r["seconds"], r["method_seconds"], r["max_rss_gb"], r["faces"],
+                  name, r["seconds"], r["method_seconds"], r["cpu_seconds"], r["max_rss_gb"], r["faces"],
                   " ".join("%.4f@%gmm" % (r["f@%g" % t], 1000 * t) for t in taus), 1000 * r["chamfer"],
                   r["boundary_edges"], r["nonmanifold_edges"]))
     if len(rows) == 2:
         o, p = rows["ours"], rows["open3d"]
-        print("ratio (open3d / ours): process time %.2fx, method time %.2fx, peak memory %.2fx" % (
-            p["seconds"] / o["seconds"], p["method_seconds"] / o["method_seconds"], p["max_rss_gb"] / o["max_rss_gb"]))
+        print("ratio (open3d / ours): process time %.2fx, method time %.2fx, CPU time %.2fx, peak memory %.2fx" % (
+            p["seconds"] / o["seconds"], p["method_seconds"] / o["method_seconds"],
+            p["cpu_seconds"] / o["cpu_seconds"], p["max_rss_gb"] / o["max_rss_gb"]))
         print("F-score ours - open3d: %s" % " ".join("%+.4f@%gmm" % (o["f@%g" % t] - p["f@%g" % t], 1000 * t)
                                                       for t in taus))
     print("uptime:", subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip())

@@ -7,8 +7,10 @@
 // 2^depth cells per axis. The indicator function chi is a sum over levels d = 2..depth of
 // degree-1 (trilinear) B-splines: every coarse level is a full grid, every finer level only a
 // band of cells around the samples (an adaptive octree stored as 8^3-node bricks). The
-// energy  |grad chi - V|^2 + alpha 2^d sum_s w_s chi(p_s)^2  (V: the oriented points splatted
-// into the finest level; the screening term pulls chi to 0 at the samples) is solved level by
+// energy  int |grad chi - V|^2 + alpha sum_s w_s chi(p_s)^2  (V: the oriented points splatted
+// into the finest level with a quadratic B-spline kernel; w_s: the area of a finest cell per
+// occupied cell, so the density of the scan does not weight the surface; the screening term pulls
+// chi to 0 at the samples, aggregated per cell at each level) is solved level by
 // level, coarse to fine (cascadic multigrid, conjugate gradients per level): each finer level
 // solves for a correction inside its band with the coarser solution fixed around it. The
 // iso-surface chi = mean chi(samples) is extracted by marching tetrahedra (six Kuhn tetrahedra
