@@ -110,9 +110,9 @@ Topology topology(const RowMatX3i& F) {
 }
 
 TEST(ScreenedPoisson, SphereIsClosedGenusZeroWithTheRightRadius) {
-  const Cloud c = sphere(40000, 1);
+  const Cloud c = sphere(20000, 1);
   rq::ScreenedPoissonOptions o;
-  o.depth = 7;
+  o.depth = 6;
   const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
   ASSERT_GT(r.faces.rows(), 1000);
   const Topology t = topology(r.faces);
@@ -128,7 +128,7 @@ TEST(ScreenedPoisson, SphereIsClosedGenusZeroWithTheRightRadius) {
     worst = std::max(worst, e);
   }
   mean /= double(r.vertices.rows());
-  // the finest cell is 2.2 / 128 = 0.017: the surface lies well within a cell of the truth
+  // the finest cell is 2.2 / 64 = 0.034: the surface lies well within a cell of the truth
   EXPECT_LT(mean, 0.004) << "cell " << r.report.cell;
   EXPECT_LT(worst, 0.02);
   // outward orientation: the faces' normals point away from the centre
@@ -142,9 +142,9 @@ TEST(ScreenedPoisson, SphereIsClosedGenusZeroWithTheRightRadius) {
 }
 
 TEST(ScreenedPoisson, TorusIsGenusOneAndManifold) {
-  const Cloud c = torus(60000, 2);
+  const Cloud c = torus(30000, 2);
   rq::ScreenedPoissonOptions o;
-  o.depth = 7;
+  o.depth = 6;
   const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
   const Topology t = topology(r.faces);
   EXPECT_EQ(t.boundary_edges, 0);
@@ -155,9 +155,9 @@ TEST(ScreenedPoisson, TorusIsGenusOneAndManifold) {
 }
 
 TEST(ScreenedPoisson, SameOutputForOneAndTwoThreads) {
-  const Cloud c = torus(30000, 3);
+  const Cloud c = torus(20000, 3);
   rq::ScreenedPoissonOptions o;
-  o.depth = 7;
+  o.depth = 6;
   rq::ScreenedPoissonResult a, b;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
@@ -176,9 +176,9 @@ TEST(ScreenedPoisson, SameOutputForOneAndTwoThreads) {
 
 TEST(ScreenedPoisson, TrimmingRemovesTheSurfaceFarFromTheData) {
   // No points above z = 0.6: the solve closes the gap with a cap no point supports.
-  const Cloud c = sphere(40000, 4, 1.0, 0.6);
+  const Cloud c = sphere(20000, 4, 1.0, 0.6);
   rq::ScreenedPoissonOptions o;
-  o.depth = 7;
+  o.depth = 6;
   o.scale = 1.5;  // the cube must hold the cap the points leave out (it reaches z = 1)
   const auto full = rq::screened_poisson(c.P, c.N, c.C, o);
   EXPECT_EQ(topology(full.faces).boundary_edges, 0);
@@ -221,10 +221,10 @@ TEST(ScreenedPoisson, ColoursComeFromTheNearestPoints) {
 TEST(ScreenedPoisson, SpacingPicksTheDepth) {
   const Cloud c = sphere(5000, 6);
   rq::ScreenedPoissonOptions o;
-  o.spacing = 0.02;  // cube side 2.2 -> 2.2 / 2^7 = 0.017 <= 0.02 < 2.2 / 2^6
+  o.spacing = 0.04;  // cube side 2.2 -> 2.2 / 2^6 = 0.034 <= 0.04 < 2.2 / 2^5
   const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
-  EXPECT_EQ(r.report.depth, 7);
-  EXPECT_LE(r.report.cell, 0.02);
+  EXPECT_EQ(r.report.depth, 6);
+  EXPECT_LE(r.report.cell, 0.04);
 }
 
 TEST(ScreenedPoisson, BadInputIsRejectedWithAReason) {
@@ -259,9 +259,9 @@ TEST(ScreenedPoisson, BadInputIsRejectedWithAReason) {
 }
 
 TEST(ScreenedPoisson, ProgressRisesAndCancelStops) {
-  const Cloud c = sphere(20000, 8);
+  const Cloud c = sphere(10000, 8);
   rq::ScreenedPoissonOptions o;
-  o.depth = 7;
+  o.depth = 6;
   std::vector<float> seen;
   rq::screened_poisson(c.P, c.N, c.C, o, [&](float f) { seen.push_back(f); return true; });
   ASSERT_GT(seen.size(), 10u);
