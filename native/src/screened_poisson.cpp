@@ -645,9 +645,8 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     std::vector<float> v[3];
     for (auto& a : v) a.assign(L.slots(), 0.f);
     const int smooth_passes = 1;  // 0 passes: 2x the mean error on a torus, with or without noise
-    std::vector<float> tmp[3];
-    if (smooth_passes > 0)
-      for (auto& a : tmp) a.assign(L.slots(), 0.f);
+    std::vector<float> tmp;
+    if (smooth_passes > 0) tmp.assign(L.slots(), 0.f);
     const float inv_vol = float(double(L.n) * L.n * L.n);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
       for (size_t bi = r.begin(); bi != r.end(); ++bi)
@@ -667,11 +666,11 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     // V smoothed by [1 2 1] / 4 along each axis: the splat becomes a quadratic B-spline kernel
     // (three cells wide, like Kazhdan & Hoppe's degree-2 splat), which keeps cell-scale noise
     // of the points out of chi.
-    for (int pass = 0; pass < smooth_passes; ++pass) {
+    for (int pass = 0; pass < smooth_passes; ++pass)
+      for (int a = 0; a < 3; ++a) {
       tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
         std::vector<float> buf(kPS);
-        for (size_t bi = r.begin(); bi != r.end(); ++bi)
-          for (int a = 0; a < 3; ++a) {
+        for (size_t bi = r.begin(); bi != r.end(); ++bi) {
             gather(L, v[a], bi, buf.data());
             for (int lz = 0; lz < kB; ++lz)
               for (int ly = 0; ly < kB; ++ly)
@@ -682,12 +681,13 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
                     const int dx = t % 3 - 1, dy = (t / 3) % 3 - 1, dz = t / 9 - 1;
                     acc += float((dx ? 1 : 2) * (dy ? 1 : 2) * (dz ? 1 : 2)) * buf[c + stencil_offset(t)];
                   }
-                  tmp[a][bi * kBS + lx + kB * (ly + kB * lz)] = acc / 64.f;
+                  tmp[bi * kBS + lx + kB * (ly + kB * lz)] = acc / 64.f;
                 }
-          }
+        }
       });
-      for (int a = 0; a < 3; ++a) v[a].swap(tmp[a]);
+      v[a].swap(tmp);
     }
+    std::vector<float>().swap(tmp);
     L.b.assign(L.slots(), 0.f);
     float Kc[27], Dc[3][27];
     const int mid[3] = {1, 1, 1};
@@ -773,7 +773,6 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
         }
       });
     }
-    std::vector<float> u0 = L.u;
     float Kc[27];
     const int mid[3] = {1, 1, 1};
     node_stencils(mid, std::max(L.n, 2), L.h, Kc, nullptr);
@@ -782,12 +781,15 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     // The paper's energy as written: alpha x (sample area) x chi^2 at every level. Scaling alpha
     // by 2^d (stronger screening on finer levels) fitted the noise: 3x the mean error on a noisy torus.
     const double alpha = opt.point_weight;
-    std::vector<float> r(ns), p(ns), q(ns);
+    // CG on the correction x (0 on the fixed nodes), chi = prolonged coarse chi + x
+    std::vector<float> r(ns), q(ns);
     apply(L, S, alpha, L.u, q);
     for_slots(L, [&](size_t a, size_t b) {
       for (size_t s = a; s < b; ++s) r[s] = L.flag[s] == kExists ? L.b[s] - q[s] : 0.f;
     });
-    p = r;
+    std::vector<float>().swap(L.b);
+    L.x.assign(ns, 0.f);
+    std::vector<float> p = r;
     double rr = dot(L, r, r);
     const double rr0 = rr;
     const int iters = L.full ? opt.full_iterations : opt.iterations;
@@ -802,7 +804,7 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
       const float a = float(rr / pq);
       for_slots(L, [&](size_t lo, size_t hi) {
         for (size_t s = lo; s < hi; ++s) {
-          L.u[s] += a * p[s];
+          L.x[s] += a * p[s];
           r[s] -= a * q[s];
         }
       });
@@ -815,11 +817,10 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     }
     rep.level_iterations[size_t(d)] = it;
     rep.level_residuals[size_t(d)] = rr0 > 0 ? std::sqrt(rr / rr0) : 0.0;
-    L.x.resize(ns);
     for_slots(L, [&](size_t lo, size_t hi) {
-      for (size_t s = lo; s < hi; ++s) L.x[s] = L.u[s] - u0[s];
+      for (size_t s = lo; s < hi; ++s) L.u[s] += L.x[s];
     });
-    std::vector<float>().swap(L.b);
+    if (d <= d0) std::vector<float>().swap(L.x);  // the extraction reads chi at d0, corrections above
     if (d > dmin && d - 1 != d0) std::vector<float>().swap(levels[size_t(d - 1)].u);
   }
   report_progress(progress, 0.7f);
