@@ -904,38 +904,50 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   });
   std::vector<TriRec>().swap(tris);
 
-  // ---- density: samples splatted trilinearly on the nodes of depth D-1, read at each vertex
+  // ---- density: samples splatted trilinearly on the nodes of depth D-1, read at each vertex;
+  // where no sample is that close, the splat of the next coarser level that has one, / 8 per
+  // level (its nodes gather 8x the volume): the density decays smoothly away from the data.
   VecXf dens(nv);
   {
     const int dl = std::max(dmin, D - 1);
-    const Level& L = levels[size_t(dl)];
-    std::vector<float> rho(L.slots(), 0.f);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t bi = r.begin(); bi != r.end(); ++bi)
-        for (uint32_t q = L.bs_start[bi]; q < L.bs_start[bi + 1]; ++q) {
-          const BrickSample& sm = L.bs[q];
-          float w[8];
-          corner_weights(sm.l, w);
-          const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
-          for (int t = 0; t < 8; ++t) {
-            const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
-            if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
-            rho[bi * kBS + lx + kB * (ly + kB * lz)] += sm.count * w[t];
+    std::vector<std::vector<float>> rho(size_t(dl + 1));
+    for (int d = dmin; d <= dl; ++d) {
+      const Level& L = levels[size_t(d)];
+      std::vector<float>& rh = rho[size_t(d)];
+      rh.assign(L.slots(), 0.f);
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t bi = r.begin(); bi != r.end(); ++bi)
+          for (uint32_t q = L.bs_start[bi]; q < L.bs_start[bi + 1]; ++q) {
+            const BrickSample& sm = L.bs[q];
+            float w[8];
+            corner_weights(sm.l, w);
+            const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
+            for (int t = 0; t < 8; ++t) {
+              const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
+              if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
+              rh[bi * kBS + lx + kB * (ly + kB * lz)] += sm.count * w[t];
+            }
           }
-        }
-    });
+      });
+    }
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nv), [&](const tbb::blocked_range<Eigen::Index>& r) {
       for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
-        int c[3];
-        float l[3], w[8];
-        for (int a = 0; a < 3; ++a) {
-          const double g = double(verts[size_t(i)].p[a]) * L.n;
-          c[a] = std::clamp(int(std::floor(g)), 0, L.n - 1);
-          l[a] = float(std::clamp(g - c[a], 0.0, 1.0));
+        float s = 0.f, scale = 1.f;
+        for (int d = dl; d >= dmin && s <= 0.f; --d, scale /= 8.f) {
+          const Level& L = levels[size_t(d)];
+          int c[3];
+          float l[3], w[8];
+          for (int a = 0; a < 3; ++a) {
+            const double g = double(verts[size_t(i)].p[a]) * L.n;
+            c[a] = std::clamp(int(std::floor(g)), 0, L.n - 1);
+            l[a] = float(std::clamp(g - c[a], 0.0, 1.0));
+          }
+          corner_weights(l, w);
+          float v = 0.f;
+          for (int t = 0; t < 8; ++t)
+            v += w[t] * L.value(rho[size_t(d)], c[0] + (t & 1), c[1] + ((t >> 1) & 1), c[2] + ((t >> 2) & 1));
+          s = v * scale;
         }
-        corner_weights(l, w);
-        float s = 0.f;
-        for (int t = 0; t < 8; ++t) s += w[t] * L.value(rho, c[0] + (t & 1), c[1] + ((t >> 1) & 1), c[2] + ((t >> 2) & 1));
         dens[i] = s;
       }
     });
@@ -952,11 +964,11 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     thr = std::max(thr, double(sorted[q]));
   }
   rep.trim_threshold = thr;
-  if (opt.trim_quantile > 0 || opt.trim_density > 0) {  // unsupported vertices (density 0) go too
+  if (thr > 0) {
     std::vector<int32_t> remap(size_t(nv), -1);
     Eigen::Index kept = 0;
     for (Eigen::Index i = 0; i < nv; ++i)
-      if (double(dens[i]) >= thr && dens[i] > 0.f) remap[size_t(i)] = int32_t(kept++);
+      if (double(dens[i]) >= thr) remap[size_t(i)] = int32_t(kept++);
     Eigen::Index kf = 0;
     for (Eigen::Index f = 0; f < nf; ++f) {
       const int32_t a = remap[size_t(F(f, 0))], b = remap[size_t(F(f, 1))], c = remap[size_t(F(f, 2))];

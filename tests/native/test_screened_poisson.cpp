@@ -185,7 +185,7 @@ TEST(ScreenedPoisson, TrimmingRemovesTheSurfaceFarFromTheData) {
   long long cap = 0;
   for (Eigen::Index i = 0; i < full.vertices.rows(); ++i) cap += full.vertices(i, 2) > 0.8f;
   ASSERT_GT(cap, 50);  // the closed cap exists before trimming
-  o.trim_quantile = 0.1;
+  o.trim_quantile = 0.15;  // the gap is 20 % of the sphere's area
   const auto trimmed = rq::screened_poisson(c.P, c.N, c.C, o);
   long long cap_left = 0, data_side = 0;
   for (Eigen::Index i = 0; i < trimmed.vertices.rows(); ++i) {

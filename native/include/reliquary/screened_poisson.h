@@ -48,9 +48,7 @@ struct ScreenedPoissonOptions {
   // Trimming: vertices whose density is below this quantile of all vertex densities are removed
   // with their faces (0 = keep all; e.g. 0.05 drops the 5 % least supported). In [0, 1).
   double trim_quantile = 0.0;
-  // ... and vertices whose density is below this absolute value (samples; 0 = off). With either
-  // trim on, vertices no sample supports at all (density 0: surface the solve invented far from
-  // the data) are removed too.
+  // ... and vertices whose density is below this absolute value (samples; 0 = off).
   double trim_density = 0.0;
 };
 
@@ -74,7 +72,8 @@ struct ScreenedPoissonReport {
 struct ScreenedPoissonResult {
   RowMatX3f vertices;  // #V by 3, the points' units and frame
   RowMatX3i faces;     // #F by 3, counter-clockwise seen from outside (along the normals)
-  VecXf density;       // #V: samples supporting each vertex (trilinear splat at depth D-1)
+  VecXf density;       // #V: samples supporting each vertex (trilinear splat at depth D-1; away
+                       // from the data the coarser levels' splat / 8 per level: > 0, decaying)
   RowMatX3u8 colors;   // #V by 3 (colour of the nearest point), or 0 by 3 without input colours
   ScreenedPoissonReport report;
 };
