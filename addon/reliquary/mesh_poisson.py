@@ -28,11 +28,12 @@ def poisson_mesh(sampled, s, report, times, progress=None):
     """The screened Poisson Mesh of the oriented, sampled points of a component."""
     from .reconstruction import Mesh, topology
 
+    get = s.__getitem__ if isinstance(s, dict) else lambda k: getattr(s, k)  # dict or a settings object
     t0 = time.perf_counter()
-    depth = int(s["poisson_depth"])
+    depth = int(get("poisson_depth"))
     r = native.load().screened_poisson(sampled.positions, sampled.normals, colors=sampled.colors,
-                                       depth=depth or 8, spacing=0.0 if depth else float(s["size"]),
-                                       trim_quantile=s["poisson_trim"], progress=progress)
+                                       depth=depth or 8, spacing=0.0 if depth else float(get("size")),
+                                       trim_quantile=float(get("poisson_trim")), progress=progress)
     times["screened_poisson"] = time.perf_counter() - t0
     rep = r["report"]
     mesh = Mesh(r["vertices"], r["faces"], sampled.offset, r["colors"])
