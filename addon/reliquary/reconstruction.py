@@ -166,6 +166,10 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         report["smoothed_points"], report["smooth_mean_shift"] = int(sm["moved"]), float(sm["mean_shift"])
         times["smooth"] = time.perf_counter() - t0
     check_progress(progress, 0.5)
+    if s.method == "poisson":
+        from .mesh_poisson import poisson_mesh
+
+        return poisson_mesh(sampled, s, report, times, sub_progress(progress, 0.5, 1.0))
     t0 = time.perf_counter()
     r = nat.ball_pivoting(sampled.positions, sampled.normals, radii=s.radii, min_component=s.min_component,
                           progress=sub_progress(progress, 0.5, 1.0))
