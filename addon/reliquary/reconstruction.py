@@ -167,8 +167,6 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         times["smooth"] = time.perf_counter() - t0
     check_progress(progress, 0.5)
     if s.method == "poisson":
-        from .mesh_poisson import poisson_mesh
-
         return poisson_mesh(sampled, s, report, times, sub_progress(progress, 0.5, 1.0))
     t0 = time.perf_counter()
     r = nat.ball_pivoting(sampled.positions, sampled.normals, radii=s.radii, min_component=s.min_component,
@@ -182,6 +180,30 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
                   boundary_edges=int(bp["boundary_edges"]), message=bp["message"],
                   time_s={k: round(v, 3) for k, v in times.items()})
     report["nonmanifold_edges"] = topology(mesh)["nonmanifold_edges"] if len(mesh.faces) else 0
+    mesh.report = report
+    return mesh
+
+
+def poisson_mesh(sampled, s, report, times, progress=None):
+    """The screened Poisson Mesh (native screened_poisson, Kazhdan & Hoppe 2013) of the oriented,
+    sampled points of a component: watertight, edge-manifold, coloured from the nearest points."""
+    get = lambda k: getattr(s, k)  # noqa: E731
+    t0 = time.perf_counter()
+    depth = int(get("poisson_depth"))
+    r = native.load().screened_poisson(sampled.positions, sampled.normals, colors=sampled.colors,
+                                       depth=depth or 8, spacing=0.0 if depth else float(get("size")),
+                                       trim_quantile=float(get("poisson_trim")), progress=progress)
+    times["screened_poisson"] = time.perf_counter() - t0
+    rep = r["report"]
+    mesh = Mesh(r["vertices"], r["faces"], sampled.offset, r["colors"])
+    report.update(faces=len(mesh.faces), vertices=len(mesh.vertices), method="poisson",
+                  poisson={k: rep[k] for k in ("depth", "cell", "iso_value", "samples", "trimmed_vertices",
+                                               "trim_threshold")},
+                  time_s={k: round(v, 3) for k, v in times.items()})
+    topo = topology(mesh) if len(mesh.faces) else {"boundary_edges": 0, "nonmanifold_edges": 0}
+    report["boundary_edges"] = int(topo["boundary_edges"])
+    report["nonmanifold_edges"] = int(topo["nonmanifold_edges"])
+    report["message"] = ""
     mesh.report = report
     return mesh
 

@@ -38,7 +38,11 @@ ROLE = {
     "path": "cloud", "input": "cloud", "source": "cloud", "target": "mesh", "mesh": "mesh",
     "points": "cloud", "patch": "mesh", "planes": "planes", "output": "out.ply", "out_dir": "dir",
     "reference": "mesh", "tau": "0.02", "project": "project", "out": "dir", "model": "mesh",
+    "scans": "cloud", "poses": "out.json",
 }
+# Exit codes of a valid call besides 0: register's 3 says a scan could not be registered (the flat
+# test grid has nothing to register by), which is its honest answer, not a failure of the CLI.
+VALID_RC = {"register": (0, 3)}
 # Extra options that keep a valid call quick.
 QUICK = {
     "simulate": ["--points", "2000", "--no-station-files", "--no-pts"],
@@ -148,8 +152,8 @@ def valid_call(name, parser, world, out_dir):
         assert role is not None, "test_cli_hostile: say how to feed %s's %r (ROLE)" % (name, action.dest)
         if role in world["files"]:
             value = world["files"][role]
-        elif role == "out.ply":
-            value = os.path.join(out_dir, "out.ply")
+        elif role in ("out.ply", "out.json"):
+            value = os.path.join(out_dir, role)
         elif role == "dir":
             value = os.path.join(out_dir, "outdir")
         else:
@@ -158,6 +162,8 @@ def valid_call(name, parser, world, out_dir):
             args.append(action.option_strings[0])
         roles[len(args)] = role
         args.append(value)
+        if action.nargs == "+":  # several inputs (register's scans): the same file twice
+            args.append(value)
     return args + QUICK.get(name, []), roles
 
 
@@ -229,7 +235,7 @@ def test_bad_arguments_and_files_give_one_line(world, tmp_path):
         base_out.mkdir()
         argv, roles = valid_call(name, parser, world, str(base_out))
         rc, err = run_main(argv)
-        assert rc == 0, ("the valid call fails", argv, err)
+        assert rc in VALID_RC.get(name, (0,)), ("the valid call fails", argv, err)
         check_outputs(base_out)
         # Random bad option values.
         options = [a for a in parser._actions if a.option_strings and a.nargs is None
@@ -288,7 +294,7 @@ def test_ctrl_c_at_a_random_moment(world, tmp_path):
         _, err = p.communicate(timeout=60)
         err = err.decode("utf-8", "replace")
         assert b"Traceback" not in err.encode(), (argv, err)
-        assert p.returncode in (0, 130), (argv, p.returncode, err)
+        assert p.returncode in VALID_RC.get(name, (0,)) + (130,), (argv, p.returncode, err)
         if p.returncode == 130:
             assert err.strip().splitlines()[-1] == "reliquary: cancelled", err
         check_outputs(out)

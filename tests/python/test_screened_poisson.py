@@ -79,10 +79,12 @@ def test_mesh_component_poisson_method_interior_faces_the_station():
 
 
 def test_mesh_settings_method_errors():
-    assert R.mesh_settings()["method"] == "ball_pivoting"
-    with pytest.raises(ValueError, match=r"mesh.method: expected one of ball_pivoting, poisson, got 'marching'"):
-        R.mesh_settings({"method": "marching"})
-    with pytest.raises(ValueError, match=r"mesh.poisson_depth: expected 0 \(from size\) or 1..11, got 40"):
-        R.mesh_settings({"poisson_depth": 40})
+    from reliquary.settings import MeshSettings
+
+    assert MeshSettings.parse().method == "ball_pivoting"
+    with pytest.raises(ValueError, match=r"mesh.method: expected one of 'ball_pivoting', 'poisson', got 'marching'"):
+        MeshSettings.parse({"method": "marching"})
+    with pytest.raises(ValueError, match=r"mesh.poisson_depth: expected 0..11, got 40"):
+        MeshSettings.parse({"poisson_depth": 40})
     with pytest.raises(ValueError, match=r"mesh.poisson_trim"):
-        R.mesh_settings({"poisson_trim": -0.1})
+        MeshSettings.parse({"poisson_trim": -0.1})
