@@ -361,7 +361,7 @@ def insert_name(component, kind, key):
 def write_outputs(result, out_dir, name, run, glb=True, project=None):
     """DIR/NAME_model.ply (the full-resolution coloured model), DIR/NAME.glb (the web model, or
     the model when there is none) and, when the project's finish asks (finish.web), the
-    walkthrough site DIR/web/ with the project's annotations; returns {"model_ply", "glb", "web"}."""
+    walkthrough site DIR/web/ with the project's annotations; returns {"model_ply", "glb", "site"}."""
     from .gltf import write_glb
 
     os.makedirs(out_dir, exist_ok=True)
@@ -380,9 +380,9 @@ def write_outputs(result, out_dir, name, run, glb=True, project=None):
         from .website import write_site
 
         t0 = time.perf_counter()
-        paths["web"] = os.path.join(out_dir, "web")
+        paths["site"] = os.path.join(out_dir, "web")
         site = _with_progress(run, "web site", lambda p: write_site(
-            paths["web"], result.model, result.web, camera=None if result.view is None else dict(result.view),
+            paths["site"], result.model, result.web, camera=None if result.view is None else dict(result.view),
             annotations=project.get("annotations") or [], title=project.get("name") or name, progress=p))
         run.step("web", t0, len(result.model.faces), int(site.get("bytes", 0)), counts="triangles in, bytes out")
     return paths

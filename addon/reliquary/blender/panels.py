@@ -223,9 +223,15 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
                 col.prop(ms, "size" if ms.by == "radius" else "count",
                          text=("Radius" if ms.sampling == "poisson" else "Voxel") if ms.by == "radius" else "Points")
             col.prop(ms, "normals_k", text="Normals k")
-            col.label(text="Ball radii, multiples of r:")
-            col.prop(ms, "radii", text="")
-            col.prop(ms, "min_component", text="Min piece")
+            col.prop(ms, "method", text="")
+            if ms.method == "poisson":
+                row = col.row(align=True)
+                row.prop(ms, "poisson_depth")
+                row.prop(ms, "poisson_trim")
+            else:
+                col.label(text="Ball radii, multiples of r:")
+                col.prop(ms, "radii", text="")
+                col.prop(ms, "min_component", text="Min piece")
             col.prop(ms, "smooth", text="Smooth (MLS)")
             sub = col.row(align=True)
             sub.active = ms.smooth
