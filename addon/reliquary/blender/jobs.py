@@ -149,6 +149,9 @@ class JobOperator(ModalJobMixin):
         except ValueError as exc:
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
+        except Exception as exc:  # a bug: reported, never raised into Blender; nothing changed yet
+            self.report({"ERROR"}, "%s failed: %s: %s" % (self.bl_label, type(exc).__name__, exc))
+            return {"CANCELLED"}
         return run_job(self, context, work, label)
 
 
