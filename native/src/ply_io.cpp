@@ -351,6 +351,9 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         for (long long i = 0; i < e.count; ++i, ++line) {
           const char* nl = static_cast<const char*>(std::memchr(q, '\n', e_end - q));
           const char* eol = nl ? nl : e_end;
+          if (q >= e_end)  // the data ended before the declared count (blank lines do not count)
+            throw std::invalid_argument(name + ": header declares " + std::to_string(e.count) + " " + e.name +
+                                        " items, but " + std::to_string(i) + " lines follow");
           if (!is_face) { q = nl ? nl + 1 : e_end; continue; }
           split_tokens(q, eol, tokens);
           if (tokens.empty()) {  // a blank line: not an item
