@@ -129,3 +129,25 @@ def simulated_part(rq, out, part, points=3000000):
     sel = scan.labels["part"] == part
     stations = np.array([s["position"] for s in scan.stations], np.float32) - scan.offset.astype(np.float32)
     return dict(scan=scan, truth=truth, TV=TV, sel=sel, P=scan.positions[sel], stations=stations, sim_seconds=secs)
+
+
+def torus(n, seed=0, R=1.0, r=0.35, noise=0.0):
+    """n points spread uniformly by area over a torus (major radius R, minor r) with outward unit
+    normals; with noise > 0 each point moves along its normal by N(0, noise) (range noise).
+    Returns (positions (n, 3) float32, normals (n, 3) float32)."""
+    rng = np.random.default_rng(seed)
+    out_p, out_n, have = [], [], 0
+    while have < n:
+        m = 2 * (n - have) + 1000
+        a = rng.uniform(0, 2 * np.pi, m)
+        b = rng.uniform(0, 2 * np.pi, m)
+        keep = rng.uniform(0, 1, m) < (R + r * np.cos(b)) / (R + r)
+        a, b = a[keep], b[keep]
+        nn = np.stack([np.cos(a) * np.cos(b), np.sin(a) * np.cos(b), np.sin(b)], axis=1)
+        e = rng.normal(0, noise, len(a))[:, None] if noise > 0 else 0.0
+        p = np.stack([np.cos(a) * R, np.sin(a) * R, np.zeros_like(a)], axis=1) + (r + e) * nn
+        out_p.append(p)
+        out_n.append(nn)
+        have += len(a)
+    return (np.concatenate(out_p)[:n].astype(np.float32), np.concatenate(out_n)[:n].astype(np.float32))
+

@@ -16,24 +16,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "addon"))
 from reliquary import native  # noqa: E402
-
-
-def torus(n, seed=0, R=1.0, r=0.35):
-    rng = np.random.default_rng(seed)
-    out_p, out_n, have = [], [], 0
-    while have < n:
-        m = 2 * (n - have) + 1000
-        a = rng.uniform(0, 2 * np.pi, m)
-        b = rng.uniform(0, 2 * np.pi, m)
-        keep = rng.uniform(0, 1, m) < (R + r * np.cos(b)) / (R + r)
-        a, b = a[keep], b[keep]
-        nn = np.stack([np.cos(a) * np.cos(b), np.sin(a) * np.cos(b), np.sin(b)], axis=1)
-        p = np.stack([np.cos(a) * R, np.sin(a) * R, np.zeros_like(a)], axis=1) + r * nn
-        out_p.append(p)
-        out_n.append(nn)
-        have += len(a)
-    return (np.concatenate(out_p)[:n].astype(np.float32),
-            np.concatenate(out_n)[:n].astype(np.float32))
+from _common import torus  # noqa: E402
 
 
 def noisy_wall(n, seed=1):

@@ -16,7 +16,7 @@ import time
 
 import numpy as np
 
-from _common import SOURCE_DIR
+from _common import SOURCE_DIR, torus
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "addon"))
 from reliquary import cloud as cloud_io  # noqa: E402
@@ -37,15 +37,6 @@ def timed(cmd, repeat):
     return best
 
 
-def torus(n, seed=3):
-    rng = np.random.default_rng(seed)
-    u, v = rng.random(n) * 2 * np.pi, rng.random(n) * 2 * np.pi
-    R, r = 1.0, 0.35
-    p = np.stack([(R + r * np.cos(v)) * np.cos(u), (R + r * np.cos(v)) * np.sin(u), r * np.sin(v)], 1)
-    nrm = np.stack([np.cos(v) * np.cos(u), np.cos(v) * np.sin(u), np.sin(v)], 1)
-    return p.astype(np.float32), nrm.astype(np.float32)
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--info-points", type=int, default=10_000_000)
@@ -64,7 +55,7 @@ def main():
         print("info %d points (.pts, %.0f MB): reliquary %.2f s, Open3D read %.2f s: %.1fx" % (
             args.info_points, os.path.getsize(pts) / 1e6, ours, o3d, o3d / ours))
 
-        p, n = torus(args.mesh_points)
+        p, n = torus(args.mesh_points, seed=3)
         ply = os.path.join(tmp, "torus.ply")
         cloud_io.write(ply, cloud_io.PointCloud(positions=p, normals=n))
         spacing = float(native.load().mean_spacing(p))

@@ -27,7 +27,7 @@ import tempfile
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
-from _common import SOURCE_DIR, run_case  # noqa: E402
+from _common import SOURCE_DIR, run_case, torus  # noqa: E402
 
 from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native  # noqa: E402
@@ -36,21 +36,7 @@ R_MAJOR, R_MINOR = 1.0, 0.35
 
 
 def noisy_torus(n, noise, seed=0):
-    rng = np.random.default_rng(seed)
-    out_p, out_n, have = [], [], 0
-    while have < n:
-        m = 2 * (n - have) + 1000
-        a = rng.uniform(0, 2 * np.pi, m)
-        b = rng.uniform(0, 2 * np.pi, m)
-        keep = rng.uniform(0, 1, m) < (R_MAJOR + R_MINOR * np.cos(b)) / (R_MAJOR + R_MINOR)
-        a, b = a[keep], b[keep]
-        nn = np.stack([np.cos(a) * np.cos(b), np.sin(a) * np.cos(b), np.sin(b)], axis=1)
-        e = rng.normal(0, noise, len(a))[:, None]
-        p = np.stack([np.cos(a) * R_MAJOR, np.sin(a) * R_MAJOR, np.zeros_like(a)], axis=1) + (R_MINOR + e) * nn
-        out_p.append(p)
-        out_n.append(nn)
-        have += len(a)
-    return (np.concatenate(out_p)[:n].astype(np.float32), np.concatenate(out_n)[:n].astype(np.float32))
+    return torus(n, seed=seed, R=R_MAJOR, r=R_MINOR, noise=noise)
 
 
 def torus_mesh(nu=3000, nv=1000):

@@ -2,6 +2,7 @@
 from .. import cloud as cloud_io
 from .. import native
 from ..progress import TerminalProgress
+from .scan import read_oriented
 from . import _args as A
 
 
@@ -42,12 +43,8 @@ def mesh(args):
 
         return mesh_poisson(args)
     radii, radii_abs = args.radii, args.radius_abs  # lists of numbers > 0 (A.positive_float_list)
-    with TerminalProgress("reading " + str(args.input)) as progress:
-        c = cloud_io.read(args.input, progress=progress)
+    c = read_oriented(args.input, "ball pivoting")
     nat = native.load()
-    if c.normals is None:
-        raise ValueError("%s has no normals: run `python3 -m reliquary normals` first "
-                         "(ball pivoting needs oriented normals)" % args.input)
     with TerminalProgress("ball pivoting") as progress:
         r = nat.ball_pivoting(c.positions, c.normals, radii=radii, radii_abs=radii_abs,
                               min_component=args.min_component, progress=progress)

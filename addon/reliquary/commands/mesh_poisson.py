@@ -2,6 +2,7 @@
 from .. import cloud as cloud_io
 from .. import native
 from ..progress import TerminalProgress
+from .scan import read_oriented
 
 
 def mesh_poisson(args):
@@ -13,12 +14,8 @@ def mesh_poisson(args):
         raise ValueError("--spacing: expected a length > 0 in metres, got %g" % args.spacing)
     if not 0.0 <= args.trim < 1.0:
         raise ValueError("--trim: expected a density quantile in [0, 1), got %g" % args.trim)
-    with TerminalProgress("reading " + str(args.input)) as progress:
-        c = cloud_io.read(args.input, progress=progress)
+    c = read_oriented(args.input, "screened Poisson")
     nat = native.load()
-    if c.normals is None:
-        raise ValueError("%s has no normals: run `python3 -m reliquary normals` first "
-                         "(screened Poisson needs oriented normals)" % args.input)
     with TerminalProgress("screened Poisson") as progress:
         r = nat.screened_poisson(c.positions, c.normals, colors=c.colors,
                                  depth=8 if args.depth is None else args.depth,

@@ -28,6 +28,15 @@ def read_with_progress(path, scans=None):
         return cloud_io.read(path, progress=progress, scans=scans)
 
 
+def read_oriented(path, method):
+    """The input cloud, which must have normals (`method`, e.g. ball pivoting, needs oriented points)."""
+    c = read_with_progress(path)
+    if c.normals is None:
+        raise ValueError("%s has no normals: run `python3 -m reliquary normals` first "
+                         "(%s needs oriented normals)" % (path, method))
+    return c
+
+
 def info(args):
     if str(args.path).lower().endswith(".e57"):
         return e57_info(args)
