@@ -40,4 +40,7 @@ command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 "${launcher[@]}" > "$build_dir.cmake.log" 2>&1 \
   || { cat "$build_dir.cmake.log"; exit 1; }
 cmake --build "$build_dir" -j"$(nproc)"
+# Byte-compile the add-on as Debian does for installed packages: each CLI process then starts
+# without compiling its modules (and PYTHONDONTWRITEBYTECODE environments never cache them).
+/usr/bin/python3 -m compileall -q -j0 addon/reliquary > /dev/null
 echo "setup: built $build_dir; the Python module is in addon/reliquary/"

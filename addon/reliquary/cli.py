@@ -6,7 +6,7 @@ import argparse
 import importlib
 import sys
 
-from .commands import COMMAND_MODULES
+from .commands import COMMAND_MODULES, COMMANDS
 from .commands._args import harden, shown
 from .errors import Cancelled, NativeModuleMissing
 from .progress import deferred_interrupt
@@ -17,12 +17,15 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, "%s: error: %s\n" % (self.prog, message))
 
 
-def build_parser():
+def build_parser(argv=None):
+    """The parser; given the arguments, only the module of their command is imported."""
+    argv = sys.argv[1:] if argv is None else argv
+    wanted = COMMANDS.get(argv[0]) if argv else None
     parser = _Parser(prog="reliquary", description="Reliquary: laser scans of heritage interiors to clean meshes.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     with deferred_interrupt():  # Ctrl-C inside numpy's C import code prints a traceback
-        for name in COMMAND_MODULES:
+        for name in (wanted,) if wanted else COMMAND_MODULES:
             importlib.import_module(__package__ + ".commands." + name).register(sub)
     return harden(parser)  # no plain int/float option takes 2^31 or nan
 
@@ -50,7 +53,7 @@ def main(argv=None):
         except (AttributeError, ValueError):
             pass
     try:
-        args = build_parser().parse_args(argv)
+        args = build_parser(argv).parse_args(argv)
         return args.func(args) or 0
     except (Cancelled, KeyboardInterrupt):
         print("reliquary: cancelled", file=sys.stderr)

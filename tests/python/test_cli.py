@@ -39,3 +39,27 @@ def test_bad_arguments_exit_2(cli):
 def test_unknown_output_format(cli, source_dir, tmp_path):
     r = cli("convert", source_dir + "/assets/sample/room.pts", tmp_path / "x.obj")
     assert r.returncode == 2 and "cannot write '.obj' files" in r.stderr
+
+
+def test_command_map_matches_the_modules():
+    """cli imports only the module that COMMANDS names for the command given: the map must say
+    exactly which module registers each command (a stale entry would hide the command)."""
+    import argparse
+    import importlib
+
+    from reliquary.commands import COMMAND_MODULES, COMMANDS
+
+    registered = {}
+    for name in COMMAND_MODULES:
+        sub = argparse.ArgumentParser().add_subparsers()
+        importlib.import_module("reliquary.commands." + name).register(sub)
+        registered.update({command: name for command in sub.choices})
+    assert registered == COMMANDS
+
+
+def test_one_command_imports_one_module():
+    from reliquary import cli
+
+    parser = cli.build_parser(["info", "x.pts"])
+    assert set(parser._subparsers._group_actions[0].choices) == {"info", "convert"}
+    assert len(cli.build_parser(["--help"])._subparsers._group_actions[0].choices) > 10
