@@ -4,6 +4,7 @@ Exit codes: 0 success, 2 bad input or arguments (one-line message on stderr), 13
 """
 import argparse
 import importlib
+import os
 import sys
 
 from .commands import COMMAND_MODULES, COMMANDS
@@ -55,6 +56,12 @@ def main(argv=None):
     try:
         args = build_parser(argv).parse_args(argv)
         return args.func(args) or 0
+    except BrokenPipeError:  # `reliquary info ... | head`: the reader left; not an error of ours
+        try:
+            sys.stdout = open(os.devnull, "w")  # Python would report the pipe again at exit
+        except OSError:
+            pass
+        return 0
     except (Cancelled, KeyboardInterrupt):
         print("reliquary: cancelled", file=sys.stderr)
         return 130

@@ -63,3 +63,21 @@ def test_one_command_imports_one_module():
     parser = cli.build_parser(["info", "x.pts"])
     assert set(parser._subparsers._group_actions[0].choices) == {"info", "convert"}
     assert len(cli.build_parser(["--help"])._subparsers._group_actions[0].choices) > 10
+
+
+def test_closed_pipe_is_not_an_error(source_dir, monkeypatch, capsys):
+    """`reliquary info ... | head`: the reader leaving early gives exit 0, not "error: Broken pipe"."""
+    import sys
+
+    from reliquary import cli
+
+    class ClosedPipe:
+        def write(self, text):
+            raise BrokenPipeError(32, "Broken pipe")
+
+        def flush(self):
+            pass
+
+    monkeypatch.setattr(sys, "stdout", ClosedPipe())
+    assert cli.main(["info", source_dir + "/assets/sample/room.pts"]) == 0
+    assert "Broken pipe" not in capsys.readouterr().err
