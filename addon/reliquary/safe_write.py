@@ -87,3 +87,53 @@ def same_file(a, b):
         return os.path.samefile(_fspath(a), _fspath(b))
     except OSError:
         return False
+
+
+RENAME_EXCHANGE = 2  # linux/fs.h
+
+
+def exchange(a, b):
+    """Swaps two paths (folders too) in one atomic step: Linux renameat2(RENAME_EXCHANGE) through
+    ctypes. Returns False, changing nothing, where that is not available (another OS, an old
+    kernel or C library, a file system without it); the caller then falls back to renames."""
+    import ctypes
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    renameat2.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    renameat2.restype = ctypes.c_int
+    at_fdcwd = -100
+    if renameat2(at_fdcwd, os.fsencode(_fspath(a)), at_fdcwd, os.fsencode(_fspath(b)), RENAME_EXCHANGE) == 0:
+        return True
+    err = ctypes.get_errno()
+    import errno
+
+    if err in (errno.ENOSYS, errno.EINVAL, errno.ENOTSUP, errno.EOPNOTSUPP):
+        return False
+    raise OSError(err, os.strerror(err), _fspath(a))
+
+
+def replace_dir(tmp, final):
+    """Puts the complete folder ``tmp`` in place of ``final`` (same parent folder). An existing
+    ``final`` is swapped out in one step (``exchange``) and then removed, so a reader sees the old
+    folder or the new one, never neither; without renameat2, two renames (``final`` is missing for
+    an instant between them)."""
+    import shutil
+
+    tmp, final = _fspath(tmp), _fspath(final)
+    if not os.path.lexists(final):
+        os.rename(tmp, final)
+        return
+    if exchange(tmp, final):  # tmp now holds the old folder
+        shutil.rmtree(tmp, ignore_errors=True)
+        return
+    old = tempfile.mkdtemp(prefix="." + os.path.basename(final) + ".old-", dir=os.path.dirname(final) or os.curdir)
+    os.rename(final, os.path.join(old, "site"))
+    os.rename(tmp, final)
+    shutil.rmtree(old, ignore_errors=True)

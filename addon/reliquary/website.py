@@ -24,7 +24,7 @@ import time
 
 import numpy as np
 
-from . import native
+from . import native, safe_write
 from .pipeline import check_progress, sub_progress
 from .reconstruction import Mesh
 from .walkthrough import EYE_HEIGHT, walkthrough_view
@@ -70,11 +70,14 @@ def _linear_to_srgb(c):
     return np.where(c <= 0.0031308, c * 12.92, 1.055 * c ** (1 / 2.4) - 0.055)
 
 
-def encode_glb(mesh, shift=None, uv=None, image=None, image_mime="image/jpeg", name="model", progress=None):
+def encode_glb(mesh, shift=None, uv=None, image=None, image_mime="image/jpeg", name="model", progress=None,
+               mipmaps=True):
     """mesh (reconstruction.Mesh) as .glb bytes: meshopt-compressed, quantised (see the module doc).
 
     shift (3,) is added to the vertices first (to bring a level into another's offset); uv (N, 2)
-    texture coordinates in Blender's convention (v up) and image (PNG/JPEG bytes) give a texture.
+    texture coordinates in Blender's convention (v up) and image (PNG/JPEG bytes) give a texture;
+    mipmaps False: the sampler filters LINEAR without mipmaps (a per-triangle atlas, whose lower
+    mip levels would mix neighbouring cells).
     Returns (bytes, dict(vertices, triangles, bytes, position_step)).
     """
     nat = native.load()
@@ -169,7 +172,7 @@ def encode_glb(mesh, shift=None, uv=None, image=None, image_mime="image/jpeg", n
         at = put(image)
         views.append(dict(buffer=0, byteOffset=at, byteLength=len(image)))
         doc["images"] = [{"bufferView": len(views) - 1, "mimeType": image_mime}]
-        doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 33071}]
+        doc["samplers"] = [{"magFilter": 9729, "minFilter": 9987 if mipmaps else 9729, "wrapS": 33071, "wrapT": 33071}]
         doc["textures"] = [{"source": 0, "sampler": 0}]
         material["pbrMetallicRoughness"]["baseColorTexture"] = {"index": 0}
     while len(binary) % 4:
@@ -366,14 +369,15 @@ def _is_site(path):
 def write_site(out_dir, full_model, web_model=None, camera=None, annotations=None, title="Reliquary walkthrough",
                texture=None, progress=None):
     """Writes the static walkthrough site into out_dir, atomically (a temporary folder beside it,
-    renamed into place when complete; an earlier site there is replaced, any other non-empty
-    folder is refused).
+    put in place when complete by safe_write.replace_dir: an earlier site there is swapped out in
+    one renameat2(RENAME_EXCHANGE) on Linux; any other non-empty folder is refused). A cancel
+    (progress returning False) or an error leaves out_dir as it was.
 
     full_model, web_model: reconstruction.Mesh (web_model None: one level only). camera:
     dict(location (3,), direction (3,), optional eye_height m, fov deg) in full_model's frame (z up,
     local to its offset), or None for walkthrough.walkthrough_view of the model. annotations: list
     of dict(label, text, position (3,)) in that frame. texture: dict(uv (N, 2) per web_model vertex,
-    image bytes, mime) for the web model. Returns a report dict (files, bytes, triangles).
+    image bytes, mime, optional mipmaps bool) for the web model. Returns a report dict (files, bytes, triangles).
     """
     template, bundle = viewer_files()
     if full_model is None or full_model.empty:
@@ -405,6 +409,7 @@ def write_site(out_dir, full_model, web_model=None, camera=None, annotations=Non
             check_progress(progress, i / (len(items) + 1))
             data, rep = encode_glb(mesh, shift=mesh.offset - full_model.offset, uv=tex.get("uv"),
                                    image=tex.get("image"), image_mime=tex.get("mime", "image/jpeg"), name=name,
+                                   mipmaps=tex.get("mipmaps", True),
                                    progress=sub_progress(progress, i / (len(items) + 1), (i + 1) / (len(items) + 1)))
             fname = name + ".glb"
             with open(os.path.join(tmp, fname), "wb") as f:
@@ -436,17 +441,11 @@ def write_site(out_dir, full_model, web_model=None, camera=None, annotations=Non
         os.chmod(tmp, 0o755)
         for name in os.listdir(tmp):
             report["files"][name] = os.path.getsize(os.path.join(tmp, name))
-        if os.path.exists(out_dir):  # swap: the old site leaves only once the new one is complete
-            old = tempfile.mkdtemp(prefix="." + os.path.basename(out_dir) + ".old-", dir=parent)
-            os.rename(out_dir, os.path.join(old, "site"))
-            os.rename(tmp, out_dir)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            os.rename(tmp, out_dir)
+        check_progress(progress, 1.0)  # the last point a cancel lands: after it the site is in place
+        safe_write.replace_dir(tmp, out_dir)  # one renameat2(RENAME_EXCHANGE) where Linux has it
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-    check_progress(progress, 1.0)
     report.update(out_dir=out_dir, bytes=sum(report["files"].values()), seconds=time.perf_counter() - t0,
                   annotations=len(annotations), title=str(title))
     return report

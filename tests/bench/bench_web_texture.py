@@ -5,11 +5,13 @@ chapel; PSNR (RGB) and SSIM (luminance, 11x11 Gaussian window, sigma 1.5) of eac
 against the full model's.
 
   PYTHONPATH=addon /usr/bin/python3 tests/bench/bench_web_texture.py [--model assets/chapel/truth.ply]
-        [--web-faces 30000] [--texture 2048]
+        [--web-faces 150000] [--texture 2048] [--baker native|cycles]
 
-The bake runs in Blender (blender -b, this file again in --bake mode): the model and its
-simplification (reconstruction.simplify) as the scene's model and web model, then Export Web
-Walkthrough's bake (Smart UV Project + Cycles selected-to-active) and site writer.
+--baker native (the default, what the site writers use): texture_bake.bake, bpy-free (a
+per-triangle-pair atlas, closest-point colours from the full model, PNG, no mipmaps).
+--baker cycles (the earlier bake, kept for comparison): runs in Blender (blender -b, this file
+again in --bake mode): the model and its simplification as the scene's model and web model, then
+Smart UV Project + Cycles selected-to-active and a 2048² JPEG (q 90).
 """
 import argparse
 import json
@@ -58,6 +60,29 @@ def bake_mode(model, web_faces, texture, out, extrusion=0.02, ray_distance=0.05)
                        jpeg_bytes=len(jpeg), camera=cam), f)
 
 
+def native_mode(model, web_faces, texture, out):
+    """Without Blender: the same two sites as bake_mode, the texture by texture_bake."""
+    from reliquary import texture_bake, website
+    from reliquary.reconstruction import simplify
+
+    full = website.read_model(model)
+    small = simplify(full, web_faces)
+    cam = website.default_camera(full)
+    t0 = time.perf_counter()
+    r = texture_bake.bake(small, full, size=texture)
+    t_bake = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    png = texture_bake.encode_png(r["image"])
+    t_png = time.perf_counter() - t0
+    website.write_site(os.path.join(out, "textured"), full, r["mesh"], cam, [], "textured",
+                       texture=dict(uv=r["uv"], image=png, mime="image/png", mipmaps=False))
+    website.write_site(os.path.join(out, "plain"), full, small, cam, [], "plain")
+    with open(os.path.join(out, "bake.json"), "w") as f:
+        json.dump(dict(bake_s=t_bake, png_s=t_png, web_triangles=len(small.faces), full_triangles=len(full.faces),
+                       textured_vertices=len(r["mesh"].vertices), web_vertices=len(small.vertices),
+                       image_bytes=len(png), atlas_used=r["used"], camera=cam), f)
+
+
 def _gauss(img, sigma=1.5, radius=5):
     x = np.arange(-radius, radius + 1)
     k = np.exp(-x * x / (2 * sigma * sigma))
@@ -93,7 +118,8 @@ def render(site, views_path, prefix, level, size):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--model", default=os.path.join(ROOT, "assets", "chapel", "truth.ply"))
-    ap.add_argument("--web-faces", type=int, default=30000)
+    ap.add_argument("--web-faces", type=int, default=150000)
+    ap.add_argument("--baker", choices=("native", "cycles"), default="native")
     ap.add_argument("--texture", type=int, default=2048)
     ap.add_argument("--size", default="960x600")
     ap.add_argument("--extrusion", type=float, default=0.02, help="bake cage extrusion (m)")
@@ -106,11 +132,13 @@ def main():
     print("load before:", open("/proc/loadavg").read().split()[:3])
     tmp = tempfile.mkdtemp(prefix="bench-webtex-")
     env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "addon"))
-    r = subprocess.run(["blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python", os.path.abspath(__file__),
+    if args.baker == "native":
+        native_mode(args.model, args.web_faces, args.texture, tmp)
+    r = None if args.baker == "native" else subprocess.run(["blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python", os.path.abspath(__file__),
                         "--", "--bake", tmp, "--model", args.model, "--web-faces", str(args.web_faces),
                         "--texture", str(args.texture), "--extrusion", str(args.extrusion),
                         "--ray-distance", str(args.ray_distance)], capture_output=True, text=True, env=env)
-    if r.returncode != 0:
+    if r is not None and r.returncode != 0:
         raise RuntimeError("blender bake failed: " + (r.stdout + r.stderr)[-3000:])
     info = json.load(open(os.path.join(tmp, "bake.json")))
     # views: along the chapel's long axis through the start point, four headings each, slightly down
@@ -145,7 +173,7 @@ def main():
     print(json.dumps(dict(info, views=len(views), size=args.size, metrics=rows, web_glb_bytes=sizes), indent=1))
     print("| web model | PSNR dB mean (min) | SSIM mean (min) | web.glb MB |")
     print("| --- | --- | --- | --- |")
-    for name, label in (("textured", "%d tri + %d² baked texture" % (info["web_triangles"], args.texture)),
+    for name, label in (("textured", "%d tri + %d² texture (%s bake)" % (info["web_triangles"], args.texture, args.baker)),
                         ("vertex", "%d tri, vertex colours only" % info["web_triangles"])):
         m = rows[name]
         print("| %s | %.2f (%.2f) | %.4f (%.4f) | %.2f |" % (label, m["psnr_mean"], m["psnr_min"], m["ssim_mean"], m["ssim_min"],

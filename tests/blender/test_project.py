@@ -1,5 +1,6 @@
 """Background test: Save project / Load project round trip gives the same objects and the same point
-counts per component; saving the .blend moves the caches beside it; a bad project is refused."""
+counts per component, and the same annotation empties; saving the .blend moves the caches beside
+it; a bad project is refused."""
 import json
 import os
 import sys
@@ -31,6 +32,13 @@ sel = (co[:, 0] > 3.5) & (co[:, 1] > 2.5)
 room.data.vertices.foreach_set("select", sel)
 assert bpy.ops.reliquary.component_store_selection(mode="add") == {"FINISHED"}
 assert bpy.ops.reliquary.segment() == {"FINISHED"}
+from reliquary.blender import web  # noqa: E402
+
+web.add_annotation(bpy.context, "Plinth", "a stone plinth", (2.0, 1.5, -9.3))
+web.add_annotation(bpy.context, "Plinth", "the same label twice", (1.0, 0.5, -9.0))
+web.add_annotation(bpy.context, "Door", "", (0.0, 1.5, -9.0))
+ann_before = web.scene_annotations(scene)
+assert sorted(a["label"] for a in ann_before) == ["Door", "Plinth", "Plinth"], ann_before
 
 
 def snapshot():
@@ -55,12 +63,19 @@ data = json.load(open(path))
 assert data["version"] == 2 and [s["name"] for s in data["scans"]] == ["room"]
 assert len(data["landmarks"]["floor"]) == 4 and [p["name"] for p in data["planes"]] == ["floor", "wall-x0", "waist"]
 assert data["planes"][2]["offset_of"] == "floor" and data["components"][2]["manual"]["mode"] == "add"
+assert data["annotations"] == ann_before, (data["annotations"], ann_before)
 
 # wreck the scene, then load: everything comes back
 bpy.data.objects.remove(bpy.data.objects["waist"])
 scene.reliquary.components.remove(0)
 bpy.data.objects["floor.lm01"].location.z += 1
+bpy.data.objects.remove(bpy.data.objects["Door"])  # and the annotations: one gone, one moved, one new
+bpy.data.objects["Plinth"].location.x += 1
+web.add_annotation(bpy.context, "Stray", "not in the project", (1.0, 1.0, -9.0))
 assert bpy.ops.reliquary.load_project(filepath=path) == {"FINISHED"}
+ann_after = web.scene_annotations(scene)
+assert len(ann_after) == 3 and [(a["label"], a["text"]) for a in ann_after] == [(a["label"], a["text"]) for a in ann_before], ann_after
+np.testing.assert_allclose([a["position"] for a in ann_after], [a["position"] for a in ann_before], atol=1e-6)
 assert bpy.ops.reliquary.segment() == {"FINISHED"}
 after = snapshot()
 assert sorted(after[0]) == sorted(before[0]), (sorted(after[0]), sorted(before[0]))

@@ -69,6 +69,11 @@ def export_project(context, name=None):
     if fin.truth:
         finish["truth"] = bpy.path.abspath(fin.truth)
     extra = {"finish": finish}
+    from .web import scene_annotations
+
+    annotations = scene_annotations(scene)  # the Annotations collection's empties (scene frame)
+    if annotations:
+        extra["annotations"] = [dict(a, position=[float(x) for x in a["position"]]) for a in annotations]
     if settings.mesh_remainder:
         extra["remainder_mesh"] = mesh_settings_of(settings.remainder_mesh, "remainder_mesh").to_dict()
         extra["remainder_holes"] = holes_settings_of(settings.remainder_mesh, "remainder_holes").to_dict()
@@ -170,6 +175,9 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
     for group, pts in project["landmarks"].items():
         for p in pts:
             new_landmark(context, group, p)
+    from .web import set_scene_annotations
+
+    set_scene_annotations(context, project.get("annotations") or [])
     _, size = scene_centre_and_size(context)
     plane_objs = {}
     for p in project["planes"]:

@@ -47,14 +47,28 @@ def add_annotation(context, label, text, location):
     coll = bpy.data.collections.get(ANNOTATIONS)
     if coll is None:
         coll = bpy.data.collections.new(ANNOTATIONS)
+    if coll.name not in context.scene.collection.children:
         context.scene.collection.children.link(coll)
     obj = bpy.data.objects.new(label, None)
     obj.empty_display_type = "SPHERE"
     obj.empty_display_size = 0.05
     obj.location = location
     obj["text"] = text
+    if obj.name != label:  # Blender renamed a second "Shelf" to "Shelf.001": keep the label
+        obj["label"] = label
     coll.objects.link(obj)
     return obj
+
+
+def set_scene_annotations(context, annotations):
+    """Replaces the Annotations collection's empties by a project's annotations (list of
+    dict(label, text, position) in the scene frame, as scene_annotations gives them)."""
+    coll = bpy.data.collections.get(ANNOTATIONS)
+    if coll is not None:
+        for o in list(coll.objects):
+            if o.type == "EMPTY":
+                bpy.data.objects.remove(o, do_unlink=True)
+    return [add_annotation(context, a["label"], a.get("text", ""), tuple(a["position"])) for a in annotations]
 
 
 def scene_camera(scene):
