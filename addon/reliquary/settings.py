@@ -239,6 +239,8 @@ class FinishSettings(Settings):
     simplify_faces: int = setting(100000, "triangles of the web model (0: no web model)", lo=0, hi=1_000_000_000)
     camera: bool = setting(True, "add a walkthrough camera")
     web: bool = setting(False, "write the static walkthrough site DIR/web/ (docs/user-guide.md, section 8)")
+    texture: int = setting(2048, "side of the web model's baked colour texture in the site, texels (0: vertex colours only)",
+                           lo=0, hi=8192)
     truth: object = setting(None, "a ground-truth mesh for the evaluator (simulations), or null", kind="path")
     tau: float = setting(0.01, "evaluator distance threshold, metres", lo=1e-5, hi=10.0)
 

@@ -451,16 +451,27 @@ def write_site(out_dir, full_model, web_model=None, camera=None, annotations=Non
     return report
 
 
-def site_from_model(model_path, out_dir, title=None, annotations_path=None, web_faces=WEB_FACES, progress=None):
+def site_from_model(model_path, out_dir, title=None, annotations_path=None, web_faces=WEB_FACES, texture=0,
+                    progress=None):
     """What `reliquary web` does: read the model, simplify a copy to web_faces triangles for the
-    first level (when it has more), place the camera, write the site. Returns write_site's report."""
+    first level (when it has more), bake its texture (texture > 0: the atlas side in texels, when
+    the model has colours), place the camera, write the site. Returns write_site's report, with
+    "texture" (texture_bake.site_texture's report) when baked."""
     from .reconstruction import simplify
 
     check_progress(progress, 0.0)
     full = read_model(model_path)
     annotations = read_annotations(annotations_path, offset=full.offset) if annotations_path else []
-    web = None
+    web, tex, baked = None, None, None
     if web_faces and len(full.faces) > web_faces:
-        web = simplify(full, web_faces, progress=sub_progress(progress, 0.1, 0.6))
+        web = simplify(full, web_faces, progress=sub_progress(progress, 0.05, 0.4))
+        if texture and full.colors is not None:
+            from .texture_bake import site_texture
+
+            web, tex, baked = site_texture(web, full, texture, progress=sub_progress(progress, 0.4, 0.7))
     title = title or os.path.splitext(os.path.basename(str(model_path)))[0]
-    return write_site(out_dir, full, web, None, annotations, title, progress=sub_progress(progress, 0.6, 1.0))
+    report = write_site(out_dir, full, web, None, annotations, title, texture=tex,
+                        progress=sub_progress(progress, 0.7, 1.0))
+    if baked is not None:
+        report["texture"] = baked
+    return report

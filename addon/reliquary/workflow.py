@@ -376,14 +376,25 @@ def write_outputs(result, out_dir, name, run, glb=True, project=None):
         write_glb(paths["glb"], result.web if result.web is not None else result.model)
     run.step("export", t0, len(result.model.faces), sum(os.path.getsize(p) for p in paths.values()),
              counts="triangles in, bytes out")
-    if project is not None and FinishSettings.parse(project.get("finish")).web:
+    finish = FinishSettings.parse(project.get("finish")) if project is not None else None
+    if finish is not None and finish.web:
         from .website import write_site
 
+        web, texture = result.web, None
+        if web is not None and finish.texture > 0 and result.model.colors is not None:
+            from .texture_bake import site_texture
+
+            t0 = time.perf_counter()
+            web, texture, baked = _with_progress(run, "web texture", lambda p: site_texture(
+                result.web, result.model, finish.texture, progress=p))
+            run.step("web texture", t0, len(result.web.faces), baked["texels"], counts="triangles in, texels out",
+                     image_bytes=baked["image_bytes"])
         t0 = time.perf_counter()
         paths["site"] = os.path.join(out_dir, "web")
         site = _with_progress(run, "web site", lambda p: write_site(
-            paths["site"], result.model, result.web, camera=None if result.view is None else dict(result.view),
-            annotations=project.get("annotations") or [], title=project.get("name") or name, progress=p))
+            paths["site"], result.model, web, camera=None if result.view is None else dict(result.view),
+            annotations=project.get("annotations") or [], title=project.get("name") or name, texture=texture,
+            progress=p))
         run.step("web", t0, len(result.model.faces), int(site.get("bytes", 0)), counts="triangles in, bytes out")
     return paths
 

@@ -5,13 +5,12 @@ chapel; PSNR (RGB) and SSIM (luminance, 11x11 Gaussian window, sigma 1.5) of eac
 against the full model's.
 
   PYTHONPATH=addon /usr/bin/python3 tests/bench/bench_web_texture.py [--model assets/chapel/truth.ply]
-        [--web-faces 150000] [--texture 2048] [--baker native|cycles]
+        [--web-faces 150000] [--texture 2048]
 
---baker native (the default, what the site writers use): texture_bake.bake, bpy-free (a
-per-triangle-pair atlas, closest-point colours from the full model, PNG, no mipmaps).
---baker cycles (the earlier bake, kept for comparison): runs in Blender (blender -b, this file
-again in --bake mode): the model and its simplification as the scene's model and web model, then
-Smart UV Project + Cycles selected-to-active and a 2048² JPEG (q 90).
+The bake is the one every site writer uses (texture_bake.site_texture, bpy-free: a
+per-triangle-pair atlas, closest-point colours from the full model, PNG, no mipmaps). The earlier
+Blender bake (Smart UV Project + Cycles selected-to-active, JPEG) was measured by this script up
+to commit c41aea6 (`--baker cycles` there); its figures are in docs/benchmarks.md.
 """
 import argparse
 import json
@@ -27,41 +26,8 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "addon"))
 
 
-def bake_mode(model, web_faces, texture, out, extrusion=0.02, ray_distance=0.05):
-    """Inside Blender: two sites in out/: textured/ (baked web + full) and plain/ (web, vertex colours)."""
-    import bpy
-
-    import reliquary
-    from reliquary import website
-    from reliquary.blender import finish, web
-    from reliquary.reconstruction import simplify
-
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    reliquary.register()
-    ctx = bpy.context
-    full = website.read_model(model)
-    small = simplify(full, web_faces)
-    full_obj = web.create_mesh_object(ctx, "Model", full, web.MODEL, "model")
-    web_obj = web.create_mesh_object(ctx, "Model-web", small, web.MODEL, "web")
-    view = finish.walkthrough_view(full.vertices, full.faces)
-    finish.add_camera(ctx, view)
-    t0 = time.perf_counter()
-    img = web.bake_texture(ctx, web_obj, full_obj, size=texture, extrusion=extrusion, ray_distance=ray_distance)
-    t_bake = time.perf_counter() - t0
-    textured, uv = web.textured_mesh(web_obj)
-    jpeg = web.image_bytes(img)
-    cam = web.scene_camera(ctx.scene)
-    website.write_site(os.path.join(out, "textured"), full, textured, cam, [], "textured",
-                       texture=dict(uv=uv, image=jpeg, mime="image/jpeg"))
-    website.write_site(os.path.join(out, "plain"), full, small, cam, [], "plain")
-    with open(os.path.join(out, "bake.json"), "w") as f:
-        json.dump(dict(bake_s=t_bake, web_triangles=len(small.faces), full_triangles=len(full.faces),
-                       textured_vertices=len(textured.vertices), web_vertices=len(small.vertices),
-                       jpeg_bytes=len(jpeg), camera=cam), f)
-
-
-def native_mode(model, web_faces, texture, out):
-    """Without Blender: the same two sites as bake_mode, the texture by texture_bake."""
+def write_sites(model, web_faces, texture, out):
+    """Two sites in out/: textured/ (baked web level + full) and plain/ (web level with vertex colours)."""
     from reliquary import texture_bake, website
     from reliquary.reconstruction import simplify
 
@@ -69,18 +35,14 @@ def native_mode(model, web_faces, texture, out):
     small = simplify(full, web_faces)
     cam = website.default_camera(full)
     t0 = time.perf_counter()
-    r = texture_bake.bake(small, full, size=texture)
+    textured, tex, baked = texture_bake.site_texture(small, full, texture)
     t_bake = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    png = texture_bake.encode_png(r["image"])
-    t_png = time.perf_counter() - t0
-    website.write_site(os.path.join(out, "textured"), full, r["mesh"], cam, [], "textured",
-                       texture=dict(uv=r["uv"], image=png, mime="image/png", mipmaps=False))
+    website.write_site(os.path.join(out, "textured"), full, textured, cam, [], "textured", texture=tex)
     website.write_site(os.path.join(out, "plain"), full, small, cam, [], "plain")
+    info = dict(bake_s=t_bake, web_triangles=len(small.faces), full_triangles=len(full.faces),
+                textured_vertices=len(textured.vertices), web_vertices=len(small.vertices), camera=cam, **baked)
     with open(os.path.join(out, "bake.json"), "w") as f:
-        json.dump(dict(bake_s=t_bake, png_s=t_png, web_triangles=len(small.faces), full_triangles=len(full.faces),
-                       textured_vertices=len(r["mesh"].vertices), web_vertices=len(small.vertices),
-                       image_bytes=len(png), atlas_used=r["used"], camera=cam), f)
+        json.dump(info, f)
 
 
 def _gauss(img, sigma=1.5, radius=5):
@@ -119,27 +81,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--model", default=os.path.join(ROOT, "assets", "chapel", "truth.ply"))
     ap.add_argument("--web-faces", type=int, default=150000)
-    ap.add_argument("--baker", choices=("native", "cycles"), default="native")
     ap.add_argument("--texture", type=int, default=2048)
     ap.add_argument("--size", default="960x600")
-    ap.add_argument("--extrusion", type=float, default=0.02, help="bake cage extrusion (m)")
-    ap.add_argument("--ray-distance", type=float, default=0.05, help="bake max ray distance (m)")
-    ap.add_argument("--bake", default=None, help=argparse.SUPPRESS)  # internal: inside Blender
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]
-    args = ap.parse_args(argv)
-    if args.bake:
-        return bake_mode(args.model, args.web_faces, args.texture, args.bake, args.extrusion, args.ray_distance)
+    args = ap.parse_args()
     print("load before:", open("/proc/loadavg").read().split()[:3])
     tmp = tempfile.mkdtemp(prefix="bench-webtex-")
-    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "addon"))
-    if args.baker == "native":
-        native_mode(args.model, args.web_faces, args.texture, tmp)
-    r = None if args.baker == "native" else subprocess.run(["blender", "-b", "--factory-startup", "--python-exit-code", "1", "--python", os.path.abspath(__file__),
-                        "--", "--bake", tmp, "--model", args.model, "--web-faces", str(args.web_faces),
-                        "--texture", str(args.texture), "--extrusion", str(args.extrusion),
-                        "--ray-distance", str(args.ray_distance)], capture_output=True, text=True, env=env)
-    if r is not None and r.returncode != 0:
-        raise RuntimeError("blender bake failed: " + (r.stdout + r.stderr)[-3000:])
+    write_sites(args.model, args.web_faces, args.texture, tmp)
     info = json.load(open(os.path.join(tmp, "bake.json")))
     # views: along the chapel's long axis through the start point, four headings each, slightly down
     from reliquary import website
@@ -173,7 +120,7 @@ def main():
     print(json.dumps(dict(info, views=len(views), size=args.size, metrics=rows, web_glb_bytes=sizes), indent=1))
     print("| web model | PSNR dB mean (min) | SSIM mean (min) | web.glb MB |")
     print("| --- | --- | --- | --- |")
-    for name, label in (("textured", "%d tri + %d² texture (%s bake)" % (info["web_triangles"], args.texture, args.baker)),
+    for name, label in (("textured", "%d tri + %d² baked texture" % (info["web_triangles"], args.texture)),
                         ("vertex", "%d tri, vertex colours only" % info["web_triangles"])):
         m = rows[name]
         print("| %s | %.2f (%.2f) | %.4f (%.4f) | %.2f |" % (label, m["psnr_mean"], m["psnr_min"], m["ssim_mean"], m["ssim_min"],

@@ -2,8 +2,9 @@
 
 A fine room as the merged model, a coarse one as the web model, the walkthrough camera, two
 annotation empties: the site has both levels, the camera and annotations in the glTF frame, and
-the baked atlas (Smart UV Project + Cycles selected-to-active) reproduces the full model's
-checker colours on the coarse model better than its own vertex colours do.
+the web level carries the baked texture (texture_bake; its quality is tests/python/
+test_texture_bake.py's). A cancelled export (the JobOperator's cancel_after, what Esc does on the
+worker thread) leaves the earlier site, the scene and the folder's parent as they were.
 """
 import json
 import os
@@ -47,29 +48,38 @@ try:
     raise AssertionError("an unsaved .blend with a relative folder must be refused")
 except RuntimeError as exc:
     assert "save the .blend first" in str(exc), exc
+state = lambda: ({o.name: (len(o.data.uv_layers), [m.name for m in o.data.materials]) for o in (full, coarse)},
+                 len(bpy.data.images), len(bpy.data.materials))
+scene_before = state()
 assert bpy.ops.reliquary.export_web_site(directory=out, title="Box", bake=True, texture_size=256) == {"FINISHED"}
 site = json.load(open(os.path.join(out, "site.json")))
 assert site["title"] == "Box"
 assert [lv["file"] for lv in site["levels"]] == ["web.glb", "full.glb"] and site["levels"][0]["textured"]
-assert site["levels"][1]["triangles"] == len(f)
+assert site["levels"][1]["triangles"] == len(f) and site["levels"][0]["triangles"] == len(f2)
 assert [a["label"] for a in site["annotations"]] == ["Door", "Shelf"]
 np.testing.assert_allclose(site["annotations"][1]["position"], [3.0, 1.2, -3.9], atol=1e-6)
 np.testing.assert_allclose(site["camera"]["position"], [view["location"][0], view["location"][2], -view["location"][1]], atol=1e-5)
-assert coarse.data.uv_layers.get(web.ATLAS_UV) is not None
 doc_len = struct.unpack_from("<I", open(os.path.join(out, "web.glb"), "rb").read(16), 12)[0]
 doc = json.loads(open(os.path.join(out, "web.glb"), "rb").read()[20:20 + doc_len])
-assert doc["images"][0]["mimeType"] == "image/jpeg" and "TEXCOORD_0" in doc["meshes"][0]["primitives"][0]["attributes"]
-
-# the bake: sample the atlas at each full-model vertex's nearest coarse texel? Simpler and exact
-# enough: the atlas's colours must vary like the checker (the coarse model's own vertex colours
-# cannot show a 0.2 m checker on 1 m cells).
-img = bpy.data.images[coarse.name + "-atlas"]
-px = np.array(img.pixels[:]).reshape(-1, 4)[:, :3]
-used = px[px.sum(axis=1) > 0.05]
-assert len(used) > 0.3 * len(px), "the bake left most of the atlas empty"
-levels = np.unique(np.round(used.mean(axis=1) * 20))
-assert len(levels) >= 6, levels
+prim = doc["meshes"][0]["primitives"][0]
+assert doc["images"][0]["mimeType"] == "image/png" and "TEXCOORD_0" in prim["attributes"], doc["images"]
+assert "COLOR_0" not in prim["attributes"] and doc["samplers"][0]["minFilter"] == 9729  # LINEAR: no mipmaps
+assert state() == scene_before, "the export changed the scene"
 print("web export OK: %s, %d bytes" % (out, sum(os.path.getsize(os.path.join(out, n)) for n in os.listdir(out))))
+
+# cancel (Esc, on the worker thread; here cancel_after): the earlier site stays, nothing is left behind
+files = {n: open(os.path.join(out, n), "rb").read() for n in os.listdir(out)}
+parent = sorted(os.listdir(os.path.dirname(out)))
+for at in (0.1, 0.5, 0.95):
+    assert bpy.ops.reliquary.export_web_site(directory=out, title="Other", bake=True, texture_size=256,
+                                             cancel_after=at) == {"CANCELLED"}, at
+    assert {n: open(os.path.join(out, n), "rb").read() for n in os.listdir(out)} == files, at
+    assert sorted(os.listdir(os.path.dirname(out))) == parent, (at, os.listdir(os.path.dirname(out)))
+fresh = os.path.join(os.path.dirname(out), "fresh")
+assert bpy.ops.reliquary.export_web_site(directory=fresh, bake=False, cancel_after=0.5) == {"CANCELLED"}
+assert not os.path.exists(fresh) and sorted(os.listdir(os.path.dirname(out))) == parent
+assert state() == scene_before
+print("cancelled export OK: the earlier site unchanged, no temporary folder left")
 
 # `reliquary web MODEL.glb`: the .glb that Export Web Model writes reads back (website.read_glb)
 # with the model's positions (z up again) and colours
