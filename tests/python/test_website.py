@@ -10,7 +10,7 @@ import sys
 import numpy as np
 import pytest
 
-from reliquary import cloud, website
+from reliquary import cloud, safe_write, website
 from reliquary.reconstruction import Mesh
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "web"))
@@ -268,3 +268,95 @@ def test_cli_web_from_glb(cli, tmp_path):
     assert abs(cam[2] - 1.6) < 1e-6  # stands on the room's floor (z = 0)
     r = cli("web", tmp_path / "site" / "full.glb", tmp_path / "again")  # our own compressed output
     assert r.returncode == 2 and "compressed glTF" in r.stderr
+
+
+# ---- replacing and cancelling ------------------------------------------------------------------
+
+def _tree(path):
+    return {n: open(os.path.join(path, n), "rb").read() for n in sorted(os.listdir(path))}
+
+
+def test_replace_is_one_exchange_never_missing(tmp_path):
+    """An earlier site is swapped out by renameat2(RENAME_EXCHANGE): a reader polling the folder
+    never finds it missing (where the file system has the call; else two renames, documented)."""
+    import threading
+
+    a, b = tmp_path / "a", tmp_path / "b"
+    a.mkdir()
+    b.mkdir()
+    (a / "x").write_text("a")
+    (b / "x").write_text("b")
+    if not safe_write.exchange(a, b):
+        pytest.skip("renameat2(RENAME_EXCHANGE) not available here")
+    assert (a / "x").read_text() == "b" and (b / "x").read_text() == "a"
+    out = tmp_path / "site"
+    website.write_site(out, room(1.0), None, None, [], "0")
+    missing, stop = [], threading.Event()
+
+    def poll():
+        while not stop.is_set():
+            if not os.path.isfile(out / "site.json"):
+                missing.append(1)
+
+    t = threading.Thread(target=poll)
+    t.start()
+    try:
+        for i in range(1, 6):
+            website.write_site(out, room(1.0), None, None, [], str(i))
+    finally:
+        stop.set()
+        t.join()
+    assert not missing and json.loads((out / "site.json").read_text())["title"] == "5"
+    assert sorted(os.listdir(tmp_path)) == ["a", "b", "site"]
+
+
+def test_cancelled_write_leaves_the_earlier_site(tmp_path):
+    from reliquary.errors import Cancelled
+
+    out = tmp_path / "site"
+    website.write_site(out, room(0.5), room(1.0), None, [], "old")
+    before = _tree(out)
+    for at in (0.0, 0.3, 0.7, 1.0):
+        with pytest.raises(Cancelled):
+            website.write_site(out, room(0.25), room(1.0), None, [], "new", progress=lambda f: f < at)
+        assert _tree(out) == before, at
+        assert sorted(os.listdir(tmp_path)) == ["site"], os.listdir(tmp_path)
+    with pytest.raises(Cancelled):
+        website.write_site(tmp_path / "fresh", room(0.5), None, None, [], "x", progress=lambda f: f < 0.5)
+    assert sorted(os.listdir(tmp_path)) == ["site"]
+
+
+def test_cli_web_ctrl_c_exits_130_and_leaves_no_half_site(tmp_path):
+    import signal
+    import time
+
+    from conftest import ADDON_DIR, wait_until_running
+    from reliquary.cloud import PointCloud
+
+    v, f, c = box_room(cells=0.04)  # 160 k triangles: a few seconds of reading, simplifying, baking
+    model = tmp_path / "room.ply"
+    cloud.write(model, PointCloud(positions=v, colors=c, faces=f))
+    out = tmp_path / "site"
+    website.write_site(out, room(1.0), None, None, [], "old")
+    before, parent = _tree(out), sorted(os.listdir(tmp_path))
+    env = dict(os.environ, PYTHONPATH=ADDON_DIR)
+    codes = []
+    for delay in (0.2, 1.0, 2.5):
+        p = subprocess.Popen([sys.executable, "-m", "reliquary", "web", str(model), str(out), "--title", "new",
+                              "--web-faces", "20000", "--texture", "1024"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+        wait_until_running(p)
+        time.sleep(delay)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=120)
+        codes.append(p.returncode)
+        assert p.returncode in (0, 130), err
+        assert b"Traceback" not in err, err
+        assert sorted(os.listdir(tmp_path)) == parent, os.listdir(tmp_path)  # no temporary folder left
+        if p.returncode == 130:
+            assert _tree(out) == before, delay
+        else:  # it finished first: the whole new site
+            assert json.loads((out / "site.json").read_text())["title"] == "new"
+            website.write_site(out, room(1.0), None, None, [], "old")
+            before = _tree(out)
+    assert 130 in codes, codes
