@@ -25,7 +25,7 @@ export async function serve(siteDir) {
   return { server, origin: `http://127.0.0.1:${server.address().port}/` };
 }
 
-export async function launch(width = 1280, height = 800) {
+export async function launch(width = 1280, height = 800, extraArgs = []) {
   const require = createRequire(path.join(webDir, 'package.json'));
   const puppeteer = require('puppeteer-core');
   return puppeteer.launch({
@@ -34,7 +34,7 @@ export async function launch(width = 1280, height = 800) {
     protocolTimeout: 1800000,  // frames of a 2.5 M-triangle model in software GL take seconds
     args: ['--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
       '--disable-background-networking', '--disable-component-update', '--no-first-run', '--mute-audio',
-      `--window-size=${width},${height}`],
+      `--window-size=${width},${height}`, ...extraArgs],
   });
 }
 

@@ -165,7 +165,11 @@ async function start() {
     }
     $('loading').classList.add('done');
   } catch (err) {
-    $('loading-text').textContent = 'Could not load the model: ' + (err && err.message ? err.message : err);
+    const why = location.protocol === 'file:'
+      ? ' (this browser does not let a page opened from file:// read the files beside it: serve the folder, '
+        + 'e.g. python3 -m http.server, or start Chromium with --allow-file-access-from-files)'
+      : '';
+    $('loading-text').textContent = 'Could not load the model: ' + (err && err.message ? err.message : err) + why;
     state.errors.push(String(err && err.message ? err.message : err));
     console.error(err);
   }
