@@ -3,9 +3,11 @@ frame and median frame time at 1280x800 in headless Chromium (software GL: Swift
 
   PYTHONPATH=addon /usr/bin/python3 tests/bench/bench_web.py MODEL.ply|MODEL.glb [--web-faces 150000]
   PYTHONPATH=addon /usr/bin/python3 tests/bench/bench_web.py --stand-in 2500000   # see stand_in()
+  PYTHONPATH=addon /usr/bin/python3 tests/bench/bench_web.py SCRATCH/workflow_10m/ours.ply \
+        --colours-from assets/chapel/truth.ply   # the 10 M chapel's reconstruction (bench_workflow.py --keep)
 
 Each step runs as a whole process where a user would run one: `reliquary web` (read, simplify,
-encode, write) and Open3D's write_triangle_mesh to .glb (read the .ply, write) side by side.
+bake the texture, encode, write) and Open3D's write_triangle_mesh to .glb (read the .ply, write) side by side.
 """
 import argparse
 import json
@@ -61,6 +63,25 @@ def stand_in(triangles, path, seed=1, noise=0.001):
     return len(f)
 
 
+def colour_from(model, reference, path):
+    """model (a .ply mesh without colours, e.g. bench_workflow.py's reconstruction) with each
+    vertex coloured by the reference mesh's vertex colours at its closest surface point (native
+    MeshIndex), written to path: a real reconstruction's geometry with the truth's colours."""
+    from reliquary import cloud, native
+
+    m, ref = cloud.read(model), cloud.read(reference)
+    if ref.colors is None or ref.faces is None:
+        raise ValueError("%s: expected a coloured mesh" % reference)
+    local = np.asarray(m.world_positions(), dtype=np.float64) - np.asarray(ref.offset, dtype=np.float64)
+    q = native.load().MeshIndex(ref.positions, ref.faces).closest_points(local.astype(np.float32))
+    tri = ref.faces[np.asarray(q["triangles"])]
+    w = np.asarray(q["barycentrics"], dtype=np.float64)
+    col = np.einsum("ij,ijk->ik", w, ref.colors.astype(np.float64)[tri])
+    m.colors = np.clip(np.rint(col), 0, 255).astype(np.uint8)
+    cloud.write(path, m)
+    return len(m.faces)
+
+
 def timed(cmd, env=None):
     t0 = time.perf_counter()
     r = subprocess.run(cmd, capture_output=True, text=True, env=env)
@@ -81,6 +102,8 @@ def main():
     ap.add_argument("model", nargs="?")
     ap.add_argument("--stand-in", type=int, default=0, help="make the truth.ply stand-in with this many triangles")
     ap.add_argument("--web-faces", type=int, default=150000)
+    ap.add_argument("--colours-from", default=None, help="colour MODEL's vertices from this coloured mesh first "
+                    "(e.g. assets/chapel/truth.ply for bench_workflow.py's uncoloured reconstruction)")
     ap.add_argument("--frames", type=int, default=60)
     ap.add_argument("--keep", default=None, help="folder for the site (kept)")
     args = ap.parse_args()
@@ -92,6 +115,11 @@ def main():
         print("stand-in model: %d triangles (%.1f MB PLY)" % (n, os.path.getsize(model) / 1e6))
     if model is None:
         ap.error("give MODEL or --stand-in N")
+    if args.colours_from:
+        coloured = os.path.join(tmp, "coloured.ply")
+        n = colour_from(model, args.colours_from, coloured)
+        print("%s coloured from %s: %d triangles" % (model, args.colours_from, n))
+        model = coloured
     print("load before:", open("/proc/loadavg").read().split()[:3])
     env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "addon"))
     site = args.keep or os.path.join(tmp, "site")

@@ -69,7 +69,7 @@ report = json.load(open(os.path.join(out, "report.json")))
 steps = [s["step"] for s in report["steps"]]
 names = ["ground", "wall-west", "wall-east", "wall-south", "wall-north", "plinth"]
 expected = ["import", "pose", "planes", "segment"] + [x for n in names for x in ("mesh " + n, "holes " + n)] + [
-    "merge", "simplify", "camera", "evaluate", "export", "web", "scene", "export glb"]
+    "merge", "simplify", "camera", "evaluate", "export", "web texture", "web", "scene", "export glb"]
 assert steps == expected, steps
 for s in report["steps"]:
     assert s["time_s"] >= 0 and s.get("peak_mb", 1) > 0, s
@@ -88,6 +88,7 @@ assert report["glb"] == glb and os.path.getsize(glb) > 10000
 assert report["model_ply"] == os.path.join(out, "room_model.ply")
 site = json.load(open(os.path.join(out, "web", "site.json")))  # the walkthrough site, as finish.web asks
 assert [a["label"] for a in site["annotations"]] == ["Plinth"] and os.path.isfile(os.path.join(out, "web", "index.html"))
+assert site["levels"][0]["textured"] and not site["levels"][1]["textured"], site["levels"]  # finish.texture's default
 
 # `reliquary reconstruct` (no Blender) on the same project: the same model, the same report schema
 cli_out = os.path.join(tmp, "cli")
