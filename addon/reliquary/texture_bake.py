@@ -30,6 +30,10 @@ from . import native
 from .pipeline import check_progress, sub_progress
 from .reconstruction import Mesh
 
+class AtlasFull(ValueError):
+    """The web model has too many triangles for the texture size (at least MIN_LEG texels a leg)."""
+
+
 GUTTER = 1          # texels around each cell (bilinear filtering reads one texel beyond a point)
 MIN_LEG = 2         # texels of a cell's shortest triangle leg
 MAX_LEG = 126       # and its longest
@@ -121,7 +125,7 @@ def atlas(mesh, size=2048):
 
     lo, hi = 0.0, float(MAX_LEG) / max(float(root.min()), 1e-12)
     if np.sum((MIN_LEG + 2 * GUTTER) ** 2 * np.ones(len(root))) > total:
-        raise ValueError("bake: %d triangles do not fit a %d² atlas (at least %d texels each); give a "
+        raise AtlasFull("bake: %d triangles do not fit a %d² atlas (at least %d texels each); give a "
                          "larger texture or fewer triangles" % (len(mesh.faces), size, (MIN_LEG + 2) ** 2 // 2))
     for _ in range(60):  # the largest density whose cells fit
         k = 0.5 * (lo + hi)

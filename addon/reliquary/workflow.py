@@ -382,13 +382,17 @@ def write_outputs(result, out_dir, name, run, glb=True, project=None):
 
         web, texture = result.web, None
         if web is not None and finish.texture > 0 and result.model.colors is not None:
-            from .texture_bake import site_texture
+            from .texture_bake import AtlasFull, site_texture
 
             t0 = time.perf_counter()
-            web, texture, baked = _with_progress(run, "web texture", lambda p: site_texture(
-                result.web, result.model, finish.texture, progress=p))
-            run.step("web texture", t0, len(result.web.faces), baked["texels"], counts="triangles in, texels out",
-                     image_bytes=baked["image_bytes"])
+            try:
+                web, texture, baked = _with_progress(run, "web texture", lambda p: site_texture(
+                    result.web, result.model, finish.texture, progress=p))
+                run.step("web texture", t0, len(result.web.faces), baked["texels"],
+                         counts="triangles in, texels out", image_bytes=baked["image_bytes"])
+            except AtlasFull as exc:  # the site still comes, with vertex colours: said in the report
+                run.step("web texture", t0, len(result.web.faces), 0, counts="triangles in, texels out",
+                         skipped=str(exc))
         t0 = time.perf_counter()
         paths["site"] = os.path.join(out_dir, "web")
         site = _with_progress(run, "web site", lambda p: write_site(

@@ -19,7 +19,6 @@ from .jobs import JobOperator
 from .objects import MODEL, create_mesh_object, object_mesh, objects_of
 
 ANNOTATIONS = "Annotations"
-ATLAS_UV = "reliquary_atlas"
 
 
 def _update(scene):
