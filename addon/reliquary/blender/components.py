@@ -10,7 +10,7 @@ import bpy
 import numpy as np
 from bpy.props import EnumProperty, FloatProperty, IntProperty, StringProperty
 
-from .jobs import JobOperator
+from .jobs import JobOperator, Operator
 
 COMPONENTS = "Components"
 
@@ -163,7 +163,6 @@ class RELIQUARY_OT_segment(JobOperator, bpy.types.Operator):
 
     bl_idname = "reliquary.segment"
     bl_label = "Segment"
-    bl_options = {"REGISTER", "UNDO"}
 
     def prepare(self, context):
         from .cache import cache_dir
@@ -181,16 +180,15 @@ class RELIQUARY_OT_segment(JobOperator, bpy.types.Operator):
         return {"FINISHED"}
 
 
-class RELIQUARY_OT_add_component(bpy.types.Operator):
+class RELIQUARY_OT_add_component(Operator, bpy.types.Operator):
     """Add a component (choose its planes and sides below)"""
 
     bl_idname = "reliquary.add_component"
     bl_label = "Add Component"
-    bl_options = {"REGISTER", "UNDO"}
 
     name: StringProperty(name="Name", default="")
 
-    def execute(self, context):
+    def run(self, context):
         settings = context.scene.reliquary
         names = {c.name for c in settings.components}
         name = self.name
@@ -200,71 +198,62 @@ class RELIQUARY_OT_add_component(bpy.types.Operator):
                 i += 1
             name = "component-%d" % i
         if name in names:
-            self.report({"ERROR"}, "a component named %r exists" % name)
-            return {"CANCELLED"}
+            raise ValueError("a component named %r exists" % name)
         comp = settings.components.add()
         comp.name = name
         settings.active_component = len(settings.components) - 1
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_remove_component(bpy.types.Operator):
+class RELIQUARY_OT_remove_component(Operator, bpy.types.Operator):
     """Remove the active component"""
 
     bl_idname = "reliquary.remove_component"
     bl_label = "Remove Component"
-    bl_options = {"REGISTER", "UNDO"}
 
-    def execute(self, context):
+    def run(self, context):
         settings = context.scene.reliquary
         if not 0 <= settings.active_component < len(settings.components):
             return {"CANCELLED"}
         settings.components.remove(settings.active_component)
         settings.active_component = max(0, settings.active_component - 1)
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_component_add_plane(bpy.types.Operator):
+class RELIQUARY_OT_component_add_plane(Operator, bpy.types.Operator):
     """Add a cutting plane and a side to the active component (default: the active plane object)"""
 
     bl_idname = "reliquary.component_add_plane"
     bl_label = "Add Plane"
-    bl_options = {"REGISTER", "UNDO"}
 
     plane: StringProperty(name="Plane")
     keep: EnumProperty(items=(("positive", "Positive", ""), ("negative", "Negative", "")), default="positive")
     offset: FloatProperty(name="Offset", default=0.0, subtype="DISTANCE", unit="LENGTH")
     component: IntProperty(default=-1, options={"SKIP_SAVE"})
 
-    def execute(self, context):
+    def run(self, context):
         settings = context.scene.reliquary
         k = self.component if self.component >= 0 else settings.active_component
         if not 0 <= k < len(settings.components):
-            self.report({"ERROR"}, "add a component first")
-            return {"CANCELLED"}
+            raise ValueError("add a component first")
         obj = bpy.data.objects.get(self.plane) if self.plane else context.active_object
         if self.plane and obj is None:
-            self.report({"ERROR"}, "no plane object named %r" % self.plane)
-            return {"CANCELLED"}
+            raise ValueError("no plane object named %r" % self.plane)
         if obj is not None and not obj.get("reliquary_plane"):
             obj = None
         comp = settings.components[k]
         use = comp.planes.add()
         use.plane, use.keep, use.offset = obj, self.keep, self.offset
         comp.active_plane = len(comp.planes) - 1
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_component_remove_plane(bpy.types.Operator):
+class RELIQUARY_OT_component_remove_plane(Operator, bpy.types.Operator):
     """Remove a plane from the active component"""
 
     bl_idname = "reliquary.component_remove_plane"
     bl_label = "Remove Plane"
-    bl_options = {"REGISTER", "UNDO"}
 
     index: IntProperty(default=-1)
 
-    def execute(self, context):
+    def run(self, context):
         settings = context.scene.reliquary
         if not 0 <= settings.active_component < len(settings.components):
             return {"CANCELLED"}
@@ -274,26 +263,23 @@ class RELIQUARY_OT_component_remove_plane(bpy.types.Operator):
             return {"CANCELLED"}
         comp.planes.remove(i)
         comp.active_plane = max(0, min(comp.active_plane, len(comp.planes) - 1))
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_component_store_selection(bpy.types.Operator):
+class RELIQUARY_OT_component_store_selection(Operator, bpy.types.Operator):
     """Store the vertices selected in edit mode on the scan previews as the active component's manual selection"""
 
     bl_idname = "reliquary.component_store_selection"
     bl_label = "Store Selection"
-    bl_options = {"REGISTER", "UNDO"}
 
     mode: EnumProperty(items=(("add", "Add", ""), ("subtract", "Subtract", "")), default="add")
     clear: bpy.props.BoolProperty(default=False, description="Forget the stored selection")
 
-    def execute(self, context):
+    def run(self, context):
         from .scene_cloud import scan_objects, write_selection
 
         settings = context.scene.reliquary
         if not 0 <= settings.active_component < len(settings.components):
-            self.report({"ERROR"}, "add a component first")
-            return {"CANCELLED"}
+            raise ValueError("add a component first")
         comp = settings.components[settings.active_component]
         was_edit = context.mode == "EDIT_MESH"
         if was_edit:
@@ -309,7 +295,6 @@ class RELIQUARY_OT_component_store_selection(bpy.types.Operator):
         if was_edit:
             bpy.ops.object.mode_set(mode="EDIT")
         self.report({"INFO"}, "%s: %d preview points stored (%s)" % (comp.name, total, comp.manual))
-        return {"FINISHED"}
 
 
 class RELIQUARY_UL_components(bpy.types.UIList):

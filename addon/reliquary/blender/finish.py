@@ -8,7 +8,7 @@ import os
 import bpy
 from bpy.props import FloatProperty, IntProperty, StringProperty
 
-from .jobs import JobOperator
+from .jobs import JobOperator, Operator
 from .objects import MODEL, create_mesh_object, object_mesh, objects_of, remove_objects
 
 from ..walkthrough import EYE_HEIGHT, walkthrough_view
@@ -57,7 +57,6 @@ class RELIQUARY_OT_merge(JobOperator, bpy.types.Operator):
 
     bl_idname = "reliquary.merge"
     bl_label = "Merge"
-    bl_options = {"REGISTER", "UNDO"}
 
     weld: FloatProperty(name="Weld", default=-1.0, description="Weld distance (m; 0 automatic, -1 the scene setting)")
 
@@ -127,7 +126,6 @@ class RELIQUARY_OT_simplify(JobOperator, bpy.types.Operator):
 
     bl_idname = "reliquary.simplify"
     bl_label = "Simplify for Web"
-    bl_options = {"REGISTER", "UNDO"}
 
     faces: IntProperty(name="Triangles", default=-1, description="Target triangles (-1: the scene setting)")
 
@@ -190,30 +188,27 @@ def export_glb(context, obj, path):
     return path
 
 
-class RELIQUARY_OT_export_web(bpy.types.Operator):
+class RELIQUARY_OT_export_web(Operator, bpy.types.Operator):
     """Export the web model (or the merged model) as .glb with vertex colours, through Blender's glTF exporter"""
 
     bl_idname = "reliquary.export_web"
     bl_label = "Export Web Model"
+    bl_options = {"REGISTER"}  # writes a file, changes nothing to undo
 
     filepath: StringProperty(name="File", subtype="FILE_PATH", default="", description="Empty: the scene setting")
 
-    def execute(self, context):
+    def run(self, context):
         obj = model_object(context.scene)
         if obj is None:
-            self.report({"ERROR"}, "export: merge the model first")
-            return {"CANCELLED"}
+            raise ValueError("export: merge the model first")
         path = self.filepath or context.scene.reliquary.finish.glb_path
         if path.startswith("//") and not bpy.data.filepath:
-            self.report({"ERROR"}, "export: save the .blend first, or give an absolute path")
-            return {"CANCELLED"}
+            raise ValueError("export: save the .blend first, or give an absolute path")
         try:
             path = export_glb(context, obj, path)
         except (RuntimeError, OSError, ValueError) as exc:
-            self.report({"ERROR"}, "export: %s" % exc)
-            return {"CANCELLED"}
+            raise ValueError("export: %s" % exc) from exc
         self.report({"INFO"}, "Exported %s (%d triangles) to %s" % (obj.name, len(obj.data.polygons), path))
-        return {"FINISHED"}
 
 
 # --- walkthrough camera -------------------------------------------------------------------------
@@ -243,32 +238,26 @@ def add_camera(context, view, lens=24.0):
     return obj
 
 
-class RELIQUARY_OT_add_camera(bpy.types.Operator):
+class RELIQUARY_OT_add_camera(Operator, bpy.types.Operator):
     """Add a camera at eye height on the model's floor, looking along the room; then View > Navigation > Walk"""
 
     bl_idname = "reliquary.add_camera"
     bl_label = "Add Walkthrough Camera"
-    bl_options = {"REGISTER", "UNDO"}
 
     eye_height: FloatProperty(name="Eye height", default=EYE_HEIGHT, min=0.1, subtype="DISTANCE", unit="LENGTH")
     lens: FloatProperty(name="Lens", default=24.0, min=8.0, max=200.0)
     look_through: bpy.props.BoolProperty(name="Look through", default=True,
                                          description="Switch the 3D views to the new camera")
 
-    def execute(self, context):
+    def run(self, context):
         obj = model_object(context.scene)
         if obj is None:
             pieces = objects_of(context.scene, ("mesh",))
             obj = pieces[0] if len(pieces) == 1 else None
         if obj is None:
-            self.report({"ERROR"}, "camera: merge the model first")
-            return {"CANCELLED"}
-        try:
-            m = object_mesh(obj)
-            view = walkthrough_view(m.vertices, m.faces, eye_height=self.eye_height)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+            raise ValueError("camera: merge the model first")
+        m = object_mesh(obj)
+        view = walkthrough_view(m.vertices, m.faces, eye_height=self.eye_height)
         add_camera(context, view, lens=self.lens)
         if self.look_through and context.window_manager is not None:
             for window in context.window_manager.windows:
@@ -279,7 +268,6 @@ class RELIQUARY_OT_add_camera(bpy.types.Operator):
         loc = view["location"]
         self.report({"INFO"}, "Camera at %.2f %.2f %.2f (floor z %.2f); Shift+` (View > Navigation > Walk) to walk" % (
             loc[0], loc[1], loc[2], view["floor_z"]))
-        return {"FINISHED"}
 
 
 classes = (RELIQUARY_OT_merge, RELIQUARY_OT_simplify, RELIQUARY_OT_export_web, RELIQUARY_OT_add_camera)

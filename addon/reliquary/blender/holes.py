@@ -11,9 +11,9 @@ import numpy as np
 from bpy.props import EnumProperty, FloatProperty, IntProperty, StringProperty
 
 from ..settings import HolesSettings, PatchSettings
-from .jobs import JobOperator
+from .jobs import JobOperator, Operator, require_native
 from .props import HOLE_PICKED
-from .objects import (INSERTS, check_native, apply_inserts, component_cache, mesh_object,
+from .objects import (INSERTS, apply_inserts, component_cache, mesh_object,
                       object_mesh, objects_of, remove_objects, target)
 
 BOX_FACES = "Box faces"
@@ -211,30 +211,24 @@ class _InsertJob(JobOperator):
         self.report({"INFO"}, "%s: %s (%d new triangles)" % (self._component, self.bl_label, faces))
 
 
-class RELIQUARY_OT_find_holes(bpy.types.Operator):
+class RELIQUARY_OT_find_holes(Operator, bpy.types.Operator):
     """List the boundary loops of the component's mesh (longest first); pick one to frame it"""
 
     bl_idname = "reliquary.find_holes"
     bl_label = "Find Holes"
-    bl_options = {"REGISTER", "UNDO"}
 
     component: StringProperty(name="Component", default="")
 
-    def execute(self, context):
-        if not check_native(self):
-            return {"CANCELLED"}
-        try:
-            name, ms, _ = target(context, self.component)
-            obj = hole_mesh_object(context, name)
-            holes = find_holes_into(context, obj)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+    needs_native = True
+
+    def run(self, context):
+        name, ms, _ = target(context, self.component)
+        obj = hole_mesh_object(context, name)
+        holes = find_holes_into(context, obj)
         kinds = {}
         for h in holes:
             kinds[h["kind"]] = kinds.get(h["kind"], 0) + 1
         self.report({"INFO"}, "%s: %d holes (%s)" % (name, len(holes), ", ".join("%d %s" % (n, k) for k, n in kinds.items())))
-        return {"FINISHED"}
 
 
 class RELIQUARY_OT_close_holes(_InsertJob, bpy.types.Operator):
@@ -242,7 +236,6 @@ class RELIQUARY_OT_close_holes(_InsertJob, bpy.types.Operator):
 
     bl_idname = "reliquary.close_holes"
     bl_label = "Close Small Holes"
-    bl_options = {"REGISTER", "UNDO"}
 
     max_edges: IntProperty(name="Max edges", default=-1, description="-1: the component's setting")
 
@@ -261,31 +254,25 @@ class RELIQUARY_OT_close_holes(_InsertJob, bpy.types.Operator):
             self._component, r.get("closed", 0), len(inserts[0][2].faces), r.get("skipped", 0)))
 
 
-class RELIQUARY_OT_show_box_faces(bpy.types.Operator):
+class RELIQUARY_OT_show_box_faces(Operator, bpy.types.Operator):
     """Show the six faces of the component's oriented bounding box as planes: select one to fill from it"""
 
     bl_idname = "reliquary.show_box_faces"
     bl_label = "Show Box Faces"
-    bl_options = {"REGISTER", "UNDO"}
 
     component: StringProperty(name="Component", default="")
     hide: bpy.props.BoolProperty(default=False, description="Remove the box face objects")
 
-    def execute(self, context):
+    def run(self, context):
         from .. import reconstruction
         from .cache import read_full, scene_offset
 
         if self.hide:
             remove_box_faces(context)
-            return {"FINISHED"}
-        if not check_native(self):
-            return {"CANCELLED"}
-        try:
-            name, _, _ = target(context, self.component)
-            faces = reconstruction.box_faces(read_full(component_cache(context.scene, name), scene_offset(context.scene)))
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+            return None
+        require_native()  # hiding works without it
+        name, _, _ = target(context, self.component)
+        faces = reconstruction.box_faces(read_full(component_cache(context.scene, name), scene_offset(context.scene)))
         objs = show_box_faces(context, name, faces)
         best = max(faces, key=lambda f: f.get("points_near", 0))
         self.report({"INFO"}, "%s: 6 box faces; face %d has the most points near it (%d)" % (
@@ -300,7 +287,6 @@ class RELIQUARY_OT_fill_plane(_InsertJob, bpy.types.Operator):
 
     bl_idname = "reliquary.fill_plane"
     bl_label = "Fill from Bounding Plane"
-    bl_options = {"REGISTER", "UNDO"}
 
     face: StringProperty(name="Face", default="", description='"auto", 0..5, or empty: the selected box face, else auto')
     mode: EnumProperty(items=(("holes", "Holes", "Only where the mesh has no surface"),
@@ -355,7 +341,6 @@ class RELIQUARY_OT_fit_patch(_InsertJob, bpy.types.Operator):
 
     bl_idname = "reliquary.fit_patch"
     bl_label = "Fit Patch"
-    bl_options = {"REGISTER", "UNDO"}
 
     patch: StringProperty(name="Patch", default="", description="Patch object (default: the active object)")
     support: FloatProperty(name="Support", default=PatchSettings.default("support"), min=0.001, subtype="DISTANCE",
@@ -386,25 +371,19 @@ class RELIQUARY_OT_fit_patch(_InsertJob, bpy.types.Operator):
             1000 * float(r.get("gap_p95_after", 0.0))))
 
 
-class RELIQUARY_OT_remove_inserts(bpy.types.Operator):
+class RELIQUARY_OT_remove_inserts(Operator, bpy.types.Operator):
     """Remove the component's inserts (closed holes, fills, patches)"""
 
     bl_idname = "reliquary.remove_inserts"
     bl_label = "Remove Inserts"
-    bl_options = {"REGISTER", "UNDO"}
 
     component: StringProperty(name="Component", default="")
 
-    def execute(self, context):
-        try:
-            name, _, _ = target(context, self.component)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+    def run(self, context):
+        name, _, _ = target(context, self.component)
         objs = objects_of(context.scene, ("insert",), component=name)
         remove_objects(objs)
         self.report({"INFO"}, "%s: removed %d inserts" % (name, len(objs)))
-        return {"FINISHED"}
 
 
 class RELIQUARY_UL_holes(bpy.types.UIList):

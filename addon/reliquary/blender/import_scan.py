@@ -91,7 +91,6 @@ class RELIQUARY_OT_import_scan(JobOperator, bpy.types.Operator, ImportHelper):
 
     bl_idname = "reliquary.import_scan"
     bl_label = "Import Laser Scan"
-    bl_options = {"REGISTER", "UNDO"}
 
     filter_glob: StringProperty(default="*.pts;*.ptx;*.xyz;*.txt;*.csv;*.ply;*.e57", options={"HIDDEN"})
     files: CollectionProperty(type=bpy.types.OperatorFileListElement, options={"HIDDEN", "SKIP_SAVE"})

@@ -118,7 +118,42 @@ def run_sync(op, context, work, label):
         return {"CANCELLED"}
 
 
-class JobOperator(ModalJobMixin):
+def require_native():
+    """Raises ValueError saying why the native module is missing (build it: scripts/setup.sh)."""
+    from .. import native
+
+    reason = native.missing_reason()
+    if reason:
+        raise ValueError(reason)
+
+
+class Operator:
+    """The base of the operators that change the scene on the main thread; subclasses write
+
+    run(context) -> None or a status set: raise ValueError to refuse (its message is reported and
+        the operator cancels, so raise before changing anything); None means {"FINISHED"}.
+    One undo step each (override bl_options where an operator must not push one); with
+    `needs_native` the operator refuses first when the native module is missing.
+    """
+
+    bl_options = {"REGISTER", "UNDO"}
+    needs_native = False
+
+    def run(self, context):
+        raise NotImplementedError
+
+    def execute(self, context):
+        try:
+            if self.needs_native:
+                require_native()
+            status = self.run(context)
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
+            return {"CANCELLED"}
+        return {"FINISHED"} if status is None else status
+
+
+class JobOperator(ModalJobMixin, Operator):
     """The base of every operator that runs native work; subclasses write three steps:
 
     prepare(context) -> (work, label): main thread, validates and gathers plain data; a ValueError
@@ -136,22 +171,13 @@ class JobOperator(ModalJobMixin):
     def prepare(self, context):
         raise NotImplementedError
 
-    def execute(self, context):
-        if self.needs_native:
-            from .. import native
-
-            reason = native.missing_reason()
-            if reason:
-                self.report({"ERROR"}, reason)
-                return {"CANCELLED"}
+    def run(self, context):
         try:
             work, label = self.prepare(context)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+        except ValueError:
+            raise
         except Exception as exc:  # a bug: reported, never raised into Blender; nothing changed yet
-            self.report({"ERROR"}, "%s failed: %s: %s" % (self.bl_label, type(exc).__name__, exc))
-            return {"CANCELLED"}
+            raise ValueError("%s failed: %s: %s" % (self.bl_label, type(exc).__name__, exc)) from exc
         return run_job(self, context, work, label)
 
 

@@ -8,6 +8,8 @@ import bpy
 import numpy as np
 from bpy.props import FloatVectorProperty, IntVectorProperty, StringProperty
 
+from .jobs import Operator, require_native
+
 LANDMARKS = "Landmarks"
 
 
@@ -110,21 +112,11 @@ def place_landmark(context, origin, direction, group=None):
     return new_landmark(context, group, snap(context, obj, hit), snapped_to=obj.name)
 
 
-def _native_missing(op):
-    from .. import native
-
-    reason = native.missing_reason()
-    if reason:
-        op.report({"ERROR"}, reason)
-    return reason
-
-
-class RELIQUARY_OT_add_landmark(bpy.types.Operator):
+class RELIQUARY_OT_add_landmark(Operator, bpy.types.Operator):
     """Add a landmark where a ray (or a screen position seen through view matrices) meets the scan"""
 
     bl_idname = "reliquary.add_landmark"
     bl_label = "Add Landmark"
-    bl_options = {"REGISTER", "UNDO"}
 
     group: StringProperty(name="Plane", description="Landmark group; empty: the scene's current one")
     origin: FloatVectorProperty(name="Ray origin", size=3)
@@ -134,11 +126,11 @@ class RELIQUARY_OT_add_landmark(bpy.types.Operator):
     view_matrix: FloatVectorProperty(size=16, description="World to camera, row-major")
     projection_matrix: FloatVectorProperty(size=16, description="Camera to clip, row-major")
 
-    def execute(self, context):
+    needs_native = True
+
+    def run(self, context):
         from ..pipeline import screen_ray
 
-        if _native_missing(self):
-            return {"CANCELLED"}
         try:
             if self.region_size[0] > 0:
                 origin, direction = screen_ray(self.screen[0], self.screen[1], self.region_size[0],
@@ -150,29 +142,28 @@ class RELIQUARY_OT_add_landmark(bpy.types.Operator):
                 if np.linalg.norm(direction) == 0:
                     raise ValueError("give a ray direction or a screen position with view matrices")
             empty = place_landmark(context, origin, direction, self.group or None)
-        except (ValueError, np.linalg.LinAlgError) as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+        except np.linalg.LinAlgError as exc:  # e.g. singular view matrices: refused like a ValueError
+            raise ValueError(str(exc)) from exc
         self.report({"INFO"}, "Landmark %s at %.3f %.3f %.3f" % ((empty.name,) + tuple(empty.location)))
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
+class RELIQUARY_OT_place_landmarks(Operator, bpy.types.Operator):
     """Click on the cloud to place landmarks for the current plane (right-click or Esc: done)"""
 
     bl_idname = "reliquary.place_landmarks"
     bl_label = "Place Landmarks"
-    bl_options = {"REGISTER", "UNDO"}
 
     @classmethod
     def poll(cls, context):
         return context.area is not None and context.area.type == "VIEW_3D"
 
     def invoke(self, context, event):
-        if _native_missing(self):
-            return {"CANCELLED"}
-        if not pickable_objects(context):
-            self.report({"ERROR"}, "import a scan first")
+        try:
+            require_native()
+            if not pickable_objects(context):
+                raise ValueError("import a scan first")
+        except ValueError as exc:
+            self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
         self._added = 0
         self._warm_indices(context)
@@ -221,45 +212,37 @@ class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
         return {"PASS_THROUGH"}  # navigation keeps working
 
 
-class RELIQUARY_OT_snap_landmarks(bpy.types.Operator):
+class RELIQUARY_OT_snap_landmarks(Operator, bpy.types.Operator):
     """Move landmarks (the selected ones, or all) onto the nearest full-resolution scan point"""
 
     bl_idname = "reliquary.snap_landmarks"
     bl_label = "Snap Landmarks"
-    bl_options = {"REGISTER", "UNDO"}
 
-    def execute(self, context):
-        if _native_missing(self):
-            return {"CANCELLED"}
+    needs_native = True
+
+    def run(self, context):
         marks = [o for o in landmark_objects(context.scene) if o.select_get()] or landmark_objects(context.scene)
         clouds = pickable_objects(context)
         if not marks or not clouds:
-            self.report({"ERROR"}, "snap: need landmarks and a visible scan")
-            return {"CANCELLED"}
+            raise ValueError("snap: need landmarks and a visible scan")
         moved = 0.0
-        try:
-            for m in marks:
-                p = np.array(m.matrix_world.translation)
-                best = min((snap(context, c, p) for c in clouds), key=lambda q: np.linalg.norm(q - p))
-                moved = max(moved, float(np.linalg.norm(best - p)))
-                m.matrix_world.translation = [float(v) for v in best]
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+        for m in marks:
+            p = np.array(m.matrix_world.translation)
+            best = min((snap(context, c, p) for c in clouds), key=lambda q: np.linalg.norm(q - p))
+            moved = max(moved, float(np.linalg.norm(best - p)))
+            m.matrix_world.translation = [float(v) for v in best]
         self.report({"INFO"}, "Snapped %d landmark(s); largest move %.4f m" % (len(marks), moved))
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_new_landmark_group(bpy.types.Operator):
+class RELIQUARY_OT_new_landmark_group(Operator, bpy.types.Operator):
     """Start landmarks for a new cutting plane"""
 
     bl_idname = "reliquary.new_landmark_group"
     bl_label = "New Plane Group"
-    bl_options = {"REGISTER", "UNDO"}
 
     name: StringProperty(name="Name", default="")
 
-    def execute(self, context):
+    def run(self, context):
         groups = set(landmark_groups(context.scene)) | {
             c["reliquary_landmark_group"] for c in landmarks_collection(context).children}
         name = self.name
@@ -270,7 +253,6 @@ class RELIQUARY_OT_new_landmark_group(bpy.types.Operator):
             name = "plane-%d" % i
         group_collection(context, name)
         context.scene.reliquary.landmark_group = name
-        return {"FINISHED"}
 
 
 classes = (RELIQUARY_OT_add_landmark, RELIQUARY_OT_place_landmarks, RELIQUARY_OT_snap_landmarks,

@@ -13,7 +13,7 @@ import numpy as np
 from bpy.props import BoolProperty, StringProperty
 
 from ..settings import HolesSettings, MeshSettings, format_radii
-from .jobs import JobOperator
+from .jobs import JobOperator, Operator
 
 from .objects import MESHES, component_cache, component_object, create_mesh_object, objects_of, remove_objects, target
 
@@ -148,7 +148,6 @@ class RELIQUARY_OT_reconstruct(_Reconstruct, bpy.types.Operator):
 
     bl_idname = "reliquary.reconstruct"
     bl_label = "Reconstruct"
-    bl_options = {"REGISTER", "UNDO"}
 
     component: StringProperty(name="Component", default="", description="Empty: the active component")
     with_holes: BoolProperty(name="Holes too", default=False,
@@ -163,7 +162,6 @@ class RELIQUARY_OT_reconstruct_all(_Reconstruct, bpy.types.Operator):
 
     bl_idname = "reliquary.reconstruct_all"
     bl_label = "Reconstruct All"
-    bl_options = {"REGISTER", "UNDO"}
 
     with_holes: BoolProperty(name="Holes too", default=True,
                              description="Also close small holes and run each component's plane fills")
@@ -178,42 +176,30 @@ class RELIQUARY_OT_reconstruct_all(_Reconstruct, bpy.types.Operator):
         return names
 
 
-class RELIQUARY_OT_fill_add(bpy.types.Operator):
+class RELIQUARY_OT_fill_add(Operator, bpy.types.Operator):
     """Add a bounding-plane fill to the component's settings (Reconstruct all / headless run them)"""
 
     bl_idname = "reliquary.fill_add"
     bl_label = "Add Fill"
-    bl_options = {"REGISTER", "UNDO"}
 
-    def execute(self, context):
-        try:
-            _, ms, _ = target(context)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+    def run(self, context):
+        _, ms, _ = target(context)
         ms.fills.add()
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_fill_remove(bpy.types.Operator):
+class RELIQUARY_OT_fill_remove(Operator, bpy.types.Operator):
     """Remove this bounding-plane fill from the component's settings"""
 
     bl_idname = "reliquary.fill_remove"
     bl_label = "Remove Fill"
-    bl_options = {"REGISTER", "UNDO"}
 
     index: bpy.props.IntProperty(default=0, min=0, description="The fill to remove")
 
-    def execute(self, context):
-        try:
-            _, ms, _ = target(context)
-            if self.index >= len(ms.fills):
-                raise ValueError("remove fill: there is no fill %d (the component has %d)" % (self.index, len(ms.fills)))
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+    def run(self, context):
+        _, ms, _ = target(context)
+        if self.index >= len(ms.fills):
+            raise ValueError("remove fill: there is no fill %d (the component has %d)" % (self.index, len(ms.fills)))
         ms.fills.remove(self.index)
-        return {"FINISHED"}
 
 
 classes = (RELIQUARY_OT_reconstruct, RELIQUARY_OT_reconstruct_all, RELIQUARY_OT_fill_add, RELIQUARY_OT_fill_remove)

@@ -182,13 +182,3 @@ def apply_inserts(context, component, inserts):
         made.append(create_mesh_object(context, name, insert, INSERTS, "insert", component=component, parent=parent,
                                        extra={"reliquary_insert": kind, "reliquary_insert_key": key}))
     return made
-
-
-def check_native(op):
-    from .. import native
-
-    reason = native.missing_reason()
-    if reason:
-        op.report({"ERROR"}, reason)
-        return False
-    return True

@@ -39,20 +39,26 @@ def short_count(n):
 
 
 class _Panel:
+    """A sidebar panel: draw_panel(layout, context, settings) runs once the native module is there
+    (native_missing draws why it is not)."""
+
     bl_space_type = "VIEW_3D"
     bl_region_type = "UI"
     bl_category = "Reliquary"
+    native_missing = staticmethod(_needs_native)
+
+    def draw(self, context):
+        if not self.native_missing(self.layout):
+            self.draw_panel(self.layout, context, context.scene.reliquary)
 
 
 class VIEW3D_PT_reliquary_scans(_Panel, bpy.types.Panel):
     bl_label = "1 Scans"
+    native_missing = staticmethod(_native_box)
 
-    def draw(self, context):
+    def draw_panel(self, layout, context, settings):
         from .scene_cloud import scan_objects
 
-        layout = self.layout
-        if _native_box(layout):
-            return
         row = layout.row(align=True)
         row.operator("reliquary.import_scan", icon="IMPORT", text="Import Scans")
         scans = scan_objects(context.scene)
@@ -74,14 +80,11 @@ class VIEW3D_PT_reliquary_scans(_Panel, bpy.types.Panel):
 class VIEW3D_PT_reliquary_pose(_Panel, bpy.types.Panel):
     bl_label = "2 Pose"
 
-    def draw(self, context):
-        layout = self.layout
-        if _needs_native(layout):
-            return
+    def draw_panel(self, layout, context, settings):
         col = layout.column(align=True)
         col.operator("reliquary.align", text="Align (PCA)", icon="ORIENTATION_GLOBAL").mode = "pca"
         col.operator("reliquary.align", text="Align upright", icon="EMPTY_SINGLE_ARROW").mode = "upright"
-        pose = context.scene.reliquary.pose
+        pose = settings.pose
         row = layout.row()
         row.label(text="Pose: " + {"none": "as imported", "pca": "PCA", "upright": "PCA upright"}.get(pose, pose))
         row.operator("reliquary.reset_pose", text="", icon="LOOP_BACK")
@@ -90,14 +93,10 @@ class VIEW3D_PT_reliquary_pose(_Panel, bpy.types.Panel):
 class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
     bl_label = "3 Landmarks & planes"
 
-    def draw(self, context):
+    def draw_panel(self, layout, context, settings):
         from .landmarks import LANDMARKS, landmark_groups
         from .planes import plane_objects
 
-        layout = self.layout
-        if _needs_native(layout):
-            return
-        settings = context.scene.reliquary
         row = layout.row(align=True)
         row.prop(settings, "landmark_group", text="Plane")
         row.operator("reliquary.new_landmark_group", text="", icon="ADD")
@@ -148,11 +147,7 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
 class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
     bl_label = "4 Components"
 
-    def draw(self, context):
-        layout = self.layout
-        if _needs_native(layout):
-            return
-        settings = context.scene.reliquary
+    def draw_panel(self, layout, context, settings):
         row = layout.row()
         row.template_list("RELIQUARY_UL_components", "", settings, "components", settings,
                           "active_component", rows=4)
@@ -206,13 +201,9 @@ def _target_row(layout, context):
 class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
     bl_label = "5 Meshes"
 
-    def draw(self, context):
+    def draw_panel(self, layout, context, settings):
         from .objects import component_object, mesh_object, object_report
 
-        layout = self.layout
-        if _needs_native(layout):
-            return
-        settings = context.scene.reliquary
         name, ms = _target_row(layout, context)
         if ms is not None:
             col = layout.column(align=True)
@@ -266,13 +257,9 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
 class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
     bl_label = "6 Holes"
 
-    def draw(self, context):
+    def draw_panel(self, layout, context, settings):
         from .objects import mesh_object, objects_of
 
-        layout = self.layout
-        if _needs_native(layout):
-            return
-        settings = context.scene.reliquary
         name, ms = _target_row(layout, context)
         if ms is None:
             return
@@ -328,14 +315,11 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
 class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
     bl_label = "7 Finish"
 
-    def draw(self, context):
+    def draw_panel(self, layout, context, settings):
         from .finish import model_object
         from .objects import object_report, objects_of
 
-        layout = self.layout
-        if _needs_native(layout):
-            return
-        fin = context.scene.reliquary.finish
+        fin = settings.finish
         n_mesh = len(objects_of(context.scene, ("mesh",)))
         n_ins = len(objects_of(context.scene, ("insert",)))
         layout.label(text="%d meshes, %d inserts" % (n_mesh, n_ins), icon="MESH_DATA")

@@ -7,6 +7,7 @@ import bpy
 import numpy as np
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, StringProperty
 
+from .jobs import Operator
 from .props import METHOD_ITEMS
 
 PLANES = "Cutting planes"
@@ -159,43 +160,35 @@ def _rigid(m):
     return plane_matrix(q, n)
 
 
-class RELIQUARY_OT_plane_from_landmarks(bpy.types.Operator):
+class RELIQUARY_OT_plane_from_landmarks(Operator, bpy.types.Operator):
     """Fit a cutting plane to the landmarks of a plane group (least squares); shows the RMS"""
 
     bl_idname = "reliquary.plane_from_landmarks"
     bl_label = "Plane from Landmarks"
-    bl_options = {"REGISTER", "UNDO"}
 
     group: StringProperty(name="Plane", description="Landmark group; empty: the scene's current one")
     method: EnumProperty(items=(("SCENE", "Scene setting", ""),) + METHOD_ITEMS, name="Fit", default="SCENE")
     flip: BoolProperty(name="Flip", default=False, description="Point the normal away from the scans' centre")
 
-    def execute(self, context):
-        from .. import native
+    needs_native = True
 
-        reason = native.missing_reason()
-        if reason:
-            self.report({"ERROR"}, reason)
-            return {"CANCELLED"}
+    def run(self, context):
         settings = context.scene.reliquary
         group = self.group or settings.landmark_group
         method = settings.fit_method if self.method == "SCENE" else self.method
         try:
             obj, fit = make_landmark_plane(context, group, method, self.flip)
         except ValueError as exc:
-            self.report({"ERROR"}, "plane %r: %s" % (group, exc))
-            return {"CANCELLED"}
+            raise ValueError("plane %r: %s" % (group, exc)) from exc
         self.report({"INFO"}, "Plane %s: RMS %.4f m over %d landmarks (%s)" % (
             obj.name, fit["rms"], obj["reliquary_landmark_count"], method))
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_offset_plane(bpy.types.Operator):
+class RELIQUARY_OT_offset_plane(Operator, bpy.types.Operator):
     """Make a parallel copy of the active cutting plane, moved along its normal"""
 
     bl_idname = "reliquary.offset_plane"
     bl_label = "Offset Plane"
-    bl_options = {"REGISTER", "UNDO"}
 
     plane: StringProperty(name="Plane", description="Plane object; empty: the active object")
     distance: FloatProperty(name="Distance", default=0.1, subtype="DISTANCE", unit="LENGTH")
@@ -205,43 +198,34 @@ class RELIQUARY_OT_offset_plane(bpy.types.Operator):
         self.distance = context.scene.reliquary.offset_distance
         return self.execute(context)
 
-    def execute(self, context):
+    def run(self, context):
         src = bpy.data.objects.get(self.plane) if self.plane else context.active_object
         if src is None or not src.get("reliquary_plane"):
-            self.report({"ERROR"}, "offset: choose a cutting plane object")
-            return {"CANCELLED"}
-        try:
-            obj = make_offset_plane(context, src, self.distance, self.name or None)
-        except ValueError as exc:
-            self.report({"ERROR"}, str(exc))
-            return {"CANCELLED"}
+            raise ValueError("offset: choose a cutting plane object")
+        obj = make_offset_plane(context, src, self.distance, self.name or None)
         for o in context.selected_objects:
             o.select_set(False)
         obj.select_set(True)
         context.view_layer.objects.active = obj
-        return {"FINISHED"}
 
 
-class RELIQUARY_OT_flip_plane(bpy.types.Operator):
+class RELIQUARY_OT_flip_plane(Operator, bpy.types.Operator):
     """Turn the active cutting plane over: its normal (the positive side) points the other way"""
 
     bl_idname = "reliquary.flip_plane"
     bl_label = "Flip Plane"
-    bl_options = {"REGISTER", "UNDO"}
 
     plane: StringProperty(name="Plane")
 
-    def execute(self, context):
+    def run(self, context):
         from .scene_cloud import object_matrix, set_object_matrix
 
         obj = bpy.data.objects.get(self.plane) if self.plane else context.active_object
         if obj is None or not obj.get("reliquary_plane"):
-            self.report({"ERROR"}, "flip: choose a cutting plane object")
-            return {"CANCELLED"}
+            raise ValueError("flip: choose a cutting plane object")
         set_object_matrix(obj, object_matrix(obj) @ np.diag([1.0, -1.0, -1.0, 1.0]))
         if "reliquary_flip" in obj:
             obj["reliquary_flip"] = not obj["reliquary_flip"]
-        return {"FINISHED"}
 
 
 classes = (RELIQUARY_OT_plane_from_landmarks, RELIQUARY_OT_offset_plane, RELIQUARY_OT_flip_plane)

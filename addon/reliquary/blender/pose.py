@@ -2,7 +2,7 @@
 import bpy
 from bpy.props import EnumProperty
 
-from .jobs import JobOperator
+from .jobs import JobOperator, Operator
 
 
 def _work(paths, matrices, offset, upright):
@@ -25,7 +25,6 @@ class RELIQUARY_OT_align(JobOperator, bpy.types.Operator):
 
     bl_idname = "reliquary.align"
     bl_label = "Align Scans"
-    bl_options = {"REGISTER", "UNDO"}
 
     mode: EnumProperty(items=(("pca", "PCA", "Largest eigenvector = x, smallest = z"),
                               ("upright", "Upright", "Keep z (levelled scanner); turn about z only")),
@@ -63,22 +62,20 @@ class RELIQUARY_OT_align(JobOperator, bpy.types.Operator):
         return {"FINISHED"}
 
 
-class RELIQUARY_OT_reset_pose(bpy.types.Operator):
+class RELIQUARY_OT_reset_pose(Operator, bpy.types.Operator):
     """Put the scans back at their imported pose (identity transform)"""
 
     bl_idname = "reliquary.reset_pose"
     bl_label = "Reset Pose"
-    bl_options = {"REGISTER", "UNDO"}
 
-    def execute(self, context):
+    def run(self, context):
         import numpy as np
 
         from .scene_cloud import object_matrix, scan_objects, set_object_matrix
 
         scans = scan_objects(context.scene)
         if not scans:
-            self.report({"ERROR"}, "no scans")
-            return {"CANCELLED"}
+            raise ValueError("no scans")
         inv = np.linalg.inv(object_matrix(scans[0]))
         for obj in context.scene.objects:
             if obj.parent is None and (obj.get("reliquary_landmark_group") or obj.get("reliquary_plane")):
@@ -86,7 +83,6 @@ class RELIQUARY_OT_reset_pose(bpy.types.Operator):
         for o in scans:
             set_object_matrix(o, np.eye(4))
         context.scene.reliquary.pose = "none"
-        return {"FINISHED"}
 
 
 classes = (RELIQUARY_OT_align, RELIQUARY_OT_reset_pose)

@@ -237,7 +237,6 @@ class RELIQUARY_OT_load_project(JobOperator, bpy.types.Operator, ImportHelper):
 
     bl_idname = "reliquary.load_project"
     bl_label = "Load Project"
-    bl_options = {"REGISTER", "UNDO"}
 
     filename_ext = ".json"
     filter_glob: StringProperty(default="*.json", options={"HIDDEN"})
