@@ -5,6 +5,7 @@ An unsaved .blend keeps its caches in a temporary folder; saving moves them into
 file keeps working). Objects store the absolute path in `reliquary_cache`; on load, a cache that
 moved with its .blend folder is found again.
 """
+import contextlib
 import os
 import re
 import shutil
@@ -50,6 +51,20 @@ def unique_path(directory, name, taken=()):
         i += 1
         path = "%s-%d.ply" % (base, i)
     return path
+
+
+@contextlib.contextmanager
+def new_cache_files():
+    """Yields the list a worker adds each cache path to before writing it; a failure or cancel
+    inside the block removes them all, so no half-made set of caches is left behind."""
+    written = []
+    try:
+        yield written
+    except BaseException:
+        for p in written:
+            if os.path.exists(p):
+                os.remove(p)
+        raise
 
 
 def scene_offset(scene):

@@ -4,13 +4,12 @@
 thread (first matching component wins, the rest is the remainder), writes one cache per
 component and creates its preview object in the "Components" collection.
 """
-import os
-
 import bpy
 import numpy as np
 from bpy.props import EnumProperty, FloatProperty, IntProperty, StringProperty
 
 from .jobs import JobOperator, Operator
+from .objects import first_free_name
 
 COMPONENTS = "Components"
 
@@ -71,11 +70,11 @@ def write_component_caches(parts, directory, caps_total, progress=None):
     from .. import cloud as cloud_io
     from ..pipeline import check_progress
     from ..preview import preview_indices
-    from .cache import unique_path
+    from .cache import new_cache_files, unique_path
 
     total = max(1, sum(len(c) for c in parts.values()))
-    out, written = [], []
-    try:
+    out = []
+    with new_cache_files() as written:
         for k, (name, c) in enumerate(parts.items()):
             check_progress(progress, k / len(parts))
             if len(c) == 0:
@@ -87,11 +86,6 @@ def write_component_caches(parts, directory, caps_total, progress=None):
             cap = max(1000, int(round(caps_total * len(c) / total)))
             out.append(dict(name=name, cloud=c, cache=path, index=preview_indices(len(c), cap)))
         check_progress(progress, 1.0)
-    except BaseException:
-        for p in written:
-            if os.path.exists(p):
-                os.remove(p)
-        raise
     return out
 
 
@@ -191,12 +185,7 @@ class RELIQUARY_OT_add_component(Operator, bpy.types.Operator):
     def run(self, context):
         settings = context.scene.reliquary
         names = {c.name for c in settings.components}
-        name = self.name
-        if not name:
-            i = 1
-            while "component-%d" % i in names:
-                i += 1
-            name = "component-%d" % i
+        name = self.name or first_free_name("component", names)
         if name in names:
             raise ValueError("a component named %r exists" % name)
         comp = settings.components.add()

@@ -39,10 +39,10 @@ def write_scan_caches(clouds, paths, caps, cache_dir, progress=None):
     from .. import cloud as cloud_io
     from ..pipeline import check_progress, sub_progress
     from ..preview import preview_indices
-    from .cache import unique_path
+    from .cache import new_cache_files, unique_path
 
-    out, written = [], []
-    try:
+    out = []
+    with new_cache_files() as written:
         for i, (c, path, cap) in enumerate(zip(clouds, paths, caps)):
             lo, hi = i / len(paths), (i + 1) / len(paths)
             name = os.path.splitext(os.path.basename(path))[0]
@@ -51,11 +51,6 @@ def write_scan_caches(clouds, paths, caps, cache_dir, progress=None):
             cloud_io.write(cache, c, progress=sub_progress(progress, lo, hi))
             out.append(dict(path=os.path.abspath(path), cloud=c, index=preview_indices(len(c), cap), cache=cache, cap=cap))
             check_progress(progress, hi)
-    except BaseException:
-        for p in written:
-            if os.path.exists(p):
-                os.remove(p)
-        raise
     return out
 
 

@@ -9,6 +9,7 @@ import numpy as np
 from bpy.props import FloatVectorProperty, IntVectorProperty, StringProperty
 
 from .jobs import Operator, require_native
+from .objects import first_free_name
 
 LANDMARKS = "Landmarks"
 
@@ -245,12 +246,7 @@ class RELIQUARY_OT_new_landmark_group(Operator, bpy.types.Operator):
     def run(self, context):
         groups = set(landmark_groups(context.scene)) | {
             c["reliquary_landmark_group"] for c in landmarks_collection(context).children}
-        name = self.name
-        if not name:
-            i = 1
-            while "plane-%d" % i in groups:
-                i += 1
-            name = "plane-%d" % i
+        name = self.name or first_free_name("plane", groups)
         group_collection(context, name)
         context.scene.reliquary.landmark_group = name
 

@@ -63,6 +63,14 @@ def objects_of(scene, kinds, component=None):
                    and (component is None or o.get("reliquary_component") == component)), key=lambda o: o.name)
 
 
+def first_free_name(stem, taken):
+    """The first of stem-1, stem-2, ... that is not in `taken`."""
+    i = 1
+    while "%s-%d" % (stem, i) in taken:
+        i += 1
+    return "%s-%d" % (stem, i)
+
+
 def remove_objects(objs):
     for obj in list(objs):
         data = obj.data
@@ -73,12 +81,11 @@ def remove_objects(objs):
 
 def mesh_material():
     """Scan colours (attribute "Col") as the Principled base colour: Material Preview looks like the scan."""
-    mat = bpy.data.materials.get(MESH_MATERIAL)
-    if mat is not None:
+    from .scene_cloud import node_material
+
+    mat, new = node_material(MESH_MATERIAL)
+    if not new:
         return mat
-    mat = bpy.data.materials.new(MESH_MATERIAL)
-    mat.use_nodes = True
-    mat.diffuse_color = (0.75, 0.7, 0.6, 1.0)
     nodes, links = mat.node_tree.nodes, mat.node_tree.links
     bsdf = [n for n in nodes if n.type == "BSDF_PRINCIPLED"][0]
     attr = nodes.new("ShaderNodeVertexColor")  # "Color Attribute" node; the glTF exporter knows it

@@ -75,14 +75,23 @@ def set_point_radius(obj, radius):
         obj.data.update()
 
 
+def node_material(name):
+    """(material, is_new): the material `name`, created with nodes on when missing (the caller
+    builds the node tree then) and a stone colour for solid mode."""
+    mat = bpy.data.materials.get(name)
+    if mat is not None:
+        return mat, False
+    mat = bpy.data.materials.new(name)
+    mat.use_nodes = True
+    mat.diffuse_color = (0.75, 0.7, 0.6, 1.0)
+    return mat, True
+
+
 def _scan_material():
     """A material showing the scan colours (colour attribute 'Col') unlit, as scanned."""
-    mat = bpy.data.materials.get(PREVIEW_MATERIAL)
-    if mat is not None:
+    mat, new = node_material(PREVIEW_MATERIAL)
+    if not new:
         return mat
-    mat = bpy.data.materials.new(PREVIEW_MATERIAL)
-    mat.use_nodes = True
-    mat.diffuse_color = (0.75, 0.7, 0.6, 1.0)  # solid mode
     nodes, links = mat.node_tree.nodes, mat.node_tree.links
     for n in list(nodes):
         if n.type != "OUTPUT_MATERIAL":
