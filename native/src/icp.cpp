@@ -171,6 +171,16 @@ Eigen::Matrix4d step(const RowMatX3f& S, const std::vector<Pair>& pairs, IcpMeth
 IcpResult run_icp(const Eigen::Ref<const RowMatX3f>& S, const Target& target, const IcpOptions& o,
                   const Eigen::Matrix4d& initial, const ProgressCallback& progress);
 
+// The checks both icp() overloads share: the initial transform and the options.
+void require_valid_start(const Eigen::Matrix4d& initial, const IcpOptions& o) {
+  if (!initial.allFinite()) throw std::invalid_argument("icp: the initial transform is not finite");
+  if (!(o.trim_fraction >= 0.f && o.trim_fraction < 1.f))
+    throw std::invalid_argument("icp: trim_fraction must be in [0, 1), got " + std::to_string(o.trim_fraction));
+  if (o.max_iterations < 1) throw std::invalid_argument("icp: max_iterations must be >= 1");
+  if (!(o.max_correspondence_distance > 0.f))
+    throw std::invalid_argument("icp: max_correspondence_distance must be > 0");
+}
+
 }  // namespace
 
 IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const Eigen::Ref<const RowMatX3f>& T,
@@ -185,12 +195,7 @@ IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const Eigen::Ref<const RowMa
       if (TF(f, k) < 0 || TF(f, k) >= T.rows())
         throw std::invalid_argument("icp: target face " + std::to_string(f) + " has vertex index " +
                                     std::to_string(TF(f, k)) + ", expected [0, " + std::to_string(T.rows()) + ")");
-  if (!initial.allFinite()) throw std::invalid_argument("icp: the initial transform is not finite");
-  if (!(o.trim_fraction >= 0.f && o.trim_fraction < 1.f))
-    throw std::invalid_argument("icp: trim_fraction must be in [0, 1), got " + std::to_string(o.trim_fraction));
-  if (o.max_iterations < 1) throw std::invalid_argument("icp: max_iterations must be >= 1");
-  if (!(o.max_correspondence_distance > 0.f))
-    throw std::invalid_argument("icp: max_correspondence_distance must be > 0");
+  require_valid_start(initial, o);
 
   Target target(T, TF, o);
   return run_icp(S, target, o, initial, progress);
@@ -208,12 +213,7 @@ IcpResult icp(const Eigen::Ref<const RowMatX3f>& S, const PointIndex& index,
     throw std::invalid_argument("icp: expected target normals (" + std::to_string(T.rows()) + ", 3), got (" +
                                 std::to_string(TN.rows()) + ", 3)");
   require_finite(S, "icp source");
-  if (!initial.allFinite()) throw std::invalid_argument("icp: the initial transform is not finite");
-  if (!(o.trim_fraction >= 0.f && o.trim_fraction < 1.f))
-    throw std::invalid_argument("icp: trim_fraction must be in [0, 1), got " + std::to_string(o.trim_fraction));
-  if (o.max_iterations < 1) throw std::invalid_argument("icp: max_iterations must be >= 1");
-  if (!(o.max_correspondence_distance > 0.f))
-    throw std::invalid_argument("icp: max_correspondence_distance must be > 0");
+  require_valid_start(initial, o);
   Target target(index, T, o.method == IcpMethod::point_to_plane ? RowMatX3f(TN) : RowMatX3f());
   return run_icp(S, target, o, initial, progress);
 }

@@ -183,6 +183,34 @@ inline void corner_weights(const float l[3], float w[8]) {
 }
 inline int corner_pad(int q) { return (q & 1) + kP * (((q >> 1) & 1) + kP * ((q >> 2) & 1)); }
 
+// Calls f(s, t) for each corner t of the sample's cell whose node lies inside the sample's brick
+// (s: the node's slot in the brick, 0..kBS-1); the other corners belong to neighbouring bricks,
+// which hold their own copy of the sample.
+template <class F>
+inline void for_brick_corners(const BrickSample& sm, F&& f) {
+  const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
+  for (int t = 0; t < 8; ++t) {
+    const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
+    if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
+    f(lx + kB * (ly + kB * lz), t);
+  }
+}
+
+// Splats every sample of level L trilinearly onto its cell's nodes: add(slot, sample, weight),
+// slot indexing L's per-slot arrays. Bricks run in parallel; each writes only its own slots.
+template <class Add>
+void splat_samples(const Level& L, Add&& add) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t bi = r.begin(); bi != r.end(); ++bi)
+      for (uint32_t q = L.bs_start[bi]; q < L.bs_start[bi + 1]; ++q) {
+        const BrickSample& sm = L.bs[q];
+        float w[8];
+        corner_weights(sm.l, w);
+        for_brick_corners(sm, [&](int s, int t) { add(bi * kBS + s, sm, w[t]); });
+      }
+  });
+}
+
 // y = A x on the free nodes of level L (A = Laplacian + screening), 0 on the others.
 void apply(const Level& L, const Stencils& S, double alpha, const std::vector<float>& x, std::vector<float>& y) {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
@@ -219,13 +247,9 @@ void apply(const Level& L, const Stencils& S, double alpha, const std::vector<fl
           float chi = 0.f;
           for (int t = 0; t < 8; ++t) chi += w[t] * buf[sm.cell + corner_pad(t)];
           const float val = float(alpha) * sm.w * chi;
-          const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
-          for (int t = 0; t < 8; ++t) {
-            const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
-            if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
-            const int s = lx + kB * (ly + kB * lz);
+          for_brick_corners(sm, [&](int s, int t) {
             if (fl[s] == kExists) out[s] += val * w[t];
-          }
+          });
         }
       }
       std::copy(out, out + kBS, &y[bi * kBS]);
@@ -648,20 +672,8 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     std::vector<float> tmp;
     if (smooth_passes > 0) tmp.assign(L.slots(), 0.f);
     const float inv_vol = float(double(L.n) * L.n * L.n);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t bi = r.begin(); bi != r.end(); ++bi)
-        for (uint32_t q = L.bs_start[bi]; q < L.bs_start[bi + 1]; ++q) {
-          const BrickSample& sm = L.bs[q];
-          float w[8];
-          corner_weights(sm.l, w);
-          const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
-          for (int t = 0; t < 8; ++t) {
-            const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
-            if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
-            const size_t s = bi * kBS + lx + kB * (ly + kB * lz);
-            for (int a = 0; a < 3; ++a) v[a][s] += sm.w * sm.n[a] * w[t] * inv_vol;
-          }
-        }
+    splat_samples(L, [&](size_t s, const BrickSample& sm, float w) {
+      for (int a = 0; a < 3; ++a) v[a][s] += sm.w * sm.n[a] * w * inv_vol;
     });
     // V smoothed by [1 2 1] / 4 along each axis: the splat becomes a quadratic B-spline kernel
     // (three cells wide, like Kazhdan & Hoppe's degree-2 splat), which keeps cell-scale noise
@@ -915,20 +927,7 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
       const Level& L = levels[size_t(d)];
       std::vector<float>& rh = rho[size_t(d)];
       rh.assign(L.slots(), 0.f);
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t bi = r.begin(); bi != r.end(); ++bi)
-          for (uint32_t q = L.bs_start[bi]; q < L.bs_start[bi + 1]; ++q) {
-            const BrickSample& sm = L.bs[q];
-            float w[8];
-            corner_weights(sm.l, w);
-            const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
-            for (int t = 0; t < 8; ++t) {
-              const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
-              if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
-              rh[bi * kBS + lx + kB * (ly + kB * lz)] += sm.count * w[t];
-            }
-          }
-      });
+      splat_samples(L, [&](size_t s, const BrickSample& sm, float w) { rh[s] += sm.count * w; });
     }
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nv), [&](const tbb::blocked_range<Eigen::Index>& r) {
       for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
