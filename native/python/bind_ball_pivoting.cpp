@@ -1,10 +1,21 @@
 // Bindings for reliquary/ball_pivoting.h.
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/ball_pivoting.h"
 
 namespace rq::py_bind {
+
+namespace {
+
+py::dict report_dict(BallPivotingReport r) {
+  using R = BallPivotingReport;
+  return result_dict(std::move(r), RQ_FIELD(R, mean_spacing), RQ_FIELD(R, radii), RQ_FIELD(R, faces_per_pass),
+                     RQ_FIELD(R, passes), RQ_FIELD(R, blocks), RQ_FIELD(R, faces), RQ_FIELD(R, boundary_edges),
+                     RQ_FIELD(R, nonmanifold_faces_removed), RQ_FIELD(R, dropped_components),
+                     RQ_FIELD(R, dropped_component_faces), RQ_FIELD(R, unusable_normals),
+                     RQ_FIELD(R, unused_points), RQ_FIELD(R, message));
+}
+
+}  // namespace
 
 void bind_ball_pivoting(py::module_& m) {
   m.def(
@@ -21,24 +32,8 @@ void bind_ball_pivoting(py::module_& m) {
         BallPivotingResult r = run_released(progress, [&](ProgressCallback cb) {
           return ball_pivoting(P, N, o, cb);
         });
-        const BallPivotingReport& rep = r.report;
-        py::dict d, rd;
-        rd["mean_spacing"] = rep.mean_spacing;
-        rd["radii"] = rep.radii;
-        rd["faces_per_pass"] = rep.faces_per_pass;
-        rd["passes"] = rep.passes;
-        rd["blocks"] = rep.blocks;
-        rd["faces"] = rep.faces;
-        rd["boundary_edges"] = rep.boundary_edges;
-        rd["nonmanifold_faces_removed"] = rep.nonmanifold_faces_removed;
-        rd["dropped_components"] = rep.dropped_components;
-        rd["dropped_component_faces"] = rep.dropped_component_faces;
-        rd["unusable_normals"] = rep.unusable_normals;
-        rd["unused_points"] = rep.unused_points;
-        rd["message"] = rep.message;
-        d["faces"] = to_numpy(std::move(r.faces));
-        d["report"] = rd;
-        return d;
+        return result_dict(std::move(r), RQ_FIELD(BallPivotingResult, faces),
+                           RQ_FIELD_AS(BallPivotingResult, report, report_dict));
       },
       py::arg("positions"), py::arg("normals"), py::arg("radii") = py::none(), py::arg("radii_abs") = py::none(),
       py::arg("min_component") = 0, py::arg("progress") = py::none(),

@@ -1,6 +1,4 @@
 // Bindings for reliquary/e57_io.h: what an E57 file holds (header + XML only).
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/e57_io.h"
 
@@ -8,43 +6,27 @@ namespace rq::py_bind {
 
 namespace {
 
-py::dict field_to_dict(const E57Field& f) {
-  py::dict d;
-  d["name"] = f.name;
-  d["type"] = f.type;
-  d["bits"] = f.bits;
-  d["minimum"] = f.minimum;
-  d["maximum"] = f.maximum;
-  d["scale"] = f.scale;
-  d["offset"] = f.offset;
-  d["float_minimum"] = f.float_minimum;
-  d["float_maximum"] = f.float_maximum;
-  d["has_limits"] = f.has_limits;
-  d["read"] = f.read;
-  return d;
+py::dict field_dict(E57Field f) {
+  using F = E57Field;
+  return result_dict(std::move(f), RQ_FIELD(F, name), RQ_FIELD(F, type), RQ_FIELD(F, bits), RQ_FIELD(F, minimum),
+                     RQ_FIELD(F, maximum), RQ_FIELD(F, scale), RQ_FIELD(F, offset), RQ_FIELD(F, float_minimum),
+                     RQ_FIELD(F, float_maximum), RQ_FIELD(F, has_limits), RQ_FIELD(F, read));
 }
 
-py::dict scan_to_dict(const E57Scan& s) {
-  py::dict d;
-  d["name"] = s.name;
-  d["guid"] = s.guid;
-  d["description"] = s.description;
-  d["records"] = s.records;
-  d["file_offset"] = s.file_offset;
-  Eigen::Matrix<double, 4, 4, Eigen::RowMajor> pose = s.pose;
-  d["pose"] = py::array_t<double>({4, 4}, pose.data());
-  d["has_pose"] = s.has_pose;
-  d["coordinates"] = s.coordinates;
-  py::list fields;
-  for (const auto& f : s.fields) fields.append(field_to_dict(f));
-  d["fields"] = fields;
-  d["has_intensity_limits"] = s.has_intensity_limits;
-  d["intensity_minimum"] = s.intensity_minimum;
-  d["intensity_maximum"] = s.intensity_maximum;
-  d["has_color_limits"] = s.has_color_limits;
-  d["color_minimum"] = py::make_tuple(s.color_minimum[0], s.color_minimum[1], s.color_minimum[2]);
-  d["color_maximum"] = py::make_tuple(s.color_maximum[0], s.color_maximum[1], s.color_maximum[2]);
-  return d;
+py::dict scan_dict(E57Scan s) {
+  using S = E57Scan;
+  return result_dict(std::move(s), RQ_FIELD(S, name), RQ_FIELD(S, guid), RQ_FIELD(S, description),
+                     RQ_FIELD(S, records), RQ_FIELD(S, file_offset), RQ_FIELD(S, pose), RQ_FIELD(S, has_pose),
+                     RQ_FIELD(S, coordinates), RQ_FIELD_AS(S, fields, list_of(field_dict)),
+                     RQ_FIELD(S, has_intensity_limits), RQ_FIELD(S, intensity_minimum),
+                     RQ_FIELD(S, intensity_maximum), RQ_FIELD(S, has_color_limits),
+                     RQ_FIELD_AS(S, color_minimum, AsTuple{}), RQ_FIELD_AS(S, color_maximum, AsTuple{}));
+}
+
+py::dict image_dict(E57Image im) {
+  using I = E57Image;
+  return result_dict(std::move(im), RQ_FIELD(I, name), RQ_FIELD(I, guid), RQ_FIELD(I, kind), RQ_FIELD(I, format),
+                     RQ_FIELD(I, width), RQ_FIELD(I, height), RQ_FIELD(I, bytes), RQ_FIELD(I, associated_scan_guid));
 }
 
 }  // namespace
@@ -58,33 +40,11 @@ void bind_e57(py::module_& m) {
           py::gil_scoped_release release;
           info = e57_info(path);
         }
-        py::dict d;
-        d["version_major"] = info.version_major;
-        d["version_minor"] = info.version_minor;
-        d["physical_length"] = info.physical_length;
-        d["page_size"] = info.page_size;
-        d["xml_offset"] = info.xml_offset;
-        d["xml_length"] = info.xml_length;
-        d["guid"] = info.guid;
-        d["library_version"] = info.library_version;
-        py::list scans;
-        for (const auto& s : info.scans) scans.append(scan_to_dict(s));
-        d["scans"] = scans;
-        py::list images;
-        for (const auto& im : info.images) {
-          py::dict i;
-          i["name"] = im.name;
-          i["guid"] = im.guid;
-          i["kind"] = im.kind;
-          i["format"] = im.format;
-          i["width"] = im.width;
-          i["height"] = im.height;
-          i["bytes"] = im.bytes;
-          i["associated_scan_guid"] = im.associated_scan_guid;
-          images.append(i);
-        }
-        d["images"] = images;
-        return d;
+        using E = E57Info;
+        return result_dict(std::move(info), RQ_FIELD(E, version_major), RQ_FIELD(E, version_minor),
+                           RQ_FIELD(E, physical_length), RQ_FIELD(E, page_size), RQ_FIELD(E, xml_offset),
+                           RQ_FIELD(E, xml_length), RQ_FIELD(E, guid), RQ_FIELD(E, library_version),
+                           RQ_FIELD_AS(E, scans, list_of(scan_dict)), RQ_FIELD_AS(E, images, list_of(image_dict)));
       },
       py::arg("path"),
       "What an E57 file holds, from its header and XML only (no point data read): a dict with "

@@ -1,6 +1,4 @@
 // Bindings for reliquary/evaluate.h: reconstruction metrics and mesh topology.
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/evaluate.h"
 
@@ -8,11 +6,11 @@ namespace rq::py_bind {
 
 namespace {
 
-py::dict topology_dict(const MeshTopology& t) {
-  return py::dict("vertices"_a = t.vertices, "triangles"_a = t.triangles,
-                  "degenerate_triangles"_a = t.degenerate_triangles, "edges"_a = t.edges,
-                  "boundary_edges"_a = t.boundary_edges, "nonmanifold_edges"_a = t.nonmanifold_edges,
-                  "components"_a = t.components, "area"_a = t.area);
+py::dict topology_dict(MeshTopology t) {
+  using T = MeshTopology;
+  return result_dict(t, RQ_FIELD(T, vertices), RQ_FIELD(T, triangles), RQ_FIELD(T, degenerate_triangles),
+                     RQ_FIELD(T, edges), RQ_FIELD(T, boundary_edges), RQ_FIELD(T, nonmanifold_edges),
+                     RQ_FIELD(T, components), RQ_FIELD(T, area));
 }
 }  // namespace
 
@@ -35,7 +33,7 @@ void bind_evaluate(py::module_& m) {
           py::gil_scoped_release release;
           s = sample_surface(mesh.V(), mesh.F(), count, seed);
         }
-        return py::dict("points"_a = to_numpy(std::move(s.points)), "triangles"_a = to_numpy(std::move(s.triangles)));
+        return result_dict(std::move(s), RQ_FIELD(SurfaceSamples, points), RQ_FIELD(SurfaceSamples, triangles));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("count"), py::arg("seed") = 1,
       "Area-uniform seeded samples: dict(points, triangles).");
@@ -56,15 +54,13 @@ void bind_evaluate(py::module_& m) {
         Evaluation e = run_released(progress, [&](ProgressCallback cb) {
           return evaluate_reconstruction(rec.V(), rec.F(), ref.V(), ref.F(), rows3(sc), o, cb);
         });
-        return py::dict("precision"_a = e.precision, "recall"_a = e.recall, "fscore"_a = e.fscore,
-                        "chamfer"_a = e.chamfer, "hausdorff"_a = e.hausdorff, "accuracy"_a = e.accuracy,
-                        "completeness"_a = e.completeness, "recall_all"_a = e.recall_all,
-                        "unseen_fraction"_a = e.unseen_fraction, "unseen_covered"_a = e.unseen_covered,
-                        "visibility_known"_a = e.visibility_known,
-                        "reconstruction_samples"_a = e.reconstruction_samples,
-                        "reference_samples"_a = e.reference_samples, "visible_samples"_a = e.visible_samples,
-                        "reconstruction"_a = topology_dict(e.reconstruction),
-                        "reference"_a = topology_dict(e.reference));
+        using E = Evaluation;
+        return result_dict(e, RQ_FIELD(E, precision), RQ_FIELD(E, recall), RQ_FIELD(E, fscore), RQ_FIELD(E, chamfer),
+                           RQ_FIELD(E, hausdorff), RQ_FIELD(E, accuracy), RQ_FIELD(E, completeness),
+                           RQ_FIELD(E, recall_all), RQ_FIELD(E, unseen_fraction), RQ_FIELD(E, unseen_covered),
+                           RQ_FIELD(E, visibility_known), RQ_FIELD(E, reconstruction_samples),
+                           RQ_FIELD(E, reference_samples), RQ_FIELD(E, visible_samples),
+                           RQ_FIELD_AS(E, reconstruction, topology_dict), RQ_FIELD_AS(E, reference, topology_dict));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("reference_vertices"), py::arg("reference_faces"),
       py::arg("tau"), py::arg("samples") = 1000000, py::arg("seed") = 1, py::arg("scan") = py::none(),

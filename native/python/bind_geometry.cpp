@@ -1,7 +1,5 @@
 // Bindings for pose, planes, segmentation and sampling: pca_frame.h, plane_fit.h, segment.h,
 // voxel_downsample.h, poisson_disk.h.
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/bounds.h"
 #include "reliquary/pca_frame.h"
@@ -20,20 +18,6 @@ using MapRows = Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, Cols, Cols == 
 template <class T, int Cols>
 MapRows<T, Cols> map_rows(const py::array_t<T, py::array::c_style>& a) {
   return MapRows<T, Cols>(a.data(), a.shape(0), Cols);
-}
-
-py::array_t<double> vec3(const Eigen::Vector3d& v) { return py::array_t<double>(3, v.data()); }
-
-template <int R, int C>
-py::array_t<double> mat(const Eigen::Matrix<double, R, C>& m) {
-  Eigen::Matrix<double, R, C, Eigen::RowMajor> r = m;
-  return py::array_t<double>({R, C}, r.data());
-}
-
-Eigen::Vector3d vector3(py::handle h, const std::string& name) {
-  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
-  if (!a || a.size() != 3) throw py::value_error(name + ": expected 3 numbers");
-  return Eigen::Vector3d(a.data()[0], a.data()[1], a.data()[2]);
 }
 
 std::vector<SegmentComponent> components_from(py::handle components) {
@@ -93,11 +77,7 @@ void bind_geometry(py::module_& m) {
           py::gil_scoped_release release;
           b = rq::bounds(map_rows<float, 3>(P));
         }
-        py::dict d;
-        d["min"] = py::array_t<float>(3, b.min.data());
-        d["max"] = py::array_t<float>(3, b.max.data());
-        d["finite"] = b.finite;
-        return d;
+        return result_dict(b, RQ_FIELD(Bounds, min), RQ_FIELD(Bounds, max), RQ_FIELD(Bounds, finite));
       },
       py::arg("positions"),
       "Axis-aligned bounds of the finite rows: dict(min (3,), max (3,) float32, finite: row count).");
@@ -110,12 +90,8 @@ void bind_geometry(py::module_& m) {
           o.upright = upright;
           return pca_frame(map_rows<float, 3>(a), o, cb);
         });
-        py::dict d;
-        d["center"] = vec3(f.center);
-        d["rotation"] = mat<3, 3>(f.rotation);
-        d["eigenvalues"] = vec3(f.eigenvalues);
-        d["matrix"] = mat<4, 4>(f.matrix);
-        return d;
+        return result_dict(f, RQ_FIELD(PcaFrame, center), RQ_FIELD(PcaFrame, rotation), RQ_FIELD(PcaFrame, eigenvalues),
+                           RQ_FIELD(PcaFrame, matrix));
       },
       py::arg("positions"), py::arg("upright") = false, py::arg("progress") = py::none(),
       "PCA frame (paper 3.2): dict(center (3,), rotation (3,3) rows = new x, y, z axes so "
@@ -129,13 +105,9 @@ void bind_geometry(py::module_& m) {
         PlaneFitOptions o;
         o.method = plane_fit_method(method);
         PlaneFit f = fit_plane(map_rows<double, 3>(a), o);
-        py::dict d;
-        d["point"] = vec3(f.point);
-        d["normal"] = vec3(f.normal);
-        d["rms"] = f.rms;
-        d["residuals"] = to_numpy(std::move(f.residuals));
-        d["method"] = std::string(to_string(f.method));
-        return d;
+        return result_dict(std::move(f), RQ_FIELD(PlaneFit, point), RQ_FIELD(PlaneFit, normal), RQ_FIELD(PlaneFit, rms),
+                           RQ_FIELD(PlaneFit, residuals),
+                           RQ_FIELD_AS(PlaneFit, method, [](PlaneFitMethod m) { return py::str(to_string(m)); }));
       },
       py::arg("points"), py::arg("method") = "orthogonal",
       "Plane through >= 3 landmarks: method 'orthogonal' (total least squares, any orientation, "
@@ -151,10 +123,7 @@ void bind_geometry(py::module_& m) {
           SegmentOptions o;
           return segment(map_rows<float, 3>(a), comps, o, cb);
         });
-        py::dict d;
-        d["labels"] = to_numpy(std::move(s.labels));
-        d["counts"] = py::array_t<int64_t>(s.counts.size(), s.counts.data());
-        return d;
+        return result_dict(std::move(s), RQ_FIELD(Segmentation, labels), RQ_FIELD_AS(Segmentation, counts, AsArray{}));
       },
       py::arg("positions"), py::arg("components"), py::arg("progress") = py::none(),
       "Labels points by components, each a list of cutting planes dict(point, normal, "
@@ -185,12 +154,10 @@ void bind_geometry(py::module_& m) {
               i ? Eigen::Ref<const VecXf>(map_rows<float, 1>(*i)) : Eigen::Ref<const VecXf>(no_i),
               nn ? Eigen::Ref<const RowMatX3f>(map_rows<float, 3>(*nn)) : Eigen::Ref<const RowMatX3f>(no_n), o);
         });
-        py::dict d;
-        d["positions"] = to_numpy(std::move(r.positions));
-        d["colors"] = c ? py::object(to_numpy(std::move(r.colors))) : py::none();
-        d["intensity"] = i ? py::object(to_numpy(std::move(r.intensity))) : py::none();
-        d["normals"] = nn ? py::object(to_numpy(std::move(r.normals))) : py::none();
-        return d;
+        using R = VoxelDownsampleResult;
+        return result_dict(std::move(r), RQ_FIELD(R, positions), RQ_FIELD_AS(R, colors, if_given(c.has_value())),
+                           RQ_FIELD_AS(R, intensity, if_given(i.has_value())),
+                           RQ_FIELD_AS(R, normals, if_given(nn.has_value())));
       },
       py::arg("positions"), py::arg("voxel_size"), py::arg("colors") = py::none(),
       py::arg("intensity") = py::none(), py::arg("normals") = py::none(),

@@ -1,7 +1,4 @@
 // Bindings for icp.h, csrbf.h, mesh_holes.h, planar_fill.h, patch_fill.h (paper section 3.4).
-#include <pybind11/eigen.h>
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/csrbf.h"
 #include "reliquary/icp.h"
@@ -37,18 +34,13 @@ IcpMethod parse_method(const std::string& s) {
   throw py::value_error("method: expected 'point_to_point' or 'point_to_plane', got '" + s + "'");
 }
 
-py::dict icp_dict(const IcpResult& r) {
-  py::dict d;
-  d["transform"] = Eigen::Matrix4d(r.transform);
-  d["rmse"] = r.rmse;
-  d["fitness"] = r.fitness;
-  d["correspondences"] = r.correspondences;
-  d["iterations"] = r.iterations;
-  d["converged"] = r.converged;
-  return d;
+py::dict icp_dict(IcpResult r) {
+  using R = IcpResult;
+  return result_dict(std::move(r), RQ_FIELD(R, transform), RQ_FIELD(R, rmse), RQ_FIELD(R, fitness),
+                     RQ_FIELD(R, correspondences), RQ_FIELD(R, iterations), RQ_FIELD(R, converged));
 }
 
-const char* class_name(HoleClass c) {
+py::str class_name(HoleClass c) {
   switch (c) {
     case HoleClass::small: return "small";
     case HoleClass::planar: return "planar";
@@ -58,15 +50,18 @@ const char* class_name(HoleClass c) {
   return "?";
 }
 
+py::dict hole_dict(Hole h) {
+  return result_dict(std::move(h), RQ_FIELD_AS(Hole, loop, AsArray{}), RQ_FIELD(Hole, edges), RQ_FIELD(Hole, perimeter),
+                     RQ_FIELD(Hole, area), RQ_FIELD(Hole, planarity), RQ_FIELD(Hole, centroid),
+                     RQ_FIELD(Hole, normal), RQ_FIELD_AS(Hole, kind, class_name));
+}
+
+py::dict box_face_dict(BoxFace f) {
+  return result_dict(std::move(f), RQ_FIELD(BoxFace, corners), RQ_FIELD(BoxFace, normal), RQ_FIELD(BoxFace, centre));
+}
+
 Eigen::Matrix4d as_transform(py::handle h) {
-  if (h.is_none()) return Eigen::Matrix4d::Identity();
-  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
-  if (!a || a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
-    throw py::value_error("initial: expected a (4, 4) matrix");
-  Eigen::Matrix4d M;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) M(i, j) = a.at(i, j);
-  return M;
+  return h.is_none() ? Eigen::Matrix4d::Identity() : matrix4(h, "initial");
 }
 
 }  // namespace
@@ -86,7 +81,7 @@ void bind_hole_filling(py::module_& m) {
         o.trim_fraction = trim;
         Eigen::Matrix4d init = as_transform(initial);
         IcpResult r = run_released(progress, [&](ProgressCallback cb) { return icp(S.map(), T.map(), TF.map(), o, init, cb); });
-        return icp_dict(r);
+        return icp_dict(std::move(r));
       },
       py::arg("source"), py::arg("target"), py::arg("target_faces") = py::none(),
       py::arg("method") = "point_to_point", py::arg("max_iterations") = 50,
@@ -143,12 +138,9 @@ void bind_hole_filling(py::module_& m) {
         CsrbfDeformResult r = run_released(progress, [&](ProgressCallback cb) {
           return csrbf_deform(Vi.map(), Fi.map(), Vo.map(), Fo.map(), o, cb);
         });
-        py::dict d;
-        d["vertices"] = to_numpy(std::move(r.vertices));
-        d["constraints"] = r.constraints;
-        d["gap_before"] = to_numpy(std::move(r.gap_before));
-        d["gap_after"] = to_numpy(std::move(r.gap_after));
-        return d;
+        using R = CsrbfDeformResult;
+        return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, constraints), RQ_FIELD(R, gap_before),
+                           RQ_FIELD(R, gap_after));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("target_vertices"), py::arg("target_faces"),
       py::arg("support") = 0.1, py::arg("max_distance") = 0.05, py::arg("regularization") = 1e-6,
@@ -165,21 +157,7 @@ void bind_hole_filling(py::module_& m) {
         HoleOptions o;
         o.max_small_edges = max_small_edges;
         o.max_planarity = max_planarity;
-        std::vector<Hole> holes = find_holes(V.map(), F.map(), o);
-        py::list out;
-        for (const Hole& h : holes) {
-          py::dict d;
-          d["loop"] = py::array_t<int32_t>(py::ssize_t(h.loop.size()), h.loop.data());
-          d["edges"] = h.edges;
-          d["perimeter"] = h.perimeter;
-          d["area"] = h.area;
-          d["planarity"] = h.planarity;
-          d["centroid"] = Eigen::Vector3d(h.centroid);
-          d["normal"] = Eigen::Vector3d(h.normal);
-          d["kind"] = class_name(h.kind);
-          out.append(d);
-        }
-        return out;
+        return list_of(hole_dict)(find_holes(V.map(), F.map(), o));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("max_small_edges") = 60, py::arg("max_planarity") = 0.05,
       "Boundary loops, longest first: list of dict(loop, edges, perimeter, area, planarity, centroid, normal,\n"
@@ -197,14 +175,9 @@ void bind_hole_filling(py::module_& m) {
         o.fair = fair;
         o.keep_outer = keep_outer;
         CloseHolesResult r = run_released(progress, [&](ProgressCallback cb) { return close_holes(V.map(), F.map(), o, cb); });
-        py::dict d;
-        d["vertices"] = to_numpy(std::move(r.vertices));
-        d["faces"] = to_numpy(std::move(r.faces));
-        d["closed"] = r.closed;
-        d["skipped"] = r.skipped;
-        d["new_vertices"] = r.new_vertices;
-        d["new_faces"] = r.new_faces;
-        return d;
+        using R = CloseHolesResult;
+        return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, faces), RQ_FIELD(R, closed),
+                           RQ_FIELD(R, skipped), RQ_FIELD(R, new_vertices), RQ_FIELD(R, new_faces));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("max_edges") = 60, py::arg("refine") = true,
       py::arg("fair") = true, py::arg("keep_outer") = true, py::arg("progress") = py::none(),
@@ -215,20 +188,11 @@ void bind_hole_filling(py::module_& m) {
       [](py::handle points, double trim) {
         auto P = f3(points, "points");
         OrientedBox b = oriented_bounding_box(P.map(), trim);
-        py::dict d;
-        d["centre"] = Eigen::Vector3d(b.centre);
-        d["axes"] = Eigen::Matrix3d(b.axes);
-        d["half_extents"] = Eigen::Vector3d(b.half_extents);
-        py::list faces;
-        for (int f = 0; f < 6; ++f) {
-          BoxFace bf = box_face(b, f);
-          py::dict fd;
-          fd["corners"] = Eigen::Matrix<double, 4, 3, Eigen::RowMajor>(bf.corners);
-          fd["normal"] = Eigen::Vector3d(bf.normal);
-          fd["centre"] = Eigen::Vector3d(bf.centre);
-          faces.append(fd);
-        }
-        d["faces"] = faces;
+        std::vector<BoxFace> faces;
+        for (int f = 0; f < 6; ++f) faces.push_back(box_face(b, f));
+        py::dict d = result_dict(b, RQ_FIELD(OrientedBox, centre), RQ_FIELD(OrientedBox, axes),
+                                 RQ_FIELD(OrientedBox, half_extents));
+        d["faces"] = list_of(box_face_dict)(std::move(faces));  // box_face(b, 0..5)
         return d;
       },
       py::arg("points"), py::arg("trim") = PlanarFillOptions{}.box_trim,
@@ -273,31 +237,15 @@ void bind_hole_filling(py::module_& m) {
         PlanarFillResult r = run_released(progress, [&](ProgressCallback cb) {
           return planar_fill(P.map(), Cm, MV.map(), MF.map(), S.map(), o, cb);
         });
-        py::dict d;
-        d["vertices"] = to_numpy(std::move(r.vertices));
-        d["faces"] = to_numpy(std::move(r.faces));
-        d["colors"] = to_numpy(std::move(r.colors));
-        d["face"] = r.face;
-        d["plane_point"] = Eigen::Vector3d(r.plane_point);
-        d["plane_normal"] = Eigen::Vector3d(r.plane_normal);
-        d["icp_transform"] = Eigen::Matrix4d(r.icp_transform);
-        d["icp_rmse"] = r.icp_rmse;
-        d["near_points"] = r.near_points;
-        d["projected_points"] = r.projected_points;
-        d["hull_vertices"] = r.hull_vertices;
-        d["hull_margin"] = r.hull_margin;
-        d["diffused_vertices"] = r.diffused_vertices;
-        d["csrbf_constraints"] = r.csrbf_constraints;
-        d["face_counts"] = std::vector<int>(r.face_counts.begin(), r.face_counts.end());
-        d["stations"] = r.stations;
-        d["face_open_cells"] = std::vector<int>(r.face_open_cells.begin(), r.face_open_cells.end());
-        d["face_hiding_cells"] = std::vector<int>(r.face_hiding_cells.begin(), r.face_hiding_cells.end());
-        d["face_verdicts"] = std::vector<std::string>(r.face_verdicts.begin(), r.face_verdicts.end());
-        d["hiding_cells"] = r.hiding_cells;
-        d["trimmed_cells"] = r.trimmed_cells;
-        d["trimmed_area"] = r.trimmed_area;
-        d["reason"] = r.reason;
-        return d;
+        using R = PlanarFillResult;
+        return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, faces), RQ_FIELD(R, colors),
+                           RQ_FIELD(R, face), RQ_FIELD(R, plane_point), RQ_FIELD(R, plane_normal),
+                           RQ_FIELD(R, icp_transform), RQ_FIELD(R, icp_rmse), RQ_FIELD(R, near_points),
+                           RQ_FIELD(R, projected_points), RQ_FIELD(R, hull_vertices), RQ_FIELD(R, hull_margin),
+                           RQ_FIELD(R, diffused_vertices), RQ_FIELD(R, csrbf_constraints), RQ_FIELD(R, face_counts),
+                           RQ_FIELD(R, stations), RQ_FIELD(R, face_open_cells), RQ_FIELD(R, face_hiding_cells),
+                           RQ_FIELD(R, face_verdicts), RQ_FIELD(R, hiding_cells), RQ_FIELD(R, trimmed_cells),
+                           RQ_FIELD(R, trimmed_area), RQ_FIELD(R, reason));
       },
       py::arg("points"), py::arg("colors") = py::none(), py::arg("mesh_vertices") = py::none(),
       py::arg("mesh_faces") = py::none(), py::arg("face") = -1, py::arg("mode") = "holes", py::arg("spacing") = 0.0,
@@ -337,14 +285,9 @@ void bind_hole_filling(py::module_& m) {
         PatchFillResult r = run_released(progress, [&](ProgressCallback cb) {
           return fit_patch(PV.map(), PF.map(), MV.map(), MF.map(), o, cb);
         });
-        py::dict d;
-        d["vertices"] = to_numpy(std::move(r.vertices));
-        d["transform"] = Eigen::Matrix4d(r.transform);
-        d["icp"] = icp_dict(r.icp);
-        d["constraints"] = r.constraints;
-        d["gap_rigid"] = to_numpy(std::move(r.gap_rigid));
-        d["gap_after"] = to_numpy(std::move(r.gap_after));
-        return d;
+        using R = PatchFillResult;
+        return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, transform), RQ_FIELD_AS(R, icp, icp_dict),
+                           RQ_FIELD(R, constraints), RQ_FIELD(R, gap_rigid), RQ_FIELD(R, gap_after));
       },
       py::arg("patch_vertices"), py::arg("patch_faces"), py::arg("mesh_vertices"), py::arg("mesh_faces"),
       py::arg("icp_distance") = 0.1f, py::arg("icp_trim") = 0.3f, py::arg("support") = 0.0,

@@ -1,6 +1,4 @@
 // Bindings for reliquary/mesh_index.h: closest points and ray casts over numpy arrays.
-#include <pybind11/eigen.h>
-
 #include "common.h"
 #include "reliquary/mesh_index.h"
 
@@ -21,15 +19,12 @@ void bind_mesh_index(py::module_& m) {
           "closest_points",
           [](const MeshIndex& self, py::object queries, float max_distance, py::object progress) {
             auto Q = as_matrix<float>(queries, "queries", -1, 3);
-            ClosestPoints r = run_released(progress, [&](ProgressCallback cb) {
-              ClosestPointOptions o;
-              o.max_distance = max_distance;
-              o.progress = cb;
-              return self.closest_points(rows3(Q), o);
-            });
-            return py::dict("points"_a = to_numpy(std::move(r.points)), "distances"_a = to_numpy(std::move(r.distances)),
-                            "triangles"_a = to_numpy(std::move(r.triangles)),
-                            "barycentrics"_a = to_numpy(std::move(r.barycentrics)));
+            ClosestPointOptions o;
+            o.max_distance = max_distance;
+            ClosestPoints r = run_released(progress, [&](ProgressCallback cb) { return self.closest_points(rows3(Q), o, cb); });
+            using R = ClosestPoints;
+            return result_dict(std::move(r), RQ_FIELD(R, points), RQ_FIELD(R, distances), RQ_FIELD(R, triangles),
+                               RQ_FIELD(R, barycentrics));
           },
           py::arg("queries"), py::arg("max_distance") = std::numeric_limits<float>::infinity(),
           py::arg("progress") = py::none(),
@@ -41,16 +36,12 @@ void bind_mesh_index(py::module_& m) {
              float t_min, py::object progress) {
             auto O = as_matrix<float>(origins, "origins", -1, 3);
             auto D = as_matrix<float>(directions, "directions", O.shape(0), 3);
-            RayHits r = run_released(progress, [&](ProgressCallback cb) {
-              RayCastOptions o;
-              o.t_min = t_min;
-              o.t_max = t_max;
-              o.progress = cb;
-              return self.ray_cast(rows3(O), rows3(D), o);
-            });
-            return py::dict("distances"_a = to_numpy(std::move(r.distances)),
-                            "triangles"_a = to_numpy(std::move(r.triangles)),
-                            "barycentrics"_a = to_numpy(std::move(r.barycentrics)));
+            RayCastOptions o;
+            o.t_min = t_min;
+            o.t_max = t_max;
+            RayHits r = run_released(progress, [&](ProgressCallback cb) { return self.ray_cast(rows3(O), rows3(D), o, cb); });
+            return result_dict(std::move(r), RQ_FIELD(RayHits, distances), RQ_FIELD(RayHits, triangles),
+                               RQ_FIELD(RayHits, barycentrics));
           },
           py::arg("origins"), py::arg("directions"),
           py::arg("t_max") = std::numeric_limits<float>::infinity(), py::arg("t_min") = 0.f,

@@ -15,10 +15,9 @@ void bind_mesh_simplify(py::module_& m) {
         o.max_error = max_error;
         o.lock_border = lock_border;
         SimplifyResult r = run_released(progress, [&](ProgressCallback cb) { return simplify_mesh(mesh.V(), mesh.F(), o, cb); });
-        return py::dict("vertices"_a = to_numpy(std::move(r.vertices)), "faces"_a = to_numpy(std::move(r.faces)),
-                        "vertex_map"_a = to_numpy(std::move(r.vertex_map)), "error"_a = r.error,
-                        "reached_target"_a = r.reached_target,
-                        "nonmanifold_faces_dropped"_a = r.nonmanifold_faces_dropped);
+        using R = SimplifyResult;
+        return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, faces), RQ_FIELD(R, vertex_map),
+                           RQ_FIELD(R, error), RQ_FIELD(R, reached_target), RQ_FIELD(R, nonmanifold_faces_dropped));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("target_faces") = 100000, py::arg("max_error") = 0.0,
       py::arg("lock_border") = false, py::arg("progress") = py::none(),

@@ -13,10 +13,10 @@ void bind_mesh_weld(py::module_& m) {
         WeldOptions o;
         o.distance = distance;
         WeldResult r = run_released(progress, [&](ProgressCallback cb) { return weld_pieces(mesh.V(), mesh.F(), column(P), o, cb); });
-        return py::dict("vertices"_a = to_numpy(std::move(r.vertices)), "faces"_a = to_numpy(std::move(r.faces)),
-                        "vertex_map"_a = to_numpy(std::move(r.vertex_map)), "distance"_a = r.distance,
-                        "welded_vertices"_a = r.welded_vertices, "rejected_welds"_a = r.rejected_welds,
-                        "removed_faces"_a = r.removed_faces);
+        using R = WeldResult;
+        return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, faces), RQ_FIELD(R, vertex_map),
+                           RQ_FIELD(R, distance), RQ_FIELD(R, welded_vertices), RQ_FIELD(R, rejected_welds),
+                           RQ_FIELD(R, removed_faces));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("piece"), py::arg("distance") = 0.0,
       py::arg("progress") = py::none(),

@@ -15,10 +15,7 @@ void bind_meshopt_codec(py::module_& m) {
         auto F = as_matrix<int32_t>(faces, "faces", -1, 3);
         Eigen::Map<const RowMatX3i> Fm(F.data(), F.shape(0), 3);
         MeshoptOrderResult r = run_released(progress, [&](ProgressCallback cb) { return meshopt_order(Fm, vertex_count, cb); });
-        py::dict d;
-        d["faces"] = to_numpy(std::move(r.faces));
-        d["vertex_order"] = to_numpy(std::move(r.vertex_order));
-        return d;
+        return result_dict(std::move(r), RQ_FIELD(MeshoptOrderResult, faces), RQ_FIELD(MeshoptOrderResult, vertex_order));
       },
       py::arg("faces"), py::arg("vertex_count"), py::arg("progress") = py::none(),
       "Triangles reordered for the vertex cache, vertices in first-use order (meshoptimizer). Returns "

@@ -20,8 +20,9 @@ void bind_mls_projection(py::module_& m) {
         o.min_neighbours = min_neighbours;
         o.max_shift = max_shift;
         MlsProjectionResult r = run_released(progress, [&](ProgressCallback cb) { return mls_project(rows3(P), rows3(Q), o, cb); });
-        return py::dict("positions"_a = to_numpy(std::move(r.positions)), "moved"_a = r.moved,
-                        "plane_fallbacks"_a = r.plane_fallbacks, "mean_shift"_a = r.mean_shift);
+        using R = MlsProjectionResult;
+        return result_dict(std::move(r), RQ_FIELD(R, positions), RQ_FIELD(R, moved), RQ_FIELD(R, plane_fallbacks),
+                           RQ_FIELD(R, mean_shift));
       },
       py::arg("reference"), py::arg("points"), py::arg("k") = 24, py::arg("degree") = 2,
       py::arg("robust_iterations") = 2, py::arg("kernel_scale") = 0.7, py::arg("max_radius") = 0.0,

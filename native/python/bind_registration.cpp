@@ -1,8 +1,5 @@
 // Bindings for registration.h (target-less multi-station registration) and its parts: fpfh.h,
 // global_match.h, pose_graph.h.
-#include <pybind11/eigen.h>
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/fpfh.h"
 #include "reliquary/registration.h"
@@ -13,14 +10,17 @@ namespace {
 
 using Map3f = Eigen::Map<const RowMatX3f>;
 
-Eigen::Matrix4d as_matrix4(py::handle h, const std::string& name) {
-  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
-  if (!a || a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
-    throw py::value_error(name + ": expected a (4, 4) matrix");
-  Eigen::Matrix4d M;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) M(i, j) = a.at(i, j);
-  return M;
+py::dict scan_dict(RegisteredScan s) {
+  using S = RegisteredScan;
+  return result_dict(std::move(s), RQ_FIELD(S, matrix), RQ_FIELD(S, registered), RQ_FIELD(S, rms), RQ_FIELD(S, overlap),
+                     RQ_FIELD(S, points));
+}
+
+py::dict link_dict(RegistrationLink l) {
+  using L = RegistrationLink;
+  return result_dict(std::move(l), RQ_FIELD(L, a), RQ_FIELD(L, b), RQ_FIELD(L, transform), RQ_FIELD(L, rms),
+                     RQ_FIELD(L, overlap), RQ_FIELD(L, inliers), RQ_FIELD(L, used), RQ_FIELD(L, weight),
+                     RQ_FIELD(L, status));
 }
 
 void set_options(RegistrationOptions& o, const py::dict& d) {
@@ -72,41 +72,16 @@ void bind_registration(py::module_& m) {
         std::vector<Eigen::Matrix4d> init;
         if (!initial.is_none()) {
           py::sequence seq = py::reinterpret_borrow<py::sequence>(initial);
-          for (size_t i = 0; i < seq.size(); ++i) init.push_back(as_matrix4(seq[i], "initial[" + std::to_string(i) + "]"));
+          for (size_t i = 0; i < seq.size(); ++i) init.push_back(matrix4(seq[i], "initial[" + std::to_string(i) + "]"));
         }
         RegistrationOptions o;
         set_options(o, options);
         RegistrationResult r = run_released(progress, [&](const ProgressCallback& cb) {
           return register_scans(refs, vp, init, o, cb);
         });
-        py::list out_scans, out_links;
-        for (const RegisteredScan& s : r.scans) {
-          py::dict d;
-          d["matrix"] = Eigen::Matrix4d(s.matrix);
-          d["registered"] = s.registered;
-          d["rms"] = s.rms;
-          d["overlap"] = s.overlap;
-          d["points"] = s.points;
-          out_scans.append(d);
-        }
-        for (const RegistrationLink& l : r.links) {
-          py::dict d;
-          d["a"] = l.a;
-          d["b"] = l.b;
-          d["transform"] = Eigen::Matrix4d(l.transform);
-          d["rms"] = l.rms;
-          d["overlap"] = l.overlap;
-          d["inliers"] = l.inliers;
-          d["used"] = l.used;
-          d["weight"] = l.weight;
-          d["status"] = l.status;
-          out_links.append(d);
-        }
-        py::dict res;
-        res["scans"] = out_scans;
-        res["links"] = out_links;
-        res["reference"] = r.reference;
-        return res;
+        using R = RegistrationResult;
+        return result_dict(std::move(r), RQ_FIELD_AS(R, scans, list_of(scan_dict)),
+                           RQ_FIELD_AS(R, links, list_of(link_dict)), RQ_FIELD(R, reference));
       },
       py::arg("scans"), py::arg("viewpoints") = py::none(), py::arg("initial") = py::none(),
       py::arg("options") = py::dict(), py::arg("progress") = py::none(),

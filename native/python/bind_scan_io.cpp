@@ -1,7 +1,4 @@
 // Bindings for reliquary/scan_io.h: readers and writers over numpy arrays.
-#include <pybind11/eigen.h>
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/scan_io.h"
 
@@ -9,38 +6,27 @@ namespace rq::py_bind {
 
 namespace {
 
-py::dict cloud_to_dict(PointCloud&& c, const ReadReport* report) {
+py::dict station_dict(Station s) {
+  const bool known = s.has_position;  // no position in the file: None
+  return result_dict(std::move(s), RQ_FIELD_AS(Station, position, if_given(known)), RQ_FIELD(Station, transform),
+                     RQ_FIELD(Station, name), RQ_FIELD(Station, guid));
+}
+
+py::dict labels_dict(std::map<std::string, VecXi>&& labels) {
   py::dict d;
-  d["positions"] = to_numpy(std::move(c.positions));
-  d["offset"] = py::array_t<double>(3, c.offset.data());
-  d["colors"] = c.has_colors() ? py::object(to_numpy(std::move(c.colors))) : py::none();
-  d["intensity"] = c.has_intensity() ? py::object(to_numpy(std::move(c.intensity))) : py::none();
-  d["normals"] = c.has_normals() ? py::object(to_numpy(std::move(c.normals))) : py::none();
-  d["station"] = c.has_stations() ? py::object(to_numpy(std::move(c.station))) : py::none();
-  py::list stations;
-  for (const Station& s : c.stations) {
-    py::dict sd;
-    sd["position"] = s.has_position ? py::object(py::array_t<double>(3, s.position.data())) : py::none();
-    Eigen::Matrix<double, 4, 4, Eigen::RowMajor> t = s.transform;
-    sd["transform"] = py::array_t<double>({4, 4}, t.data());
-    sd["name"] = s.name;
-    sd["guid"] = s.guid;
-    stations.append(sd);
-  }
-  d["stations"] = stations;
-  py::dict labels;
-  for (auto& [name, values] : c.labels) labels[py::str(name)] = to_numpy(std::move(values));
-  d["labels"] = labels;
-  d["faces"] = c.faces.rows() ? py::object(to_numpy(std::move(c.faces))) : py::none();
-  if (report) {
-    py::dict r;
-    r["format"] = report->format;
-    r["dropped_nonfinite"] = report->dropped_nonfinite;
-    r["no_return"] = report->no_return;
-    r["scans"] = report->scans;
-    d["report"] = r;
-  }
+  for (auto& [name, values] : labels) d[py::str(name)] = to_numpy(std::move(values));
   return d;
+}
+
+// The cloud's fields; the attributes it lacks are None.
+py::dict cloud_dict(PointCloud c) {
+  using C = PointCloud;
+  const bool colors = c.has_colors(), intensity = c.has_intensity(), normals = c.has_normals(),
+             station = c.has_stations(), faces = c.faces.rows() > 0;
+  return result_dict(std::move(c), RQ_FIELD(C, positions), RQ_FIELD(C, offset), RQ_FIELD_AS(C, colors, if_given(colors)),
+                     RQ_FIELD_AS(C, intensity, if_given(intensity)), RQ_FIELD_AS(C, normals, if_given(normals)),
+                     RQ_FIELD_AS(C, station, if_given(station)), RQ_FIELD_AS(C, stations, list_of(station_dict)),
+                     RQ_FIELD_AS(C, labels, labels_dict), RQ_FIELD_AS(C, faces, if_given(faces)));
 }
 
 template <class Dst, class T>
@@ -62,11 +48,7 @@ PointCloud cloud_from_arrays(py::handle positions, py::handle offset, py::handle
   copy_rows<RowMatX3f, float>(c.positions, positions, "positions", -1, 3);
   const py::ssize_t n = c.positions.rows();
   if (!c.positions.allFinite()) throw py::value_error("positions: contains NaN or inf");
-  if (!offset.is_none()) {
-    auto o = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offset);
-    if (!o || o.size() != 3) throw py::value_error("offset: expected 3 numbers");
-    c.offset = Eigen::Vector3d(o.at(0), o.at(1), o.at(2));
-  }
+  if (!offset.is_none()) c.offset = vector3(offset, "offset");
   copy_rows<RowMatX3u8, uint8_t>(c.colors, colors, "colors", n, 3);
   copy_rows<VecXf, float>(c.intensity, intensity, "intensity", n, 1);
   copy_rows<RowMatX3f, float>(c.normals, normals, "normals", n, 3);
@@ -121,17 +103,14 @@ void bind_scan_io(py::module_& m) {
         ReadOptions o;
         if (!scans.is_none())
           for (py::handle s : scans) o.scans.push_back(py::str(s));
-        if (!offset.is_none()) {
-          auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offset);
-          if (!a || a.size() != 3) throw py::value_error("offset: expected 3 numbers");
-          o.offset = Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
-        }
+        if (!offset.is_none()) o.offset = vector3(offset, "offset");
         o.auto_offset_above = auto_offset_above;
-        ReadResult r = run_released(progress, [&](ProgressCallback cb) {
-          o.progress = cb;
-          return read_point_cloud(path, o);
-        });
-        return cloud_to_dict(std::move(r.cloud), &r.report);
+        ReadResult r = run_released(progress, [&](ProgressCallback cb) { return read_point_cloud(path, o, cb); });
+        py::dict d = cloud_dict(std::move(r.cloud));
+        using R = ReadReport;
+        d["report"] = result_dict(std::move(r.report), RQ_FIELD(R, format), RQ_FIELD(R, dropped_nonfinite),
+                                  RQ_FIELD(R, no_return), RQ_FIELD(R, scans));
+        return d;
       },
       py::arg("path"), py::arg("offset") = py::none(), py::arg("auto_offset_above") = 1000.0,
       py::arg("progress") = py::none(), py::arg("scans") = py::none(),
@@ -150,8 +129,7 @@ void bind_scan_io(py::module_& m) {
         if (!double_precision.is_none()) o.double_precision = double_precision.cast<bool>();
         o.e57_resolution = e57_resolution;
         run_released(progress, [&](ProgressCallback cb) {
-          o.progress = cb;
-          write_point_cloud(path, c, o);
+          write_point_cloud(path, c, o, cb);
           return 0;
         });
       },

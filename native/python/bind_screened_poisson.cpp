@@ -1,10 +1,21 @@
 // Bindings for reliquary/screened_poisson.h.
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/screened_poisson.h"
 
 namespace rq::py_bind {
+
+namespace {
+
+py::dict report_dict(ScreenedPoissonReport r) {
+  using R = ScreenedPoissonReport;
+  return result_dict(std::move(r), RQ_FIELD(R, depth), RQ_FIELD(R, cell), RQ_FIELD(R, iso_value), RQ_FIELD(R, samples),
+                     RQ_FIELD(R, unusable_normals), RQ_FIELD(R, sample_cells), RQ_FIELD(R, level_nodes),
+                     RQ_FIELD(R, level_iterations), RQ_FIELD(R, level_residuals), RQ_FIELD(R, vertices),
+                     RQ_FIELD(R, faces), RQ_FIELD(R, trimmed_vertices), RQ_FIELD(R, trimmed_faces),
+                     RQ_FIELD(R, trim_threshold));
+}
+
+}  // namespace
 
 void bind_screened_poisson(py::module_& m) {
   m.def(
@@ -33,28 +44,11 @@ void bind_screened_poisson(py::module_& m) {
         ScreenedPoissonResult r = run_released(progress, [&](ProgressCallback cb) {
           return screened_poisson(P, N, C, o, cb);
         });
-        const ScreenedPoissonReport& rep = r.report;
-        py::dict d, rd;
-        rd["depth"] = rep.depth;
-        rd["cell"] = rep.cell;
-        rd["iso_value"] = rep.iso_value;
-        rd["samples"] = rep.samples;
-        rd["unusable_normals"] = rep.unusable_normals;
-        rd["sample_cells"] = rep.sample_cells;
-        rd["level_nodes"] = rep.level_nodes;
-        rd["level_iterations"] = rep.level_iterations;
-        rd["level_residuals"] = rep.level_residuals;
-        rd["vertices"] = rep.vertices;
-        rd["faces"] = rep.faces;
-        rd["trimmed_vertices"] = rep.trimmed_vertices;
-        rd["trimmed_faces"] = rep.trimmed_faces;
-        rd["trim_threshold"] = rep.trim_threshold;
-        d["vertices"] = to_numpy(std::move(r.vertices));
-        d["faces"] = to_numpy(std::move(r.faces));
-        d["density"] = to_numpy(std::move(r.density));
-        d["colors"] = colors.is_none() ? py::object(py::none()) : py::object(to_numpy(std::move(r.colors)));
-        d["report"] = rd;
-        return d;
+        const bool with_colors = !colors.is_none();
+        using R = ScreenedPoissonResult;
+        return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, faces), RQ_FIELD(R, density),
+                           RQ_FIELD_AS(R, colors, [&](RowMatX3u8&& c) { return with_colors ? to_python(std::move(c)) : py::none(); }),
+                           RQ_FIELD_AS(R, report, report_dict));
       },
       py::arg("positions"), py::arg("normals"), py::arg("colors") = py::none(), py::arg("depth") = 8,
       py::arg("spacing") = 0.0, py::arg("scale") = 1.1, py::arg("point_weight") = 4.0, py::arg("full_depth") = 5,

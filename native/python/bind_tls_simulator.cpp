@@ -1,7 +1,4 @@
 // Bindings for reliquary/tls_simulator.h: the chapel scene, the TLS simulator, the writers.
-#include <pybind11/eigen.h>
-#include <pybind11/stl.h>
-
 #include "common.h"
 #include "reliquary/tls_simulator.h"
 
@@ -84,16 +81,19 @@ ScannerOptions scanner_from(int64_t points, double step, uint64_t seed, py::dict
   return o;
 }
 
-py::dict station_dict(const ScanStation& s) {
-  py::dict d;
-  d["position"] = std::vector<double>{s.position.x(), s.position.y(), s.position.z()};
-  d["yaw"] = s.yaw;
-  Eigen::Matrix<double, 4, 4, Eigen::RowMajor> pose = s.pose;
-  d["pose"] = py::array_t<double>({4, 4}, pose.data());
-  d["columns"] = s.columns;
-  d["rows"] = s.rows;
-  d["points"] = s.points;
-  return d;
+// Station positions as plain lists (scene.json writes them as they come).
+py::object position_list(const Eigen::Vector3d& p) { return py::cast(std::vector<double>{p.x(), p.y(), p.z()}); }
+
+py::dict station_dict(ScanStation s) {
+  using S = ScanStation;
+  return result_dict(std::move(s), RQ_FIELD_AS(S, position, position_list), RQ_FIELD(S, yaw), RQ_FIELD(S, pose),
+                     RQ_FIELD(S, columns), RQ_FIELD(S, rows), RQ_FIELD(S, points));
+}
+
+RowMatX3d station_rows(const std::vector<Eigen::Vector3d>& v) {
+  RowMatX3d st(v.size(), 3);
+  for (size_t i = 0; i < v.size(); ++i) st.row(i) = v[i].transpose();
+  return st;
 }
 
 }  // namespace
@@ -121,28 +121,19 @@ void bind_tls_simulator(py::module_& m) {
           py::gil_scoped_release release;
           s = generate_chapel(p, seed);
         }
-        py::dict d;
-        d["vertices"] = to_numpy(std::move(s.mesh.vertices));
-        d["faces"] = to_numpy(std::move(s.mesh.faces));
-        d["colors"] = to_numpy(std::move(s.mesh.colors));
-        d["vertex_part"] = to_numpy(std::move(s.mesh.vertex_part));
-        d["face_part"] = to_numpy(std::move(s.mesh.face_part));
-        d["face_material"] = to_numpy(std::move(s.mesh.face_material));
-        RowMatX3d st(s.default_stations.size(), 3);
-        for (size_t i = 0; i < s.default_stations.size(); ++i) st.row(i) = s.default_stations[i].transpose();
-        d["stations"] = to_numpy(std::move(st));
+        using M = LabelledMesh;
+        py::dict d = result_dict(std::move(s.mesh), RQ_FIELD(M, vertices), RQ_FIELD(M, faces), RQ_FIELD(M, colors),
+                                 RQ_FIELD(M, vertex_part), RQ_FIELD(M, face_part), RQ_FIELD(M, face_material));
+        d["default_stations"] = to_numpy(station_rows(s.default_stations));  // ChapelScene: mesh + stations
         return d;
       },
       py::arg("parameters") = py::none(), py::arg("seed") = 1,
-      "The chapel mesh: dict(vertices, faces, colors, vertex_part, face_part, face_material, stations).");
+      "The chapel mesh: dict(vertices, faces, colors, vertex_part, face_part, face_material, default_stations).");
 
   m.def(
       "chapel_stations",
       [](py::object parameters, int count, uint64_t seed) {
-        auto v = chapel_stations(parameters_from_dict(parameters), count, seed);
-        RowMatX3d st(v.size(), 3);
-        for (size_t i = 0; i < v.size(); ++i) st.row(i) = v[i].transpose();
-        return to_numpy(std::move(st));
+        return to_numpy(station_rows(chapel_stations(parameters_from_dict(parameters), count, seed)));
       },
       py::arg("parameters") = py::none(), py::arg("count") = 17, py::arg("seed") = 1);
 
@@ -159,31 +150,15 @@ void bind_tls_simulator(py::module_& m) {
         out.station_files = station_files;
         out.decimals = decimals;
         SimulationSummary s = run_released(progress, [&](ProgressCallback cb) {
-          o.progress = cb;
-          return simulate_chapel_to_directory(out_dir, p, seed, st, o, out);
+          return simulate_chapel_to_directory(out_dir, p, seed, st, o, out, cb);
         });
-        py::dict d;
-        py::list sl;
-        for (const auto& x : s.stations) sl.append(station_dict(x));
-        d["stations"] = sl;
-        d["angular_step_deg"] = s.angular_step_deg;
-        d["points"] = s.points;
-        d["vertices"] = s.vertices;
-        d["triangles"] = s.triangles;
-        py::list parts;
-        for (int i = 0; i < kChapelPartCount; ++i) {
-          py::dict pd;
-          pd["id"] = i;
-          pd["name"] = chapel_part_name(i);
-          pd["points"] = s.points_per_part[i];
-          pd["triangles"] = s.triangles_per_part[i];
-          pd["area"] = s.area_per_part[i];
-          parts.append(pd);
-        }
-        d["parts"] = parts;
-        d["seconds"] = py::dict(py::arg("generate") = s.generate_seconds, py::arg("scan") = s.scan_seconds,
-                                py::arg("write") = s.write_seconds);
-        d["parameters"] = parameters_to_dict(p);
+        using S = SimulationSummary;
+        py::dict d = result_dict(std::move(s), RQ_FIELD_AS(S, stations, list_of(station_dict)),
+                                 RQ_FIELD(S, angular_step_deg), RQ_FIELD(S, points), RQ_FIELD(S, points_per_part),
+                                 RQ_FIELD(S, triangles_per_part), RQ_FIELD(S, area_per_part), RQ_FIELD(S, vertices),
+                                 RQ_FIELD(S, triangles), RQ_FIELD(S, generate_seconds), RQ_FIELD(S, scan_seconds),
+                                 RQ_FIELD(S, write_seconds));
+        d["parameters"] = parameters_to_dict(p);  // the scene parameters used (defaults filled in)
         return d;
       },
       py::arg("out_dir"), py::arg("parameters") = py::none(), py::arg("points") = 1000000,
@@ -191,7 +166,8 @@ void bind_tls_simulator(py::module_& m) {
       py::arg("scanner") = py::dict(), py::arg("scan_pts") = true, py::arg("station_files") = true,
       py::arg("decimals") = 4, py::arg("progress") = py::none(),
       "Generates the chapel, scans it and writes truth.ply, scan.ply, scan.pts and stations/ under "
-      "out_dir; returns a summary dict (stations, parts, counts, timings, parameters).");
+      "out_dir; returns the SimulationSummary fields as a dict (stations, per-part counts indexed by "
+      "part id, timings) and the scene parameters used.");
 }
 
 }  // namespace rq::py_bind

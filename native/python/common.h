@@ -1,7 +1,10 @@
-// Helpers shared by the bind_<area>() files: numpy <-> Eigen without copies, progress callbacks.
+// Helpers shared by the bind_<area>() files: numpy <-> Eigen without copies, result dicts,
+// progress callbacks.
 #pragma once
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <memory>
 #include <optional>
@@ -15,8 +18,6 @@
 namespace rq::py_bind {
 
 namespace py = pybind11;
-// Results are built as py::dict("field"_a = value, ...): the keys are the C++ field names.
-using namespace pybind11::literals;
 
 // Moves an Eigen matrix to the heap and returns a numpy array that owns it (no copy).
 template <class M>
@@ -37,6 +38,91 @@ py::array to_numpy(M&& matrix) {
 
 std::string describe(const py::array& a);  // "(N, 4) float64"
 
+// ---- results: every binding returns its result struct as a dict through result_dict ----------
+//   return result_dict(std::move(r), RQ_FIELD(CloseHolesResult, vertices), RQ_FIELD(..., closed));
+// The key is the C++ field's own name (the macro spells it once), so Python sees the struct's
+// names and never re-keys. RQ_FIELD_AS(S, name, convert) converts a field that has no default
+// mapping (nested structs, enums, optional values).
+
+template <class T>
+inline constexpr bool moves_to_numpy = false;  // dynamic-size Eigen matrices and vectors
+template <class Scalar, int R, int C, int Options, int MR, int MC>
+inline constexpr bool moves_to_numpy<Eigen::Matrix<Scalar, R, C, Options, MR, MC>> =
+    R == Eigen::Dynamic && (C == 1 || (Options & Eigen::RowMajor));
+
+template <class T>
+inline constexpr bool column_major_fixed = false;  // Matrix4d, Matrix3d: C-ordered copies for numpy
+template <class Scalar, int R, int C, int Options, int MR, int MC>
+inline constexpr bool column_major_fixed<Eigen::Matrix<Scalar, R, C, Options, MR, MC>> =
+    R != Eigen::Dynamic && C != Eigen::Dynamic && C > 1 && R > 1 && !(Options & Eigen::RowMajor);
+
+// The Python value of one result field: dynamic Eigen matrices move into numpy (no copy); all
+// else through pybind11's casters (numbers, strings, std::vector/std::array -> list, fixed-size
+// Eigen -> C-ordered numpy array).
+template <class T>
+py::object to_python(T&& value) {
+  using V = std::decay_t<T>;
+  if constexpr (moves_to_numpy<V>) {
+    return to_numpy(std::forward<T>(value));
+  } else if constexpr (column_major_fixed<V>) {
+    return py::cast(Eigen::Matrix<typename V::Scalar, V::RowsAtCompileTime, V::ColsAtCompileTime, Eigen::RowMajor>(value));
+  } else {
+    return py::cast(std::forward<T>(value));
+  }
+}
+struct AsPython {
+  template <class T>
+  py::object operator()(T&& value) const { return to_python(std::forward<T>(value)); }
+};
+
+template <class S, class T, class Convert>
+struct Field {
+  const char* name;
+  T S::*member;
+  Convert convert;
+};
+template <class S, class T, class Convert = AsPython>
+Field<S, T, Convert> make_field(const char* name, T S::*member, Convert convert = {}) {
+  return {name, member, std::move(convert)};
+}
+#define RQ_FIELD(S, name) ::rq::py_bind::make_field(#name, &S::name)
+#define RQ_FIELD_AS(S, name, convert) ::rq::py_bind::make_field(#name, &S::name, convert)
+
+// The fields of r (moved out) as a dict, in the order given.
+template <class S, class... F>
+py::dict result_dict(S r, const F&... fields) {
+  py::dict d;
+  ((d[fields.name] = py::object(fields.convert(std::move(r.*(fields.member))))), ...);
+  return d;
+}
+
+// Converters for RQ_FIELD_AS: a std::vector of structs as a list (each through `to_dict`), a
+// std::vector or C array of numbers as a 1-D numpy array or a tuple.
+template <class ToDict>
+auto list_of(ToDict to_dict) {
+  return [to_dict](auto&& items) {
+    py::list out;
+    for (auto& item : items) out.append(to_dict(std::move(item)));
+    return out;
+  };
+}
+// An attribute the caller may leave out: its array when it was given, else None.
+inline auto if_given(bool given) {
+  return [given](auto&& value) { return given ? to_python(std::move(value)) : py::object(py::none()); };
+}
+struct AsArray {
+  template <class T>
+  py::object operator()(const std::vector<T>& v) const { return py::array_t<T>(py::ssize_t(v.size()), v.data()); }
+};
+struct AsTuple {
+  template <class T, size_t N>
+  py::object operator()(const T (&v)[N]) const {
+    py::tuple t(N);
+    for (size_t i = 0; i < N; ++i) t[i] = v[i];
+    return t;
+  }
+};
+
 // Eigen views of arrays from as_matrix (no copy; valid while the array lives), so the bindings
 // hand numpy data to the rq functions' `const Eigen::Ref<const ...>&` inputs.
 inline Eigen::Map<const RowMatX3f> rows3(const py::array_t<float, py::array::c_style>& a) {
@@ -48,6 +134,11 @@ inline Eigen::Map<const RowMatX3i> rows3(const py::array_t<int32_t, py::array::c
 inline Eigen::Map<const VecXi> column(const py::array_t<int32_t, py::array::c_style>& a) {
   return {a.data(), Eigen::Index(a.shape(0))};
 }
+
+// Three numbers (a sequence or an array) as a Vector3d: "name: expected 3 numbers".
+Eigen::Vector3d vector3(py::handle h, const std::string& name);
+// A (4, 4) matrix: "name: expected a (4, 4) matrix".
+Eigen::Matrix4d matrix4(py::handle h, const std::string& name);
 
 // (N,) bool array of a 0/1 mask (the rq functions return masks as std::vector<uint8_t>).
 py::array_t<bool> bool_array(const std::vector<uint8_t>& mask);

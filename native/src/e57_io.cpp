@@ -525,7 +525,8 @@ std::vector<size_t> select_scans(const E57Info& info, const std::vector<std::str
 
 }  // namespace
 
-ReadResult read_e57(const char* bytes, size_t size, const std::string& name, const ReadOptions& o) {
+ReadResult read_e57(const char* bytes, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress) {
   PagedFile f{reinterpret_cast<const uint8_t*>(bytes), size, name, o.mapped_file_descriptor};
   const E57Info info = read_info(f);
   if (info.scans.empty())
@@ -584,7 +585,6 @@ ReadResult read_e57(const char* bytes, size_t size, const std::string& name, con
   }
   (void)total_records;
 
-  const ProgressCallback& progress = o.progress;
   const bool mapped = o.mapped_file_descriptor >= 0;
   const long double all = std::max<long double>(1, total_records);
   long double done_records = 0;

@@ -150,10 +150,10 @@ Evaluation evaluate_reconstruction(const Eigen::Ref<const RowMatX3f>& Vr, const 
   MeshIndex truth(Vt, Ft), recon(Vr, Fr);
   report_progress(progress, 0.1f);
   ClosestPointOptions co;
-  co.progress = [&](float f) { return !progress || progress(0.1f + 0.35f * f); };
-  const VecXf d_rt = truth.closest_points(sr.points, co).distances;
-  co.progress = [&](float f) { return !progress || progress(0.45f + 0.35f * f); };
-  const VecXf d_tr = recon.closest_points(st.points, co).distances;
+  const VecXf d_rt =
+      truth.closest_points(sr.points, co, [&](float f) { return !progress || progress(0.1f + 0.35f * f); }).distances;
+  const VecXf d_tr =
+      recon.closest_points(st.points, co, [&](float f) { return !progress || progress(0.45f + 0.35f * f); }).distances;
 
   std::vector<uint8_t> visible(size_t(st.points.rows()), 1);
   if (scan.rows() > 0) {

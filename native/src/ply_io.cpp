@@ -301,7 +301,8 @@ void apply_station_labels(PointCloud& cloud, const std::vector<Station>& header_
 
 }  // namespace
 
-ReadResult read_ply(const char* data, size_t size, const std::string& name, const ReadOptions& o) {
+ReadResult read_ply(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress) {
   PlyHeader h = parse_header(data, size, name);
   ReadResult result;
   result.report.scans = 1;
@@ -336,7 +337,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
         opt.first_line = line;
         opt.mapped_fd = o.mapped_file_descriptor;
         opt.name = name;
-        opt.progress = o.progress;
+        opt.progress = progress;
         opt.offset = choose_offset(sample_rows(p, e_end, m), o);
         cloud.offset = opt.offset;
         auto rows = parse_text_rows(p, e_end, opt, cloud);
@@ -481,7 +482,7 @@ ReadResult read_ply(const char* data, size_t size, const std::string& name, cons
             }
           }, tbb::static_partitioner());
           if (o.mapped_file_descriptor >= 0) release_pages(base + b0 * stride, base + b1 * stride);
-          report_progress(o.progress, 0.9f * float(b1) / float(n));
+          report_progress(progress, 0.9f * float(b1) / float(n));
         }
         if (bad_label)
           throw std::invalid_argument(name + ": a vertex label (" + L.labels[0].first +
@@ -583,7 +584,8 @@ inline char* put(char* p, T v) {
 }
 }  // namespace
 
-void write_ply(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {
+void write_ply(const std::string& path, const PointCloud& cloud, const WriteOptions& options,
+               const ProgressCallback& progress) {
   validate(cloud);
   const bool dbl = options.double_precision.value_or(!cloud.offset.isZero());
   detail::AtomicFile f(path);
@@ -637,7 +639,7 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
       for (const VecXi* l : labels) p = put(p, (*l)[i]);
     });
     f.write(buf.data(), buf.size());
-    report_progress(options.progress, 0.9f * float(b1) / float(n));
+    report_progress(progress, 0.9f * float(b1) / float(n));
   }
   if (cloud.faces.rows() > 0) {
     const Eigen::Index nf = cloud.faces.rows();
@@ -649,7 +651,7 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
     });
     f.write(buf.data(), buf.size());
   }
-  report_progress(options.progress, 1.f);
+  report_progress(progress, 1.f);
   f.commit();
 }
 

@@ -97,7 +97,8 @@ void empty_error(size_t size, const std::string& name) {
 
 }  // namespace
 
-ReadResult read_pts(const char* data, size_t size, const std::string& name, const ReadOptions& o) {
+ReadResult read_pts(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress) {
   const char* end = data + size;
   const char* p = data;
   long long line_no = 1;
@@ -121,7 +122,7 @@ ReadResult read_pts(const char* data, size_t size, const std::string& name, cons
   opt.allow_count_lines = true;
   opt.mapped_fd = o.mapped_file_descriptor;
   opt.name = name;
-  opt.progress = o.progress;
+  opt.progress = progress;
   PointCloud& cloud = result.cloud;
   cloud.offset = opt.offset;
   auto rows = parse_text_rows(data, end, opt, cloud);
@@ -154,7 +155,8 @@ ReadResult read_pts(const char* data, size_t size, const std::string& name, cons
   return result;
 }
 
-ReadResult read_ptx(const char* data, size_t size, const std::string& name, const ReadOptions& o) {
+ReadResult read_ptx(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress) {
   const char* end = data + size;
   const char* p = data;
   long long line_no = 1;
@@ -236,7 +238,7 @@ ReadResult read_ptx(const char* data, size_t size, const std::string& name, cons
       opt.mapped_fd = o.mapped_file_descriptor;
       opt.first_line = line_no;
       opt.name = name;
-      opt.progress = o.progress;
+      opt.progress = progress;
       opt.progress_from = float(data_begin - data) / float(size);
       opt.progress_to = float(data_end - data) / float(size);
       auto rows = parse_text_rows(data_begin, data_end, opt, cloud);
@@ -265,7 +267,8 @@ ReadResult read_ptx(const char* data, size_t size, const std::string& name, cons
   return result;
 }
 
-ReadResult read_xyz(const char* data, size_t size, const std::string& name, const ReadOptions& o) {
+ReadResult read_xyz(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress) {
   const char* end = data + size;
   const char* p = data;
   long long line_no = 1;
@@ -332,7 +335,7 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
   opt.offset = choose_offset(sample_rows(data_begin, end, m), o);
   opt.first_line = first_line;
   opt.name = name;
-  opt.progress = o.progress;
+  opt.progress = progress;
   opt.mapped_fd = o.mapped_file_descriptor;
   ReadResult result;
   result.report.format = "xyz";
@@ -346,7 +349,7 @@ ReadResult read_xyz(const char* data, size_t size, const std::string& name, cons
 }  // namespace detail
 
 ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std::string& name,
-                                        const ReadOptions& options) {
+                                        const ReadOptions& options, const ProgressCallback& progress) {
   const std::string ext = detail::extension_of(name);
   if (size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0) {  // a UTF-8 byte order mark
     data += 3;
@@ -355,11 +358,11 @@ ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std
   if (!options.scans.empty() && ext != "e57")
     throw std::invalid_argument(name + ": choosing scans by name or index works for .e57 files only");
   ReadResult r;
-  if (ext == "pts") r = detail::read_pts(data, size, name, options);
-  else if (ext == "ptx") r = detail::read_ptx(data, size, name, options);
-  else if (ext == "xyz" || ext == "txt" || ext == "csv" || ext == "asc") r = detail::read_xyz(data, size, name, options);
-  else if (ext == "ply") r = detail::read_ply(data, size, name, options);
-  else if (ext == "e57") r = detail::read_e57(data, size, name, options);
+  if (ext == "pts") r = detail::read_pts(data, size, name, options, progress);
+  else if (ext == "ptx") r = detail::read_ptx(data, size, name, options, progress);
+  else if (ext == "xyz" || ext == "txt" || ext == "csv" || ext == "asc") r = detail::read_xyz(data, size, name, options, progress);
+  else if (ext == "ply") r = detail::read_ply(data, size, name, options, progress);
+  else if (ext == "e57") r = detail::read_e57(data, size, name, options, progress);
   else
     throw std::invalid_argument(name + ": unsupported file type '." + ext +
                                 "' (expected .pts, .ptx, .xyz, .txt, .csv, .ply or .e57)");
@@ -370,17 +373,17 @@ ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std
       why += (why.empty() ? "" : ", ") + std::to_string(r.report.dropped_nonfinite) + " rows with NaN or inf";
     throw std::invalid_argument(name + (r.report.no_return ? ": no points (" : ": no finite points (") + why + ")");
   }
-  report_progress(options.progress, 1.f);
+  report_progress(progress, 1.f);
   return r;
 }
 
-ReadResult read_point_cloud(const std::string& path, const ReadOptions& options) {
+ReadResult read_point_cloud(const std::string& path, const ReadOptions& options, const ProgressCallback& progress) {
   detail::MappedFile file(path);
   ReadOptions o = options;
   o.mapped_file_descriptor = file.descriptor();
   ReadResult r;
   try {
-    r = read_point_cloud_from_memory(file.data(), file.size(), path, o);
+    r = read_point_cloud_from_memory(file.data(), file.size(), path, o, progress);
   } catch (const Cancelled&) {
     throw;
   } catch (...) {
@@ -403,7 +406,8 @@ char* put_double(char* p, char* end, double v, int decimals) {
 
 }  // namespace
 
-void write_pts(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {
+void write_pts(const std::string& path, const PointCloud& cloud, const WriteOptions& options,
+               const ProgressCallback& progress) {
   validate(cloud);
   const Eigen::Index n = cloud.size();
   // One count-line block per station (in station order, so the scans read back as they were);
@@ -464,7 +468,7 @@ void write_pts(const std::string& path, const PointCloud& cloud, const WriteOpti
         f.write(s.data(), s.size());
         s.clear();
       }
-      report_progress(options.progress,
+      report_progress(progress,
                       float(std::min<Eigen::Index>(last, b0 + block * Eigen::Index(bufs.size()))) /
                           float(std::max<Eigen::Index>(1, n)));
     }
@@ -473,11 +477,12 @@ void write_pts(const std::string& path, const PointCloud& cloud, const WriteOpti
   f.commit();
 }
 
-void write_point_cloud(const std::string& path, const PointCloud& cloud, const WriteOptions& options) {
+void write_point_cloud(const std::string& path, const PointCloud& cloud, const WriteOptions& options,
+                       const ProgressCallback& progress) {
   const std::string ext = detail::extension_of(path);
-  if (ext == "ply") return write_ply(path, cloud, options);
-  if (ext == "pts") return write_pts(path, cloud, options);
-  if (ext == "e57") return write_e57(path, cloud, E57WriteOptions{options.e57_resolution}, options.progress);
+  if (ext == "ply") return write_ply(path, cloud, options, progress);
+  if (ext == "pts") return write_pts(path, cloud, options, progress);
+  if (ext == "e57") return write_e57(path, cloud, E57WriteOptions{options.e57_resolution}, progress);
   throw std::invalid_argument(path + ": cannot write '." + ext + "' files (expected .ply, .pts or .e57)");
 }
 

@@ -196,6 +196,21 @@ inline void for_brick_corners(const BrickSample& sm, F&& f) {
   }
 }
 
+// Calls f(slot, i, j, k) for every existing node of level L: slot indexes L's per-slot arrays,
+// (i, j, k) is the node's grid index. Bricks run in parallel; f may write only its own slot.
+template <class F>
+void for_each_node(const Level& L, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t bi = r.begin(); bi != r.end(); ++bi) {
+      int o[3];
+      L.brick_origin(L.bricks[bi], o);
+      for (int s = 0; s < kBS; ++s)
+        if (L.flag[bi * kBS + s] & kExists)
+          f(bi * kBS + s, o[0] + s % kB, o[1] + (s / kB) % kB, o[2] + s / (kB * kB));
+    }
+  });
+}
+
 // Splats every sample of level L trilinearly onto its cell's nodes: add(slot, sample, weight),
 // slot indexing L's per-slot arrays. Bricks run in parallel; each writes only its own slots.
 template <class Add>
@@ -738,25 +753,17 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     const Level& F = levels[size_t(d + 1)];
     Level& L = levels[size_t(d)];
     L.b.assign(L.slots(), 0.f);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t bi = r.begin(); bi != r.end(); ++bi) {
-        int o[3];
-        L.brick_origin(L.bricks[bi], o);
-        for (int s = 0; s < kBS; ++s) {
-          if (!(L.flag[bi * kBS + s] & kExists)) continue;
-          const int I = o[0] + s % kB, J = o[1] + (s / kB) % kB, K = o[2] + s / (kB * kB);
-          double acc = 0;
-          for (int c = -1; c <= 1; ++c)
-            for (int b = -1; b <= 1; ++b)
-              for (int a = -1; a <= 1; ++a) {
-                const int64_t fs = F.slot(2 * I + a, 2 * J + b, 2 * K + c);
-                if (fs < 0) continue;
-                const double w = (a ? 0.5 : 1.0) * (b ? 0.5 : 1.0) * (c ? 0.5 : 1.0);
-                acc += w * F.b[size_t(fs)];
-              }
-          L.b[bi * kBS + s] = float(acc);
-        }
-      }
+    for_each_node(L, [&](size_t slot, int I, int J, int K) {
+      double acc = 0;
+      for (int c = -1; c <= 1; ++c)
+        for (int b = -1; b <= 1; ++b)
+          for (int a = -1; a <= 1; ++a) {
+            const int64_t fs = F.slot(2 * I + a, 2 * J + b, 2 * K + c);
+            if (fs < 0) continue;
+            const double w = (a ? 0.5 : 1.0) * (b ? 0.5 : 1.0) * (c ? 0.5 : 1.0);
+            acc += w * F.b[size_t(fs)];
+          }
+      L.b[slot] = float(acc);
     });
   }
   report_progress(progress, 0.2f);
@@ -770,19 +777,11 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     L.u.assign(ns, 0.f);
     if (d > dmin) {  // prolong the coarser chi onto every node of this level
       const Level& Cl = levels[size_t(d - 1)];
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t bi = r.begin(); bi != r.end(); ++bi) {
-          int o[3];
-          L.brick_origin(L.bricks[bi], o);
-          for (int s = 0; s < kBS; ++s) {
-            if (!(L.flag[bi * kBS + s] & kExists)) continue;
-            const int i = o[0] + s % kB, j = o[1] + (s / kB) % kB, k = o[2] + s / (kB * kB);
-            float f[8];
-            for (int t = 0; t < 8; ++t)
-              f[t] = Cl.value(Cl.u, (i >> 1) + (t & 1), (j >> 1) + ((t >> 1) & 1), (k >> 1) + ((t >> 2) & 1));
-            L.u[bi * kBS + s] = subdivide(f, i & 1, j & 1, k & 1);
-          }
-        }
+      for_each_node(L, [&](size_t slot, int i, int j, int k) {
+        float f[8];
+        for (int t = 0; t < 8; ++t)
+          f[t] = Cl.value(Cl.u, (i >> 1) + (t & 1), (j >> 1) + ((t >> 1) & 1), (k >> 1) + ((t >> 2) & 1));
+        L.u[slot] = subdivide(f, i & 1, j & 1, k & 1);
       });
     }
     float Kc[27];

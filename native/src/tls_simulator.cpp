@@ -131,7 +131,7 @@ void scan_station(const MeshIndex& index, const LabelledMesh& mesh, const RowMat
 }  // namespace
 
 TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
-                          const ScannerOptions& o) {
+                          const ScannerOptions& o, const ProgressCallback& progress) {
   validate_mesh(mesh);
   if (stations.empty()) throw std::invalid_argument("simulate_tls_scan: expected at least one station");
   for (const auto& s : stations)
@@ -194,7 +194,7 @@ TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vec
   for (int s = 0; s < K; ++s) {
     scan_station(index, mesh, normals, stations[s], yaw[s], g, step, o, station_seed(s), per_station[s],
                  [&](int done, int total) {
-                   report_progress(o.progress, 0.95f * (float(s) + float(done) / float(total)) / float(K));
+                   report_progress(progress, 0.95f * (float(s) + float(done) / float(total)) / float(K));
                  });
     // Compact right away so peak memory stays near one station's grid plus the points.
     ScanStation st;
@@ -246,7 +246,7 @@ TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vec
     cloud.stations.push_back(st);
   }
   cloud.labels["part"] = std::move(part);
-  report_progress(o.progress, 1.f);
+  report_progress(progress, 1.f);
   return scan;
 }
 
@@ -384,7 +384,8 @@ void write_station_ptx(const std::string& path, const TlsScan& scan, int station
 
 SimulationSummary simulate_chapel_to_directory(const std::string& out_dir, const ChapelParameters& parameters,
                                                uint64_t seed, std::vector<Eigen::Vector3d> stations,
-                                               const ScannerOptions& scanner, const SimulationOutputs& outputs) {
+                                               const ScannerOptions& scanner, const SimulationOutputs& outputs,
+                                               const ProgressCallback& progress) {
   using clock = std::chrono::steady_clock;
   auto seconds = [](clock::time_point a) { return std::chrono::duration<double>(clock::now() - a).count(); };
   SimulationSummary sum;
@@ -407,11 +408,9 @@ SimulationSummary simulate_chapel_to_directory(const std::string& out_dir, const
   std::filesystem::create_directories(std::filesystem::path(out_dir) / "stations", ec);
   if (ec) throw std::runtime_error("cannot create '" + out_dir + "/stations': " + ec.message());
 
-  ScannerOptions so = scanner;
-  ProgressCallback outer = scanner.progress;
-  so.progress = [&](float f) { return !outer || outer(0.9f * f); };
+  const ProgressCallback& outer = progress;
   t0 = clock::now();
-  TlsScan scan = simulate_tls_scan(m, stations, so);
+  TlsScan scan = simulate_tls_scan(m, stations, scanner, [&](float f) { return !outer || outer(0.9f * f); });
   sum.scan_seconds = seconds(t0);
   sum.stations = scan.stations;
   sum.angular_step_deg = scan.angular_step_deg;

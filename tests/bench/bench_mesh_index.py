@@ -24,7 +24,7 @@ def main():
     scene = m.generate_chapel()
     V, F = scene["vertices"], scene["faces"]
     rng = np.random.default_rng(1)
-    st = scene["stations"].astype(np.float32)
+    st = scene["default_stations"].astype(np.float32)
     # Scan-like rays: a station each, sorted by direction so neighbouring rays are coherent.
     k = rng.integers(0, len(st), a.rays)
     az = rng.uniform(0, 2 * np.pi, a.rays)

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "reliquary/ball_pivoting.h"
+#include "test_helpers.h"
 
 namespace {
 
@@ -41,20 +42,8 @@ Cloud sphere(int n, unsigned seed, double radius = 1.0) {
 
 // Torus with major radius R, minor radius r, area-uniform samples.
 Cloud torus(int n, unsigned seed, double R = 1.0, double r = 0.35) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Cloud c{RowMatX3f(n, 3), RowMatX3f(n, 3)};
-  int i = 0;
-  while (i < n) {
-    const double a = 2 * kPi * u(rng), b = 2 * kPi * u(rng);
-    if (u(rng) > (R + r * std::cos(b)) / (R + r)) continue;  // rejection: area element
-    const Eigen::Vector3d nn(std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b));
-    const Eigen::Vector3d p(std::cos(a) * R, std::sin(a) * R, 0.0);
-    c.P.row(i) = (p + r * nn).cast<float>().transpose();
-    c.N.row(i) = nn.cast<float>().transpose();
-    ++i;
-  }
-  return c;
+  rq::test::OrientedPoints t = rq::test::torus_points(n, seed, R, r);
+  return {std::move(t.P), std::move(t.N)};
 }
 
 struct MeshStats {

@@ -490,9 +490,7 @@ TEST(E57, WriterResolutionSubsetsAndCancel) {
     EXPECT_NE(std::string(e.what()).find("'east'"), std::string::npos) << e.what();
   }
   // Cancel: reading and writing stop with rq::Cancelled; the cancelled write leaves nothing.
-  rq::ReadOptions stop;
-  stop.progress = [](float) { return false; };
-  EXPECT_THROW(rq::read_point_cloud(path, stop), rq::Cancelled);
+  EXPECT_THROW(rq::read_point_cloud(path, {}, [](float) { return false; }), rq::Cancelled);
   const std::string cancelled = temp_path("cancelled.e57");
   EXPECT_THROW(rq::write_e57(cancelled, c, {}, [](float) { return false; }), rq::Cancelled);
   EXPECT_FALSE(std::filesystem::exists(cancelled));

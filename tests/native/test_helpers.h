@@ -1,6 +1,8 @@
 // Small helpers shared by the native tests (one place, so a fix reaches every test).
 #pragma once
+#include <cmath>
 #include <functional>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +32,29 @@ inline RowMatX3i grid_faces(int n) {
       F.row(t++) << a, a + n + 2, a + n + 1;
     }
   return F;
+}
+
+// n oriented points spread uniformly by area over a torus (major radius R, minor r; rejection
+// sampling, seeded): positions P and outward unit normals N.
+struct OrientedPoints {
+  RowMatX3f P, N;
+};
+inline OrientedPoints torus_points(int n, unsigned seed, double R = 1.0, double r = 0.35) {
+  const double pi = 3.14159265358979323846;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  OrientedPoints c{RowMatX3f(n, 3), RowMatX3f(n, 3)};
+  int i = 0;
+  while (i < n) {
+    const double a = 2 * pi * u(rng), b = 2 * pi * u(rng);
+    if (u(rng) > (R + r * std::cos(b)) / (R + r)) continue;  // rejection: the area element
+    const Eigen::Vector3d nn(std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b));
+    const Eigen::Vector3d p(std::cos(a) * R, std::sin(a) * R, 0.0);
+    c.P.row(i) = (p + r * nn).cast<float>().transpose();
+    c.N.row(i) = nn.cast<float>().transpose();
+    ++i;
+  }
+  return c;
 }
 
 }  // namespace rq::test

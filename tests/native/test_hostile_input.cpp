@@ -205,14 +205,13 @@ TEST(HostileFile, TruncatedWhileReadIsAnErrorNotABusError) {
     }
     spill(path, text);
   }
-  rq::ReadOptions o;
   bool truncated = false;
-  o.progress = [&](float) {  // the first progress report: cut the file while it is mapped
+  auto cut_once = [&](float) {  // the first progress report: cut the file while it is mapped
     if (!truncated) truncated = ::truncate(path.c_str(), 4096) == 0;
     return true;
   };
   try {
-    rq::read_point_cloud(path.string(), o);
+    rq::read_point_cloud(path.string(), {}, cut_once);
     FAIL() << "the truncated file was read without an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("the file changed while it was read"), std::string::npos) << e.what();
@@ -291,9 +290,8 @@ TEST(HostileWrite, CancelledWriteLeavesTheOldFileAndNoTemporary) {
     const fs::path path = dir / (std::string("out.") + ext);
     spill(path, "the old content");
     rq::PointCloud c = small_cloud(300000);
-    rq::WriteOptions o;
-    o.progress = [](float f) { return f < 0.2f; };  // cancel part-way
-    EXPECT_THROW(rq::write_point_cloud(path.string(), c, o), rq::Cancelled) << ext;
+    auto cancel_part_way = [](float f) { return f < 0.2f; };
+    EXPECT_THROW(rq::write_point_cloud(path.string(), c, {}, cancel_part_way), rq::Cancelled) << ext;
     EXPECT_EQ(slurp(path), "the old content") << ext;
     EXPECT_EQ(files_in(dir), 1u) << ext;  // the temporary file is gone
     fs::remove(path);

@@ -6,55 +6,29 @@ left 3 cm / 3 degrees off, as a user would in Blender. Scored with the evaluator
 truth's roof. The full figures over several placements: tests/bench/bench_patch_fill.py.
 """
 import os
+import sys
 
 import numpy as np
 import pytest
 
-from reliquary import cloud as cloud_io
 from reliquary import native
 
-HOLE_C = np.array([4.2, 2.25])
-SHIFT = 0.75
 TAU = 0.01
-
-
-def rotation(deg, axis):
-    axis = np.asarray(axis, float) / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    t = np.radians(deg)
-    return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
 
 
 @pytest.fixture(scope="module")
 def vault(source_dir_path):
+    """The bench's vault scene (one construction for both), the patch left 3 cm / 3 degrees off."""
+    sys.path.insert(0, os.path.join(source_dir_path, "tests", "bench"))
+    from bench_patch_fill import rotation, vault_scene
+
     rq = native.load()
-    assets = os.path.join(source_dir_path, "assets", "chapel")
-    s = cloud_io.read(os.path.join(assets, "scan.ply"))
-    tr = cloud_io.read(os.path.join(assets, "truth.ply"))
-    P = s.positions
-    box = (s.labels["part"] == 0) & (P[:, 2] > 3.0) & (P[:, 0] > 3.6) & (P[:, 0] < 5.6) & \
-          (P[:, 1] > 1.0) & (P[:, 1] < 3.5)
-    V = P[box]
-    st = np.array([x["position"] for x in s.stations], np.float32) - s.offset.astype(np.float32)
-    N = rq.estimate_normals(V, k=16, station=s.station[box], station_positions=st, orientation="stations")
-    F = rq.ball_pivoting(V, N)["faces"]
-    cen = V[F].mean(axis=1)
-    MF = F[np.linalg.norm(cen[:, :2] - HOLE_C, axis=1) >= 0.2]
-    pf = F[np.linalg.norm(cen[:, :2] - (HOLE_C + [SHIFT, 0]), axis=1) < 0.3]
-    used = np.unique(pf)
-    remap = -np.ones(len(V), np.int64)
-    remap[used] = np.arange(len(used))
-    ch = rq.close_holes(V[used] - np.array([SHIFT, 0, 0], np.float32), remap[pf].astype(np.int32), max_edges=60)
-    PV, PF = ch["vertices"].astype(np.float32), ch["faces"].astype(np.int32)
+    v = vault_scene(rq)
+    PV = v["PV"]
     c = PV.mean(axis=0)
-    PV = ((PV - c) @ rotation(3.0, (0.3, 1.0, 0.2)).T + c + np.array([0.01, -0.02, 0.02])).astype(np.float32)
-    TV = (tr.positions.astype(np.float64) + tr.offset - s.offset).astype(np.float32)
-    TF = tr.faces
-    tpart = tr.labels["part"][TF[:, 0]]
-    tcen = TV[TF].mean(axis=1)
-    hole_f = TF[(tpart == 0) & (tcen[:, 2] > 3.0) & (np.linalg.norm(tcen[:, :2] - HOLE_C, axis=1) < 0.2)]
-    rim = max(rq.find_holes(PV, PF), key=lambda h: h["edges"])["loop"]
-    return dict(rq=rq, V=V, MF=MF, PV=PV, PF=PF, TV=TV, roof_f=TF[tpart == 0], hole_f=hole_f, rim=rim)
+    v["PV"] = ((PV - c) @ rotation(3.0, (0.3, 1.0, 0.2)).T + c + np.array([0.01, -0.02, 0.02])).astype(np.float32)
+    v["rq"] = rq
+    return v
 
 
 @pytest.fixture(scope="module")

@@ -116,7 +116,9 @@ def run(args):
         "points": summary["points"],
         "angular_step_deg": summary["angular_step_deg"],
         "units": "metres; x west to east, y south to north, z up, floor at z = 0",
-        "parts": summary["parts"],
+        "parts": [{"id": i, "name": name, "points": summary["points_per_part"][i],
+                   "triangles": summary["triangles_per_part"][i], "area": summary["area_per_part"][i]}
+                  for i, name in enumerate(m.chapel_part_names())],
         "materials": list(m.chapel_material_names()),
         "truth_labels": "per vertex: 'part' and 'material' (parts and materials never share vertices)",
         "intensity": "scan.ply/.pts: Leica units -2048..2047; .ptx: [0, 1]",
@@ -125,7 +127,8 @@ def run(args):
         "parameters": summary["parameters"],
         "triangles": summary["triangles"],
         "vertices": summary["vertices"],
-        "seconds": summary["seconds"],
+        "seconds": {"generate": summary["generate_seconds"], "scan": summary["scan_seconds"],
+                    "write": summary["write_seconds"]},
         "files": files,
     }
     if args.e57:
@@ -142,5 +145,5 @@ def run(args):
     print("wrote %s: %d points from %d stations (step %.4f deg), truth %d triangles; "
           "scan %.1f s, write %.1f s" % (
               args.out_dir, summary["points"], len(stations_out), summary["angular_step_deg"],
-              summary["triangles"], summary["seconds"]["scan"], summary["seconds"]["write"]))
+              summary["triangles"], summary["scan_seconds"], summary["write_seconds"]))
     return 0

@@ -43,14 +43,12 @@ struct RayHits {
 struct ClosestPointOptions {
   float max_distance = std::numeric_limits<float>::infinity();  // metres; farther = no result
   bool parallel = true;                                          // TBB over the queries
-  ProgressCallback progress;
 };
 
 struct RayCastOptions {
   float t_min = 0.f;                                        // ignore hits nearer than this
   float t_max = std::numeric_limits<float>::infinity();     // ignore hits farther than this
   bool parallel = true;                                     // TBB over the rays
-  ProgressCallback progress;
 };
 
 // Spatial index over a triangle mesh.
@@ -71,13 +69,13 @@ class MeshIndex {
   Eigen::Index num_triangles() const;
 
   // Closest point on the surface to each query point.  Q  #Q by 3.
-  ClosestPoints closest_points(const Eigen::Ref<const RowMatX3f>& Q,
-                               const ClosestPointOptions& options = {}) const;
+  ClosestPoints closest_points(const Eigen::Ref<const RowMatX3f>& Q, const ClosestPointOptions& options = {},
+                               const ProgressCallback& progress = {}) const;
 
   // Casts one ray per row.  O  #R by 3 origins, D  #R by 3 directions (need not be unit; a zero
   // or non-finite ray misses). Hits with t in [t_min, t_max] count.
   RayHits ray_cast(const Eigen::Ref<const RowMatX3f>& O, const Eigen::Ref<const RowMatX3f>& D,
-                   const RayCastOptions& options = {}) const;
+                   const RayCastOptions& options = {}, const ProgressCallback& progress = {}) const;
 
   // Single queries (no allocation; for callers running their own parallel loops).
   struct Closest {

@@ -20,7 +20,6 @@ struct ReadOptions {
   // Coordinates whose magnitude exceeds this (metres) get an automatic offset: float32 keeps
   // about 0.1 mm at 1 km, so beyond that precision would be lost.
   double auto_offset_above = 1000.0;
-  ProgressCallback progress;
   // Set by read_point_cloud for memory-mapped files (the descriptor of the mapped file): parsed
   // pages are handed back to the kernel as the parse moves on, so peak memory stays near the
   // size of the arrays returned. Leave at -1 when passing your own memory.
@@ -45,17 +44,17 @@ struct ReadResult {
 // .e57; see e57_io.h for what an E57 read keeps).
 // Errors name the file, the line (or byte offset) and the problem: std::invalid_argument for bad
 // content, std::runtime_error for an unreadable file, Cancelled when progress returns false.
-ReadResult read_point_cloud(const std::string& path, const ReadOptions& options = {});
+ReadResult read_point_cloud(const std::string& path, const ReadOptions& options = {},
+                            const ProgressCallback& progress = {});
 
 // Same, from bytes in memory; `name` is used in messages and for the format (by extension).
 ReadResult read_point_cloud_from_memory(const char* data, size_t size, const std::string& name,
-                                        const ReadOptions& options = {});
+                                        const ReadOptions& options = {}, const ProgressCallback& progress = {});
 
 struct WriteOptions {
   // Write positions as double (world = local + offset). Default: double when the offset is
   // non-zero, so survey coordinates round-trip; float otherwise.
   std::optional<bool> double_precision;
-  ProgressCallback progress;
   // E57 only: the ScaledInteger quantum of the coordinates, metres (0.1 mm).
   double e57_resolution = 1e-4;
 };
@@ -65,15 +64,17 @@ struct WriteOptions {
 // read is safe). std::runtime_error names the file when it cannot be written.
 
 // Binary little-endian PLY with every attribute the cloud has, and faces when present.
-void write_ply(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {});
+void write_ply(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {},
+               const ProgressCallback& progress = {});
 
 // Leica .pts: a count line, then "x y z intensity r g b" (columns the cloud has); one count-line
 // block per station when the cloud has several (in station order), intensity as stored (954,
 // 0.4172: the shortest text that reads back the same float).
-void write_pts(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {});
+void write_pts(const std::string& path, const PointCloud& cloud, const WriteOptions& options = {},
+               const ProgressCallback& progress = {});
 
 // Writes by extension (.ply, .pts or .e57: write_e57 in e57_io.h).
 void write_point_cloud(const std::string& path, const PointCloud& cloud,
-                       const WriteOptions& options = {});
+                       const WriteOptions& options = {}, const ProgressCallback& progress = {});
 
 }  // namespace rq

@@ -109,7 +109,6 @@ struct ScannerOptions {
   double range_noise = 0.002;      // m, standard deviation at zero range
   double range_noise_per_m = 0.0004;  // m of standard deviation added per metre of range
   uint64_t seed = 1;               // noise and station headings; results do not depend on threads
-  ProgressCallback progress;
 };
 
 // One scanner set-up: pose (scanner frame -> world: rotation by `yaw` about z, then translation
@@ -137,7 +136,7 @@ struct TlsScan {
 // columns; each column draws its noise from its own seeded stream, so the result is identical
 // for any thread count. Progress between stations' column batches; Cancelled on false.
 TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
-                          const ScannerOptions& options);
+                          const ScannerOptions& options, const ProgressCallback& progress = {});
 
 // Writes the points of `station` as a Leica .ptx block: the full grid (columns x rows, "0 0 0"
 // for cells without a return), scanner position and axes, pose; points in the scanner frame.
@@ -179,6 +178,7 @@ struct SimulationSummary {
 SimulationSummary simulate_chapel_to_directory(const std::string& out_dir, const ChapelParameters& parameters,
                                                uint64_t seed, std::vector<Eigen::Vector3d> stations,
                                                const ScannerOptions& scanner,
-                                               const SimulationOutputs& outputs = {});
+                                               const SimulationOutputs& outputs = {},
+                                               const ProgressCallback& progress = {});
 
 }  // namespace rq

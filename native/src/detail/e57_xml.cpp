@@ -31,11 +31,17 @@ std::string path_of(const pugi::xml_node& n) {
   return p;
 }
 
+// An element's text without leading white space ("" when it has none).
+const char* number_text(const pugi::xml_node& n) {
+  const char* t = n.text().get();
+  while (*t == ' ' || *t == '\n' || *t == '\t' || *t == '\r') ++t;
+  return t;
+}
+
 // The E57 value of an element: Integer/Float text (empty = 0), String (CDATA) text.
 int64_t integer_of(const pugi::xml_node& n, int64_t fallback, const XmlError& err) {
   if (!n) return fallback;
-  const char* t = n.text().get();
-  while (*t == ' ' || *t == '\n' || *t == '\t' || *t == '\r') ++t;
+  const char* t = number_text(n);
   if (!*t) return 0;
   errno = 0;
   char* end = nullptr;
@@ -46,8 +52,7 @@ int64_t integer_of(const pugi::xml_node& n, int64_t fallback, const XmlError& er
 
 double float_of(const pugi::xml_node& n, double fallback, const XmlError& err) {
   if (!n) return fallback;
-  const char* t = n.text().get();
-  while (*t == ' ' || *t == '\n' || *t == '\t' || *t == '\r') ++t;
+  const char* t = number_text(n);
   if (!*t) return 0.0;
   char* end = nullptr;
   double v = std::strtod(t, &end);

@@ -213,15 +213,15 @@ MeshIndex::Closest MeshIndex::closest_point(const Eigen::Vector3f& q, float max_
   return out;
 }
 
-ClosestPoints MeshIndex::closest_points(const Eigen::Ref<const RowMatX3f>& Q,
-                                        const ClosestPointOptions& options) const {
+ClosestPoints MeshIndex::closest_points(const Eigen::Ref<const RowMatX3f>& Q, const ClosestPointOptions& options,
+                                        const ProgressCallback& progress) const {
   const Eigen::Index n = Q.rows();
   ClosestPoints r;
   r.points.setZero(n, 3);
   r.distances.setConstant(n, std::numeric_limits<float>::infinity());
   r.triangles.setConstant(n, -1);
   r.barycentrics.setZero(n, 3);
-  run_blocks(n, options.parallel, options.progress, [&](Eigen::Index b, Eigen::Index e) {
+  run_blocks(n, options.parallel, progress, [&](Eigen::Index b, Eigen::Index e) {
     for (Eigen::Index i = b; i < e; ++i) {
       const Closest c = closest_point(Q.row(i).transpose(), options.max_distance);
       if (c.triangle < 0) continue;
@@ -319,7 +319,7 @@ void MeshIndex::ray_cast_packet(const float* O, const float* D, size_t n, float 
 }
 
 RayHits MeshIndex::ray_cast(const Eigen::Ref<const RowMatX3f>& O, const Eigen::Ref<const RowMatX3f>& D,
-                            const RayCastOptions& options) const {
+                            const RayCastOptions& options, const ProgressCallback& progress) const {
   if (O.rows() != D.rows())
     throw std::invalid_argument("ray_cast: expected as many directions as origins, got " +
                                 std::to_string(D.rows()) + " directions for " +
@@ -330,7 +330,7 @@ RayHits MeshIndex::ray_cast(const Eigen::Ref<const RowMatX3f>& O, const Eigen::R
   r.distances.resize(n);
   r.triangles.resize(n);
   r.barycentrics.resize(n, 3);
-  run_blocks(n, options.parallel, options.progress, [&](Eigen::Index b, Eigen::Index e) {
+  run_blocks(n, options.parallel, progress, [&](Eigen::Index b, Eigen::Index e) {
     ray_cast_packet(Oc.data() + 3 * b, Dc.data() + 3 * b, size_t(e - b), options.t_min, options.t_max,
                     r.distances.data() + b, r.triangles.data() + b, r.barycentrics.data() + 3 * b);
   });

@@ -7,11 +7,16 @@
 
 namespace rq::detail {
 
-ReadResult read_pts(const char* data, size_t size, const std::string& name, const ReadOptions& o);
-ReadResult read_ptx(const char* data, size_t size, const std::string& name, const ReadOptions& o);
-ReadResult read_xyz(const char* data, size_t size, const std::string& name, const ReadOptions& o);
-ReadResult read_ply(const char* data, size_t size, const std::string& name, const ReadOptions& o);
-ReadResult read_e57(const char* data, size_t size, const std::string& name, const ReadOptions& o);  // e57_io.cpp
+ReadResult read_pts(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress);
+ReadResult read_ptx(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress);
+ReadResult read_xyz(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress);
+ReadResult read_ply(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress);
+ReadResult read_e57(const char* data, size_t size, const std::string& name, const ReadOptions& o,
+                    const ProgressCallback& progress);  // e57_io.cpp
 
 // The offset: choose_offset(world_samples, options) in detail/global_offset.h (every reader).
 
