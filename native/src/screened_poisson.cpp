@@ -183,6 +183,49 @@ inline void corner_weights(const float l[3], float w[8]) {
 }
 inline int corner_pad(int q) { return (q & 1) + kP * (((q >> 1) & 1) + kP * ((q >> 2) & 1)); }
 
+// Calls f(s, t) for each corner t of the sample's cell whose node lies inside the sample's brick
+// (s: the node's slot in the brick, 0..kBS-1); the other corners belong to neighbouring bricks,
+// which hold their own copy of the sample.
+template <class F>
+inline void for_brick_corners(const BrickSample& sm, F&& f) {
+  const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
+  for (int t = 0; t < 8; ++t) {
+    const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
+    if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
+    f(lx + kB * (ly + kB * lz), t);
+  }
+}
+
+// Calls f(slot, i, j, k) for every existing node of level L: slot indexes L's per-slot arrays,
+// (i, j, k) is the node's grid index. Bricks run in parallel; f may write only its own slot.
+template <class F>
+void for_each_node(const Level& L, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t bi = r.begin(); bi != r.end(); ++bi) {
+      int o[3];
+      L.brick_origin(L.bricks[bi], o);
+      for (int s = 0; s < kBS; ++s)
+        if (L.flag[bi * kBS + s] & kExists)
+          f(bi * kBS + s, o[0] + s % kB, o[1] + (s / kB) % kB, o[2] + s / (kB * kB));
+    }
+  });
+}
+
+// Splats every sample of level L trilinearly onto its cell's nodes: add(slot, sample, weight),
+// slot indexing L's per-slot arrays. Bricks run in parallel; each writes only its own slots.
+template <class Add>
+void splat_samples(const Level& L, Add&& add) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t bi = r.begin(); bi != r.end(); ++bi)
+      for (uint32_t q = L.bs_start[bi]; q < L.bs_start[bi + 1]; ++q) {
+        const BrickSample& sm = L.bs[q];
+        float w[8];
+        corner_weights(sm.l, w);
+        for_brick_corners(sm, [&](int s, int t) { add(bi * kBS + s, sm, w[t]); });
+      }
+  });
+}
+
 // y = A x on the free nodes of level L (A = Laplacian + screening), 0 on the others.
 void apply(const Level& L, const Stencils& S, double alpha, const std::vector<float>& x, std::vector<float>& y) {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
@@ -219,13 +262,9 @@ void apply(const Level& L, const Stencils& S, double alpha, const std::vector<fl
           float chi = 0.f;
           for (int t = 0; t < 8; ++t) chi += w[t] * buf[sm.cell + corner_pad(t)];
           const float val = float(alpha) * sm.w * chi;
-          const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
-          for (int t = 0; t < 8; ++t) {
-            const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
-            if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
-            const int s = lx + kB * (ly + kB * lz);
+          for_brick_corners(sm, [&](int s, int t) {
             if (fl[s] == kExists) out[s] += val * w[t];
-          }
+          });
         }
       }
       std::copy(out, out + kBS, &y[bi * kBS]);
@@ -648,20 +687,8 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     std::vector<float> tmp;
     if (smooth_passes > 0) tmp.assign(L.slots(), 0.f);
     const float inv_vol = float(double(L.n) * L.n * L.n);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t bi = r.begin(); bi != r.end(); ++bi)
-        for (uint32_t q = L.bs_start[bi]; q < L.bs_start[bi + 1]; ++q) {
-          const BrickSample& sm = L.bs[q];
-          float w[8];
-          corner_weights(sm.l, w);
-          const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
-          for (int t = 0; t < 8; ++t) {
-            const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
-            if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
-            const size_t s = bi * kBS + lx + kB * (ly + kB * lz);
-            for (int a = 0; a < 3; ++a) v[a][s] += sm.w * sm.n[a] * w[t] * inv_vol;
-          }
-        }
+    splat_samples(L, [&](size_t s, const BrickSample& sm, float w) {
+      for (int a = 0; a < 3; ++a) v[a][s] += sm.w * sm.n[a] * w * inv_vol;
     });
     // V smoothed by [1 2 1] / 4 along each axis: the splat becomes a quadratic B-spline kernel
     // (three cells wide, like Kazhdan & Hoppe's degree-2 splat), which keeps cell-scale noise
@@ -726,25 +753,17 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     const Level& F = levels[size_t(d + 1)];
     Level& L = levels[size_t(d)];
     L.b.assign(L.slots(), 0.f);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t bi = r.begin(); bi != r.end(); ++bi) {
-        int o[3];
-        L.brick_origin(L.bricks[bi], o);
-        for (int s = 0; s < kBS; ++s) {
-          if (!(L.flag[bi * kBS + s] & kExists)) continue;
-          const int I = o[0] + s % kB, J = o[1] + (s / kB) % kB, K = o[2] + s / (kB * kB);
-          double acc = 0;
-          for (int c = -1; c <= 1; ++c)
-            for (int b = -1; b <= 1; ++b)
-              for (int a = -1; a <= 1; ++a) {
-                const int64_t fs = F.slot(2 * I + a, 2 * J + b, 2 * K + c);
-                if (fs < 0) continue;
-                const double w = (a ? 0.5 : 1.0) * (b ? 0.5 : 1.0) * (c ? 0.5 : 1.0);
-                acc += w * F.b[size_t(fs)];
-              }
-          L.b[bi * kBS + s] = float(acc);
-        }
-      }
+    for_each_node(L, [&](size_t slot, int I, int J, int K) {
+      double acc = 0;
+      for (int c = -1; c <= 1; ++c)
+        for (int b = -1; b <= 1; ++b)
+          for (int a = -1; a <= 1; ++a) {
+            const int64_t fs = F.slot(2 * I + a, 2 * J + b, 2 * K + c);
+            if (fs < 0) continue;
+            const double w = (a ? 0.5 : 1.0) * (b ? 0.5 : 1.0) * (c ? 0.5 : 1.0);
+            acc += w * F.b[size_t(fs)];
+          }
+      L.b[slot] = float(acc);
     });
   }
   report_progress(progress, 0.2f);
@@ -758,19 +777,11 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     L.u.assign(ns, 0.f);
     if (d > dmin) {  // prolong the coarser chi onto every node of this level
       const Level& Cl = levels[size_t(d - 1)];
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t bi = r.begin(); bi != r.end(); ++bi) {
-          int o[3];
-          L.brick_origin(L.bricks[bi], o);
-          for (int s = 0; s < kBS; ++s) {
-            if (!(L.flag[bi * kBS + s] & kExists)) continue;
-            const int i = o[0] + s % kB, j = o[1] + (s / kB) % kB, k = o[2] + s / (kB * kB);
-            float f[8];
-            for (int t = 0; t < 8; ++t)
-              f[t] = Cl.value(Cl.u, (i >> 1) + (t & 1), (j >> 1) + ((t >> 1) & 1), (k >> 1) + ((t >> 2) & 1));
-            L.u[bi * kBS + s] = subdivide(f, i & 1, j & 1, k & 1);
-          }
-        }
+      for_each_node(L, [&](size_t slot, int i, int j, int k) {
+        float f[8];
+        for (int t = 0; t < 8; ++t)
+          f[t] = Cl.value(Cl.u, (i >> 1) + (t & 1), (j >> 1) + ((t >> 1) & 1), (k >> 1) + ((t >> 2) & 1));
+        L.u[slot] = subdivide(f, i & 1, j & 1, k & 1);
       });
     }
     float Kc[27];
@@ -915,20 +926,7 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
       const Level& L = levels[size_t(d)];
       std::vector<float>& rh = rho[size_t(d)];
       rh.assign(L.slots(), 0.f);
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, L.bricks.size()), [&](const tbb::blocked_range<size_t>& r) {
-        for (size_t bi = r.begin(); bi != r.end(); ++bi)
-          for (uint32_t q = L.bs_start[bi]; q < L.bs_start[bi + 1]; ++q) {
-            const BrickSample& sm = L.bs[q];
-            float w[8];
-            corner_weights(sm.l, w);
-            const int ca = sm.cell % kP, cb = (sm.cell / kP) % kP, cc = sm.cell / (kP * kP);
-            for (int t = 0; t < 8; ++t) {
-              const int lx = ca + (t & 1) - 1, ly = cb + ((t >> 1) & 1) - 1, lz = cc + ((t >> 2) & 1) - 1;
-              if (lx < 0 || ly < 0 || lz < 0 || lx >= kB || ly >= kB || lz >= kB) continue;
-              rh[bi * kBS + lx + kB * (ly + kB * lz)] += sm.count * w[t];
-            }
-          }
-      });
+      splat_samples(L, [&](size_t s, const BrickSample& sm, float w) { rh[s] += sm.count * w; });
     }
     tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nv), [&](const tbb::blocked_range<Eigen::Index>& r) {
       for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
