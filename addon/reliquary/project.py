@@ -26,7 +26,8 @@ to the project file's folder.
                       "holes": {"close_max_edges": 60, "fill": [{"face": "auto", "mode": "holes"}],
                                 "patches": [{"path": "patch.ply", "support": 0.1}]}}],
       "remainder": "remainder",
-      "remainder_mesh": {mesh settings},   # optional: mesh the remainder too
+      "remainder_mesh": {mesh settings},   # optional (default: meshed with the defaults); false: not
+                                           # meshed, and the run warns how many points are left out
       "remainder_holes": {holes settings}, # optional: and close / fill its holes
       "finish": {"weld": 0.0, "simplify_faces": 0, "camera": true, "web": true, "truth": "truth.ply", "tau": 0.01},
       "annotations": [{"label": "Shelf", "text": "...", "position": [x, y, z]}],  # hotspots of the site
@@ -234,7 +235,9 @@ def validate(data, source="project"):
     out["remainder"] = _get(data, "remainder", source, "str", required=False, default="remainder")
     if out["remainder"] in comp_names:
         _fail(source + ".remainder", "%r is also a component name" % out["remainder"])
-    if "remainder_mesh" in data:
+    if data.get("remainder_mesh") is False:  # not meshed: the run warns how many points are left out
+        out["remainder_mesh"] = False
+    elif "remainder_mesh" in data:
         out["remainder_mesh"] = _mesh_settings(data["remainder_mesh"], source + ".remainder_mesh")
     if "remainder_holes" in data:
         out["remainder_holes"] = _holes_settings(data["remainder_holes"], source + ".remainder_holes")

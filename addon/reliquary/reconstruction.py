@@ -100,6 +100,8 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     room: faces look at the visitor), since its seed (+z at the highest point) faces out of a
     vaulted interior. Returns a Mesh whose vertices are sampled points with their scan colours.
     """
+    from .defaults import resolve_mesh
+
     s = MeshSettings.parse(settings)
     nat = native.load()
     n = len(cloud)
@@ -109,7 +111,8 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
         raise ValueError("mesh: the component's positions contain NaN or inf")
     if float(np.ptp(cloud.positions, axis=0).max()) == 0.0:
         raise ValueError("mesh: all %d points of the component coincide: there is no surface to mesh" % n)
-    report = dict(points_in=n, settings=s.to_dict())
+    s, derived = resolve_mesh(cloud, s)  # size 0: from the measured spacing (defaults.py)
+    report = dict(points_in=n, settings=s.to_dict(), derived=derived)
     times = {}
     # Poisson-disk sampling keeps a subset of the points (with their stations): estimate the
     # normals on that subset only. At 60 M points normals on every point were 65 % of the

@@ -120,6 +120,11 @@ def format_radii(radii):
 
 
 SAMPLINGS = ("poisson", "voxel", "none")
+# Defaults that follow the data (defaults.py applies them; tuned on assets/chapel, checked on other
+# simulated chapels: docs/benchmarks.md, "Default settings"):
+DERIVED_SIZE_FACTOR = 0.5       # size 0: Poisson radius / voxel edge = this x the component's mean spacing
+SPACING_QUERIES = 200000        # the spacing is measured on at most this many evenly strided points
+AUTO_FILL_NEAR = 0.08           # fill 'auto': a face is box-like when this share of the points lie near it
 SAMPLING_BY = ("radius", "count")
 FILL_MODES = ("holes", "hull")
 
@@ -132,12 +137,14 @@ class MeshSettings(Settings):
     sampling: str = setting("poisson", "poisson, voxel or none", choices=SAMPLINGS)
     by: str = setting("radius", "radius: size is the Poisson radius / voxel edge; count: a target point count",
                       choices=SAMPLING_BY)
-    size: float = setting(0.01, "Poisson-disk radius or voxel edge, metres", lo=1e-4, hi=100.0)
+    size: float = setting(0.0, "Poisson-disk radius or voxel edge, metres (0: %g x the component's measured mean "
+                               "point spacing)" % DERIVED_SIZE_FACTOR, lo=0.0, hi=100.0)
     count: int = setting(200000, "target point count when by is count", lo=100)
     normals_k: int = setting(16, "neighbours for the PCA normals", lo=3, hi=256)
-    radii: list = setting([2.0, 4.0], "ball radii, increasing multiples of the sampled cloud's mean spacing r",
+    radii: list = setting([1.5, 3.0, 6.0], "ball radii, increasing multiples of the sampled cloud's measured mean "
+                                           "spacing r",
                           kind="radii")
-    min_component: int = setting(100, "drop mesh pieces with fewer faces (0 keeps all)", lo=0)
+    min_component: int = setting(50, "drop mesh pieces with fewer faces (0 keeps all)", lo=0)
     smooth: bool = setting(True, "move the sampled points onto the scan's robust MLS surface first")
     smooth_radius: float = setting(0.04, "metres: only scan points this close shape the surface (fewer than 10: "
                                          "the point stays, so sparse scans keep their detail)", lo=1e-4, hi=10.0)
@@ -165,6 +172,8 @@ class MeshSettings(Settings):
         return radii
 
     def check(self, where):
+        if 0 < self.size < 1e-4:
+            raise SettingsError("%s.size: expected 0 (derived from the spacing) or 0.0001..100, got %g" % (where, self.size))
         if self.sampling == "voxel" and self.by == "count":
             raise SettingsError("%s: voxel sampling is by size; use by 'radius' or Poisson sampling for a count" % where)
 
@@ -212,12 +221,14 @@ class HolesSettings(Settings):
     """Hole finding and filling of one component mesh (paper section 3.4)."""
 
     KEY = "holes"
-    close_max_edges: int = setting(60, "close holes of at most this many edges (Liepa 2003; 0: do not close)",
+    close_max_edges: int = setting(30, "close holes of at most this many edges (Liepa 2003; 0: do not close)",
                                    lo=0, hi=1_000_000)
     small_max_edges: int = setting(60, "holes of at most this many edges are classed 'small'", lo=1, hi=1_000_000)
     planar_max: float = setting(0.05, "holes whose rim deviates less than this fraction of their size from a "
                                       "plane are classed 'planar'", lo=0.0, hi=1.0)
-    fill: list = setting([], "plane fills: [{face, mode}]", kind="fills")
+    fill: object = setting("auto", "plane fills: [{face, mode}]; 'auto': one {face auto, mode holes} when the component "
+                                   "has large holes and a box face with %d %% of its points near (never on the "
+                                   "remainder); []: none" % round(100 * AUTO_FILL_NEAR), kind="fills")
     patches: list = setting([], "user patches: [{path, support, ...}]", kind="patches")
 
     @classmethod
@@ -225,8 +236,10 @@ class HolesSettings(Settings):
         item = {"fill": FillSettings, "patches": PatchSettings}.get(name)
         if item is None:
             return super()._parse_field(name, value, where)
+        if name == "fill" and value == "auto":
+            return value
         if not isinstance(value, list):
-            raise SettingsError("%s: expected a list, got %r" % (where, value))
+            raise SettingsError("%s: expected a list%s, got %r" % (where, " or 'auto'" if name == "fill" else "", value))
         return [item.parse(v, "%s[%d]" % (where, i)) for i, v in enumerate(value)]
 
 

@@ -24,6 +24,7 @@ from . import cloud as cloud_io
 from . import reconstruction
 from .measure import StepMeter
 from .reconstruction import Mesh
+from .defaults import remainder_left_out
 from .settings import FinishSettings, HolesSettings, MeshSettings
 
 
@@ -138,11 +139,12 @@ def wants_model(project):
 
 
 def component_settings(project):
-    """[(name, MeshSettings, HolesSettings)] in project order; the remainder last when it is meshed."""
+    """[(name, MeshSettings, HolesSettings)] in project order; the remainder last, meshed with the
+    defaults unless the project says "remainder_mesh": false (defaults.remainder_left_out warns)."""
     out = [(c["name"], MeshSettings.parse(c.get("mesh")), HolesSettings.parse(c.get("holes")))
            for c in project["components"]]
-    if project.get("remainder_mesh") is not None:
-        out.append((project["remainder"], MeshSettings.parse(project["remainder_mesh"]),
+    if project.get("remainder_mesh") is not False:
+        out.append((project["remainder"], MeshSettings.parse(project.get("remainder_mesh")),
                     HolesSettings.parse(project.get("remainder_holes"))))
     return out
 
@@ -156,6 +158,7 @@ def mesh(cloud, settings, interior=None, progress=None):
 class HolesResult:
     found: list                      # the mesh's boundary loops (reconstruction.find_holes)
     inserts: list                    # [(kind "close" | "fill" | "patch", key, Mesh)]
+    auto_fill: Optional[dict] = None  # fill "auto": what defaults.auto_fill decided and why
 
     def classes(self):
         kinds = {}
@@ -164,16 +167,19 @@ class HolesResult:
         return kinds
 
 
-def holes(cloud, component_mesh, settings, offset=None, progress=None):
+def holes(cloud, component_mesh, settings, offset=None, progress=None, remainder=False):
     """Finds the mesh's holes, then closes, fills and patches them as `settings` (HolesSettings) say.
 
-    Every insert is its own Mesh. Patch paths are read as meshes and moved into `offset`'s frame."""
+    Every insert is its own Mesh. Patch paths are read as meshes and moved into `offset`'s frame.
+    fill "auto": defaults.auto_fill decides (never on the `remainder`); its verdict is `auto_fill`."""
+    from .defaults import auto_fill
     from .pipeline import sub_progress
 
     s = HolesSettings.parse(settings)
     found = reconstruction.find_holes(component_mesh, max_small_edges=s.small_max_edges, max_planarity=s.planar_max)
     inserts = []
-    jobs = len(s.fill) + len(s.patches) + (1 if s.close_max_edges > 0 else 0)
+    fills = [] if s.fill == "auto" else s.fill
+    jobs = len(fills) + len(s.patches) + (1 if s.close_max_edges > 0 else 0) + (s.fill == "auto")
     done = 0
 
     def part():
@@ -181,7 +187,13 @@ def holes(cloud, component_mesh, settings, offset=None, progress=None):
     if s.close_max_edges > 0:
         inserts.append(("close", "", reconstruction.close_small_holes(component_mesh, s.close_max_edges, progress=part())))
         done += 1
-    for f in s.fill:
+    verdict = None
+    if s.fill == "auto":
+        insert, verdict = auto_fill(cloud, component_mesh, found, is_remainder=remainder, progress=part())
+        if insert is not None:
+            inserts.append(("fill", "auto", insert))
+        done += 1
+    for f in fills:
         inserts.append(("fill", str(f.face), reconstruction.fill_from_plane(
             cloud, component_mesh, face=f.face, mode=f.mode, progress=part())))
         done += 1
@@ -191,7 +203,7 @@ def holes(cloud, component_mesh, settings, offset=None, progress=None):
             patch, component_mesh, support=p.support, rim_distance=p.rim_distance, icp_distance=p.icp_distance,
             icp_trim=p.icp_trim, progress=part())))
         done += 1
-    return HolesResult(found, inserts)
+    return HolesResult(found, inserts, verdict)
 
 
 def read_patch(path, offset):
@@ -287,6 +299,11 @@ def reconstruct_model(project, parts, run, interior=None):
     out = ModelResult(components=[])
     report = out.report
     report["meshes"], report["holes"] = {}, {}
+    warning = remainder_left_out(project, parts)
+    if warning:
+        report.setdefault("warnings", []).append(warning)
+        if run._log is not None:
+            run._log("reconstruct: warning: " + warning)
     for name, ms, hs in component_settings(project):
         cloud = parts.get(name)
         if cloud is None or len(cloud) == 0:
@@ -295,15 +312,18 @@ def reconstruct_model(project, parts, run, interior=None):
         m = _with_progress(run, "mesh " + name, lambda p: mesh(cloud, ms, interior, p))
         r = m.report
         report["meshes"][name] = {k: r[k] for k in ("points_sampled", "mean_spacing", "radii_abs", "boundary_edges",
-                                                     "nonmanifold_edges") if k in r}
+                                                     "nonmanifold_edges", "derived") if k in r}
         run.step("mesh " + name, t0, len(cloud), r.get("points_sampled", len(cloud)), triangles=len(m.faces))
         t0 = time.perf_counter()
-        h = _with_progress(run, "holes " + name, lambda p: holes(cloud, m, hs, offset, p))
+        h = _with_progress(run, "holes " + name, lambda p: holes(cloud, m, hs, offset, p,
+                                                                 remainder=name == project["remainder"]))
         closed = sum(int(i.report.get("closed", 0)) for kind, _, i in h.inserts if kind == "close")
         filled = closed + sum(1 for kind, _, i in h.inserts if kind != "close" and len(i.faces))
         report["holes"][name] = {"found": len(h.found), "classes": h.classes(), "closed": closed,
                                  "inserts": {insert_name(name, k, key): len(i.faces)
                                              for k, key, i in h.inserts if len(i.faces)}}
+        if h.auto_fill is not None:
+            report["holes"][name]["auto_fill"] = h.auto_fill
         new = sum(len(i.faces) for _, _, i in h.inserts)
         run.step("holes " + name, t0, len(m.faces), len(m.faces) + new, counts="triangles", holes_found=len(h.found),
                  holes_filled=filled, triangles=new)

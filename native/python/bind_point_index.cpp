@@ -78,14 +78,18 @@ void bind_point_index(py::module_& m) {
 
   m.def(
       "mean_spacing",
-      [](py::handle positions, int k, py::object progress) {
+      [](py::handle positions, int k, long long max_queries, bool ignore_duplicates, py::object progress) {
         auto p = as_matrix<float>(positions, "positions", -1, 3);
         SpacingOptions o;
         o.k = k;
+        o.max_queries = max_queries;
+        o.ignore_duplicates = ignore_duplicates;
         return run_released(progress, [&](const ProgressCallback& cb) { return mean_spacing(rows3(p), o, cb); });
       },
-      py::arg("positions"), py::arg("k") = 1, py::arg("progress") = py::none(),
-      "Mean over points of the mean distance to the k nearest other points (the spacing r).");
+      py::arg("positions"), py::arg("k") = 1, py::arg("max_queries") = 0, py::arg("ignore_duplicates") = false,
+      py::arg("progress") = py::none(),
+      "Mean over points of the mean distance to the k nearest other points (the spacing r); "
+      "max_queries > 0: over that many evenly strided points; ignore_duplicates: exact duplicates are not neighbours.");
 
   m.def(
       "statistical_outlier_mask",
