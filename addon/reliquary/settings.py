@@ -125,6 +125,7 @@ SAMPLINGS = ("poisson", "voxel", "none")
 DERIVED_SIZE_FACTOR = 0.5       # size 0: Poisson radius / voxel edge = this x the component's mean spacing
 SPACING_QUERIES = 200000        # the spacing is measured on at most this many evenly strided points
 AUTO_FILL_NEAR = 0.08           # fill 'auto': a face is box-like when this share of the points lie near it
+PCA_TILT_WARN_DEG = 3.0         # pose 'pca' warns when it tilts the scan's own vertical by more (pose.py)
 SAMPLING_BY = ("radius", "count")
 FILL_MODES = ("holes", "hull")
 

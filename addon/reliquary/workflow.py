@@ -85,16 +85,21 @@ def read_scans(project, run):
 
 
 def pose(project, clouds, run):
-    """Object matrices of the scans: the project's own, or the PCA pose it asks for (stored in it)."""
-    from .pipeline import pose_matrices
+    """Object matrices of the scans: the project's own, or the pose it asks for (stored in it):
+    "upright" levels the scan from its own vertical (pose.py), "pca" warns when it tilts that."""
+    from .pose import pose_matrices
 
     t0 = time.perf_counter()
     n = sum(len(c) for c in clouds)
+    extra = {}
     if project["pose"] != "none" and not any("matrix" in s for s in project["scans"]):
-        matrices, _ = _with_progress(run, "pose", lambda p: pose_matrices(
-            clouds, [np.eye(4)] * len(clouds), upright=project["pose"] == "upright", progress=p))
+        matrices, rep = _with_progress(run, "pose", lambda p: pose_matrices(
+            clouds, [np.eye(4)] * len(clouds), mode=project["pose"], progress=p))
         project["scans"] = [dict(s, matrix=m.tolist()) for s, m in zip(project["scans"], matrices)]
-    run.step("pose", t0, n, n, pose=project["pose"])
+        extra = {k: rep[k] for k in ("source", "vertical", "tilt_before_deg", "tilt_deg", "warning") if k in rep}
+        if "warning" in rep and run._log is not None:
+            run._log("reconstruct: warning: " + rep["warning"])
+    run.step("pose", t0, n, n, pose=project["pose"], **extra)
     return [np.asarray(s.get("matrix", np.eye(4)), dtype=np.float64) for s in project["scans"]]
 
 

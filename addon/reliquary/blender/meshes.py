@@ -37,7 +37,7 @@ def holes_settings_of(ms, where="holes"):
     """The hole settings of a ReliquaryMeshSettings as settings.HolesSettings."""
     return HolesSettings.parse({
         "close_max_edges": int(ms.close_max_edges),
-        "fill": [{"face": f.face, "mode": f.mode} for f in ms.fills],
+        "fill": [{"face": f.face, "mode": f.mode} for f in ms.fills] if len(ms.fills) or not ms.auto_fill else "auto",
         "patches": [{"path": p.path, "support": clean_float(p.support)} for p in ms.patches]}, where)
 
 
@@ -50,7 +50,8 @@ def set_mesh_settings(ms, mesh=None, holes=None):
     h = HolesSettings.parse(holes)
     ms.close_max_edges = h.close_max_edges
     ms.fills.clear()
-    for f in h.fill:
+    ms.auto_fill = h.fill == "auto"
+    for f in ([] if h.fill == "auto" else h.fill):
         item = ms.fills.add()
         item.face, item.mode = str(f.face), f.mode
     ms.patches.clear()
@@ -66,9 +67,10 @@ def gather_reconstruct(context, names, with_holes=False):
     before any work). with_holes: also close, fill and patch as the component's settings say."""
     jobs = []
     for name in names:
-        _, ms, _ = target(context, name)
+        _, ms, is_remainder = target(context, name)
         holes = holes_settings_of(ms, name + ".holes") if with_holes else None
-        jobs.append((name, component_cache(context.scene, name), mesh_settings_of(ms, name + ".mesh"), holes))
+        jobs.append((name, component_cache(context.scene, name), mesh_settings_of(ms, name + ".mesh"), holes,
+                     is_remainder))
     return jobs
 
 
@@ -90,14 +92,15 @@ def reconstruct_work(jobs, offset, interior=None):
 
         out = []
         n = len(jobs)
-        for i, (name, path, ms, holes) in enumerate(jobs):
+        for i, (name, path, ms, holes, is_remainder) in enumerate(jobs):
             check_progress(progress, i / n)
             cloud = read_full(path, offset)
             mid = (i + 0.7) / n if holes else (i + 1) / n
             try:
                 mesh = workflow.mesh(cloud, ms, interior, sub_progress(progress, i / n, mid))
                 inserts = [] if holes is None else workflow.holes(
-                    cloud, mesh, holes, mesh.offset, sub_progress(progress, mid, (i + 1) / n)).inserts
+                    cloud, mesh, holes, mesh.offset, sub_progress(progress, mid, (i + 1) / n),
+                    remainder=is_remainder).inserts
             except ValueError as exc:
                 raise ValueError("%s: %s" % (name, exc)) from None
             out.append((name, mesh, len(cloud), inserts))

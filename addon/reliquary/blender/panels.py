@@ -79,11 +79,13 @@ class VIEW3D_PT_reliquary_pose(_Panel, bpy.types.Panel):
         if _needs_native(layout):
             return
         col = layout.column(align=True)
-        col.operator("reliquary.align", text="Align (PCA)", icon="ORIENTATION_GLOBAL").mode = "pca"
         col.operator("reliquary.align", text="Align upright", icon="EMPTY_SINGLE_ARROW").mode = "upright"
-        pose = context.scene.reliquary.pose
+        col.operator("reliquary.align", text="Align (PCA)", icon="ORIENTATION_GLOBAL").mode = "pca"
+        settings = context.scene.reliquary
+        applied = settings.pose_applied if settings.pose != "none" else ""  # what pose.describe said
         row = layout.row()
-        row.label(text="Pose: " + {"none": "as imported", "pca": "PCA", "upright": "PCA upright"}.get(pose, pose))
+        row.label(text="Pose: " + (applied or {"none": "as imported", "pca": "PCA", "upright": "upright"}.get(
+            settings.pose, settings.pose)))
         row.operator("reliquary.reset_pose", text="", icon="LOOP_BACK")
 
 
@@ -222,6 +224,8 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
                 row.prop(ms, "by", expand=True)
                 col.prop(ms, "size" if ms.by == "radius" else "count",
                          text=("Radius" if ms.sampling == "poisson" else "Voxel") if ms.by == "radius" else "Points")
+                if ms.by == "radius" and ms.size == 0:
+                    col.label(text="0: from the measured spacing", icon="INFO")
             col.prop(ms, "normals_k", text="Normals k")
             col.prop(ms, "method", text="")
             if ms.method == "poisson":
@@ -301,6 +305,8 @@ class VIEW3D_PT_reliquary_holes(_Panel, bpy.types.Panel):
             ob is not None and ob.get("reliquary_kind") == "box_face" and ob.get("reliquary_component") == name
             and ob.select_get()) else "auto"
         col.operator("reliquary.fill_plane", icon="MESH_PLANE", text="Fill (%s)" % face)
+        if not len(ms.fills):
+            col.prop(ms, "auto_fill")
         if len(ms.fills):
             box = layout.box()
             box.label(text="Fills to redo:")

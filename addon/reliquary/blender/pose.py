@@ -1,13 +1,18 @@
-"""Pose (paper Fig. 4): PCA alignment of the scans, set on the objects' transforms only."""
+"""Pose (paper Fig. 4): upright from the scan's own vertical, or PCA, set on the objects' transforms only.
+
+The work is reliquary.pose (bpy-free): "upright" levels the scans from the stations' poses or the
+horizontal surfaces, then turns about z; "PCA" is the paper's frame and warns when it tilts the
+scan's vertical. The panel shows the pose really applied (pose.describe)."""
 import bpy
 from bpy.props import EnumProperty
 
 from .jobs import JobOperator
 
 
-def _work(paths, matrices, offset, upright):
+def _work(paths, matrices, offset, mode):
     def work(progress):
-        from ..pipeline import pose_matrices, sub_progress
+        from ..pipeline import sub_progress
+        from ..pose import pose_matrices
         from .cache import read_full
 
         clouds = []
@@ -16,20 +21,22 @@ def _work(paths, matrices, offset, upright):
             if progress is not None and progress(0.5 * (i + 1) / len(paths)) is False:
                 from ..errors import Cancelled
                 raise Cancelled("cancelled")
-        return pose_matrices(clouds, matrices, upright=upright, progress=sub_progress(progress, 0.5, 1.0))
+        return pose_matrices(clouds, matrices, mode=mode, progress=sub_progress(progress, 0.5, 1.0))
     return work
 
 
 class RELIQUARY_OT_align(JobOperator, bpy.types.Operator):
-    """Align the scans by principal component analysis (largest spread along x); the data is not rewritten"""
+    """Align the scans: upright (level from the scan's own vertical, turn about z) or PCA; the data is not rewritten"""
 
     bl_idname = "reliquary.align"
     bl_label = "Align Scans"
     bl_options = {"REGISTER", "UNDO"}
 
-    mode: EnumProperty(items=(("pca", "PCA", "Largest eigenvector = x, smallest = z"),
-                              ("upright", "Upright", "Keep z (levelled scanner); turn about z only")),
-                       name="Mode", default="pca")
+    mode: EnumProperty(items=(("pca", "PCA", "Largest eigenvector = x, smallest = z (warns when it tilts the "
+                                             "scan's vertical)"),
+                              ("upright", "Upright", "Level from the scan's own vertical (station poses, else the "
+                                                     "floor and other horizontal surfaces); turn about z only")),
+                       name="Mode", default="upright")
 
     def prepare(self, context):
         from .cache import cache_path, scene_offset
@@ -40,13 +47,15 @@ class RELIQUARY_OT_align(JobOperator, bpy.types.Operator):
             raise ValueError("align: import a scan first")
         paths = [cache_path(o) for o in scans]
         self._names = [o.name for o in scans]
-        work = _work(paths, [object_matrix(o) for o in scans], scene_offset(context.scene), self.mode == "upright")
+        work = _work(paths, [object_matrix(o) for o in scans], scene_offset(context.scene), self.mode)
         return work, "Aligning (%s)" % self.mode
 
     def finish_job(self, context, result):
         import numpy as np
 
         from .scene_cloud import object_matrix, set_object_matrix
+
+        from ..pose import describe
 
         matrices, frame = result
         delta = np.asarray(frame["matrix"], dtype=np.float64)
@@ -57,9 +66,12 @@ class RELIQUARY_OT_align(JobOperator, bpy.types.Operator):
         for name, m in zip(self._names, matrices):
             set_object_matrix(bpy.data.objects[name], m)
         context.scene.reliquary.pose = self.mode
+        context.scene.reliquary.pose_applied = describe(frame)
         ev = np.asarray(frame["eigenvalues"])
-        self.report({"INFO"}, "Aligned %d scan(s) (%s); eigenvalues %s" % (
-            len(matrices), self.mode, ", ".join("%.3g" % v for v in ev)))
+        self.report({"INFO"}, "Aligned %d scan(s): %s; eigenvalues %s" % (
+            len(matrices), describe(frame), ", ".join("%.3g" % v for v in ev)))
+        if frame.get("warning"):
+            self.report({"WARNING"}, frame["warning"])
         return {"FINISHED"}
 
 
@@ -86,6 +98,7 @@ class RELIQUARY_OT_reset_pose(bpy.types.Operator):
         for o in scans:
             set_object_matrix(o, np.eye(4))
         context.scene.reliquary.pose = "none"
+        context.scene.reliquary.pose_applied = ""
         return {"FINISHED"}
 
 

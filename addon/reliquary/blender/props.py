@@ -68,8 +68,8 @@ class ReliquaryMeshSettings(bpy.types.PropertyGroup):
 
     sampling: EnumProperty(items=SAMPLING_ITEMS, name="Sampling", default=M("sampling"))
     by: EnumProperty(items=BY_ITEMS, name="By", default=M("by"))
-    size: FloatProperty(name="Size", default=M("size"), min=1e-4, max=10.0, precision=4, subtype="DISTANCE",
-                        unit="LENGTH", description="Poisson-disk radius or voxel edge")
+    size: FloatProperty(name="Size", default=M("size"), min=0.0, max=10.0, precision=4, subtype="DISTANCE",
+                        unit="LENGTH", description=MeshSettings.doc("size"))
     count: IntProperty(name="Count", default=M("count"), min=100, description="Target point count")
     normals_k: IntProperty(name="Normals k", default=M("normals_k"), min=3, max=200,
                            description="Neighbours for the PCA normals")
@@ -94,6 +94,9 @@ class ReliquaryMeshSettings(bpy.types.PropertyGroup):
     close_max_edges: IntProperty(name="Close up to", default=H("close_max_edges"), min=0,
                                  description="Close holes with at most this many edges (0: do not close)")
     fills: CollectionProperty(type=ReliquaryFill)
+    auto_fill: BoolProperty(name="Automatic plane fill", default=True,
+                            description="With no fill listed: fill from the bounding box where the component is "
+                                        "box-shaped and has large holes (settings: holes.fill 'auto')")
     patches: CollectionProperty(type=ReliquaryPatch)
 
 
@@ -146,11 +149,14 @@ class ReliquarySettings(bpy.types.PropertyGroup):
     remainder_name: StringProperty(name="Remainder", default="remainder")
     remainder_points: IntProperty(default=-1)
     pose: StringProperty(default="none", description="Last pose applied: none, pca or upright")
+    pose_applied: StringProperty(default="", description="The pose really applied, with the tilt of the scan's "
+                                                         "vertical it leaves (reliquary.pose.describe)")
     hide_scans_after_segment: BoolProperty(name="Hide scans after segmenting", default=True)
     # Workflow II
     remainder_mesh: PointerProperty(type=ReliquaryMeshSettings)
-    mesh_remainder: BoolProperty(name="Mesh the remainder", default=False,
-                                 description="Reconstruct all also meshes the remainder")
+    mesh_remainder: BoolProperty(name="Mesh the remainder", default=True,
+                                 description="Reconstruct all also meshes the remainder (off: the points outside "
+                                             "every component are left out of the model, and the run says how many)")
     edit_remainder: BoolProperty(name="Remainder", default=False,
                                  description="The mesh and holes panels work on the remainder, not the active component")
     holes: CollectionProperty(type=ReliquaryHole)

@@ -72,6 +72,8 @@ def export_project(context, name=None):
     if settings.mesh_remainder:
         extra["remainder_mesh"] = mesh_settings_of(settings.remainder_mesh, "remainder_mesh").to_dict()
         extra["remainder_holes"] = holes_settings_of(settings.remainder_mesh, "remainder_holes").to_dict()
+    else:  # said so: the run warns how many points are left out of the model
+        extra["remainder_mesh"] = False
     return {
         "version": 2,
         "name": name or (os.path.splitext(os.path.basename(bpy.data.filepath))[0] or "reliquary"),
@@ -201,9 +203,9 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
                 sel[idx] = True
                 write_selection(obj, c["name"], sel)
         set_mesh_settings(comp.mesh, c.get("mesh"), _with_abs_patches(c.get("holes"), project))
-    settings.mesh_remainder = project.get("remainder_mesh") is not None
+    settings.mesh_remainder = project.get("remainder_mesh") is not False  # meshed unless the project says false
     if settings.mesh_remainder:
-        set_mesh_settings(settings.remainder_mesh, project["remainder_mesh"],
+        set_mesh_settings(settings.remainder_mesh, project.get("remainder_mesh"),
                           _with_abs_patches(project.get("remainder_holes"), project))
     fin, finish = settings.finish, FinishSettings.parse(project.get("finish"))
     fin.weld, fin.simplify_faces, fin.camera, fin.tau = finish.weld, finish.simplify_faces, finish.camera, finish.tau
