@@ -1,5 +1,6 @@
 """Background test: several scans import at once into one offset; Align (PCA) and Align upright set
-the objects' transforms (the data is never rewritten) and carry landmarks and planes along."""
+the objects' transforms (the data is never rewritten) and carry landmarks and planes along; upright
+levels the scan from its own vertical after PCA or a tilt; the panel's text is the pose applied."""
 import os
 import sys
 import tempfile
@@ -56,12 +57,31 @@ assert not np.allclose(np.array(lm.location), lm_before)
 d = np.linalg.norm(pts - np.array(lm.location), axis=1).min()
 assert d < 1e-4, d
 
-# --- upright keeps z: the turned scan's tilt stays, only a turn about z is applied --------------
+assert scene.reliquary.pose_applied.startswith("PCA (vertical from the horizontal surfaces; tilt ")
+
+# --- upright levels from the scan's own vertical (here its floor), after PCA or a tilt ------------
 assert bpy.ops.reliquary.reset_pose() == {"FINISHED"}
 assert np.allclose(np.array([list(r) for r in t.matrix_world]), np.eye(4))
-assert bpy.ops.reliquary.align(mode="upright") == {"FINISHED"}
-mt = np.array([list(r) for r in t.matrix_world])
-assert np.allclose(mt[2, :3], [0, 0, 1], atol=1e-9) and np.allclose(mt[:3, 2], [0, 0, 1], atol=1e-9), mt
+assert scene.reliquary.pose == "none" and scene.reliquary.pose_applied == ""
+bpy.data.objects.remove(t)  # two unregistered scans share no vertical: keep the level copy
+from reliquary.blender.scene_cloud import object_matrix, set_object_matrix  # noqa: E402
+from reliquary.pose import tilt_deg  # noqa: E402
+
+for before in ("pca", "tilt"):
+    if before == "pca":
+        assert bpy.ops.reliquary.align(mode="pca") == {"FINISHED"}
+    else:
+        a = np.radians(10)
+        set_object_matrix(c, np.array([[1, 0, 0, 0], [0, np.cos(a), -np.sin(a), 0], [0, np.sin(a), np.cos(a), 0],
+                                       [0, 0, 0, 1]]))
+    m_before = object_matrix(c)
+    assert bpy.ops.reliquary.align(mode="upright") == {"FINISHED"}
+    mc = object_matrix(c)
+    assert tilt_deg(mc, (0, 0, 1)) < 0.5, (before, tilt_deg(mc, (0, 0, 1)))
+    if before == "tilt":
+        assert tilt_deg(m_before, (0, 0, 1)) > 9.5 and not np.allclose(mc, m_before, atol=1e-3)
+    assert scene.reliquary.pose == "upright"
+    assert scene.reliquary.pose_applied.startswith("upright (vertical from the horizontal surfaces; tilt 0.0")
 
 # --- bad input: no scans -> a clear error -------------------------------------------------------
 for o in list(bpy.data.objects):

@@ -36,7 +36,8 @@ def test_workflow_i_steps_and_component_settings(tmp_path):
     assert all(f["rms"] < 0.01 for f in fits.values())
     assert not workflow.wants_model(project)
     settings = workflow.component_settings(project)
-    assert [n for n, _, _ in settings] == [c["name"] for c in project["components"]]  # no remainder_mesh: not meshed
+    # no remainder_mesh: the remainder is meshed with the defaults, last
+    assert [n for n, _, _ in settings] == [c["name"] for c in project["components"]] + [project["remainder"]]
     assert all(m == MeshSettings() and h == HolesSettings() for _, m, h in settings)
 
 

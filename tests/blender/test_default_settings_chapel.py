@@ -1,0 +1,82 @@
+"""Background test (issue 18, done when): the committed chapel project with EVERY per-component mesh
+and hole setting removed (and no remainder_mesh / remainder_holes) gives, headless, a model with the
+remainder meshed and F >= 0.95 at 1 cm -- through scripts/reconstruct.py (Blender) and through
+`reliquary reconstruct` (no Blender), which must agree. The sizes come from each component's
+measured spacing (report "derived"), the plane fills from defaults.auto_fill (report "auto_fill").
+About 1.5 min on 2 idle cores (two whole runs on 300 k points).
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(__file__))
+import _setup  # noqa: E402
+
+import bpy  # noqa: E402
+
+_setup.register()
+from reliquary import cloud as cloud_io  # noqa: E402
+
+SCRIPT = os.path.join(_setup.SOURCE_DIR, "scripts", "reconstruct.py")
+CHAPEL = os.path.join(_setup.SOURCE_DIR, "assets", "chapel")
+tmp = tempfile.mkdtemp(prefix="reliquary-defaults-")
+
+project = json.load(open(os.path.join(CHAPEL, "project.json")))
+for s in project["scans"]:
+    s["path"] = os.path.join(CHAPEL, s["path"])
+for c in project["components"]:
+    c.pop("mesh", None)
+    c.pop("holes", None)
+project.pop("remainder_mesh", None)
+project.pop("remainder_holes", None)
+project["finish"]["truth"] = os.path.join(CHAPEL, project["finish"]["truth"])
+project["finish"]["web"] = False  # the site is tested elsewhere; keep this run short
+path = os.path.join(tmp, "stripped.json")
+json.dump(project, open(path, "w"), indent=1)
+names = [c["name"] for c in project["components"]] + [project["remainder"]]
+
+out = os.path.join(tmp, "blender")
+r = subprocess.run([bpy.app.binary_path, "-b", "--factory-startup", "-P", SCRIPT, "--", path, "--out", out],
+                   capture_output=True, text=True, timeout=900)
+assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+report = json.load(open(os.path.join(out, "report.json")))
+figures = report["evaluation"]["figures"]
+for n in names + ["model"]:
+    print("test_default_settings_chapel: %-13s F %.3f" % (n, figures[n]["fscore"]))
+assert figures["model"]["fscore"] >= 0.95, figures["model"]
+# the remainder (the vault and the end walls, about half the scan) is meshed, and well
+assert project["remainder"] == "roof" and report["components"]["roof"] > 100000, report["components"]
+assert "mesh roof" in [s["step"] for s in report["steps"]] and figures["roof"]["fscore"] > 0.95, figures["roof"]
+# every size was derived from the component's own spacing (0.5 x), none was a fixed default
+for n in names:
+    d = report["meshes"][n]["derived"]
+    assert 0.005 < d["size"] < 0.02 and abs(d["size"] - 0.5 * d["spacing"]) < 1e-4, (n, d)
+assert report["meshes"]["roof"]["derived"]["spacing"] < report["meshes"]["ground"]["derived"]["spacing"]
+# plane fills chosen automatically: the five shelf runs (box-shaped, large holes) get one, the vault never
+auto = {n: report["holes"][n]["auto_fill"] for n in names}
+filled = sorted(n for n in names if "%s-fill-auto" % n in report["holes"][n]["inserts"])
+assert {"wall-shelf-1", "wall-shelf-2", "wall-shelf-3", "wall-shelf-4", "wall-shelf-5"} <= set(filled), auto
+assert "roof" not in filled and auto["roof"]["fill"].startswith("no: the remainder"), auto["roof"]
+assert "box-1" not in filled and "box-2" not in filled, (auto["box-1"], auto["box-2"])
+assert report["model"]["nonmanifold_edges"] == 0, report["model"]
+
+# `reliquary reconstruct` on the same project: the same model
+cli_out = os.path.join(tmp, "cli")
+r = subprocess.run(["/usr/bin/python3", "-m", "reliquary", "reconstruct", path, "--out", cli_out],
+                   capture_output=True, text=True, timeout=900,
+                   env=dict(os.environ, PYTHONPATH=os.path.join(_setup.SOURCE_DIR, "addon")))
+assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+cli_report = json.load(open(os.path.join(cli_out, "report.json")))
+assert cli_report["evaluation"]["figures"] == figures
+assert cli_report["meshes"] == report["meshes"] and cli_report["holes"] == report["holes"]
+a, b = cloud_io.read(report["model_ply"]), cloud_io.read(cli_report["model_ply"])
+assert len(a.faces) == len(b.faces) and (a.faces == b.faces).all()
+
+# the .blend holds the remainder's mesh object
+bpy.ops.wm.open_mainfile(filepath=os.path.join(out, project["name"] + ".blend"))
+meshes = sorted(o.get("reliquary_component") for o in bpy.context.scene.objects if o.get("reliquary_kind") == "mesh")
+assert meshes == sorted(names), meshes
+assert bpy.context.scene.reliquary.mesh_remainder
+print("test_default_settings_chapel: OK")
