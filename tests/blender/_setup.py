@@ -78,3 +78,23 @@ def world(obj, positions):
 
     m = np.array([list(r) for r in obj.matrix_world])
     return np.asarray(positions, dtype=np.float64) @ m[:3, :3].T + m[:3, 3]
+
+
+def reconstruct(project_path, out, blender=True, timeout=900):
+    """report.json of a headless run on a project: scripts/reconstruct.py in a Blender child
+    (blender=True) or `reliquary reconstruct` (Debian's python3); a failed run fails the test."""
+    import json
+    import subprocess
+
+    import bpy
+
+    if blender:
+        cmd = [bpy.app.binary_path, "-b", "--factory-startup", "-P", os.path.join(SOURCE_DIR, "scripts", "reconstruct.py"),
+               "--", project_path, "--out", out]
+    else:
+        cmd = ["/usr/bin/python3", "-m", "reliquary", "reconstruct", project_path, "--out", out]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout,
+                       env=dict(os.environ, PYTHONPATH=os.path.join(SOURCE_DIR, "addon")))
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    with open(os.path.join(out, "report.json"), encoding="utf-8") as f:
+        return json.load(f)

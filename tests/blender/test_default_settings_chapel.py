@@ -7,7 +7,6 @@ About 1.5 min on 2 idle cores (two whole runs on 300 k points).
 """
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -19,7 +18,6 @@ import bpy  # noqa: E402
 _setup.register()
 from reliquary import cloud as cloud_io  # noqa: E402
 
-SCRIPT = os.path.join(_setup.SOURCE_DIR, "scripts", "reconstruct.py")
 CHAPEL = os.path.join(_setup.SOURCE_DIR, "assets", "chapel")
 tmp = tempfile.mkdtemp(prefix="reliquary-defaults-")
 
@@ -38,10 +36,7 @@ json.dump(project, open(path, "w"), indent=1)
 names = [c["name"] for c in project["components"]] + [project["remainder"]]
 
 out = os.path.join(tmp, "blender")
-r = subprocess.run([bpy.app.binary_path, "-b", "--factory-startup", "-P", SCRIPT, "--", path, "--out", out],
-                   capture_output=True, text=True, timeout=900)
-assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-report = json.load(open(os.path.join(out, "report.json")))
+report = _setup.reconstruct(path, out)
 figures = report["evaluation"]["figures"]
 for n in names + ["model"]:
     print("test_default_settings_chapel: %-13s F %.3f" % (n, figures[n]["fscore"]))
@@ -63,12 +58,7 @@ assert "box-1" not in filled and "box-2" not in filled, (auto["box-1"], auto["bo
 assert report["model"]["nonmanifold_edges"] == 0, report["model"]
 
 # `reliquary reconstruct` on the same project: the same model
-cli_out = os.path.join(tmp, "cli")
-r = subprocess.run(["/usr/bin/python3", "-m", "reliquary", "reconstruct", path, "--out", cli_out],
-                   capture_output=True, text=True, timeout=900,
-                   env=dict(os.environ, PYTHONPATH=os.path.join(_setup.SOURCE_DIR, "addon")))
-assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-cli_report = json.load(open(os.path.join(cli_out, "report.json")))
+cli_report = _setup.reconstruct(path, os.path.join(tmp, "cli"), blender=False)
 assert cli_report["evaluation"]["figures"] == figures
 assert cli_report["meshes"] == report["meshes"] and cli_report["holes"] == report["holes"]
 a, b = cloud_io.read(report["model_ply"]), cloud_io.read(cli_report["model_ply"])

@@ -62,10 +62,7 @@ path = os.path.join(tmp, "room2.json")
 json.dump(project, open(path, "w"), indent=1)
 
 out = os.path.join(tmp, "out")
-r = subprocess.run([bpy.app.binary_path, "-b", "--factory-startup", "-P", SCRIPT, "--", path, "--out", out],
-                   capture_output=True, text=True, timeout=600)
-assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-report = json.load(open(os.path.join(out, "report.json")))
+report = _setup.reconstruct(path, out)
 steps = [s["step"] for s in report["steps"]]
 names = ["ground", "wall-west", "wall-east", "wall-south", "wall-north", "plinth"]
 expected = ["import", "pose", "planes", "segment"] + [x for n in names for x in ("mesh " + n, "holes " + n)] + [
@@ -90,12 +87,7 @@ site = json.load(open(os.path.join(out, "web", "site.json")))  # the walkthrough
 assert [a["label"] for a in site["annotations"]] == ["Plinth"] and os.path.isfile(os.path.join(out, "web", "index.html"))
 
 # `reliquary reconstruct` (no Blender) on the same project: the same model, the same report schema
-cli_out = os.path.join(tmp, "cli")
-r = subprocess.run(["/usr/bin/python3", "-m", "reliquary", "reconstruct", path, "--out", cli_out],
-                   capture_output=True, text=True, timeout=600,
-                   env=dict(os.environ, PYTHONPATH=os.path.join(_setup.SOURCE_DIR, "addon")))
-assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-cli_report = json.load(open(os.path.join(cli_out, "report.json")))
+cli_report = _setup.reconstruct(path, os.path.join(tmp, "cli"), blender=False)
 a, b = cloud_io.read(report["model_ply"]), cloud_io.read(cli_report["model_ply"])
 np.testing.assert_array_equal(a.faces, b.faces)
 np.testing.assert_array_equal(a.world_positions(), b.world_positions())
