@@ -7,7 +7,8 @@ room. ``scan_vertical`` takes it, in the current world frame (object matrices ap
    stations agree within STATION_AGREE_DEG (levelled scanners);
 2. else the horizontal surfaces: the dominant direction of the point normals that lie near the
    current vertical (floor, shelf tops, box lids; windows of 30, 15 and 5 degrees in turn), so a
-   scan tilted by up to about 30 degrees (e.g. by an earlier PCA) is levelled again.
+   scan tilted by up to about 30 degrees (e.g. by an earlier PCA) is levelled again;
+3. else (fewer than MIN_HORIZONTAL_SHARE of the normals on such a surface) the current z.
 
 ``pose_matrices(clouds, matrices, mode)`` gives the new object matrices:
 - "upright": level (the scan's vertical -> +z), then turn about z only so the largest spread lies
@@ -24,6 +25,8 @@ from .settings import PCA_TILT_WARN_DEG
 STATION_AGREE_DEG = 2.0      # levelled stations: their up vectors agree within this
 VERTICAL_SAMPLES = 100_000   # points (evenly strided) whose normals give the horizontal surfaces
 VERTICAL_WINDOWS = (30.0, 15.0, 5.0)  # degrees around the current estimate, in turn
+MIN_HORIZONTAL_SHARE = 0.02  # fewer sampled normals within 5 degrees of it: no horizontal surface found
+                             # (random directions give 0.4 %; the committed chapel 9.6 %)
 POSES = ("none", "pca", "upright")
 
 
@@ -104,6 +107,9 @@ def scan_vertical(clouds, matrices, progress=None):
     start = st[0] if st is not None else np.array([0.0, 0.0, 1.0])
     up, share = surface_vertical(clouds, matrices, start, progress)
     info = {"source": "horizontal surfaces", "horizontal_share": round(share, 4)}
+    if share < MIN_HORIZONTAL_SHARE:  # nothing level to go by: keep the frame's z (or the stations')
+        up = _unit(start)
+        info["source"] = "stations' mean" if st is not None else "current z (no horizontal surfaces found)"
     if st is not None:
         info["stations_spread_deg"] = round(st[1], 3)
     return up, info

@@ -133,3 +133,11 @@ def test_station_poses_give_the_vertical_when_the_file_has_them():
     assert pose.tilt_deg(new[0], (0, 0, 1)) < 1e-6
     with pytest.raises(ValueError, match="expected 'upright' or 'pca', got 'tilt'"):
         pose.pose_matrices([c], [np.eye(4)], "tilt")
+
+
+def test_upright_without_horizontal_surfaces_keeps_z():
+    rng = np.random.default_rng(5)
+    c = PointCloud(positions=(rng.uniform(-1, 1, (20000, 3)) * [4, 2, 1]).astype(np.float32))
+    new, rep = pose.pose_matrices([c], [np.eye(4)], "upright")
+    assert rep["source"] == "current z (no horizontal surfaces found)" and rep["horizontal_share"] < 0.02
+    assert pose.tilt_deg(new[0], (0, 0, 1)) < 1e-9
