@@ -54,10 +54,10 @@ def large_holes(found):
     return [h for h in found if h["kind"] in ("planar", "curved")]
 
 
-def auto_fill(cloud, mesh, found, is_remainder=False, progress=None):
-    """(insert Mesh or None, verdict dict): the automatic plane fill of one component (see above)."""
-    from . import reconstruction
+def auto_fill(cloud, mesh, found, fill, is_remainder=False, progress=None):
+    """(insert Mesh or None, verdict dict): the automatic plane fill of one component (see above).
 
+    fill: reconstruction.fill_from_plane (passed in: this module stays below reconstruction)."""
     large = large_holes(found)
     verdict = {"large_holes": len(large)}
     if is_remainder:
@@ -66,7 +66,7 @@ def auto_fill(cloud, mesh, found, is_remainder=False, progress=None):
     if not large:
         verdict["fill"] = "no: no large holes"
         return None, verdict
-    insert = reconstruction.fill_from_plane(cloud, mesh, face="auto", mode="holes", progress=progress)
+    insert = fill(cloud, mesh, face="auto", mode="holes", progress=progress)
     r = insert.report
     near = float(r["face_counts"][r["face"]]) / max(len(cloud), 1) if 0 <= r["face"] < 6 else 0.0
     verdict.update(face=int(r["face"]), near_share=round(near, 4))

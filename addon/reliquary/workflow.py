@@ -22,9 +22,9 @@ import numpy as np
 
 from . import cloud as cloud_io
 from . import reconstruction
+from .defaults import remainder_left_out
 from .measure import StepMeter
 from .reconstruction import Mesh
-from .defaults import remainder_left_out
 from .settings import FinishSettings, HolesSettings, MeshSettings
 
 
@@ -194,7 +194,8 @@ def holes(cloud, component_mesh, settings, offset=None, progress=None, remainder
         done += 1
     verdict = None
     if s.fill == "auto":
-        insert, verdict = auto_fill(cloud, component_mesh, found, is_remainder=remainder, progress=part())
+        insert, verdict = auto_fill(cloud, component_mesh, found, reconstruction.fill_from_plane,
+                                    is_remainder=remainder, progress=part())
         if insert is not None:
             inserts.append(("fill", "auto", insert))
         done += 1

@@ -73,8 +73,9 @@ def test_remainder_is_meshed_by_default_or_the_run_warns_with_the_count():
 def test_auto_fill_never_on_the_remainder_nor_without_large_holes():
     c = grid(0.02, n=30)
     m = workflow.mesh(c, {"min_component": 10})
-    assert defaults.auto_fill(c, m, [], is_remainder=True)[1]["fill"].startswith("no: the remainder")
-    assert defaults.auto_fill(c, m, [{"kind": "small"}, {"kind": "outer"}])[1]["fill"] == "no: no large holes"
+    never = None  # the fill is not even tried
+    assert defaults.auto_fill(c, m, [], never, is_remainder=True)[1]["fill"].startswith("no: the remainder")
+    assert defaults.auto_fill(c, m, [{"kind": "small"}, {"kind": "outer"}], never)[1]["fill"] == "no: no large holes"
     h = workflow.holes(c, m, {}, remainder=True)
     assert h.auto_fill["fill"].startswith("no: the remainder") and all(k != "fill" for k, _, _ in h.inserts)
 

@@ -40,9 +40,10 @@ def wall_cloud(hole=True, spacing=0.01, seed=5):
 
 def test_mesh_settings_defaults_and_errors():
     s = MeshSettings.parse()
-    assert s == MeshSettings.parse({}) and s.radii == [2.0, 4.0] and s == MeshSettings()
+    assert s == MeshSettings.parse({}) and s.radii == [1.5, 3.0, 6.0] and s == MeshSettings()
+    assert s.size == 0.0  # derived from the component's measured spacing (defaults.resolve_mesh)
     assert MeshSettings.parse({"radii": "3, 6"}).radii == [3.0, 6.0]
-    with pytest.raises(ValueError, match=r"mesh.size: expected 0.0001..100, got -1"):
+    with pytest.raises(ValueError, match=r"mesh.size: expected 0..100, got -1"):
         MeshSettings.parse({"size": -1})
     with pytest.raises(ValueError, match=r"mesh.sampling: expected one of 'poisson', 'voxel', 'none', got 'grid'"):
         MeshSettings.parse({"sampling": "grid"})
@@ -63,7 +64,7 @@ def test_settings_round_trip_and_one_default():
         assert cls.parse(cls().to_dict()) == cls()
     h = HolesSettings.parse({"fill": [{"face": "3"}], "patches": [{"path": "p.ply"}]})
     assert h.fill[0].face == 3 and h.fill[0].mode == "holes" and h.patches[0].support == 0.1
-    assert h.close_max_edges == h.small_max_edges == 60  # two settings now, no longer one doing both
+    assert (h.close_max_edges, h.small_max_edges) == (30, 60)  # two settings now, no longer one doing both
     with pytest.raises(ValueError, match=r"holes.fill\[0\].face: expected 'auto' or 0..5, got 7"):
         HolesSettings.parse({"fill": [{"face": 7}]})
     with pytest.raises(ValueError, match=r"holes.patches\[0\].path"):
