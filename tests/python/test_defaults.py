@@ -142,3 +142,15 @@ def test_upright_without_horizontal_surfaces_keeps_z():
     new, rep = pose.pose_matrices([c], [np.eye(4)], "upright")
     assert rep["source"] == "current z (no horizontal surfaces found)" and rep["horizontal_share"] < 0.02
     assert pose.tilt_deg(new[0], (0, 0, 1)) < 1e-9
+
+
+def test_ptx_station_poses_give_the_vertical(cli, tmp_path):
+    r = cli("simulate", tmp_path / "sim", "--points", 30000, "--seed", 4, "--no-pts")
+    assert r.returncode == 0, r.stderr
+    files = sorted((tmp_path / "sim" / "stations").glob("*.ptx"))[:3]
+    first = cloud_io.read(files[0])
+    clouds = [cloud_io.read(f, offset=first.offset) for f in files]  # headings differ: real poses
+    assert not np.allclose(clouds[0].stations[0]["transform"][:3, :3], np.eye(3))
+    new, rep = pose.pose_matrices(clouds, [rotation(0, 6.0)] * 3, "upright")
+    assert rep["source"] == "stations" and rep["tilt_before_deg"] == pytest.approx(6.0, abs=1e-6)
+    assert pose.tilt_deg(new[0], (0, 0, 1)) < 1e-6
