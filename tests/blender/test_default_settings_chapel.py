@@ -3,7 +3,7 @@ and hole setting removed (and no remainder_mesh / remainder_holes) gives, headle
 remainder meshed and F >= 0.95 at 1 cm -- through scripts/reconstruct.py (Blender) and through
 `reliquary reconstruct` (no Blender), which must agree. The sizes come from each component's
 measured spacing (report "derived"), the plane fills from defaults.auto_fill (report "auto_fill").
-About 1.5 min on 2 idle cores (two whole runs on 300 k points).
+Two whole runs on 300 k points: 5.3 min measured at load 19 on 2 cores (about 1.5 min idle).
 """
 import json
 import os
@@ -30,7 +30,7 @@ for c in project["components"]:
 project.pop("remainder_mesh", None)
 project.pop("remainder_holes", None)
 project["finish"]["truth"] = os.path.join(CHAPEL, project["finish"]["truth"])
-project["finish"]["web"] = False  # the site is tested elsewhere; keep this run short
+project["finish"].update(web=False, simplify_faces=0)  # site and web model are tested elsewhere: a short run
 path = os.path.join(tmp, "stripped.json")
 json.dump(project, open(path, "w"), indent=1)
 names = [c["name"] for c in project["components"]] + [project["remainder"]]
@@ -57,12 +57,16 @@ assert "roof" not in filled and auto["roof"]["fill"].startswith("no: the remaind
 assert "box-1" not in filled and "box-2" not in filled, (auto["box-1"], auto["box-2"])
 assert report["model"]["nonmanifold_edges"] == 0, report["model"]
 
-# `reliquary reconstruct` on the same project: the same model
+# `reliquary reconstruct` on the same project gives the same model, so the same F (not evaluated
+# twice: without finish.truth the run skips the evaluator, about 10 s)
+del project["finish"]["truth"]
+json.dump(project, open(path, "w"), indent=1)
 cli_report = _setup.reconstruct(path, os.path.join(tmp, "cli"), blender=False)
-assert cli_report["evaluation"]["figures"] == figures
+assert "evaluation" not in cli_report
 assert cli_report["meshes"] == report["meshes"] and cli_report["holes"] == report["holes"]
 a, b = cloud_io.read(report["model_ply"]), cloud_io.read(cli_report["model_ply"])
 assert len(a.faces) == len(b.faces) and (a.faces == b.faces).all()
+assert (a.world_positions() == b.world_positions()).all() and (a.colors == b.colors).all()
 
 # the .blend holds the remainder's mesh object
 bpy.ops.wm.open_mainfile(filepath=os.path.join(out, project["name"] + ".blend"))
