@@ -30,7 +30,7 @@ for c in project["components"]:
 project.pop("remainder_mesh", None)
 project.pop("remainder_holes", None)
 project["finish"]["truth"] = os.path.join(CHAPEL, project["finish"]["truth"])
-project["finish"].update(web=False, simplify_faces=0)  # site and web model are tested elsewhere: a short run
+project["finish"]["web"] = False  # the site is tested elsewhere; keep this run short
 path = os.path.join(tmp, "stripped.json")
 json.dump(project, open(path, "w"), indent=1)
 names = [c["name"] for c in project["components"]] + [project["remainder"]]
