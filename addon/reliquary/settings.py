@@ -231,6 +231,23 @@ class HolesSettings(Settings):
 
 
 @dataclass
+class SeamsSettings(Settings):
+    """Closing the merged model (workflow.seams, addon/reliquary/seams.py): seams bridged, loops closed."""
+
+    KEY = "seams"
+    enabled: bool = setting(True, "bridge the seams and close the remaining loops of the merged model")
+    gap: float = setting(0.05, "bridge facing borders at most this far apart, metres", lo=1e-4, hi=1.0)
+    max_angle: float = setting(60.0, "a bridge leaves each border within this angle of its hole direction, degrees",
+                               lo=1.0, hi=179.0)
+    close_max_edges: int = setting(1500, "close loops of at most this many edges (Liepa 2003; 0: bridge only)",
+                                   lo=0, hi=5000)
+    seen_tolerance: float = setting(0.03, "a closing point counts as seen through when a station's ray passes it "
+                                          "with no scan point within this distance, metres", lo=1e-4, hi=1.0)
+    max_seen_fraction: float = setting(0.1, "a closing seen through at more of its points than this fraction is "
+                                            "refused (an opening or scanned surface behind it)", lo=0.0, hi=1.0)
+
+
+@dataclass
 class FinishSettings(Settings):
     """Merge, web model, camera and evaluation of the whole model."""
 

@@ -188,7 +188,7 @@ void bind_hole_filling(py::module_& m) {
   m.def(
       "close_holes",
       [](py::handle vertices, py::handle faces, int max_edges, bool refine, bool fair, bool keep_outer,
-         py::object progress) {
+         std::vector<int32_t> keep_open, py::object progress) {
         auto V = f3(vertices, "vertices");
         auto F = i3(faces, "faces");
         CloseHolesOptions o;
@@ -196,6 +196,7 @@ void bind_hole_filling(py::module_& m) {
         o.refine = refine;
         o.fair = fair;
         o.keep_outer = keep_outer;
+        o.keep_open = std::move(keep_open);
         CloseHolesResult r = run_released(progress, [&](ProgressCallback cb) { return close_holes(V.map(), F.map(), o, cb); });
         py::dict d;
         d["vertices"] = to_numpy(std::move(r.vertices));
@@ -207,8 +208,10 @@ void bind_hole_filling(py::module_& m) {
         return d;
       },
       py::arg("vertices"), py::arg("faces"), py::arg("max_edges") = 60, py::arg("refine") = true,
-      py::arg("fair") = true, py::arg("keep_outer") = true, py::arg("progress") = py::none(),
-      "Closes holes of at most max_edges edges (Liepa 2003); the originals come first in the result.");
+      py::arg("fair") = true, py::arg("keep_outer") = true, py::arg("keep_open") = std::vector<int32_t>{},
+      py::arg("progress") = py::none(),
+      "Closes holes of at most max_edges edges (Liepa 2003), except loops through a vertex of keep_open; "
+      "the originals come first in the result.");
 
   m.def(
       "oriented_bounding_box",

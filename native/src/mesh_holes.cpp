@@ -238,6 +238,7 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
   }
   for (size_t i = 0; i < sigma.size(); ++i) if (degree[i]) sigma[i] /= degree[i];
 
+  std::unordered_set<int32_t> keep_open(o.keep_open.begin(), o.keep_open.end());
   CloseHolesResult res;
   const size_t original_vertices = pos.size(), original_faces = faces.size();
   auto face_normal = [&](int f) { return normal_of(pos[faces[f][0]], pos[faces[f][1]], pos[faces[f][2]]); };
@@ -263,6 +264,11 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
     const Hole& h = holes[hi];
     const int n = h.edges;
     if (h.kind == HoleClass::outer || n > o.max_edges) { res.skipped++; continue; }
+    if (!keep_open.empty() &&
+        std::any_of(h.loop.begin(), h.loop.end(), [&](int32_t v) { return keep_open.count(v) != 0; })) {
+      res.skipped++;
+      continue;
+    }
     std::vector<Eigen::Vector3d> P(n);
     std::vector<Eigen::Vector3d> outer(n);
     bool ok = true;

@@ -45,6 +45,7 @@ struct CloseHolesOptions {
   double density = 1.4142135;  // Liepa's alpha (sqrt 2)
   bool fair = true;            // bi-Laplacian fairing of the new vertices (uniform weights)
   bool keep_outer = true;      // never close the loop of largest perimeter
+  std::vector<int32_t> keep_open;  // vertex ids: a loop through any of them stays open (openings)
 };
 
 struct CloseHolesResult {

@@ -1,0 +1,165 @@
+"""Closing the merged model (bpy-free): seams bridged, then every remaining loop closed but the openings.
+
+Issue 20's "no holes left", after workflow.merge:
+
+1. seams: facing borders of neighbouring components within `gap` are joined by zipper strips
+   (native bridge_seams: shortest-diagonal strips, never across scanned surface, edge-manifold);
+2. every remaining boundary loop is closed (Liepa 2003, native close_holes) except
+   - the project's openings (``project["openings"]``: boxes; a loop with half its rim inside one
+     stays open, e.g. the doorway), and
+   - loops a station saw through: a closing whose points a station's ray reaches, unblocked by the
+     model, with no scan point there, covers space the scanner saw to be empty — an opening to the
+     outside (the scan's outer limit: nothing beyond) or a gap in front of scanned surface (it
+     would hide it). Such a closing is refused and the loop stays open.
+
+Every insert stays its own Mesh ("seams": the strips; "close": the closings), so a user can remove
+it; the report lists each with its area and kind, and every loop left open with the reason.
+"""
+import numpy as np
+
+from . import native
+from .reconstruction import Mesh, compact, find_holes, topology
+from .settings import SeamsSettings
+
+
+def _box_contains(box, points):
+    lo, hi = np.asarray(box["min"], np.float64), np.asarray(box["max"], np.float64)
+    return np.all((points >= lo) & (points <= hi), axis=1)
+
+
+def opening_of(loop_points, openings):
+    """The name of the first opening (project boxes) holding at least half of the loop's rim, or None."""
+    for i, o in enumerate(openings or []):
+        if np.mean(_box_contains(o, loop_points)) >= 0.5:
+            return o.get("name") or "opening-%d" % i
+    return None
+
+
+def _edge_parts(faces):
+    """Connected parts of `faces` (joined by shared edges): an id per face."""
+    n = len(faces)
+    if n == 0:
+        return np.zeros(0, np.int64)
+    e = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    fid = np.tile(np.arange(n), 3)
+    _, inv = np.unique(e, axis=0, return_inverse=True)
+    parent = np.arange(n)
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+    order = np.argsort(inv, kind="stable")
+    inv_s, fid_s = inv[order], fid[order]
+    same = np.flatnonzero(inv_s[1:] == inv_s[:-1])
+    for k in same:
+        a, b = find(fid_s[k]), find(fid_s[k + 1])
+        if a != b:
+            parent[max(a, b)] = min(a, b)
+    return np.array([find(i) for i in range(n)])
+
+
+def seen_through(model, points, scan_index, stations, tolerance):
+    """Mask of `points` (closing samples) a station saw through: some station's ray reaches the
+    point unblocked by `model` (a MeshIndex) and no scan point lies within `tolerance` of it."""
+    points = np.ascontiguousarray(points, np.float32)
+    if len(points) == 0 or stations is None or len(stations) == 0:
+        return np.zeros(len(points), bool)
+    near = np.asarray(scan_index.nearest(points)[1]) <= tolerance if scan_index is not None else np.zeros(len(points), bool)
+    seen = np.zeros(len(points), bool)
+    for s in np.asarray(stations, np.float32):
+        d = points - s
+        length = np.linalg.norm(d, axis=1)
+        ok = length > tolerance
+        unit = np.zeros_like(d)
+        unit[ok] = d[ok] / length[ok, None]
+        hit = model.ray_cast(np.repeat(s[None], len(points), axis=0), unit, t_max=np.float32(np.inf))
+        dist = np.asarray(hit["distances"])
+        seen |= ok & (dist > length - tolerance)  # nothing in the way before the point
+    return seen & ~near
+
+
+def close_model(model, settings=None, openings=None, scan=None, stations=None, progress=None):
+    """The merged Mesh with its seams bridged and its loops closed; returns (Mesh, inserts, report).
+
+    inserts: [(kind, key, Mesh)] with kind "seams" or "close" (each its own piece; vertices are
+    copies of the model's, so it welds back exactly). scan: (N, 3) scan points in the model's
+    frame; stations: (S, 3) scanner positions (both optional: without them no closing is refused
+    for being seen through)."""
+    from .pipeline import sub_progress
+
+    s = SeamsSettings.parse(settings)
+    nat = native.load()
+    V0 = model.vertices
+    report = dict(settings=s.to_dict())
+    before = topology(model)
+    report["before"] = {"boundary_edges": int(before["boundary_edges"]), "holes": len(find_holes(model))}
+    b = nat.bridge_seams(V0, model.faces, gap=s.gap, max_angle=s.max_angle, progress=sub_progress(progress, 0.0, 0.4))
+    F1 = np.asarray(b["faces"], np.int32)
+    n0 = len(model.faces)
+    report["seams"] = {"strips": int(b["strips"]), "faces": int(b["new_faces"]), "flipped_faces": int(b["flipped_faces"]),
+                       "bridged_edges": int(b["bridged_edges"]), "refused_crossing": int(b["refused_crossing"]),
+                       "area": round(float(np.sum(b["strip_area"])), 4),
+                       "median_gap": round(float(np.median(b["strip_gap"])), 4) if len(b["strip_gap"]) else None}
+    bridged = Mesh(V0, F1, model.offset, model.colors)
+    loops = find_holes(bridged) if len(F1) else []
+    open_loops, keep_open = [], []
+    for h in loops:
+        name = opening_of(V0[h["loop"]].astype(np.float64), openings)
+        if name is not None:
+            open_loops.append(dict(edges=h["edges"], perimeter=round(h["perimeter"], 3), reason="opening " + name,
+                                   centroid=[round(float(x), 3) for x in h["centroid"]]))
+            keep_open.extend(int(v) for v in h["loop"])
+        elif h["edges"] > s.close_max_edges:
+            open_loops.append(dict(edges=h["edges"], perimeter=round(h["perimeter"], 3), reason="too long",
+                                   centroid=[round(float(x), 3) for x in h["centroid"]]))
+    V2, F2 = V0, F1
+    closings = []
+    if s.close_max_edges > 0 and loops:
+        r = nat.close_holes(V0, F1, max_edges=int(s.close_max_edges), keep_outer=False, keep_open=keep_open,
+                            progress=sub_progress(progress, 0.4, 0.8))
+        V2, F2 = np.asarray(r["vertices"], np.float32), np.asarray(r["faces"], np.int32)
+        caps = F2[len(F1):]
+        part = _edge_parts(caps)
+        ids = np.unique(part)
+        refuse = np.zeros(len(caps), bool)
+        scan_index = nat.PointIndex(np.ascontiguousarray(scan, np.float32)) if scan is not None and len(scan) else None
+        mesh_index = nat.MeshIndex(V2, F1) if stations is not None and len(stations) else None
+        centres = V2[caps].mean(axis=1)
+        seen = (seen_through(mesh_index, centres, scan_index, stations, s.seen_tolerance)
+                if mesh_index is not None else np.zeros(len(caps), bool))
+        tri_area = 0.5 * np.linalg.norm(np.cross(V2[caps[:, 1]] - V2[caps[:, 0]], V2[caps[:, 2]] - V2[caps[:, 0]]), axis=1)
+        for i in ids:
+            sel = part == i
+            a = float(tri_area[sel].sum())
+            frac = float(np.sum(tri_area[sel & seen]) / a) if a > 0 else 0.0
+            entry = dict(kind="liepa", faces=int(sel.sum()), area=round(a, 5), seen_fraction=round(frac, 3),
+                         centroid=[round(float(x), 3) for x in centres[sel].mean(axis=0)])
+            if frac > s.max_seen_fraction:
+                refuse |= sel
+                open_loops.append(dict(entry, reason="seen through (an opening, or scanned surface behind it)"))
+            else:
+                closings.append(entry)
+        F2 = np.concatenate([F1, caps[~refuse]])
+    colors = model.colors
+    if colors is not None and len(V2) > len(V0):  # new (fairing) vertices: the nearest original's colour
+        idx = np.asarray(nat.PointIndex(V0).nearest(V2[len(V0):])[0])
+        colors = np.concatenate([colors, colors[idx]])
+    out = compact(Mesh(V2, F2, model.offset, colors))
+    inserts = []
+    for kind, faces in (("seams", F1[n0:]), ("close", F2[len(F1):])):
+        if len(faces):
+            used, inv = np.unique(faces.ravel(), return_inverse=True)
+            inserts.append((kind, "", Mesh(V2[used], inv.reshape(-1, 3), model.offset,
+                                           None if colors is None else colors[used])))
+    after = topology(out)
+    left = find_holes(out) if len(out.faces) else []
+    report["closings"] = closings
+    report["closed"] = len(closings)
+    report["closed_area"] = round(sum(c["area"] for c in closings), 4)
+    report["open"] = open_loops
+    report["after"] = {"boundary_edges": int(after["boundary_edges"]), "holes": len(left),
+                       "nonmanifold_edges": int(after["nonmanifold_edges"])}
+    out.report = dict(model.report, seams=report)
+    return out, inserts, report

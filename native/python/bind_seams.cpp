@@ -1,0 +1,36 @@
+// Binding for seam_bridge.h (the workflow's seams step after the merge).
+#include <pybind11/stl.h>
+#include "common.h"
+#include "reliquary/seam_bridge.h"
+
+namespace rq::py_bind {
+
+void bind_seams(py::module_& m) {
+  m.def(
+      "bridge_seams",
+      [](py::handle vertices, py::handle faces, double gap, double max_angle, int min_chain, int min_hops,
+         double max_diagonal, bool orient, py::object progress) {
+        const MeshArrays mesh = mesh_arrays(vertices, faces);
+        SeamOptions o;
+        o.gap = gap;
+        o.max_angle = max_angle;
+        o.min_chain = min_chain;
+        o.min_hops = min_hops;
+        o.max_diagonal = max_diagonal;
+        o.orient = orient;
+        SeamResult r = run_released(progress, [&](ProgressCallback cb) { return bridge_seams(mesh.V(), mesh.F(), o, cb); });
+        return py::dict("faces"_a = to_numpy(std::move(r.faces)), "strip"_a = to_numpy(std::move(r.strip)),
+                        "strips"_a = r.strips, "new_faces"_a = r.new_faces, "flipped_faces"_a = r.flipped_faces,
+                        "bridged_edges"_a = r.bridged_edges, "refused_crossing"_a = r.refused_crossing,
+                        "strip_area"_a = r.strip_area, "strip_gap"_a = r.strip_gap);
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("gap") = SeamOptions{}.gap,
+      py::arg("max_angle") = SeamOptions{}.max_angle, py::arg("min_chain") = SeamOptions{}.min_chain,
+      py::arg("min_hops") = SeamOptions{}.min_hops, py::arg("max_diagonal") = SeamOptions{}.max_diagonal,
+      py::arg("orient") = SeamOptions{}.orient, py::arg("progress") = py::none(),
+      "Bridges facing boundary chains within gap by shortest-diagonal zipper strips (faces only, no new "
+      "vertex), after orienting the faces consistently. Returns dict(faces (input first), strip, strips, "
+      "new_faces, flipped_faces, bridged_edges, refused_crossing, strip_area, strip_gap).");
+}
+
+}  // namespace rq::py_bind
