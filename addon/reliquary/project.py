@@ -29,6 +29,8 @@ to the project file's folder.
       "remainder_mesh": {mesh settings},   # optional: mesh the remainder too
       "remainder_holes": {holes settings}, # optional: and close / fill its holes
       "finish": {"weld": 0.0, "simplify_faces": 0, "camera": true, "web": true, "truth": "truth.ply", "tau": 0.01},
+      "seams": {"enabled": true, "gap": 0.05, "close_max_edges": 300, ...},  # optional: settings.SeamsSettings
+      "openings": [{"name": "doorway", "min": [x, y, z], "max": [x, y, z]}],  # loops left open (boxes)
       "annotations": [{"label": "Shelf", "text": "...", "position": [x, y, z]}],  # hotspots of the site
       "settings": {"pick_tolerance": 0.01}
     }
@@ -45,7 +47,7 @@ import os
 import numpy as np
 
 from . import safe_write
-from .settings import FinishSettings, HolesSettings, MeshSettings
+from .settings import FinishSettings, HolesSettings, MeshSettings, SeamsSettings
 
 VERSION = 2
 POSES = ("none", "pca", "upright")
@@ -240,6 +242,10 @@ def validate(data, source="project"):
         out["remainder_holes"] = _holes_settings(data["remainder_holes"], source + ".remainder_holes")
     if "finish" in data:
         out["finish"] = _finish_settings(data["finish"], source + ".finish")
+    if "seams" in data:
+        out["seams"] = _seams_settings(data["seams"], source + ".seams")
+    if "openings" in data:
+        out["openings"] = _openings(data["openings"], source + ".openings")
     annotations = _get(data, "annotations", source, "list", required=False, default=[])
     if annotations:
         from .website import check_annotations
@@ -308,6 +314,23 @@ def _checked(cls):
 _mesh_settings = _checked(MeshSettings)
 _holes_settings = _checked(HolesSettings)
 _finish_settings = _checked(FinishSettings)
+_seams_settings = _checked(SeamsSettings)
+
+
+def _openings(items, where):
+    """[{"name", "min": [x, y, z], "max": [x, y, z]}]: boxes; a loop with half its rim inside one stays open."""
+    if not isinstance(items, list):
+        _fail(where, "expected a list of boxes {name, min, max}, got %s" % _type_name(items))
+    out = []
+    for i, o in enumerate(items):
+        w = "%s[%d]" % (where, i)
+        if not isinstance(o, dict):
+            _fail(w, "expected an object {name, min, max}, got %s" % _type_name(o))
+        lo, hi = _vec3(_get(o, "min", w, "list"), w + ".min"), _vec3(_get(o, "max", w, "list"), w + ".max")
+        if any(a > b for a, b in zip(lo, hi)):
+            _fail(w, "min %s must not exceed max %s" % (lo, hi))
+        out.append({"name": _get(o, "name", w, "str", required=False, default="opening-%d" % i), "min": lo, "max": hi})
+    return out
 
 
 def _project_paths(project, fix):

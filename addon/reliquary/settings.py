@@ -239,7 +239,7 @@ class SeamsSettings(Settings):
     gap: float = setting(0.05, "bridge facing borders at most this far apart, metres", lo=1e-4, hi=1.0)
     max_angle: float = setting(60.0, "a bridge leaves each border within this angle of its hole direction, degrees",
                                lo=1.0, hi=179.0)
-    close_max_edges: int = setting(1500, "close loops of at most this many edges (Liepa 2003; 0: bridge only)",
+    close_max_edges: int = setting(300, "close loops of at most this many edges (Liepa 2003; 0: bridge only)",
                                    lo=0, hi=5000)
     seen_tolerance: float = setting(0.03, "a closing point counts as seen through when a station's ray passes it "
                                           "with no scan point within this distance, metres", lo=1e-4, hi=1.0)

@@ -24,7 +24,7 @@ from . import cloud as cloud_io
 from . import reconstruction
 from .measure import StepMeter
 from .reconstruction import Mesh
-from .settings import FinishSettings, HolesSettings, MeshSettings
+from .settings import FinishSettings, HolesSettings, MeshSettings, SeamsSettings
 
 
 class Run:
@@ -216,6 +216,19 @@ def merge(pieces, settings=None, progress=None):
     return reconstruction.merge(pieces, weld_distance=s.weld, progress=progress)
 
 
+def seams(model, project, parts, progress=None):
+    """The merged model with its seams bridged and its loops closed but the openings (seams.close_model):
+    returns (Mesh, inserts [(kind, key, Mesh)], report)."""
+    from .reconstruction import station_positions
+    from .seams import close_model
+
+    scan = [p.positions for p in parts.values() if len(p)]
+    stations = [st for st in (station_positions(p) for p in parts.values() if len(p)) if st is not None]
+    stations = np.unique(np.concatenate(stations), axis=0) if stations else None
+    return close_model(model, project.get("seams"), openings=project.get("openings"),
+                       scan=np.concatenate(scan) if scan else None, stations=stations, progress=progress)
+
+
 def simplify(model, settings=None, progress=None):
     """The web model (None when finish.simplify_faces is 0 or the model is already small enough)."""
     s = FinishSettings.parse(settings)
@@ -265,6 +278,7 @@ class ModelResult:
     web: Optional[Mesh] = None           # the simplified web model
     view: Optional[dict] = None          # the walkthrough camera (walkthrough_view)
     report: dict = field(default_factory=dict)
+    inserts: list = field(default_factory=list)  # the model's own inserts [(kind, key, Mesh)] (seams step)
 
     def pieces(self):
         """The model's pieces in merge order: every component mesh, then every insert."""
@@ -321,6 +335,19 @@ def reconstruct_model(project, parts, run, interior=None):
                        "holes_left": len(loops)}
     run.step("merge", t0, sum(len(p.faces) for p in pieces), len(out.model.faces), counts="triangles",
              triangles=len(out.model.faces), nonmanifold_edges=int(topo["nonmanifold_edges"]), holes_left=len(loops))
+    if SeamsSettings.parse(project.get("seams")).enabled:
+        t0 = time.perf_counter()
+        faces_in = len(out.model.faces)
+        out.model, out.inserts, report["seams"] = _with_progress(run, "seams", lambda p: seams(out.model, project, parts, p))
+        after = report["seams"]["after"]
+        report["model"].update(triangles=len(out.model.faces), vertices=len(out.model.vertices),
+                               pieces=len(pieces) + len(out.inserts), boundary_edges=after["boundary_edges"],
+                               nonmanifold_edges=after["nonmanifold_edges"], holes_left=after["holes"],
+                               inserts={insert_name("model", k, key): {"kind": k, "triangles": len(m.faces),
+                                                                       "area": round(float(mesh_area(m)), 4)}
+                                        for k, key, m in out.inserts})
+        run.step("seams", t0, faces_in, len(out.model.faces), counts="triangles", strips=report["seams"]["seams"]["strips"],
+                 closed=report["seams"]["closed"], holes_left=after["holes"])
     if finish.simplify_faces > 0:
         t0 = time.perf_counter()
         out.web = _with_progress(run, "simplify", lambda p: simplify(out.model, finish, p))
@@ -345,10 +372,19 @@ def reconstruct_model(project, parts, run, interior=None):
         scan = np.concatenate([p.positions for p in parts.values() if len(p)])
         figures["model"] = _with_progress(run, "evaluate model", lambda p: evaluate(
             out.model, truth, finish.tau, scan=scan, samples=300000, progress=p))
+        for k, key, m in out.inserts:  # an insert that hides scanned surface or floats off the truth shows here
+            figures[insert_name("model", k, key)] = _with_progress(run, "evaluate model " + k, lambda p: evaluate(
+                m, truth, finish.tau, samples=50000, progress=p))
         report["evaluation"] = {"truth": finish.truth, "tau": finish.tau, "figures": figures}
         run.step("evaluate", t0, len(out.components) + 1, len(figures), counts="meshes",
                  fscore=figures["model"].get("fscore"))
     return out
+
+
+def mesh_area(mesh):
+    """Surface area of a Mesh (m^2)."""
+    v, f = mesh.vertices.astype(np.float64), mesh.faces
+    return 0.5 * np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1).sum() if len(f) else 0.0
 
 
 def insert_name(component, kind, key):

@@ -76,6 +76,10 @@ FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3", "wall-shelf-4", "wall-sh
 FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "web": True, "truth": os.path.join(HERE, "truth.ply"),
           "tau": 0.01}
 
+# The doorway's outer end (where the scan stops, beyond the steps) stays open: the seams step closes
+# every other loop of the model (docs/project-file.md, "openings").
+OPENINGS = [{"name": "doorway", "min": [4.7, -3.0, -1.0], "max": [6.3, -1.6, 3.5]}]
+
 
 def snap(index, positions, spots):
     """The scan point nearest each spot (what Place landmarks does, through a PointIndex)."""
@@ -127,6 +131,7 @@ def main():
     draft["components"] = components
     draft["remainder_mesh"] = dict(MESH)
     draft["finish"] = dict(FINISH)
+    draft["openings"] = OPENINGS
     with open(os.path.join(HERE, "annotations.json"), encoding="utf-8") as f:  # the site's hotspots
         draft["annotations"] = json.load(f)
     path = project_io.save(out, draft)

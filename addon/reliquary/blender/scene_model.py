@@ -3,7 +3,7 @@ the merged model, the web model and the walkthrough camera, as the operators wou
 Only moves data into Blender; the work was done by reliquary.workflow."""
 from .finish import add_camera, apply_merge, apply_simplify, export_glb, model_object
 from .meshes import apply_reconstruct
-from .objects import objects_of
+from .objects import apply_inserts, objects_of
 
 
 def apply_model(context, result):
@@ -11,6 +11,7 @@ def apply_model(context, result):
     apply_reconstruct(context, [(c.name, c.mesh, c.points, c.holes.inserts) for c in result.components])
     if result.model is None:
         return None
+    apply_inserts(context, "model", result.inserts)  # the seams step's strips and closings, one piece each
     pieces = objects_of(context.scene, ("mesh",)) + objects_of(context.scene, ("insert",))
     model = apply_merge(context, result.model, pieces)
     if result.web is not None:
