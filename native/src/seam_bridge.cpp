@@ -358,6 +358,16 @@ SeamResult bridge_seams(const Eigen::Ref<const RowMatX3f>& V, const Eigen::Ref<c
         if (p < 0 || p >= TL) break;
         c.b.push_back(rim_vertices[rims[target][p]]);
       }
+      if (cyclic[r] && int(run.size()) == L && cyclic[target] && dir != 0) {
+        // the whole ring faces the whole other ring (a tube cut across): close the strip on itself
+        const int p0 = at[partner[run.front()]];
+        guard = 0;
+        while (p != p0 && guard++ < TL) {
+          p = ((p + dir) % TL + TL) % TL;
+          c.b.push_back(rim_vertices[rims[target][p]]);
+        }
+        if (p == p0) c.a.push_back(c.a.front());
+      }
       if (int(std::max(c.a.size(), c.b.size())) >= o.min_chain) chains.push_back(std::move(c));
     }
   }

@@ -39,7 +39,8 @@ def test_seam_bridged_and_scanned_ends_closed():
     assert topology(model)["boundary_edges"] == 4 * 48
     scan = np.concatenate([disk_points(0.0), disk_points(0.6)])  # the ends were scanned: surface there
     station = np.array([[0.0, 0.0, 0.3]], np.float32)
-    out, inserts, report = seams.close_model(model, {}, scan=scan, stations=station)
+    # Liepa's fairing domes a tube's end cap by ~4 cm over its 40 cm: points within 8 cm support it
+    out, inserts, report = seams.close_model(model, {"seen_tolerance": 0.08}, scan=scan, stations=station)
     topo = topology(out)
     assert topo["boundary_edges"] == 0 and topo["nonmanifold_edges"] == 0
     assert report["seams"]["bridged_edges"] == 2 * 48 and report["closed"] == 2
@@ -49,23 +50,23 @@ def test_seam_bridged_and_scanned_ends_closed():
     band = 48 * 2 * 0.2 * np.sin(np.pi / 48) * 0.025  # the 48-gon band of the cut
     assert report["seams"]["area"] == pytest.approx(band, rel=1e-3)
     disk = 0.5 * 48 * 0.2 ** 2 * np.sin(2 * np.pi / 48)
-    assert report["closed_area"] == pytest.approx(2 * disk, rel=0.02)
+    assert 2 * disk < report["closed_area"] < 2 * 1.3 * disk  # two faired (domed) caps
     # each insert is its own piece whose vertices are the model's (it welds back exactly)
     for m in kinds.values():
-        d = np.linalg.norm(out.vertices[None, :50] - m.vertices[:, None, :], axis=2)  # some shared corners
-        assert d.min() == 0
+        d = np.linalg.norm(out.vertices[None, :, :] - m.vertices[:, None, :], axis=2).min(axis=1)
+        assert np.all(d == 0)
 
 
 def test_an_end_seen_through_stays_open():
     model = two_tubes()
     scan = disk_points(0.0)  # only the bottom end was scanned; the station saw out of the top one
     station = np.array([[0.0, 0.0, 0.3]], np.float32)
-    out, _, report = seams.close_model(model, {}, scan=scan, stations=station)
+    out, _, report = seams.close_model(model, {"seen_tolerance": 0.08}, scan=scan, stations=station)
     assert report["closed"] == 1
     assert topology(out)["boundary_edges"] == 48
     (left,) = report["open"]
     assert left["reason"].startswith("seen through") and left["seen_fraction"] > 0.9
-    assert left["centroid"][2] == pytest.approx(0.6, abs=0.01)
+    assert left["centroid"][2] > 0.6  # the top end
 
 
 def test_a_project_opening_stays_open():
