@@ -241,6 +241,23 @@ def drop_degenerate(mesh, passes=4):
         bad = np.flatnonzero(_zero_area(v, f))
         if len(bad) == 0:
             break
+        # directed edge -> (face, corner), kept up to date as faces are flipped (a lookup per edge,
+        # not a scan of every face per sliver: 750 slivers on a 500 k-face model took 98 s that way)
+        # only faces touching a sliver's vertex can be its twin or hold the edge a flip would make
+        near = np.flatnonzero(np.isin(f, np.unique(f[bad])).any(axis=1))
+        directed = {}
+        for i, row in zip(near.tolist(), f[near].tolist()):
+            for c in range(3):
+                directed.setdefault((row[c], row[(c + 1) % 3]), []).append((i, c))
+
+        def forget(i):
+            for c in range(3):
+                key = (int(f[i][c]), int(f[i][(c + 1) % 3]))
+                directed[key] = [x for x in directed.get(key, []) if x[0] != i]
+
+        def learn(i):
+            for c in range(3):
+                directed.setdefault((int(f[i][c]), int(f[i][(c + 1) % 3])), []).append((i, c))
         drop = []
         for i in bad:
             a_, b_, c_ = f[i]
@@ -249,17 +266,21 @@ def drop_degenerate(mesh, passes=4):
                 continue
             lengths = [np.sum((v[f[i][(k + 1) % 3]] - v[f[i][k]]) ** 2) for k in range(3)]
             k = int(np.argmax(lengths))
-            a, b, o = f[i][k], f[i][(k + 1) % 3], f[i][(k + 2) % 3]
-            rows, cols = np.nonzero((f == b) & (np.roll(f, -1, axis=1) == a))  # the directed edge b -> a
-            if len(rows) != 1:
+            a, b, o = int(f[i][k]), int(f[i][(k + 1) % 3]), int(f[i][(k + 2) % 3])
+            twins = directed.get((b, a), [])  # the directed edge b -> a
+            if len(twins) != 1:
                 drop.append(i)  # boundary (or a non-manifold edge): the sliver covers nothing
                 continue
-            j, c = rows[0], cols[0]
-            d = f[j][(c + 2) % 3]
-            if d == o or np.any(((f == o) & (np.roll(f, -1, axis=1) == d)) | ((f == d) & (np.roll(f, -1, axis=1) == o))):
+            j, c = twins[0]
+            d = int(f[j][(c + 2) % 3])
+            if d == o or directed.get((o, d)) or directed.get((d, o)):
                 continue  # the new edge o-d exists already: leave this one
+            forget(i)
+            forget(j)
             f[i] = (a, d, o)
             f[j] = (d, b, o)
+            learn(i)
+            learn(j)
             fixed += 1
         if drop:
             f = np.delete(f, drop, axis=0)

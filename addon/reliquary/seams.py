@@ -18,7 +18,7 @@ it; the report lists each with its area and kind, and every loop left open with 
 import numpy as np
 
 from . import native
-from .reconstruction import Mesh, compact, find_holes, topology
+from .reconstruction import Mesh, compact, drop_degenerate, find_holes, topology
 from .settings import SeamsSettings
 
 
@@ -146,7 +146,7 @@ def close_model(model, settings=None, openings=None, scan=None, stations=None, p
     if colors is not None and len(V2) > len(V0):  # new (fairing) vertices: the nearest original's colour
         idx = np.asarray(nat.PointIndex(V0).nearest(V2[len(V0):])[0])
         colors = np.concatenate([colors, colors[idx]])
-    out = compact(Mesh(V2, F2, model.offset, colors))
+    out = drop_degenerate(compact(Mesh(V2, F2, model.offset, colors)))  # Liepa's slivers on collinear rims
     inserts = []
     for kind, faces in (("seams", F1[n0:]), ("close", F2[len(F1):])):
         if len(faces):
