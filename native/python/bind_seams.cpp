@@ -11,13 +11,7 @@ void bind_seams(py::module_& m) {
       [](py::handle vertices, py::handle faces, double gap, double max_angle, int min_chain, int min_hops,
          double max_diagonal, bool orient, py::object progress) {
         const MeshArrays mesh = mesh_arrays(vertices, faces);
-        SeamOptions o;
-        o.gap = gap;
-        o.max_angle = max_angle;
-        o.min_chain = min_chain;
-        o.min_hops = min_hops;
-        o.max_diagonal = max_diagonal;
-        o.orient = orient;
+        const SeamOptions o{gap, max_angle, min_chain, min_hops, max_diagonal, orient};  // in the struct's order
         SeamResult r = run_released(progress, [&](ProgressCallback cb) { return bridge_seams(mesh.V(), mesh.F(), o, cb); });
         return py::dict("faces"_a = to_numpy(std::move(r.faces)), "strip"_a = to_numpy(std::move(r.strip)),
                         "strips"_a = r.strips, "new_faces"_a = r.new_faces, "flipped_faces"_a = r.flipped_faces,
