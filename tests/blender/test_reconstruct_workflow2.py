@@ -69,7 +69,7 @@ report = json.load(open(os.path.join(out, "report.json")))
 steps = [s["step"] for s in report["steps"]]
 names = ["ground", "wall-west", "wall-east", "wall-south", "wall-north", "plinth"]
 expected = ["import", "pose", "planes", "segment"] + [x for n in names for x in ("mesh " + n, "holes " + n)] + [
-    "merge", "simplify", "camera", "evaluate", "export", "web", "scene", "export glb"]
+    "merge", "seams", "simplify", "camera", "evaluate", "export", "web", "scene", "export glb"]
 assert steps == expected, steps
 for s in report["steps"]:
     assert s["time_s"] >= 0 and s.get("peak_mb", 1) > 0, s
@@ -80,7 +80,9 @@ assert "wall-west-patch-patch.ply" in report["holes"]["wall-west"]["inserts"], r
 assert report["model"]["nonmanifold_edges"] == 0 and report["model"]["pieces"] >= 6, report["model"]
 assert abs(report["web"]["triangles"] - 20000) < 1000, report["web"]
 ev = report["evaluation"]["figures"]
-assert set(ev) == set(names) | {"model"}, ev.keys()
+model_inserts = set(report["model"]["inserts"])  # the seams step's own inserts, evaluated on their own
+assert model_inserts <= {"model-seams", "model-close"} and report["seams"]["after"]["nonmanifold_edges"] == 0
+assert set(ev) == set(names) | {"model"} | model_inserts, ev.keys()
 assert ev["model"]["precision"] > 0.9 and ev["model"]["recall"] > 0.8, ev["model"]
 assert ev["ground"]["recall"] > 0.9, ev["ground"]
 glb = os.path.join(out, "room.glb")
@@ -113,6 +115,7 @@ for o in scene.objects:
     kinds.setdefault(o.get("reliquary_kind"), []).append(o)
 assert sorted(o["reliquary_component"] for o in kinds["mesh"]) == sorted(names)
 assert any(o.get("reliquary_insert") == "fill" for o in kinds["insert"]), [o.name for o in kinds["insert"]]
+assert {o.name for o in kinds["insert"] if o.get("reliquary_component") == "model"} == model_inserts
 patch = [o for o in kinds["insert"] if o.get("reliquary_insert") == "patch"][0]
 pv_fit = np.array([v.co for v in patch.data.vertices])
 assert np.abs(pv_fit[:, 0]).max() < 0.01, "the patch was fitted onto the wall (x = 0)"
