@@ -10,7 +10,9 @@ Issue 20's "no holes left", after workflow.merge:
    - loops a station saw through: a closing whose points a station's ray reaches, unblocked by the
      model, with no scan point there, covers space the scanner saw to be empty — an opening to the
      outside (the scan's outer limit: nothing beyond) or a gap in front of scanned surface (it
-     would hide it). Such a closing is refused and the loop stays open.
+     would hide it). Such a closing is refused and the loop stays open. Without station
+     positions occlusion is unknown: a closing is refused wherever no scan point supports it
+     (an open top of a room, say; occlusion holes then stay open too).
 
 Every insert stays its own Mesh ("seams": the strips; "close": the closings), so a user can remove
 it; the report lists each with its area and kind, and every loop left open with the reason.
@@ -62,11 +64,15 @@ def _edge_parts(faces):
 
 def seen_through(model, points, scan_index, stations, tolerance):
     """Mask of `points` (closing samples) a station saw through: some station's ray reaches the
-    point unblocked by `model` (a MeshIndex) and no scan point lies within `tolerance` of it."""
+    point unblocked by `model` (a MeshIndex) and no scan point lies within `tolerance` of it.
+    Without stations every point counts as reached (occlusion unknown: only closings the scan
+    supports pass); without scan points nothing is seen."""
     points = np.ascontiguousarray(points, np.float32)
-    if len(points) == 0 or stations is None or len(stations) == 0:
+    if len(points) == 0 or scan_index is None:
         return np.zeros(len(points), bool)
-    near = np.asarray(scan_index.nearest(points)[1]) <= tolerance if scan_index is not None else np.zeros(len(points), bool)
+    near = np.asarray(scan_index.nearest(points)[1]) <= tolerance
+    if model is None or stations is None or len(stations) == 0:
+        return ~near
     seen = np.zeros(len(points), bool)
     for s in np.asarray(stations, np.float32):
         d = points - s
@@ -85,8 +91,8 @@ def close_model(model, settings=None, openings=None, scan=None, stations=None, p
 
     inserts: [(kind, key, Mesh)] with kind "seams" or "close" (each its own piece; vertices are
     copies of the model's, so it welds back exactly). scan: (N, 3) scan points in the model's
-    frame; stations: (S, 3) scanner positions (both optional: without them no closing is refused
-    for being seen through)."""
+    frame; stations: (S, 3) scanner positions (without stations a closing needs scan points under
+    it; without a scan no closing is refused for being seen through)."""
     from .pipeline import sub_progress
 
     s = SeamsSettings.parse(settings)
@@ -127,8 +133,7 @@ def close_model(model, settings=None, openings=None, scan=None, stations=None, p
         scan_index = nat.PointIndex(np.ascontiguousarray(scan, np.float32)) if scan is not None and len(scan) else None
         mesh_index = nat.MeshIndex(V2, F1) if stations is not None and len(stations) else None
         centres = V2[caps].mean(axis=1)
-        seen = (seen_through(mesh_index, centres, scan_index, stations, s.seen_tolerance)
-                if mesh_index is not None else np.zeros(len(caps), bool))
+        seen = seen_through(mesh_index, centres, scan_index, stations, s.seen_tolerance)
         tri_area = 0.5 * np.linalg.norm(np.cross(V2[caps[:, 1]] - V2[caps[:, 0]], V2[caps[:, 2]] - V2[caps[:, 0]]), axis=1)
         for i in ids:
             sel = part == i

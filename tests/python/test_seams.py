@@ -78,6 +78,13 @@ def test_a_project_opening_stays_open():
     assert [o["reason"] for o in report["open"]] == ["opening top"]
 
 
+def test_without_stations_a_closing_needs_scan_points_under_it():
+    model = two_tubes()
+    out, _, report = seams.close_model(model, {"seen_tolerance": 0.08}, scan=disk_points(0.0))
+    assert report["closed"] == 1 and topology(out)["boundary_edges"] == 48  # the unscanned top stays open
+    assert report["open"][0]["centroid"][2] > 0.6
+
+
 def test_bridge_only_and_bad_openings():
     model = two_tubes()
     out, inserts, report = seams.close_model(model, {"close_max_edges": 0})
