@@ -3,6 +3,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "reliquary/types.h"
 
@@ -30,6 +31,14 @@ inline RowMatX3i grid_faces(int n) {
       F.row(t++) << a, a + n + 2, a + n + 1;
     }
   return F;
+}
+
+// An N by 3 matrix (RowMatX3f, RowMatX3i) of N Eigen 3-vectors.
+template <class M, class Vec>
+M stack_rows(const std::vector<Vec>& rows) {
+  M m(static_cast<Eigen::Index>(rows.size()), 3);
+  for (size_t i = 0; i < rows.size(); ++i) m.row(Eigen::Index(i)) = rows[i].transpose().template cast<typename M::Scalar>();
+  return m;
 }
 
 }  // namespace rq::test

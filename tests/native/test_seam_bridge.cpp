@@ -43,16 +43,8 @@ struct Soup {
         f.emplace_back(a, c, d);
       }
   }
-  RowMatX3f V() const {
-    RowMatX3f m(v.size(), 3);
-    for (size_t i = 0; i < v.size(); ++i) m.row(i) = v[i].transpose();
-    return m;
-  }
-  RowMatX3i F() const {
-    RowMatX3i m(f.size(), 3);
-    for (size_t i = 0; i < f.size(); ++i) m.row(i) = f[i].transpose();
-    return m;
-  }
+  RowMatX3f V() const { return rq::test::stack_rows<RowMatX3f>(v); }
+  RowMatX3i F() const { return rq::test::stack_rows<RowMatX3i>(f); }
 };
 
 double sum(const std::vector<double>& x) {
