@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "reliquary/types.h"
 
@@ -55,6 +56,14 @@ inline OrientedPoints torus_points(int n, unsigned seed, double R = 1.0, double 
     ++i;
   }
   return c;
+}
+
+// An N by 3 matrix (RowMatX3f, RowMatX3i) of N Eigen 3-vectors.
+template <class M, class Vec>
+M stack_rows(const std::vector<Vec>& rows) {
+  M m(static_cast<Eigen::Index>(rows.size()), 3);
+  for (size_t i = 0; i < rows.size(); ++i) m.row(Eigen::Index(i)) = rows[i].transpose().template cast<typename M::Scalar>();
+  return m;
 }
 
 }  // namespace rq::test
