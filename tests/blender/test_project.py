@@ -126,4 +126,20 @@ for broken, needle in [
     except RuntimeError as exc:
         assert needle in str(exc), (needle, str(exc))
     assert sorted(o.name for o in bpy.data.objects) == objects
+
+# a bug inside a plain operator is reported as an error (RuntimeError from bpy.ops), never a
+# Python traceback escaping into Blender, and the file on disk is left as it was
+from reliquary.blender import scene_project
+
+saved = open(path).read()
+real_export = scene_project.export_project
+scene_project.export_project = lambda context: 1 / 0
+try:
+    bpy.ops.reliquary.save_project(filepath=path)
+    raise AssertionError("must report the bug")
+except RuntimeError as exc:
+    assert "Save Project failed: ZeroDivisionError" in str(exc), str(exc)
+finally:
+    scene_project.export_project = real_export
+assert open(path).read() == saved
 print("test_project: OK")

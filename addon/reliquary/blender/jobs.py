@@ -150,6 +150,9 @@ class Operator:
         except ValueError as exc:
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
+        except Exception as exc:  # a bug: reported, never raised into Blender as a traceback
+            self.report({"ERROR"}, "%s failed: %s: %s" % (self.bl_label, type(exc).__name__, exc))
+            return {"CANCELLED"}
         return {"FINISHED"} if status is None else status
 
 

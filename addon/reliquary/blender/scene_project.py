@@ -7,7 +7,7 @@ from bpy.props import StringProperty
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
 from ..settings import FinishSettings
-from .jobs import JobOperator
+from .jobs import JobOperator, Operator
 
 
 def export_project(context, name=None):
@@ -221,7 +221,7 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
     return dict(scans=objs, planes=plane_objs, fits=fits)
 
 
-class RELIQUARY_OT_save_project(bpy.types.Operator, ExportHelper):
+class RELIQUARY_OT_save_project(Operator, bpy.types.Operator, ExportHelper):
     """Export the scene's scans, pose, landmarks, planes and components as a project file"""
 
     bl_idname = "reliquary.save_project"
@@ -230,16 +230,16 @@ class RELIQUARY_OT_save_project(bpy.types.Operator, ExportHelper):
     filename_ext = ".json"
     filter_glob: StringProperty(default="*.json", options={"HIDDEN"})
 
-    def execute(self, context):
+    bl_options = {"REGISTER"}  # writes a file; nothing to undo in the scene
+
+    def run(self, context):
         from .. import project as project_io
 
         try:
             path = project_io.save(self.filepath, export_project(context))
         except (ValueError, OSError) as exc:
-            self.report({"ERROR"}, "save project: %s" % exc)
-            return {"CANCELLED"}
+            raise ValueError("save project: %s" % exc) from exc
         self.report({"INFO"}, "Saved project %s" % path)
-        return {"FINISHED"}
 
 
 class RELIQUARY_OT_load_project(JobOperator, bpy.types.Operator, ImportHelper):
