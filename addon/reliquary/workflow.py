@@ -256,6 +256,7 @@ class ComponentResult:
     points: int
     mesh: Mesh
     holes: HolesResult
+    report: dict = field(default_factory=dict)   # {"mesh": report.json's meshes[name], "holes": holes[name]}
 
 
 @dataclass
@@ -279,35 +280,48 @@ def interior_point(clouds, matrices):
     return scans_centre(clouds, matrices)
 
 
-def reconstruct_model(project, parts, run, interior=None):
+def component_task(name, cloud, mesh_settings, holes_settings, offset, run, interior=None):
+    """One component's Workflow II work, the unit a runner distributes: mesh -> holes.
+
+    Adds the "mesh NAME" and "holes NAME" step entries to `run`; returns a ComponentResult whose
+    report holds the component's entries of report.json's "meshes" and "holes"."""
+    t0 = time.perf_counter()
+    m = _with_progress(run, "mesh " + name, lambda p: mesh(cloud, mesh_settings, interior, p))
+    r = m.report
+    mesh_report = {k: r[k] for k in ("points_sampled", "mean_spacing", "radii_abs", "boundary_edges",
+                                     "nonmanifold_edges") if k in r}
+    run.step("mesh " + name, t0, len(cloud), r.get("points_sampled", len(cloud)), triangles=len(m.faces))
+    t0 = time.perf_counter()
+    h = _with_progress(run, "holes " + name, lambda p: holes(cloud, m, holes_settings, offset, p))
+    closed = sum(int(i.report.get("closed", 0)) for kind, _, i in h.inserts if kind == "close")
+    filled = closed + sum(1 for kind, _, i in h.inserts if kind != "close" and len(i.faces))
+    holes_report = {"found": len(h.found), "classes": h.classes(), "closed": closed,
+                    "inserts": {insert_name(name, k, key): len(i.faces) for k, key, i in h.inserts if len(i.faces)}}
+    new = sum(len(i.faces) for _, _, i in h.inserts)
+    run.step("holes " + name, t0, len(m.faces), len(m.faces) + new, counts="triangles", holes_found=len(h.found),
+             holes_filled=filled, triangles=new)
+    return ComponentResult(name, len(cloud), m, h, {"mesh": mesh_report, "holes": holes_report})
+
+
+def reconstruct_model(project, parts, run, interior=None, runner=None):
     """Workflow II on segmented components: per component mesh -> holes, then merge -> simplify ->
-    camera -> evaluation (when finish.truth is set). Returns a ModelResult."""
+    camera -> evaluation (when finish.truth is set). Returns a ModelResult.
+
+    runner: None runs the component tasks here, one after another; else a callable
+    runner(tasks, parts, offset, run, interior) -> [ComponentResult] in the order of `tasks`
+    ([(name, MeshSettings, HolesSettings)]), e.g. distributed.Runner (Dask)."""
     finish = FinishSettings.parse(project.get("finish"))
     offset = np.asarray(project["offset"], dtype=np.float64)
     out = ModelResult(components=[])
     report = out.report
     report["meshes"], report["holes"] = {}, {}
-    for name, ms, hs in component_settings(project):
-        cloud = parts.get(name)
-        if cloud is None or len(cloud) == 0:
-            continue
-        t0 = time.perf_counter()
-        m = _with_progress(run, "mesh " + name, lambda p: mesh(cloud, ms, interior, p))
-        r = m.report
-        report["meshes"][name] = {k: r[k] for k in ("points_sampled", "mean_spacing", "radii_abs", "boundary_edges",
-                                                     "nonmanifold_edges") if k in r}
-        run.step("mesh " + name, t0, len(cloud), r.get("points_sampled", len(cloud)), triangles=len(m.faces))
-        t0 = time.perf_counter()
-        h = _with_progress(run, "holes " + name, lambda p: holes(cloud, m, hs, offset, p))
-        closed = sum(int(i.report.get("closed", 0)) for kind, _, i in h.inserts if kind == "close")
-        filled = closed + sum(1 for kind, _, i in h.inserts if kind != "close" and len(i.faces))
-        report["holes"][name] = {"found": len(h.found), "classes": h.classes(), "closed": closed,
-                                 "inserts": {insert_name(name, k, key): len(i.faces)
-                                             for k, key, i in h.inserts if len(i.faces)}}
-        new = sum(len(i.faces) for _, _, i in h.inserts)
-        run.step("holes " + name, t0, len(m.faces), len(m.faces) + new, counts="triangles", holes_found=len(h.found),
-                 holes_filled=filled, triangles=new)
-        out.components.append(ComponentResult(name, len(cloud), m, h))
+    tasks = [(n, ms, hs) for n, ms, hs in component_settings(project) if parts.get(n) is not None and len(parts[n])]
+    if runner is None:
+        out.components = [component_task(n, parts[n], ms, hs, offset, run, interior) for n, ms, hs in tasks]
+    else:
+        out.components = runner(tasks, parts, offset, run, interior)
+    for c in out.components:
+        report["meshes"][c.name], report["holes"][c.name] = c.report["mesh"], c.report["holes"]
     if not out.components:
         return out
     t0 = time.perf_counter()
@@ -396,20 +410,35 @@ def write_report(path, report):
     return path
 
 
-def reconstruct(project, out_dir, run, name=None):
-    """Workflows I and II without Blender: writes DIR/NAME_model.ply, DIR/NAME.glb and DIR/report.json
-    (the schema of the Blender run's report). Returns the report."""
-    name = name or project["name"]
+def workflow_one(project, run):
+    """Workflow I in memory: (parts {name: PointCloud}, points read, planes report, interior point)."""
     clouds = read_scans(project, run)
     matrices = pose(project, clouds, run)
     _, plane_report = planes(project, clouds, run)
     interior = interior_point(clouds, matrices)
     n_points = sum(len(c) for c in clouds)
     parts = segment(project, clouds, run) if project["components"] else {}
+    return parts, n_points, plane_report, interior
+
+
+class _InProcess:
+    workflow_one = staticmethod(workflow_one)
+
+
+def reconstruct(project, out_dir, run, name=None, runner=None):
+    """Workflows I and II without Blender: writes DIR/NAME_model.ply, DIR/NAME.glb and DIR/report.json
+    (the schema of the Blender run's report). Returns the report.
+
+    runner: None (all in this process, in memory) or a distributed.Runner: its workflow_one (a
+    streaming import + segment when it is out of core) and its component tasks (on Dask)."""
+    name = name or project["name"]
+    parts, n_points, plane_report, interior = (runner or _InProcess).workflow_one(project, run)
     report = dict(project=project.get("path"), name=name, points=n_points, steps=run.steps,
                   components={k: len(v) for k, v in parts.items()}, planes=plane_report)
+    if runner is not None:
+        report.update(runner.report())
     if wants_model(project) and parts:
-        result = reconstruct_model(project, parts, run, interior=interior)
+        result = reconstruct_model(project, parts, run, interior=interior, runner=runner)
         report.update(result.report)
         report.update(write_outputs(result, out_dir, name, run, project=project))
     report["process_peak_mb"] = run.meter.process_peak_mb()
