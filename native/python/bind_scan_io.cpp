@@ -139,6 +139,29 @@ void bind_scan_io(py::module_& m) {
       "to 'offset', colors uint8, intensity, normals, station, stations, labels, faces, report).");
 
   m.def(
+      "read_point_cloud_buffer",
+      [](py::buffer data, const std::string& name, py::object offset, double auto_offset_above) {
+        py::buffer_info b = data.request();  // held (and the buffer with it) while the GIL is released
+        if (b.ndim != 1 || b.itemsize != 1)
+          throw py::value_error("data: expected a 1-D buffer of bytes, got " + std::to_string(b.ndim) +
+                                "-D items of " + std::to_string(b.itemsize) + " bytes");
+        ReadOptions o;
+        if (!offset.is_none()) {
+          auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offset);
+          if (!a || a.size() != 3) throw py::value_error("offset: expected 3 numbers");
+          o.offset = Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
+        }
+        o.auto_offset_above = auto_offset_above;
+        ReadResult r = run_released(py::none(), [&](ProgressCallback) {
+          return read_point_cloud_from_memory(static_cast<const char*>(b.ptr), size_t(b.size), name, o);
+        });
+        return cloud_to_dict(std::move(r.cloud), &r.report);
+      },
+      py::arg("data"), py::arg("name"), py::arg("offset") = py::none(), py::arg("auto_offset_above") = 1000.0,
+      "Reads a file's bytes held in memory (bytes, memoryview; the format from name's extension), as "
+      "read_point_cloud: the chunks of an out-of-core read (reliquary.outofcore).");
+
+  m.def(
       "write_point_cloud",
       [](const std::string& path, py::object positions, py::object offset, py::object colors,
          py::object intensity, py::object normals, py::object station, py::object stations,
