@@ -13,9 +13,10 @@ as a whole-file read would parse it. E57 files are read one scan (setup) at a ti
 The spill files hold the same points in the same order with the same attributes as
 workflow.segment's in-memory components (pipeline.component_clouds): within a component the points
 keep their scan order, scans follow in project order, station ids are renumbered into the joined
-station list. Positions are written as double (world = local + offset) when the offset is not zero,
-as the native PLY writer does, so reading a spill file back with the offset gives the float32
-positions bit for bit.
+station list. Positions are the float32 positions local to the project's offset, as they are in
+memory (a comment line names the offset): world coordinates in double would not give a position
+near 0 back bit for bit (1e-9 + 512300 - 512300 is not 1e-9), and the same project must give the
+same model in and out of core. Station positions in the comments are world coordinates.
 """
 import os
 import time
@@ -143,7 +144,6 @@ class SpillWriter:
     def __init__(self, path, offset):
         self.path = path
         self.offset = np.asarray(offset, dtype=np.float64)
-        self.double = bool(self.offset.any())
         self.count = 0
         self.stations = []
         self.fields = None
@@ -151,7 +151,7 @@ class SpillWriter:
         self._f.write(b"\0" * HEADER_BYTES)
 
     def _layout(self, c):
-        f = [(a, ("<f8" if self.double else "<f4")) for a in "xyz"]
+        f = [(a, "<f4") for a in "xyz"]
         if c.colors is not None:
             f += [("red", "u1"), ("green", "u1"), ("blue", "u1")]
         if c.intensity is not None:
@@ -175,10 +175,8 @@ class SpillWriter:
         if n == 0:
             return
         rec = np.empty(n, dtype=np.dtype(self.fields))
-        p = c.positions.astype(np.float64) + self.offset  # what the native writer writes
         for i, a in enumerate("xyz"):
-            rec[a] = p[:, i]
-        del p
+            rec[a] = c.positions[:, i]
         if c.colors is not None:
             for i, a in enumerate(("red", "green", "blue")):
                 rec[a] = c.colors[:, i]
@@ -194,7 +192,8 @@ class SpillWriter:
     def close(self):
         """Writes the header into its reserved room and renames the file into place."""
         t = {"<f8": "double", "<f4": "float", "u1": "uchar", "<i4": "int"}
-        lines = ["ply", "format binary_little_endian 1.0", "comment written by Reliquary (out-of-core spill)"]
+        lines = ["ply", "format binary_little_endian 1.0", "comment written by Reliquary (out-of-core spill)",
+                 "comment positions local to offset %r %r %r" % tuple(float(v) for v in self.offset)]
         for i, s in enumerate(self.stations):
             if s.get("position") is not None:
                 lines.append("comment station %d %.6f %.6f %.6f" % ((i,) + tuple(float(v) for v in s["position"])))
@@ -231,11 +230,26 @@ class SpilledCloud:
         return self.count
 
     def load(self):
-        return cloud_io.read(self.path, offset=self.offset)
+        return read_local(self.path, self.offset)
 
     @property
     def positions(self):  # what the evaluation step reads of a component
         return self.load().positions
+
+
+def read_local(path, offset):
+    """A PLY whose positions are stored local to `offset` (spill and task files), as a PointCloud
+    local to it: the float32 positions bit for bit."""
+    c = cloud_io.read(path, offset=np.zeros(3))
+    c.offset = np.asarray(offset, dtype=np.float64).copy()
+    return c
+
+
+def write_local(path, cloud):
+    """Writes a PointCloud (or Mesh.to_cloud()) with its positions local to its offset (read_local)."""
+    from dataclasses import replace
+
+    cloud_io.write(path, replace(cloud, offset=np.zeros(3)), double_precision=False)
 
 
 def spilled(part):

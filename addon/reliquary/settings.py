@@ -249,3 +249,30 @@ class FinishSettings(Settings):
                 raise SettingsError("%s: expected the path of a ground-truth mesh, got %r" % (where, value))
             return value
         return super()._parse_field(name, value, where)
+
+
+@dataclass
+class ScaleSettings(Settings):
+    """Where a run's work goes: one process (the default), a local or an existing Dask cluster, and
+    the out-of-core memory plan (docs/scale-out.md). Options of `reliquary reconstruct`, not of a project."""
+
+    KEY = "scale"
+    workers: int = setting(0, "start a local Dask cluster of this many worker processes (0: run in this process)",
+                           lo=0, hi=4096)
+    scheduler: str = setting("", "address of an existing Dask scheduler, tcp://HOST:PORT ('': none)")
+    memory: str = setting("", "memory per process, e.g. 4GB ('': no cap, all in memory unless a cluster is used)")
+    shared: str = setting("", "the folder every worker can read and write at the same path ('': OUT/work)")
+    chunk_points: int = setting(2_000_000, "points read at a time out of core", lo=1000, hi=1_000_000_000)
+
+    def check(self, where):
+        if self.workers and self.scheduler:
+            raise SettingsError("%s: workers and scheduler exclude each other (a local cluster or an existing one)"
+                                % where)
+        if self.scheduler and "://" not in self.scheduler:
+            raise SettingsError("%s.scheduler: expected an address like tcp://HOST:PORT, got %r"
+                                % (where, self.scheduler))
+
+    def scaled(self):
+        """True when the run leaves the plain in-memory, one-process path."""
+        return bool(self.workers or self.scheduler or self.memory)
+

@@ -3,6 +3,7 @@ import os
 
 from .. import project as project_io
 from ..progress import TerminalProgress
+from ..settings import ScaleSettings
 from . import _args as A
 
 
@@ -15,6 +16,16 @@ def register(subparsers):
     p.add_argument("project", help="the project file (see docs/project-file.md)")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--name", type=A.file_stem, help="output name (default: the project's name)")
+    scale = p.add_argument_group("scale-out (docs/scale-out.md)")
+    scale.add_argument("--workers", type=A.int_range(0, 4096), default=ScaleSettings.default("workers"),
+                       help=ScaleSettings.doc("workers"))
+    scale.add_argument("--scheduler", default=ScaleSettings.default("scheduler"), metavar="tcp://HOST:PORT",
+                       help=ScaleSettings.doc("scheduler"))
+    scale.add_argument("--memory", default=ScaleSettings.default("memory"), metavar="SIZE",
+                       help=ScaleSettings.doc("memory") + "; set, the scans are read and segmented as a stream "
+                       "into per-component files")
+    scale.add_argument("--shared", default=ScaleSettings.default("shared"), metavar="DIR",
+                       help=ScaleSettings.doc("shared"))
     p.set_defaults(func=reconstruct)
 
 
@@ -24,7 +35,18 @@ def reconstruct(args):
     project = project_io.load(args.project)
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
-    report = run_project(project, out, Run(progress=TerminalProgress, log=print), name=args.name)
+    scale = ScaleSettings.parse(dict(workers=args.workers, scheduler=args.scheduler, memory=args.memory,
+                                     shared=args.shared), where="options")
+    run = Run(progress=TerminalProgress, log=print)
+    if scale.scaled():
+        from ..distributed import Runner, parse_memory
+
+        if scale.memory:
+            parse_memory(scale.memory)  # a bad size is an error before any work
+        with Runner(out, scale, log=print) as runner:
+            report = run_project(project, out, run, name=args.name, runner=runner)
+    else:
+        report = run_project(project, out, run, name=args.name)
     if "model" in report:
         m = report["model"]
         print("model: %d triangles from %d pieces, %d non-manifold edges, %d holes left" % (
