@@ -144,6 +144,14 @@ class Runner:
         return "scheduler" if s.scheduler else "local cluster" if s.workers else "process"
 
     def __enter__(self):
+        try:
+            self._open()
+        except BaseException:  # Ctrl-C while the cluster starts: nothing left behind
+            self.close()
+            raise
+        return self
+
+    def _open(self):
         os.makedirs(self.work, exist_ok=True)
         s = self.settings
         if s.scheduler or s.workers:
@@ -158,7 +166,6 @@ class Runner:
                 self.client = Client(self.cluster)
             self.log("reconstruct: Dask %s at %s, workers %s" % (self.kind, self.client.scheduler.address,
                                                                   ", ".join(self.workers())))
-        return self
 
     def __exit__(self, *exc):
         self.close()
