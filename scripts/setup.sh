@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config clang libclang-rt-dev git
           libeigen3-dev libembree-dev libtbb-dev pybind11-dev libfast-float-dev libnanoflann-dev libmeshoptimizer-dev libpugixml-dev
-          libgtest-dev python3-dev python3-numpy python3-pytest
+          libgtest-dev python3-dev python3-numpy python3-pytest python3-distributed
           blender xvfb xauth
           nodejs chromium)  # the web walkthrough: npm packages bundled below, tested in headless chromium
 missing=()
