@@ -92,17 +92,32 @@ def run_component(path, count, name, mesh_settings, holes_settings, offset, inte
     with open(out_prefix + ".holes.pkl.partial", "wb") as f:
         pickle.dump(c.holes.found, f, protocol=pickle.HIGHEST_PROTOCOL)
     os.replace(out_prefix + ".holes.pkl.partial", out_prefix + ".holes.pkl")
-    try:
-        from distributed import get_worker
-
-        worker = get_worker().address
-    except (ImportError, ValueError):
-        worker = "local"
+    worker = _worker()
     return dict(name=name, points=c.points, mesh=out_prefix + ".mesh.ply", mesh_report=c.mesh.report,
                 inserts=inserts, holes=out_prefix + ".holes.pkl", report=c.report, steps=run.steps,
                 task=dict(task=name, worker=worker, host=socket.gethostname(), pid=os.getpid(),
                           time_s=round(time.perf_counter() - t0, 3), peak_mb=run.meter.process_peak_mb(),
                           points=c.points))
+
+
+def timed_task(label, fn, *args):
+    """A Dask task running fn(*args) (a tile wave's function): its result and where and how it ran."""
+    from .measure import StepMeter
+
+    meter = StepMeter()
+    t0 = time.perf_counter()
+    result = fn(*args)
+    return dict(result=result, task=dict(task=label, worker=_worker(), host=socket.gethostname(), pid=os.getpid(),
+                                         time_s=round(time.perf_counter() - t0, 3), peak_mb=meter.process_peak_mb()))
+
+
+def _worker():
+    try:
+        from distributed import get_worker
+
+        return get_worker().address
+    except (ImportError, ValueError):
+        return "process"
 
 
 def _component_result(r, offset):
@@ -201,24 +216,104 @@ class Runner:
                                    chunk_points=self.settings.chunk_points)
 
     # --- Workflow II's component tasks (workflow.reconstruct_model's runner) ---
+    def tile_points(self):
+        """Scan points above which a component is meshed as tiles (None: never)."""
+        from .tiles import points_per_task
+
+        if self.settings.tile_points:
+            return self.settings.tile_points
+        return points_per_task(self.memory) if self.memory else None
+
     def __call__(self, tasks, parts, offset, run, interior):
         from .workflow import component_task
 
+        limit = self.tile_points()
+        big = [t for t in tasks if limit and len(parts[t[0]]) > limit and isinstance(parts[t[0]], SpilledCloud)]
+        done = {t[0]: self._tiled(t, parts[t[0]], offset, run, interior, limit) for t in big}
+        rest = [t for t in tasks if t[0] not in done]
         if self.client is None:  # this process: one component in memory at a time
-            out = []
-            for name, ms, hs in tasks:
+            for name, ms, hs in rest:
                 t0 = time.perf_counter()
                 c = component_task(name, spilled(parts[name]), ms, hs, offset, run, interior)
                 self.tasks.append(dict(task=name, worker="process", host=socket.gethostname(), pid=os.getpid(),
                                        time_s=round(time.perf_counter() - t0, 3),
                                        peak_mb=max(e.get("peak_mb", 0) for e in run.steps[-2:]), points=c.points))
-                out.append(c)
-            return out
-        return self._on_dask(tasks, parts, offset, run, interior)
+                done[name] = c
+        elif rest:
+            done.update(zip([t[0] for t in rest], self._on_dask(rest, parts, offset, run, interior)))
+        return [done[name] for name, _, _ in tasks]
 
-    def _on_dask(self, tasks, parts, offset, run, interior):
+    def _map(self, label, fn, arglists, run):
+        """[fn(*args)] for each args, here or as Dask tasks (timed_task), in order; task entries kept."""
+        labels = ["%s %d" % (label, i) for i in range(len(arglists))]
+        if self.client is None:
+            out = [timed_task(lb, fn, *a) for lb, a in zip(labels, arglists)]
+        else:
+            futures = [self.client.submit(timed_task, lb, fn, *a, key="reliquary-%s-%s" % (
+                _task_name(lb).replace(" ", "_"), os.urandom(4).hex()), pure=False) for lb, a in zip(labels, arglists)]
+            got = self._gather(futures, labels, run, label)
+            out = [got[lb] for lb in labels]
+        self.tasks.extend(r["task"] for r in out)
+        return [r["result"] for r in out]
+
+    def _tiled(self, task, part, offset, run, interior, limit):
+        """A component bigger than one task's budget: split, sampled and meshed as tiles (tiles.py),
+        stitched, then its holes here (on the stitched mesh and the tiles' samples)."""
+        from .pipeline import concatenate
+        from .tiles import mesh_tile, plan_tiles, sample_tile, split_tiles, stitch
+        from .workflow import component_task
+
+        name, ms, hs = task
+        off = [float(x) for x in offset]
+        folder = os.path.join(self.work, "tiles", _task_name(name))
+        t0 = time.perf_counter()
+        plan = plan_tiles(part, limit, ms, self.settings.chunk_points)
+        tiles = split_tiles(part, plan, folder, self.settings.chunk_points)
+        inner = None if interior is None else [float(x) for x in interior]
+        w1 = self._map("%s sample tile" % name, sample_tile, [
+            (t.path, len(t), off, plan, i, ms.to_dict(), os.path.join(folder, "sample%03d.ply" % i))
+            for i, t in enumerate(tiles)], run)
+        samples = [r["path"] for r in w1]
+        w2 = self._map("%s mesh tile" % name, mesh_tile, [
+            (t.path, len(t), off, plan, i, samples, ms.to_dict(), inner, os.path.join(folder, "mesh%03d.ply" % i))
+            for i, t in enumerate(tiles)], run)
+        offset = np.asarray(offset, dtype=np.float64)
+        mesh = stitch([_read_mesh(r["path"], offset, {}) for r in w2], offset, sum(r["points"] for r in w1), w2)
+        run.step("mesh " + name, t0, len(part), mesh.report["points_sampled"], triangles=len(mesh.faces),
+                 tiles=len(tiles), margin=round(plan["margin"], 4))
+        cloud = concatenate([read_local(p, offset) for p in samples], offset)  # what the fills see
+        return component_task(name, cloud, ms, hs, offset, run, interior, meshed=mesh)
+
+    def _gather(self, futures, labels, run, label):
+        """{label: result} of Dask futures as they end; Ctrl-C or a failed task cancels them all."""
         from .errors import Cancelled
 
+        results = {}
+        shown = run.progress(label + " on Dask")
+        progress = shown.__enter__() if shown is not None else None
+        try:
+            while len(results) < len(futures):
+                for fut, lb in zip(futures, labels):
+                    if lb in results or not fut.done():
+                        continue
+                    r = fut.result()  # a task's error is raised here, with its message
+                    results[lb] = r
+                    t = r["task"]
+                    self.log("reconstruct: %-16s %8.2fs  on %s, %7.0f MB peak (%d/%d)" % (
+                        "task " + lb, t["time_s"], t["worker"], t["peak_mb"] or 0, len(results), len(futures)))
+                if progress is not None and progress(len(results) / len(futures)) is False:
+                    raise Cancelled("cancelled")
+                if len(results) < len(futures):
+                    time.sleep(0.1)
+        except BaseException:
+            self.client.cancel(futures, force=True)
+            raise
+        finally:
+            if shown is not None:
+                shown.__exit__(None, None, None)
+        return results
+
+    def _on_dask(self, tasks, parts, offset, run, interior):
         os.makedirs(os.path.join(self.work, "meshes"), exist_ok=True)
         futures = []
         for i, (name, ms, hs) in enumerate(tasks):
@@ -232,31 +327,9 @@ class Runner:
             futures.append(self.client.submit(
                 run_component, part.path, len(part), name, ms.to_dict(), hs.to_dict(), [float(x) for x in offset],
                 None if interior is None else [float(x) for x in interior], prefix,
-                key="reliquary-component-%03d-%s" % (i, _task_name(name)), pure=False, retries=0))
-        results = {}
+                key="reliquary-component-%03d-%s-%s" % (i, _task_name(name), os.urandom(4).hex()), pure=False))
         t0 = time.perf_counter()
-        shown = run.progress("components on Dask")
-        progress = shown.__enter__() if shown is not None else None
-        try:
-            while len(results) < len(futures):
-                for fut, (name, _, _) in zip(futures, tasks):
-                    if name in results or not fut.done():
-                        continue
-                    r = fut.result()  # a task's error is raised here, with its message
-                    results[name] = r
-                    t = r["task"]
-                    self.log("reconstruct: %-16s %8.2fs  on %s, %7.0f MB peak (%d/%d)" % (
-                        "task " + name, t["time_s"], t["worker"], t["peak_mb"] or 0, len(results), len(tasks)))
-                if progress is not None and progress(len(results) / len(tasks)) is False:
-                    raise Cancelled("cancelled")
-                if len(results) < len(futures):
-                    time.sleep(0.1)
-        except BaseException:
-            self.client.cancel(futures, force=True)
-            raise
-        finally:
-            if shown is not None:
-                shown.__exit__(None, None, None)
+        results = self._gather(futures, [name for name, _, _ in tasks], run, "components")
         out = []
         for name, _, _ in tasks:  # project order, whatever order they finished in
             r = results[name]

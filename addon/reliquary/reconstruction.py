@@ -89,7 +89,7 @@ def sample(cloud, settings, progress=None):
     return cloud.subset(np.asarray(idx))
 
 
-def mesh_component(cloud, settings=None, progress=None, interior_point=None):
+def mesh_component(cloud, settings=None, progress=None, interior_point=None, smooth_reference=None):
     """Oriented normals -> sampling -> ball pivoting of one component (paper section 3.3).
 
     With Poisson-disk sampling (a subset of the points) the normals are estimated on the sample
@@ -99,6 +99,8 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     sign is then chosen so most normals face `interior_point` (local; e.g. the centre of the
     room: faces look at the visitor), since its seed (+z at the highest point) faces out of a
     vaulted interior. Returns a Mesh whose vertices are sampled points with their scan colours.
+    smooth_reference: the scan points the smoothing projects onto (default: `cloud`), for a cloud
+    that is already a sample (sampling "none"; the tiles of outofcore_tiles).
     """
     s = MeshSettings.parse(settings)
     nat = native.load()
@@ -115,7 +117,7 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     # normals on that subset only. At 60 M points normals on every point were 65 % of the
     # meshing time; on the 1 cm sample they cost 27x less for the same F-score (docs/benchmarks.md).
     presampled = s.sampling == "poisson" and (cloud.normals is None or len(cloud.normals) != n)
-    full = cloud  # the scan points: the reference of the smoothing
+    full = cloud if smooth_reference is None else smooth_reference  # the scan points: the smoothing's reference
     if presampled:
         t0 = time.perf_counter()
         cloud = sample(cloud, s, progress=sub_progress(progress, 0.0, 0.1))

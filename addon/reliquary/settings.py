@@ -263,6 +263,8 @@ class ScaleSettings(Settings):
     memory: str = setting("", "memory per process, e.g. 4GB ('': no cap, all in memory unless a cluster is used)")
     shared: str = setting("", "the folder every worker can read and write at the same path ('': OUT/work)")
     chunk_points: int = setting(2_000_000, "points read at a time out of core", lo=1000, hi=1_000_000_000)
+    tile_points: int = setting(0, "components with more scan points are meshed as overlapping tiles of about this "
+                                  "many (0: as many as --memory allows; no tiles without it)", lo=0, hi=2_000_000_000)
 
     def check(self, where):
         if self.workers and self.scheduler:
@@ -274,5 +276,5 @@ class ScaleSettings(Settings):
 
     def scaled(self):
         """True when the run leaves the plain in-memory, one-process path."""
-        return bool(self.workers or self.scheduler or self.memory)
+        return bool(self.workers or self.scheduler or self.memory or self.tile_points)
 

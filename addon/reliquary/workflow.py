@@ -280,17 +280,19 @@ def interior_point(clouds, matrices):
     return scans_centre(clouds, matrices)
 
 
-def component_task(name, cloud, mesh_settings, holes_settings, offset, run, interior=None):
+def component_task(name, cloud, mesh_settings, holes_settings, offset, run, interior=None, meshed=None):
     """One component's Workflow II work, the unit a runner distributes: mesh -> holes.
 
     Adds the "mesh NAME" and "holes NAME" step entries to `run`; returns a ComponentResult whose
-    report holds the component's entries of report.json's "meshes" and "holes"."""
+    report holds the component's entries of report.json's "meshes" and "holes". meshed: the
+    component's Mesh when it was made elsewhere (tiles.py; its step entry is the caller's)."""
     t0 = time.perf_counter()
-    m = _with_progress(run, "mesh " + name, lambda p: mesh(cloud, mesh_settings, interior, p))
+    m = meshed or _with_progress(run, "mesh " + name, lambda p: mesh(cloud, mesh_settings, interior, p))
     r = m.report
     mesh_report = {k: r[k] for k in ("points_sampled", "mean_spacing", "radii_abs", "boundary_edges",
-                                     "nonmanifold_edges") if k in r}
-    run.step("mesh " + name, t0, len(cloud), r.get("points_sampled", len(cloud)), triangles=len(m.faces))
+                                     "nonmanifold_edges", "tiles") if k in r}
+    if meshed is None:
+        run.step("mesh " + name, t0, len(cloud), r.get("points_sampled", len(cloud)), triangles=len(m.faces))
     t0 = time.perf_counter()
     h = _with_progress(run, "holes " + name, lambda p: holes(cloud, m, holes_settings, offset, p))
     closed = sum(int(i.report.get("closed", 0)) for kind, _, i in h.inserts if kind == "close")

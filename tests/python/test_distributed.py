@@ -184,10 +184,61 @@ def test_ctrl_c_cancels_the_tasks_and_writes_nothing(room, tmp_path, when):
 
 def test_bad_scale_options_are_one_line_errors(room, cli, tmp_path):
     path, _, _ = room
+    from reliquary.settings import ScaleSettings, SettingsError
+
     for args, says in ((["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"], "exclude each other"),
-                       (["--memory", "lots"], "expected a size like 4GB"),
-                       (["--memory", "1kB"], "at least 64MB"),
-                       (["--scheduler", "127.0.0.1:8786"], "tcp://HOST:PORT")):
+                       (["--memory", "lots"], "expected a size like 4GB")):
         r = cli("reconstruct", path, "--out", tmp_path / "o", *args)
         assert r.returncode == 2 and says in r.stderr and r.stderr.count("\n") == 1, (args, r.stderr)
+    assert not os.path.exists(tmp_path / "o" / "report.json")
+    with pytest.raises(SettingsError, match="tcp://HOST:PORT"):
+        ScaleSettings.parse({"scheduler": "127.0.0.1:8786"})
+    with pytest.raises(ValueError, match="at least 64MB"):
+        parse_memory("1kB")
     assert parse_memory("4GB") == 4 * 10 ** 9 and parse_memory("512 MiB") == 512 * 2 ** 20
+
+
+def test_tiles_cover_every_point_once_by_their_cores(room, tmp_path):
+    from reliquary import tiles
+
+    path, _, _ = room
+    project = project_io.load(str(path))
+    parts, _, _, _ = outofcore.stream_workflow_one(project, workflow.Run(), str(tmp_path / "parts"), chunk_points=5000)
+    ground = parts["ground"]
+    plan = tiles.plan_tiles(ground, 5000, MESH, chunk_points=3000)
+    assert plan["axis"] in (0, 1) and len(plan["cuts"]) == 2 and plan["margin"] > 0
+    files = tiles.split_tiles(ground, plan, str(tmp_path / "tiles"), chunk_points=3000)
+    whole = ground.load()
+    x = whole.positions[:, plan["axis"]]
+    cores = 0
+    for i, t in enumerate(files):
+        c = t.load()
+        lo, hi = tiles.core_bounds(plan, i)
+        xi = c.positions[:, plan["axis"]]
+        cores += int(((xi >= lo) & (xi < hi)).sum())
+        keep = (x >= lo - plan["margin"]) & (x < hi + plan["margin"])
+        assert np.array_equal(c.positions, whole.positions[keep]) and np.array_equal(c.station, whole.station[keep])
+    assert cores == len(whole)
+
+
+def test_tiled_components_stitch_without_seams_and_match_on_a_cluster(room, remote, tmp_path, cli):
+    """--tile-points 5000 cuts four of the six components into 2-3 tiles each: meshed on their own,
+    stitched with no non-manifold edge and no duplicate face, with about the untiled boundary; the
+    remote cluster gives the same model as one process."""
+    path, _, ref_report = room
+    r = cli("reconstruct", path, "--out", tmp_path / "one", "--tile-points", "5000")
+    assert r.returncode == 0, r.stderr
+    report = json.load(open(tmp_path / "one" / "report.json"))
+    tiled = {k: v for k, v in report["meshes"].items() if v.get("tiles")}
+    assert set(tiled) == {"ground", "wall-east", "wall-south", "wall-north"} and tiled["ground"]["tiles"] == 3
+    for name, m in tiled.items():
+        assert m["nonmanifold_edges"] == 0
+        assert m["boundary_edges"] <= 1.1 * ref_report["meshes"][name]["boundary_edges"] + 10, name
+    _, faces, _ = model_arrays(tmp_path / "one")
+    f = np.sort(faces, axis=1)
+    assert len(np.unique(f, axis=0)) == len(f) and report["model"]["nonmanifold_edges"] == 0
+    assert abs(report["model"]["triangles"] - ref_report["model"]["triangles"]) < 0.02 * ref_report["model"]["triangles"]
+    assert sum(1 for t in report["tasks"] if "tile" in t["task"]) == 2 * 9  # two waves over 3 + 2 + 2 + 2 tiles
+    r = cli("reconstruct", path, "--out", tmp_path / "remote", "--tile-points", "5000", "--scheduler", remote)
+    assert r.returncode == 0, r.stderr
+    same_model(tmp_path / "one", tmp_path / "remote")

@@ -26,6 +26,8 @@ def register(subparsers):
                        "into per-component files")
     scale.add_argument("--shared", default=ScaleSettings.default("shared"), metavar="DIR",
                        help=ScaleSettings.doc("shared"))
+    scale.add_argument("--tile-points", type=A.int_range(0, 2_000_000_000), default=ScaleSettings.default("tile_points"),
+                       metavar="N", help=ScaleSettings.doc("tile_points"))
     p.set_defaults(func=reconstruct)
 
 
@@ -36,7 +38,7 @@ def reconstruct(args):
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
     scale = ScaleSettings.parse(dict(workers=args.workers, scheduler=args.scheduler, memory=args.memory,
-                                     shared=args.shared), where="options")
+                                     shared=args.shared, tile_points=args.tile_points), where="options")
     run = Run(progress=TerminalProgress, log=print)
     if scale.scaled():
         from ..distributed import Runner, parse_memory
