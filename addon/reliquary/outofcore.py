@@ -18,6 +18,7 @@ memory (a comment line names the offset): world coordinates in double would not 
 near 0 back bit for bit (1e-9 + 512300 - 512300 is not 1e-9), and the same project must give the
 same model in and out of core. Station positions in the comments are world coordinates.
 """
+import contextlib
 import os
 import time
 
@@ -220,6 +221,21 @@ class SpillWriter:
             pass
 
 
+@contextlib.contextmanager
+def spill_files(paths, offset):
+    """SpillWriters for `paths`, closed (renamed into place) when the block ends, or all removed
+    when it raises."""
+    writers = [SpillWriter(p, offset) for p in paths]
+    try:
+        yield writers
+        for w in writers:
+            w.close()
+    except BaseException:
+        for w in writers:
+            w.abort()
+        raise
+
+
 class SpilledCloud:
     """A component whose points are in a spill file: len() is known, the points are read on demand."""
 
@@ -355,8 +371,7 @@ def stream_workflow_one(project, run, work_dir, chunk_points=2_000_000):
     t0 = time.perf_counter()
     specs = [dict(c) for c in project["components"]]
     names = [project["remainder"]] + [c["name"] for c in specs]
-    writers = [SpillWriter(os.path.join(work_dir, "part%03d.ply" % k), offset) for k in range(len(names))]
-    try:
+    with spill_files([os.path.join(work_dir, "part%03d.ply" % k) for k in range(len(names))], offset) as writers:
         for i, (s, m) in enumerate(zip(scans, matrices)):
             manual = {}
             for comp in specs:
@@ -380,12 +395,6 @@ def stream_workflow_one(project, run, work_dir, chunk_points=2_000_000):
                                 writers[k].stations.extend(part.stations)
                             writers[k].append(part, bases[k])
             _with_progress(run, "segment " + os.path.basename(s["path"]), segment_scan)
-        for w in writers:
-            w.close()
-    except BaseException:
-        for w in writers:
-            w.abort()
-        raise
     out = {n: SpilledCloud(w.path, w.count, offset) for n, w in zip(names, writers)}
     run.step("segment", t0, total, sum(w.count for w in writers), components={k: len(v) for k, v in out.items()},
              out_of_core=True)

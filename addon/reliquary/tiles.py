@@ -23,7 +23,7 @@ import os
 
 import numpy as np
 
-from .outofcore import SpillWriter, SpilledCloud, read_chunks, read_local, write_local
+from .outofcore import SpilledCloud, read_chunks, read_local, spill_files, write_local
 
 BYTES_PER_POINT = 150  # peak memory of mesh_component per scan point of a component (estimate; docs/scale-out.md)
 
@@ -71,8 +71,7 @@ def split_tiles(part, plan, folder, chunk_points=2_000_000):
     """One spill file per tile (core + margin on each side), the component's points in their order."""
     os.makedirs(folder, exist_ok=True)
     k = len(plan["cuts"]) + 1
-    writers = [SpillWriter(os.path.join(folder, "tile%03d.ply" % i), part.offset) for i in range(k)]
-    try:
+    with spill_files([os.path.join(folder, "tile%03d.ply" % i) for i in range(k)], part.offset) as writers:
         first = True
         for _, c in read_chunks(part.path, np.zeros(3), chunk_points):
             c.offset = part.offset
@@ -84,12 +83,6 @@ def split_tiles(part, plan, folder, chunk_points=2_000_000):
                     w.stations = list(c.stations)
                 w.append(c.subset(keep), 0)
             first = False
-        for w in writers:
-            w.close()
-    except BaseException:
-        for w in writers:
-            w.abort()
-        raise
     return [SpilledCloud(w.path, w.count, part.offset) for w in writers]
 
 
