@@ -20,6 +20,7 @@ own process's.
 import os
 import pickle
 import shutil
+import signal
 import socket
 import time
 import zlib
@@ -175,9 +176,19 @@ class Runner:
             if s.scheduler:
                 self.client = Client(s.scheduler, timeout=30)
             else:
-                self.cluster = LocalCluster(n_workers=s.workers, threads_per_worker=1, processes=True,
-                                            memory_limit=self.memory or "auto", dashboard_address=None,
-                                            host="127.0.0.1")
+                # the workers inherit an ignored SIGINT: Ctrl-C in the terminal reaches the whole process
+                # group, and this process (not each worker, with a traceback) cancels and closes them
+                try:
+                    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+                except ValueError:  # not the main thread
+                    previous = None
+                try:
+                    self.cluster = LocalCluster(n_workers=s.workers, threads_per_worker=1, processes=True,
+                                                memory_limit=self.memory or "auto", dashboard_address=None,
+                                                host="127.0.0.1")
+                finally:
+                    if previous is not None:
+                        signal.signal(signal.SIGINT, previous)
                 self.client = Client(self.cluster)
             self.log("reconstruct: Dask %s at %s, workers %s" % (self.kind, self.client.scheduler.address,
                                                                   ", ".join(self.workers())))

@@ -170,15 +170,16 @@ def test_ctrl_c_cancels_the_tasks_and_writes_nothing(room, tmp_path, when):
     out = tmp_path / "out"
     p = subprocess.Popen([sys.executable, "-m", "reliquary", "reconstruct", str(path), "--out", str(out),
                           "--workers", "2"], env=dict(os.environ, PYTHONPATH=ADDON_DIR, PYTHONUNBUFFERED="1"),
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     for line in p.stdout:
-        if when in line:
-            p.send_signal(signal.SIGINT)
+        if when in line:  # as a terminal's Ctrl-C: to the whole process group, the workers too
+            os.killpg(p.pid, signal.SIGINT)
             break
     t0 = time.monotonic()
     _, err = p.communicate(timeout=60)
     assert p.returncode == 130, err
     assert "cancelled" in err and time.monotonic() - t0 < 30
+    assert "Traceback" not in err  # the workers ignore the group's SIGINT; this process closes them
     assert sorted(os.listdir(out)) == []  # no model, no report, no work folder
 
 
