@@ -4,7 +4,7 @@ spill file (binary PLY) on disk, so the whole scan is never in memory.
     parts, n, plane_report, interior = stream_workflow_one(project, run, work_dir)
     parts["roof"]            # a SpilledCloud: len() without reading; .load() -> PointCloud
 
-Binary little-endian PLY scans (what `simulate` and the caches write) are memory-mapped and parsed
+Binary little-endian PLY scans (what `simulate` and the caches write) are read and parsed
 `chunk_points` rows at a time by the native reader (`read_point_cloud_buffer`: each chunk is the
 file's header with the chunk's row count, then the chunk's bytes), so every chunk is parsed exactly
 as a whole-file read would parse it. E57 files are read one scan (setup) at a time; other formats
@@ -84,8 +84,17 @@ class PlyLayout:
         return text.encode("latin-1")
 
     def vertices(self):
-        """The vertex rows as a read-only memory map (a structured array)."""
+        """The vertex rows as a read-only memory map (a structured array; for a few rows by index)."""
         return np.memmap(self.path, dtype=self.dtype, mode="r", offset=self.data_offset, shape=(self.rows,))
+
+    def read_rows(self, f, r0, r1):
+        """Rows [r0, r1) as bytes, read from the open file f (plain reads, not the memory map: mapped
+        pages would count in this process's resident memory until the kernel drops them)."""
+        f.seek(self.data_offset + r0 * self.stride)
+        data = f.read((r1 - r0) * self.stride)
+        if len(data) != (r1 - r0) * self.stride:
+            raise ValueError("%s: the file ended inside row %d" % (self.path, r0 + len(data) // self.stride))
+        return data
 
 
 def scan_rows(path):
@@ -110,19 +119,19 @@ def read_chunks(path, offset, chunk_points, progress=None):
             return
         yield 0, cloud_io.read(path, offset=offset, progress=progress)
         return
-    rows = layout.vertices()
     name = os.path.basename(path)
-    for r0 in range(0, max(layout.rows, 1), chunk_points):
-        r1 = min(layout.rows, r0 + chunk_points)
-        data = layout.header(r1 - r0) + rows[r0:r1].tobytes()
-        c = PointCloud(**nat.read_point_cloud_buffer(data, name, offset=offset))
-        del data
-        offset = c.offset if offset is None else offset
-        yield r0, c
-        if progress is not None and progress(r1 / max(layout.rows, 1)) is False:
-            from .errors import Cancelled
+    with open(path, "rb") as f:
+        for r0 in range(0, max(layout.rows, 1), chunk_points):
+            r1 = min(layout.rows, r0 + chunk_points)
+            data = layout.header(r1 - r0) + layout.read_rows(f, r0, r1)
+            c = PointCloud(**nat.read_point_cloud_buffer(data, name, offset=offset))
+            del data
+            offset = c.offset if offset is None else offset
+            yield r0, c
+            if progress is not None and progress(r1 / max(layout.rows, 1)) is False:
+                from .errors import Cancelled
 
-            raise Cancelled("cancelled")
+                raise Cancelled("cancelled")
 
 
 def rows_at(path, index, offset):
@@ -277,21 +286,22 @@ def spilled(part):
 
 def _scan_bounds(path, offset, chunk_points):
     """(points, min, max, offset) of a scan's local float32 positions, in one streaming pass: from the
-    memory map of a chunked PLY (rows with a NaN or inf coordinate left out, as the reader drops them;
+    raw rows of a chunked PLY (rows with a NaN or inf coordinate left out, as the reader drops them;
     rounding is monotone, so min(float32(x - o)) = float32(min(x) - o)), else by reading it in chunks.
     offset None: 0 when a chunked PLY's coordinates are all within the reader's 1 km auto-offset limit
     (as a whole-file read chooses), else the first chunk's."""
     layout = PlyLayout(path)
     n, lo, hi = 0, np.full(3, np.inf), np.full(3, -np.inf)
     if layout.chunkable:
-        v = layout.vertices()
-        for r0 in range(0, layout.rows, chunk_points):
-            sub = v[r0:r0 + chunk_points]
-            xyz = np.stack([np.asarray(sub[a], dtype=np.float64) for a in "xyz"], axis=1)
-            xyz = xyz[np.isfinite(xyz).all(axis=1)]
-            if len(xyz):
-                lo, hi = np.minimum(lo, xyz.min(axis=0)), np.maximum(hi, xyz.max(axis=0))
-            n += len(xyz)
+        with open(path, "rb") as f:
+            for r0 in range(0, layout.rows, chunk_points):
+                sub = np.frombuffer(layout.read_rows(f, r0, min(layout.rows, r0 + chunk_points)), dtype=layout.dtype)
+                xyz = np.stack([np.asarray(sub[a], dtype=np.float64) for a in "xyz"], axis=1)
+                del sub
+                xyz = xyz[np.isfinite(xyz).all(axis=1)]
+                if len(xyz):
+                    lo, hi = np.minimum(lo, xyz.min(axis=0)), np.maximum(hi, xyz.max(axis=0))
+                n += len(xyz)
         if offset is None and (n == 0 or max(np.abs(lo).max(), np.abs(hi).max()) <= 1000.0):
             offset = np.zeros(3)
         if offset is not None:
@@ -336,7 +346,7 @@ def stream_workflow_one(project, run, work_dir, chunk_points=2_000_000):
             raise ValueError("project scan %s: no such file" % s["path"])
     offset = np.asarray(project["offset"], dtype=np.float64) if any(project["offset"]) else None
     t0 = time.perf_counter()
-    # pass 1: offset, counts, bounds (chunked PLY: from the memory map, no parse)
+    # pass 1: offset, counts, bounds (chunked PLY: from the raw rows, no parse)
     counts, boxes = [], []
     for s in scans:
         n, lo, hi, offset = _scan_bounds(s["path"], offset, chunk_points)
