@@ -101,15 +101,21 @@ def run_component(path, count, name, mesh_settings, holes_settings, offset, inte
                           points=c.points))
 
 
-def timed_task(label, fn, *args):
-    """A Dask task running fn(*args) (a tile wave's function): its result and where and how it ran."""
+def timed_task(label, fn, *args, meter=None):
+    """A Dask task running fn(*args) (a tile wave's function): its result and where and how it ran.
+    meter: this process's StepMeter when it has one (one meter per process: a second one's peak
+    reset would hide the peak from the first); else one is made for the task."""
     from .measure import StepMeter
 
-    meter = StepMeter()
+    own = meter is None
+    meter = StepMeter() if own else meter
+    if not own:
+        meter.take()  # the peak from here on is the task's
     t0 = time.perf_counter()
     result = fn(*args)
+    peak = meter.process_peak_mb() if own else meter.take().get("peak_mb")
     return dict(result=result, task=dict(task=label, worker=_worker(), host=socket.gethostname(), pid=os.getpid(),
-                                         time_s=round(time.perf_counter() - t0, 3), peak_mb=meter.process_peak_mb()))
+                                         time_s=round(time.perf_counter() - t0, 3), peak_mb=peak))
 
 
 def _worker():
@@ -258,7 +264,7 @@ class Runner:
         """[fn(*args)] for each args, here or as Dask tasks (timed_task), in order; task entries kept."""
         labels = ["%s %d" % (label, i) for i in range(len(arglists))]
         if self.client is None:
-            out = [timed_task(lb, fn, *a) for lb, a in zip(labels, arglists)]
+            out = [timed_task(lb, fn, *a, meter=run.meter) for lb, a in zip(labels, arglists)]
         else:
             futures = [self.client.submit(timed_task, lb, fn, *a, key="reliquary-%s-%s" % (
                 _task_name(lb).replace(" ", "_"), os.urandom(4).hex()), pure=False) for lb, a in zip(labels, arglists)]
