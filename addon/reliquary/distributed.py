@@ -245,9 +245,17 @@ class Runner:
         from .workflow import component_task
 
         limit = self.tile_points()
-        big = [t for t in tasks if limit and len(parts[t[0]]) > limit and isinstance(parts[t[0]], SpilledCloud)]
-        done = {t[0]: self._tiled(t, parts[t[0]], offset, run, interior, limit) for t in big}
-        rest = [t for t in tasks if t[0] not in done]
+        big = [t[0] for t in tasks if limit and len(parts[t[0]]) > limit and isinstance(parts[t[0]], SpilledCloud)]
+        big = [t for t in tasks if t[0] in big]
+        rest = [t for t in tasks if t not in big]
+        if self.client is not None and rest:  # on Dask: the whole components first, the tiles queue behind
+            submitted = self._submit(rest, parts, offset, interior)
+        try:
+            done = {t[0]: self._tiled(t, parts[t[0]], offset, run, interior, limit) for t in big}
+        except BaseException:
+            if self.client is not None and rest:
+                self.client.cancel(submitted, force=True)
+            raise
         if self.client is None:  # this process: one component in memory at a time
             for name, ms, hs in rest:
                 t0 = time.perf_counter()
@@ -257,7 +265,7 @@ class Runner:
                                        peak_mb=max(e.get("peak_mb", 0) for e in run.steps[-2:]), points=c.points))
                 done[name] = c
         elif rest:
-            done.update(zip([t[0] for t in rest], self._on_dask(rest, parts, offset, run, interior)))
+            done.update(zip([t[0] for t in rest], self._collect(rest, submitted, offset, run)))
         return [done[name] for name, _, _ in tasks]
 
     def _map(self, label, fn, arglists, run):
@@ -267,7 +275,8 @@ class Runner:
             out = [timed_task(lb, fn, *a, meter=run.meter) for lb, a in zip(labels, arglists)]
         else:
             futures = [self.client.submit(timed_task, lb, fn, *a, key="reliquary-%s-%s" % (
-                _task_name(lb).replace(" ", "_"), os.urandom(4).hex()), pure=False) for lb, a in zip(labels, arglists)]
+                _task_name(lb).replace(" ", "_"), os.urandom(4).hex()), pure=False, priority=1)  # the critical path
+                for lb, a in zip(labels, arglists)]
             got = self._gather(futures, labels, run, label)
             out = [got[lb] for lb in labels]
         self.tasks.extend(r["task"] for r in out)
@@ -330,7 +339,8 @@ class Runner:
                 shown.__exit__(None, None, None)
         return results
 
-    def _on_dask(self, tasks, parts, offset, run, interior):
+    def _submit(self, tasks, parts, offset, interior):
+        """One run_component future per task (its spill file's path, never its points)."""
         os.makedirs(os.path.join(self.work, "meshes"), exist_ok=True)
         futures = []
         for i, (name, ms, hs) in enumerate(tasks):
@@ -345,7 +355,11 @@ class Runner:
                 run_component, part.path, len(part), name, ms.to_dict(), hs.to_dict(), [float(x) for x in offset],
                 None if interior is None else [float(x) for x in interior], prefix,
                 key="reliquary-component-%03d-%s-%s" % (i, _task_name(name), os.urandom(4).hex()), pure=False))
-        t0 = time.perf_counter()
+        self._t0 = time.perf_counter()
+        return futures
+
+    def _collect(self, tasks, futures, offset, run):
+        """The tasks' results read back as ComponentResults, in the order of `tasks`."""
         results = self._gather(futures, [name for name, _, _ in tasks], run, "components")
         out = []
         for name, _, _ in tasks:  # project order, whatever order they finished in
@@ -354,5 +368,5 @@ class Runner:
             run.steps.extend(dict(e, worker=r["task"]["worker"]) for e in r["steps"])
             out.append(_component_result(r, np.asarray(offset, dtype=np.float64)))
         self.log("reconstruct: %d component tasks on %d workers in %.2fs" % (
-            len(tasks), len(self.workers()), time.perf_counter() - t0))
+            len(tasks), len(self.workers()), time.perf_counter() - self._t0))
         return out
