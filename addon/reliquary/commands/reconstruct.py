@@ -1,4 +1,5 @@
 """`reconstruct`: Workflows I and II of a project file without Blender (the workflow layer)."""
+import argparse
 import os
 
 from .. import project as project_io
@@ -19,16 +20,37 @@ def register(subparsers):
     scale = p.add_argument_group("scale-out (docs/scale-out.md)")
     scale.add_argument("--workers", type=A.int_range(0, 4096), default=ScaleSettings.default("workers"),
                        help=ScaleSettings.doc("workers"))
-    scale.add_argument("--scheduler", default=ScaleSettings.default("scheduler"), metavar="tcp://HOST:PORT",
-                       help=ScaleSettings.doc("scheduler"))
-    scale.add_argument("--memory", default=ScaleSettings.default("memory"), metavar="SIZE",
+    scale.add_argument("--scheduler", type=_scheduler, metavar="tcp://HOST:PORT", help=ScaleSettings.doc("scheduler"))
+    scale.add_argument("--memory", type=_memory, metavar="SIZE",
                        help=ScaleSettings.doc("memory") + "; set, the scans are read and segmented as a stream "
                        "into per-component files")
-    scale.add_argument("--shared", default=ScaleSettings.default("shared"), metavar="DIR",
-                       help=ScaleSettings.doc("shared"))
+    scale.add_argument("--shared", type=A.path, metavar="DIR", help=ScaleSettings.doc("shared"))
     scale.add_argument("--tile-points", type=A.int_range(0, 2_000_000_000), default=ScaleSettings.default("tile_points"),
                        metavar="N", help=ScaleSettings.doc("tile_points"))
     p.set_defaults(func=reconstruct)
+
+
+def _scheduler(text):
+    """A Dask scheduler's address (not empty: the default is no scheduler)."""
+    try:
+        return ScaleSettings.parse({"scheduler": text}).scheduler or _fail("expected tcp://HOST:PORT, got ''")
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc).split(": ", 1)[-1]) from None
+
+
+def _memory(text):
+    """A memory size (4GB, 512MiB, 3e9), kept as typed."""
+    from ..distributed import parse_memory
+
+    try:
+        parse_memory(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc).split(": ", 1)[-1]) from None
+    return text
+
+
+def _fail(message):
+    raise ValueError(message)
 
 
 def reconstruct(args):
@@ -37,14 +59,12 @@ def reconstruct(args):
     project = project_io.load(args.project)
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
-    scale = ScaleSettings.parse(dict(workers=args.workers, scheduler=args.scheduler, memory=args.memory,
-                                     shared=args.shared, tile_points=args.tile_points), where="options")
+    scale = ScaleSettings.parse(dict(workers=args.workers, scheduler=args.scheduler or "", memory=args.memory or "",
+                                     shared=args.shared or "", tile_points=args.tile_points), where="options")
     run = Run(progress=TerminalProgress, log=print)
     if scale.scaled():
-        from ..distributed import Runner, parse_memory
+        from ..distributed import Runner
 
-        if scale.memory:
-            parse_memory(scale.memory)  # a bad size is an error before any work
         with Runner(out, scale, log=print) as runner:
             report = run_project(project, out, run, name=args.name, runner=runner)
     else:
