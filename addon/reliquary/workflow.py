@@ -240,8 +240,9 @@ def seams(model, project, parts, progress=None):
     from .reconstruction import station_positions
     from .seams import close_model
 
-    scan = [p.positions for p in parts.values() if len(p)]
-    stations = [st for st in (station_positions(p) for p in parts.values() if len(p)) if st is not None]
+    clouds = [p.load() if hasattr(p, "load") else p for p in parts.values() if len(p)]  # out of core: spilled
+    scan = [c.positions for c in clouds]
+    stations = [st for st in (station_positions(c) for c in clouds) if st is not None]
     stations = np.unique(np.concatenate(stations), axis=0) if stations else None
     return close_model(model, project.get("seams"), openings=project.get("openings"),
                        scan=np.concatenate(scan) if scan else None, stations=stations, progress=progress)

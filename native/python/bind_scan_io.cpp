@@ -93,6 +93,15 @@ PointCloud cloud_from_arrays(py::handle positions, py::handle offset, py::handle
   return c;
 }
 
+// A read's cloud and its report, the same for a file and for bytes in memory.
+py::dict read_dict(ReadResult r) {
+  py::dict d = cloud_dict(std::move(r.cloud));
+  using R = ReadReport;
+  d["report"] = result_dict(std::move(r.report), RQ_FIELD(R, format), RQ_FIELD(R, dropped_nonfinite),
+                            RQ_FIELD(R, no_return), RQ_FIELD(R, scans));
+  return d;
+}
+
 }  // namespace
 
 void bind_scan_io(py::module_& m) {
@@ -106,11 +115,7 @@ void bind_scan_io(py::module_& m) {
         if (!offset.is_none()) o.offset = vector3(offset, "offset");
         o.auto_offset_above = auto_offset_above;
         ReadResult r = run_released(progress, [&](ProgressCallback cb) { return read_point_cloud(path, o, cb); });
-        py::dict d = cloud_dict(std::move(r.cloud));
-        using R = ReadReport;
-        d["report"] = result_dict(std::move(r.report), RQ_FIELD(R, format), RQ_FIELD(R, dropped_nonfinite),
-                                  RQ_FIELD(R, no_return), RQ_FIELD(R, scans));
-        return d;
+        return read_dict(std::move(r));
       },
       py::arg("path"), py::arg("offset") = py::none(), py::arg("auto_offset_above") = 1000.0,
       py::arg("progress") = py::none(), py::arg("scans") = py::none(),
@@ -125,16 +130,12 @@ void bind_scan_io(py::module_& m) {
           throw py::value_error("data: expected a 1-D buffer of bytes, got " + std::to_string(b.ndim) +
                                 "-D items of " + std::to_string(b.itemsize) + " bytes");
         ReadOptions o;
-        if (!offset.is_none()) {
-          auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(offset);
-          if (!a || a.size() != 3) throw py::value_error("offset: expected 3 numbers");
-          o.offset = Eigen::Vector3d(a.at(0), a.at(1), a.at(2));
-        }
+        if (!offset.is_none()) o.offset = vector3(offset, "offset");
         o.auto_offset_above = auto_offset_above;
         ReadResult r = run_released(py::none(), [&](ProgressCallback) {
           return read_point_cloud_from_memory(static_cast<const char*>(b.ptr), size_t(b.size), name, o);
         });
-        return cloud_to_dict(std::move(r.cloud), &r.report);
+        return read_dict(std::move(r));
       },
       py::arg("data"), py::arg("name"), py::arg("offset") = py::none(), py::arg("auto_offset_above") = 1000.0,
       "Reads a file's bytes held in memory (bytes, memoryview; the format from name's extension), as "
