@@ -38,6 +38,8 @@ void set_options(RegistrationOptions& o, const py::dict& d) {
     else if (k == "fine_hypotheses") o.fine_hypotheses = v.cast<int>();
     else if (k == "max_free_space") o.max_free_space = v.cast<float>();
     else if (k == "free_space_cell_deg") o.free_space_cell_deg = v.cast<float>();
+    else if (k == "free_space_weight") o.free_space_weight = v.cast<float>();
+    else if (k == "check_points") o.check_points = v.cast<int>();
     else if (k == "fine_points") o.fine_points = v.cast<int>();
     else if (k == "overlap_distance") o.overlap_distance = v.cast<float>();
     else if (k == "min_overlap") o.min_overlap = v.cast<float>();

@@ -12,6 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <numeric>
 #include <queue>
@@ -43,6 +46,7 @@ struct Prepared {
   RowMatXf descriptors;
   RowMatX3f sample;         // of the fine cloud: ICP source and figures
   RowMatX3f coarse_sample;  // of the feature cloud: coarse ICP source
+  RowMatX3f check;          // of the fine cloud: hypothesis scores (pairs and joins of groups)
   // Free space seen from the scanner: per direction cell the nearest range (3 x 3 cells dilated),
   // +inf where nothing returned. Empty when the scanner position is unknown.
   Eigen::Vector3f view = Eigen::Vector3f::Zero();
@@ -85,20 +89,20 @@ struct Prepared {
       }
   }
 
-  // Share of `P` (in this scan's frame) lying in space this scanner saw through (a return more
-  // than `margin` behind the point in every nearby direction): 0 for a right alignment, large
-  // for a symmetric twin. -1 when unknown (no scanner position, nothing checkable).
-  double free_space_violation(const RowMatX3f& P, float margin) const {
-    if (nearest_range.empty()) return -1;
-    int checked = 0, violating = 0;
+  // Points of `P` (in this scan's frame) lying in space this scanner saw through (a return more
+  // than `margin` behind the point in every nearby direction): none for a right alignment, some
+  // for a symmetric twin (its walls and stacks land where this scanner looked past). 0 when the
+  // scanner position is unknown.
+  int free_space_count(const RowMatX3f& P, float margin) const {
+    if (nearest_range.empty()) return 0;
+    int violating = 0;
     for (Eigen::Index i = 0; i < P.rows(); ++i) {
       const Eigen::Vector3f d = P.row(i).transpose() - view;
       const int c = cell_of(d);
       if (c < 0 || !std::isfinite(nearest_range[c])) continue;
-      ++checked;
       if (nearest_range[c] > d.norm() + margin) ++violating;
     }
-    return checked >= 50 ? double(violating) / checked : -1;
+    return violating;
   }
 };
 
@@ -232,27 +236,80 @@ bool refine(const Prepared& A, const Prepared& B, const RegistrationOptions& o, 
   }
 }
 
-// Free-space conflict of the alignment x_a = T x_b, seen from both scanners (the larger share).
-double free_space(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, float margin, bool coarse) {
-  const RowMatX3f& sb = coarse ? B.coarse_sample : B.sample;
-  const RowMatX3f& sa = coarse ? A.coarse_sample : A.sample;
-  const double ab = A.free_space_violation(transform_points(sb, T), margin);
-  const double ba = B.free_space_violation(transform_points(sa, inverse_rigid(T)), margin);
-  return std::max(ab, ba);
-}
-
-struct PairOutcome {
-  RegistrationLink link;
-  bool accepted = false;
-  int conflicts = 0;  // hypotheses dropped for putting points where a scanner saw through
-  Mat6 information = Mat6::Identity();
-  double constraint = 0;
-};
-
 double link_overlap(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, float distance,
                     const PairFigures& fb) {
   const PairFigures fa = figures(B, A, inverse_rigid(T), distance);
   return std::max(fa.fraction, fb.fraction);
+}
+
+// Agreement of the alignment x_a = T x_b, from both sides (the check samples): each sample's share
+// with a partner within overlap_distance on the other scan, weighted 1 - d^2 / distance^2 so a
+// tight fit counts more than a loose one, minus free_space_weight times the share lying where the
+// other scanner saw through (free space: a point there contradicts what that scanner measured).
+// About the overlap for a right alignment; lower, often negative, for a symmetric twin.
+struct Agreement {
+  double score = 0;
+  double overlap = 0;  // the larger unweighted share of the two sides
+  double free = 0;     // share of both samples in the other's free space
+};
+
+Agreement agreement(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, const RegistrationOptions& o) {
+  Agreement g;
+  if (!A.usable || !B.usable) return g;
+  const double d2 = double(o.overlap_distance) * o.overlap_distance;
+  double weighted = 0, violating = 0, total = 0;
+  for (int side = 0; side < 2; ++side) {
+    const Prepared& S = side ? A : B;  // moved into D's frame
+    const Prepared& D = side ? B : A;
+    const RowMatX3f moved = transform_points(S.check, side ? inverse_rigid(T) : T);
+    const NearestResult nr = D.fine_index->nearest(moved);
+    int near = 0;
+    for (Eigen::Index i = 0; i < moved.rows(); ++i) {
+      const double d = nr.distances(i);
+      if (!(d <= o.overlap_distance)) continue;
+      ++near;
+      weighted += 1.0 - d * d / d2;
+    }
+    violating += D.free_space_count(moved, 2.f * o.overlap_distance);
+    total += double(moved.rows());
+    if (moved.rows()) g.overlap = std::max(g.overlap, double(near) / double(moved.rows()));
+  }
+  if (total == 0) return g;
+  g.free = violating / total;
+  g.score = (weighted - o.free_space_weight * violating) / total;
+  return g;
+}
+
+// The same on the feature clouds for ranking coarse hypotheses (looser: the coarse fit is off by
+// about a feature voxel).
+double coarse_agreement(const Prepared& A, const Prepared& B, const Eigen::Matrix4d& T, const RegistrationOptions& o) {
+  const PairFigures f = figures(A, B, T, o.feature_voxel, true);
+  const RowMatX3f moved_b = transform_points(B.coarse_sample, T);
+  const RowMatX3f moved_a = transform_points(A.coarse_sample, inverse_rigid(T));
+  const double violating = A.free_space_count(moved_b, 2.f * o.feature_voxel) +
+                           B.free_space_count(moved_a, 2.f * o.feature_voxel);
+  const double total = double(B.coarse_sample.rows() + A.coarse_sample.rows());
+  return (double(f.inliers) - o.free_space_weight * violating * double(B.coarse_sample.rows()) / total) /
+         double(std::max<Eigen::Index>(1, B.coarse_sample.rows()));
+}
+
+// One refined hypothesis of a pair.
+struct Candidate {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();  // b -> a
+  PairFigures f;  // b's fine sample against a
+  Agreement g;
+};
+
+struct PairOutcome {
+  RegistrationLink link;
+  std::vector<Candidate> candidates;  // plausible refined hypotheses, best agreement first
+  bool ambiguous = false;             // the pair alone cannot tell its best two apart
+  // The candidate the joined poses agree with (index into candidates), -1: none.
+  int chosen = -1;
+};
+
+bool same_motion(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, double angle, double shift) {
+  return rotation_angle(a, b) < angle && (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm() < shift;
 }
 
 PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, const RegistrationOptions& o,
@@ -265,74 +322,179 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
     out.link.status = "too few points";
     return out;
   }
-  struct Candidate {
-    Eigen::Matrix4d T;
-    PairFigures f;
+  const double same_angle = 0.5 * M_PI / 180, same_shift = 2 * o.overlap_distance;
+  std::vector<Candidate> refined;
+  auto add = [&](const Eigen::Matrix4d& T) {
+    for (const Candidate& c : refined)
+      if (same_motion(c.T, T, same_angle, same_shift)) return;
+    refined.push_back({T, figures(A, B, T, o.overlap_distance), agreement(A, B, T, o)});
   };
-  auto distinct = [&](const std::vector<Candidate>& list, const Eigen::Matrix4d& T) {
-    for (const Candidate& c : list)
-      if (rotation_angle(c.T, T) < 0.5 * M_PI / 180 &&
-          (c.T.topRightCorner<3, 1>() - T.topRightCorner<3, 1>()).norm() < 2 * o.overlap_distance)
-        return false;
-    return true;
-  };
-  std::vector<Candidate> candidates;
   if (initial_guess) {
     Eigen::Matrix4d T;
-    if (refine(A, B, o, *initial_guess, true, T)) candidates.push_back({T, figures(A, B, T, o.overlap_distance)});
+    if (refine(A, B, o, *initial_guess, true, T)) add(T);
   } else {
     GlobalMatchOptions go;
     go.tolerance = o.match_tolerance;
     go.hypotheses = o.hypotheses;
     const GlobalMatchResult gm = global_match(B.keypoints, B.descriptors, A.keypoints, A.descriptors, go);
-    // Every hypothesis through the coarse ICP, ranked by its refined overlap (inliers); the best few
-    // through the fine ICP, ranked the same way. Symmetric twins are told apart by free space.
-    std::vector<Candidate> coarse;
+    // Every hypothesis through the coarse ICP, ranked by its coarse agreement (free space counted
+    // against it); the best few through the fine ICP. None is dropped for being second: a twin
+    // and the truth both go on, and the joins of groups (below) decide between them.
+    struct Coarse {
+      Eigen::Matrix4d T;
+      double score;
+    };
+    std::vector<Coarse> coarse;
     for (const MatchHypothesis& h : gm.hypotheses) {
       Eigen::Matrix4d T;
-      if (!refine_coarse(A, B, o, h.transform, T) || !distinct(coarse, T)) continue;
-      if (free_space(A, B, T, 2.f * o.match_tolerance, true) > 2 * o.max_free_space) {
-        ++out.conflicts;
-        continue;
-      }
-      coarse.push_back({T, figures(A, B, T, o.feature_voxel, true)});
+      if (!refine_coarse(A, B, o, h.transform, T)) continue;
+      bool seen = false;
+      for (const Coarse& c : coarse) seen = seen || same_motion(c.T, T, same_angle, same_shift);
+      if (!seen) coarse.push_back({T, coarse_agreement(A, B, T, o)});
     }
-    std::stable_sort(coarse.begin(), coarse.end(),
-                     [](const Candidate& x, const Candidate& y) { return x.f.inliers > y.f.inliers; });
+    std::stable_sort(coarse.begin(), coarse.end(), [](const Coarse& x, const Coarse& y) { return x.score > y.score; });
     for (size_t c = 0; c < coarse.size() && c < size_t(o.fine_hypotheses); ++c) {
       Eigen::Matrix4d T;
-      if (!refine(A, B, o, coarse[c].T, false, T) || !distinct(candidates, T)) continue;
-      if (free_space(A, B, T, 2.f * o.overlap_distance, false) > o.max_free_space) {
-        ++out.conflicts;
-        continue;
-      }
-      candidates.push_back({T, figures(A, B, T, o.overlap_distance)});
+      if (refine(A, B, o, coarse[c].T, false, T)) add(T);
     }
   }
-  if (candidates.empty()) {
-    if (out.conflicts) out.link.status = "free-space conflict";
+  // Plausible: enough overlap, every motion constrained, not mostly in free space.
+  std::string reason = "no match";
+  for (const Candidate& c : refined) {
+    std::string why;
+    if (c.f.inliers < 30 || c.g.overlap < o.min_overlap) why = "low overlap";
+    else if (c.g.free > o.max_free_space) why = "free-space conflict";
+    else if (c.f.constraint < o.min_constraint) why = "unconstrained";
+    else if (!(c.g.score > 0)) why = "free-space conflict";
+    if (why.empty()) out.candidates.push_back(c);
+    else if (reason == "no match" || (reason == "low overlap" && why != "low overlap")) reason = why;
+  }
+  std::stable_sort(out.candidates.begin(), out.candidates.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.g.score > y.g.score; });
+  const Candidate* best = out.candidates.empty() ? (refined.empty() ? nullptr : &refined[0]) : &out.candidates[0];
+  if (best) {
+    out.link.transform = best->T;
+    out.link.inliers = best->f.inliers;
+    out.link.rms = best->f.rms;
+    out.link.overlap = best->g.overlap;
+  }
+  if (out.candidates.empty()) {
+    out.link.status = reason;
     return out;
   }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& x, const Candidate& y) { return x.f.inliers > y.f.inliers; });
-  const Candidate& best = candidates[0];
-  out.link.transform = best.T;
-  out.link.inliers = best.f.inliers;
-  out.link.rms = best.f.rms;
-  out.link.overlap = link_overlap(A, B, best.T, o.overlap_distance, best.f);
-  out.information = best.f.information;
-  out.constraint = best.f.constraint;
-  if (out.link.overlap < o.min_overlap || best.f.inliers < 30) {
-    out.link.status = "low overlap";
-  } else if (candidates.size() > 1 && double(candidates[1].f.inliers) >= double(o.ambiguity_ratio) * best.f.inliers) {
-    out.link.status = "ambiguous";
-  } else if (best.f.constraint < o.min_constraint) {
-    out.link.status = "unconstrained";
-  } else {
-    out.link.status = "accepted";
-    out.accepted = true;
-  }
+  out.ambiguous = out.candidates.size() > 1 &&
+                  out.candidates[1].g.score >= double(o.ambiguity_ratio) * out.candidates[0].g.score;
+  out.link.status = out.ambiguous ? "ambiguous" : "accepted";
   return out;
+}
+
+// Joins scans into rigid groups, the most decisive join first. A join of groups X and Y is
+// hypothesised by every candidate of every pair between them (composed with the poses inside the
+// groups) and scored by the agreement of EVERY pair across X and Y at that hypothesis, so a twin
+// that one pair cannot tell from the truth is outvoted by the pairs it contradicts (a wall in
+// another station's free space, stacks that do not meet), and a wrong link inside a loop is
+// never chosen. A join is made when its best hypothesis scores at least min_overlap and the
+// second best (a distinct motion) less than ambiguity_ratio of it; the order is by the margin
+// between them. group[i]: the scan's group; pose[i]: scan -> its group's frame.
+void join_groups(const std::vector<Prepared>& prep, const std::vector<std::pair<int, int>>& pairs,
+                 const std::vector<PairOutcome>& outcome, const RegistrationOptions& o, std::vector<int>& group,
+                 std::vector<Eigen::Matrix4d>& pose) {
+  const int n = int(prep.size());
+  group.resize(n);
+  std::iota(group.begin(), group.end(), 0);
+  pose.assign(n, Eigen::Matrix4d::Identity());
+  struct Join {
+    int x = -1, y = -1;
+    Eigen::Matrix4d H = Eigen::Matrix4d::Identity();  // y's group frame -> x's group frame
+    double best = 0, second = 0;
+    bool valid = false;
+  };
+  const double angle = 2 * M_PI / 180, shift = 4 * o.overlap_distance;
+  const int max_tries = 8;
+  auto evaluate = [&](int X, int Y) {
+    Join j;
+    j.x = X;
+    j.y = Y;
+    // Hypotheses from the candidates of pairs across, strongest pairwise first.
+    struct Hyp {
+      Eigen::Matrix4d H;
+      double pair_score;
+    };
+    std::vector<Hyp> hyps;
+    for (size_t k = 0; k < pairs.size(); ++k) {
+      const int a = pairs[k].first, b = pairs[k].second;
+      const bool ab = group[a] == X && group[b] == Y, ba = group[a] == Y && group[b] == X;
+      if (!ab && !ba) continue;
+      for (const Candidate& c : outcome[k].candidates) {
+        const Eigen::Matrix4d Hab = pose[a] * c.T * inverse_rigid(pose[b]);  // group[b] -> group[a]
+        hyps.push_back({ab ? Hab : inverse_rigid(Hab), c.g.score});
+      }
+    }
+    std::stable_sort(hyps.begin(), hyps.end(), [](const Hyp& p, const Hyp& q) { return p.pair_score > q.pair_score; });
+    std::vector<Eigen::Matrix4d> distinct;
+    for (const Hyp& h : hyps) {
+      bool seen = false;
+      for (const Eigen::Matrix4d& d : distinct) seen = seen || same_motion(d, h.H, angle, shift);
+      if (!seen) distinct.push_back(h.H);
+      if (int(distinct.size()) >= max_tries) break;
+    }
+    if (distinct.empty()) return j;
+    std::vector<int> xs, ys;
+    for (int i = 0; i < n; ++i) {
+      if (group[i] == X) xs.push_back(i);
+      if (group[i] == Y) ys.push_back(i);
+    }
+    std::vector<double> score(distinct.size(), 0.0);
+    for (size_t h = 0; h < distinct.size(); ++h)
+      for (int i : xs)
+        for (int q : ys) score[h] += agreement(prep[i], prep[q], inverse_rigid(pose[i]) * distinct[h] * pose[q], o).score;
+    size_t top = 0;
+    for (size_t h = 1; h < distinct.size(); ++h)
+      if (score[h] > score[top]) top = h;
+    j.H = distinct[top];
+    j.best = score[top];
+    j.second = 0;
+    for (size_t h = 0; h < distinct.size(); ++h)
+      if (h != top) j.second = std::max(j.second, score[h]);
+    j.valid = true;
+    return j;
+  };
+  std::map<std::pair<int, int>, Join> cache;
+  while (true) {
+    std::vector<std::pair<int, int>> keys;
+    for (size_t k = 0; k < pairs.size(); ++k) {
+      if (outcome[k].candidates.empty()) continue;
+      const int X = std::min(group[pairs[k].first], group[pairs[k].second]);
+      const int Y = std::max(group[pairs[k].first], group[pairs[k].second]);
+      if (X != Y && !cache.count({X, Y}) && std::find(keys.begin(), keys.end(), std::make_pair(X, Y)) == keys.end())
+        keys.emplace_back(X, Y);
+    }
+    std::vector<Join> fresh(keys.size());
+    tbb::parallel_for(size_t(0), keys.size(), [&](size_t q) { fresh[q] = evaluate(keys[q].first, keys[q].second); });
+    for (size_t q = 0; q < keys.size(); ++q) cache[keys[q]] = fresh[q];
+    if (std::getenv("RQ_DEBUG_JOIN"))
+      for (size_t q = 0; q < keys.size(); ++q)
+        std::fprintf(stderr, "  eval %d-%d best %.3f second %.3f\n", keys[q].first, keys[q].second, fresh[q].best, fresh[q].second);
+    const Join* pick = nullptr;
+    for (const auto& kv : cache) {
+      const Join& j = kv.second;
+      if (!j.valid || j.best < o.min_overlap || j.second >= double(o.ambiguity_ratio) * j.best) continue;
+      if (!pick || j.best - j.second > pick->best - pick->second) pick = &j;
+    }
+    if (!pick) break;
+    const Join j = *pick;
+    if (std::getenv("RQ_DEBUG_JOIN")) std::fprintf(stderr, "join %d <- %d best %.3f second %.3f\n", j.x, j.y, j.best, j.second);
+    for (int i = 0; i < n; ++i)
+      if (group[i] == j.y) {
+        group[i] = j.x;
+        pose[i] = j.H * pose[i];
+      }
+    for (auto it = cache.begin(); it != cache.end();) {
+      const bool stale = it->first.first == j.x || it->first.second == j.x || it->first.first == j.y ||
+                         it->first.second == j.y;
+      it = stale ? cache.erase(it) : std::next(it);
+    }
+  }
 }
 
 void prepare(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f* viewpoint, const RegistrationOptions& o,
@@ -381,9 +543,15 @@ void prepare(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f* viewpo
     s.keypoints.row(k) = s.feature.row(pick[k]);
     s.descriptors.row(k) = fpfh.row(pick[k]);
   }
-  if (viewpoint && o.max_free_space < 1.f) s.build_free_space(P, *viewpoint, o.free_space_cell_deg);
+  if (o.max_free_space < 1.f || o.free_space_weight > 0.f) {
+    // Cells no finer than about 8 returns each on average (a sparse scan leaves gaps in a fine
+    // range image, and a gap would show the wall behind a surface as free space).
+    const float sparse_deg = float(std::sqrt(4 * M_PI * 8 / double(P.rows())) * 180 / M_PI);
+    s.build_free_space(P, *no.toward, std::max(o.free_space_cell_deg, sparse_deg));
+  }
   s.sample = random_rows(s.fine, o.fine_points, seed * 2654435761u + 1);
   s.coarse_sample = random_rows(s.feature, 5000, seed * 2654435761u + 2);
+  s.check = random_rows(s.fine, o.check_points, seed * 2654435761u + 3);
   s.usable = s.keypoints.rows() >= 10;
 }
 
@@ -404,6 +572,9 @@ void validate_options(const RegistrationOptions& o) {
   if (o.hypotheses < 1) throw std::invalid_argument("register_scans: hypotheses must be >= 1");
   if (o.fine_hypotheses < 1) throw std::invalid_argument("register_scans: fine_hypotheses must be >= 1");
   positive(o.free_space_cell_deg, "free_space_cell_deg");
+  if (o.check_points < 100) throw std::invalid_argument("register_scans: check_points must be >= 100");
+  if (!(o.free_space_weight >= 0.f) || !std::isfinite(o.free_space_weight))
+    throw std::invalid_argument("register_scans: free_space_weight must be >= 0, got " + std::to_string(o.free_space_weight));
   if (!(o.max_free_space >= 0.f && o.max_free_space <= 1.f))
     throw std::invalid_argument("register_scans: max_free_space must be in [0, 1], got " + std::to_string(o.max_free_space));
 }
@@ -462,44 +633,60 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
     report_progress(progress, 0.3f + 0.55f * float(end) / float(pairs.size()));
   }
 
-  // 3. Spanning tree over accepted links (most inliers first) from the reference: initial poses.
+  // 3. Groups and the poses inside them: joined by agreement, or given by the initial poses.
+  std::vector<int> group;
   std::vector<Eigen::Matrix4d> pose(n, Eigen::Matrix4d::Identity());
-  std::vector<bool> reached(n, false);
-  reached[o.reference] = true;
   if (guided) {
-    const Eigen::Matrix4d ref_inv = inverse_rigid(initial[o.reference]);
-    for (int i = 0; i < n; ++i) pose[i] = ref_inv * initial[i];
+    group.resize(n);
+    std::iota(group.begin(), group.end(), 0);
+    for (int i = 0; i < n; ++i) pose[i] = initial[i];
+    bool changed = true;  // groups: connected through pairs that refined to something plausible
+    while (changed) {
+      changed = false;
+      for (size_t k = 0; k < pairs.size(); ++k) {
+        const int ga = group[pairs[k].first], gb = group[pairs[k].second];
+        if (outcome[k].candidates.empty() || ga == gb) continue;
+        for (int& g : group)
+          if (g == std::max(ga, gb)) g = std::min(ga, gb);
+        changed = true;
+      }
+    }
+  } else {
+    join_groups(prep, pairs, outcome, o, group, pose);
   }
   {
-    std::vector<size_t> order;
-    for (size_t k = 0; k < pairs.size(); ++k)
-      if (outcome[k].accepted) order.push_back(k);
-    // Prim's: repeatedly take the strongest accepted link from the reached set outward.
-    bool grew = true;
-    while (grew) {
-      grew = false;
-      size_t best = pairs.size();
-      for (size_t k : order) {
-        const int a = pairs[k].first, b = pairs[k].second;
-        if (reached[a] == reached[b]) continue;
-        if (best == pairs.size() || outcome[k].link.inliers > outcome[best].link.inliers) best = k;
-      }
-      if (best == pairs.size()) break;
-      const int a = pairs[best].first, b = pairs[best].second;
-      const Eigen::Matrix4d& Z = outcome[best].link.transform;  // b -> a
-      if (!guided) {
-        if (reached[a]) pose[b] = pose[a] * Z;
-        else pose[a] = pose[b] * inverse_rigid(Z);
-      }
-      reached[a] = reached[b] = true;
-      grew = true;
+    const Eigen::Matrix4d to_ref = inverse_rigid(pose[o.reference]);
+    for (int i = 0; i < n; ++i)
+      if (group[i] == group[o.reference] || guided) pose[i] = to_ref * pose[i];
+  }
+  std::vector<bool> reached(n, false);
+  for (int i = 0; i < n; ++i) reached[i] = group[i] == group[o.reference];
+  // Each pair inside a group: the candidate the group's poses agree with (none: a wrong link the
+  // joins did not follow, or the pair measured nothing plausible).
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    PairOutcome& out = outcome[k];
+    const int a = pairs[k].first, b = pairs[k].second;
+    if (group[a] != group[b]) continue;
+    const Eigen::Matrix4d T = inverse_rigid(pose[a]) * pose[b];
+    const double agree_shift = guided ? 0.5 * o.match_tolerance : 4 * o.overlap_distance;
+    for (size_t c = 0; c < out.candidates.size() && out.chosen < 0; ++c)
+      if (same_motion(out.candidates[c].T, T, (guided ? 5.0 : 2.0) * M_PI / 180, agree_shift)) out.chosen = int(c);
+    if (out.chosen >= 0) {
+      const Candidate& c = out.candidates[size_t(out.chosen)];
+      out.link.transform = c.T;
+      out.link.inliers = c.f.inliers;
+      out.link.rms = c.f.rms;
+      out.link.overlap = c.g.overlap;
+      out.link.status = "accepted";
+    } else if (!out.candidates.empty()) {
+      out.link.status = "inconsistent";
     }
   }
 
   // 4. Pose graph over accepted links between reached scans; then once more from its poses.
   std::vector<size_t> graph_links;
   for (size_t k = 0; k < pairs.size(); ++k)
-    if (outcome[k].accepted && reached[pairs[k].first] && reached[pairs[k].second]) graph_links.push_back(k);
+    if (outcome[k].chosen >= 0 && reached[pairs[k].first] && reached[pairs[k].second]) graph_links.push_back(k);
   PoseGraphOptions po;
   po.line_process_distance = o.line_process_distance;
   po.switch_off_weight = o.switch_off_weight;
@@ -511,7 +698,7 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
       l.a = pairs[k].first;
       l.b = pairs[k].second;
       l.transform = outcome[k].link.transform;
-      l.information = outcome[k].information;
+      l.information = outcome[k].candidates[size_t(outcome[k].chosen)].f.information;
       links.push_back(l);
     }
     pg = optimize_pose_graph(pose, links, o.reference, po);
@@ -528,7 +715,8 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
         const PairFigures f = figures(prep[a], prep[b], T, o.overlap_distance);
         if (f.inliers >= 30) {
           outcome[k].link.transform = T;
-          outcome[k].information = f.information;
+          outcome[k].candidates[size_t(outcome[k].chosen)].T = T;
+          outcome[k].candidates[size_t(outcome[k].chosen)].f = f;
         }
       }
     });
@@ -579,8 +767,11 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
     if (l.status == "accepted") {
       const bool in_graph = reached[l.a] && reached[l.b];
       l.status = l.used ? "used" : (in_graph ? "switched off" : "not joined to the reference");
+    } else if (l.status == "accepted" || (!outcome[k].candidates.empty() && l.status != "inconsistent" &&
+                                          !outcome[k].ambiguous)) {
+      l.status = "not joined to the reference";
     }
-    if (joined[l.a] && joined[l.b] && (outcome[k].accepted || l.overlap > 0)) {
+    if (joined[l.a] && joined[l.b] && (outcome[k].chosen >= 0 || l.overlap > 0)) {
       const Eigen::Matrix4d T = inverse_rigid(pose[l.a]) * pose[l.b];
       const PairFigures f = figures(prep[l.a], prep[l.b], T, o.overlap_distance);
       if (l.used) {

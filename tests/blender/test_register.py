@@ -61,4 +61,39 @@ assert res and res["names"] == names and len(res["links"]) == 1 and res["links"]
 r = bpy.ops.reliquary.register_scans(voxel=0.03)
 assert r == {"FINISHED"}, r
 assert np.allclose(matrix(b), Mb, atol=2e-3), (matrix(b), Mb)
+
+
+def rms_of(M):
+    got = P @ M[:3, :3].T + M[:3, 3] + offset
+    return float(np.sqrt(np.mean(np.sum((got - exp) ** 2, axis=1))))
+
+
+from reliquary.blender.scene_cloud import set_object_matrix  # noqa: E402
+
+# Nudged by hand (2 degrees, 6 cm), a rerun in refine mode starts from that transform and comes
+# back to the truth; so does the auto mode (some scan has a transform).
+nudge = np.eye(4)
+c, s_ = np.cos(np.radians(2)), np.sin(np.radians(2))
+nudge[:2, :2] = [[c, -s_], [s_, c]]
+nudge[:3, 3] = [0.06, -0.02, 0.01]
+for mode in ("refine", "auto"):
+    set_object_matrix(b, nudge @ Mb)
+    assert rms_of(matrix(b)) > 0.03
+    r = bpy.ops.reliquary.register_scans(voxel=0.03, mode=mode)
+    assert r == {"FINISHED"}, (mode, r)
+    assert rms_of(matrix(b)) < 0.003, (mode, rms_of(matrix(b)), stored_result(scene))
+
+# The project file stores the registered poses: Save Project writes each scan's matrix, and a
+# Load Project puts it back on the object.
+import json  # noqa: E402
+
+path = os.path.join(tmp, "registered.json")
+assert bpy.ops.reliquary.save_project(filepath=path) == {"FINISHED"}
+saved = {s["name"]: np.array(s["matrix"]) for s in json.load(open(path))["scans"]}
+assert np.allclose(saved["st1"], matrix(b), atol=1e-6) and np.allclose(saved["st0"], matrix(a), atol=1e-6), saved
+assert rms_of(saved["st1"]) < 0.003
+registered = matrix(b)
+set_object_matrix(b, np.eye(4))
+assert bpy.ops.reliquary.load_project(filepath=path) == {"FINISHED"}
+assert np.allclose(matrix(bpy.data.objects["st1"]), registered, atol=1e-6), "the loaded project restores the pose"
 print("test_register: OK (rms %.2f mm)" % (1000 * rms))

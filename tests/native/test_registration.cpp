@@ -231,6 +231,11 @@ TEST(RegisterScans, FourPartialScansWithKnownMotions) {
     scans.push_back(rq::transform_points(world, truth[i].inverse()));  // in the scan's own frame
   }
   const rq::RegistrationResult r = run(scans);
+  for (const rq::RegistrationLink& l : r.links) {  // DEBUG
+    const Eigen::Matrix4d want = truth[l.a].inverse() * truth[l.b];
+    std::fprintf(stderr, "link %d-%d %s err %.3f deg %.3f m inl %d ov %.2f\n", l.a, l.b, l.status.c_str(), angle_deg(l.transform, want),
+                 (l.transform.topRightCorner<3, 1>() - want.topRightCorner<3, 1>()).norm(), l.inliers, l.overlap);
+  }
   ASSERT_EQ(r.scans.size(), 4u);
   for (int i = 0; i < 4; ++i) {
     ASSERT_TRUE(r.scans[i].registered) << i;

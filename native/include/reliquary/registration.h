@@ -41,10 +41,15 @@ struct RegistrationOptions {
   float min_constraint = 0.002f;  // smallest / largest eigenvalue of the refined point-to-plane
                                   // information (rotation scaled by the extent) needed; below
                                   // it a motion is unconstrained (planar / corridor), rejected
-  float max_free_space = 0.05f;   // a hypothesis putting more than this share of one scan's points
+  float max_free_space = 0.25f;   // a hypothesis putting more than this share of the scans' points
                                   // where the other scanner saw through (free space; needs the
-                                  // scanner positions) is dropped; 1 = no check
-  float free_space_cell_deg = 0.5f;  // direction cells of that check
+                                  // scanner positions) is dropped outright; 1 = no hard limit
+  float free_space_weight = 4.f;  // in every score a point in free space counts this many
+                                  // overlapping points against the hypothesis; 0 = no check
+  int check_points = 4000;        // per scan, sampled from the fine cloud: hypothesis scores
+  float free_space_cell_deg = 0.5f;  // direction cells of that check (coarser for a sparse scan:
+                                     // about 8 returns per cell); without a scanner position the
+                                     // scan's centroid stands in for it
   // Pose graph (pose_graph.h):
   double line_process_distance = 0.03;  // residual displacement at which a link starts to lose weight
   double switch_off_weight = 0.25;
