@@ -13,8 +13,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <numeric>
 #include <queue>
@@ -444,13 +442,19 @@ void join_groups(const std::vector<Prepared>& prep, const std::vector<std::pair<
       if (group[i] == X) xs.push_back(i);
       if (group[i] == Y) ys.push_back(i);
     }
+    // A hypothesis that puts any pair across in free space beyond max_free_space is out, as a
+    // candidate of one pair would be.
     std::vector<double> score(distinct.size(), 0.0);
     for (size_t h = 0; h < distinct.size(); ++h)
       for (int i : xs)
-        for (int q : ys) score[h] += agreement(prep[i], prep[q], inverse_rigid(pose[i]) * distinct[h] * pose[q], o).score;
+        for (int q : ys) {
+          const Agreement g = agreement(prep[i], prep[q], inverse_rigid(pose[i]) * distinct[h] * pose[q], o);
+          score[h] += g.free > o.max_free_space ? -std::numeric_limits<double>::infinity() : g.score;
+        }
     size_t top = 0;
     for (size_t h = 1; h < distinct.size(); ++h)
       if (score[h] > score[top]) top = h;
+    if (!std::isfinite(score[top])) return j;
     j.H = distinct[top];
     j.best = score[top];
     j.second = 0;
@@ -472,9 +476,6 @@ void join_groups(const std::vector<Prepared>& prep, const std::vector<std::pair<
     std::vector<Join> fresh(keys.size());
     tbb::parallel_for(size_t(0), keys.size(), [&](size_t q) { fresh[q] = evaluate(keys[q].first, keys[q].second); });
     for (size_t q = 0; q < keys.size(); ++q) cache[keys[q]] = fresh[q];
-    if (std::getenv("RQ_DEBUG_JOIN"))
-      for (size_t q = 0; q < keys.size(); ++q)
-        std::fprintf(stderr, "  eval %d-%d best %.3f second %.3f\n", keys[q].first, keys[q].second, fresh[q].best, fresh[q].second);
     const Join* pick = nullptr;
     for (const auto& kv : cache) {
       const Join& j = kv.second;
@@ -483,7 +484,6 @@ void join_groups(const std::vector<Prepared>& prep, const std::vector<std::pair<
     }
     if (!pick) break;
     const Join j = *pick;
-    if (std::getenv("RQ_DEBUG_JOIN")) std::fprintf(stderr, "join %d <- %d best %.3f second %.3f\n", j.x, j.y, j.best, j.second);
     for (int i = 0; i < n; ++i)
       if (group[i] == j.y) {
         group[i] = j.x;

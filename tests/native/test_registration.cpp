@@ -108,12 +108,8 @@ Scene cluttered_room(unsigned seed) {
 
 rq::RegistrationOptions test_options() {
   rq::RegistrationOptions o;
-  o.fine_voxel = 0.03f;
+  o.fine_voxel = 0.03f;  // the sizes of these small scenes; every decision at its default
   o.fine_points = 8000;
-  // Every hypothesis through the fine ICP: with the default 3 of 8 (ranked on the coarse cloud)
-  // the four-scan room below picks wrong twins for two scans (known issue, see docs/benchmarks.md).
-  o.hypotheses = 4;
-  o.fine_hypotheses = 4;
   return o;
 }
 
@@ -231,11 +227,6 @@ TEST(RegisterScans, FourPartialScansWithKnownMotions) {
     scans.push_back(rq::transform_points(world, truth[i].inverse()));  // in the scan's own frame
   }
   const rq::RegistrationResult r = run(scans);
-  for (const rq::RegistrationLink& l : r.links) {  // DEBUG
-    const Eigen::Matrix4d want = truth[l.a].inverse() * truth[l.b];
-    std::fprintf(stderr, "link %d-%d %s err %.3f deg %.3f m inl %d ov %.2f\n", l.a, l.b, l.status.c_str(), angle_deg(l.transform, want),
-                 (l.transform.topRightCorner<3, 1>() - want.topRightCorner<3, 1>()).norm(), l.inliers, l.overlap);
-  }
   ASSERT_EQ(r.scans.size(), 4u);
   for (int i = 0; i < 4; ++i) {
     ASSERT_TRUE(r.scans[i].registered) << i;

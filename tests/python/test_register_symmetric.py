@@ -4,9 +4,15 @@ The room (8 x 4 x 3 m: boards along both long walls, two stacks placed point-sym
 the centre) maps onto itself when turned 180 degrees about the vertical line through its centre;
 only a cupboard in the south-east corner breaks the symmetry. Four ray-cast stations, each written
 in its own frame with its scanner position, so every pair that mixes the two halves has a twin
-that fits the walls, boards and stacks as well as the truth. The twin puts walls and stacks
-where the other scanner looked through (free space), and the joins of groups weigh that over
-every pair: every station must come out at its true pose.
+that fits the walls, boards and stacks as well as the truth, and stations 1-2 and 0-3 find only
+their twin (the twin of one sits next to the other, so it overlaps more than the truth). The twin
+puts the cupboard (about 1 % of the points) where the other scanner looked through (free space);
+the pairs that found the truth and the joins of groups (every pair across) must carry every
+station to its true pose. On main before the joins (free space at 5 %, one hypothesis per pair)
+stations 2 and 3 came out on the twin, 4.6 m and 6.6 m off.
+
+Seeds tried with these settings: 4, 5, 6 all right (<= 0.7 mm); 7: station 1 left unregistered
+(its only pairs with the truth were refused), never wrong.
 """
 import numpy as np
 

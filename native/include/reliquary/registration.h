@@ -2,14 +2,19 @@
 //
 // The paper's 17 stations were registered in ReCap before anything else (section 3.1); this does
 // it from the scans alone. Per scan: voxel downsampling at two scales, PCA normals (normals.h),
-// FPFH descriptors (fpfh.h, Rusu et al. 2009). Per pair of scans: a robust global match
-// (global_match.h: mutual nearest descriptors, geometric-consistency cliques as in TEASER, Yang
-// et al. 2020), each hypothesis refined by trimmed point-to-plane ICP (icp.h) and judged by its
-// refined overlap and by free space (a hypothesis that puts one scan's points where the other scanner
-// saw through is dropped), so symmetric rooms (two hypotheses that fit about as well) and planar scenes
-// (a refined fit that leaves a motion unconstrained) are rejected instead of guessed. Then a pose
-// graph over every accepted pair, optimised jointly on SE(3) with a line process (pose_graph.h,
-// Choi et al. 2015): loop closures spread the error and wrong links are switched off.
+// FPFH descriptors (fpfh.h, Rusu et al. 2009) and a range image of what the scanner saw (its free
+// space). Per pair of scans: a robust global match (global_match.h: mutual nearest descriptors,
+// geometric-consistency cliques as in TEASER, Yang et al. 2020); several hypotheses refined by
+// trimmed point-to-plane ICP (icp.h) and kept side by side, each scored by its tight overlap minus
+// the points it puts where the other scanner saw through (free space). A hypothesis with more than
+// max_free_space of its points in free space is refused, as is a fit that leaves a motion
+// unconstrained (planar scenes). Then the scans are joined into groups, the most decisive join
+// first: a join is hypothesised by every candidate of every pair between the two groups and scored
+// by EVERY pair across them (free space refused there too), so a symmetric twin that one pair
+// cannot tell from the truth is outvoted or refused by the pairs it contradicts, and a join whose
+// best two hypotheses score about the same (a symmetric room) is not made. Last, a pose graph over
+// every pair the joined poses agree with, optimised jointly on SE(3) with a line process
+// (pose_graph.h, Choi et al. 2015): loop closures spread the error, wrong links are switched off.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -31,19 +36,21 @@ struct RegistrationOptions {
   int max_keypoints = 5000;       // per scan (a seeded subset when more)
   float match_tolerance = 0.25f;  // global match: consistency and inlier distance
   int hypotheses = 8;             // global-match hypotheses through the coarse ICP per pair
-  int fine_hypotheses = 3;        // the best of them (tight coarse fit) through the fine ICP
+  int fine_hypotheses = 3;        // the best of them (coarse agreement) through the fine ICP; all
+                                  // that pass are kept as the pair's candidates
   int fine_points = 20000;        // ICP source points sampled from the fine cloud per pair
   float overlap_distance = 0.05f; // a fine point with a partner this close overlaps
   // Acceptance of a pair (a link):
   float min_overlap = 0.1f;       // overlap (fraction of the smaller fine sample) needed
-  float ambiguity_ratio = 0.9f;   // a distinct hypothesis this close in refined inliers makes
-                                  // the pair ambiguous (symmetry), rejected
+  float ambiguity_ratio = 0.9f;   // a join of groups is made only when its second-best distinct
+                                  // hypothesis scores below this share of the best (symmetry)
   float min_constraint = 0.002f;  // smallest / largest eigenvalue of the refined point-to-plane
                                   // information (rotation scaled by the extent) needed; below
                                   // it a motion is unconstrained (planar / corridor), rejected
-  float max_free_space = 0.25f;   // a hypothesis putting more than this share of the scans' points
-                                  // where the other scanner saw through (free space; needs the
-                                  // scanner positions) is dropped outright; 1 = no hard limit
+  float max_free_space = 0.005f;  // a hypothesis putting more than this share of the scans' points
+                                  // where the other scanner saw through (free space) is dropped:
+                                  // right alignments measure about 0.05 %, symmetric twins 1-10 %;
+                                  // 1 = no hard limit
   float free_space_weight = 4.f;  // in every score a point in free space counts this many
                                   // overlapping points against the hypothesis; 0 = no check
   int check_points = 4000;        // per scan, sampled from the fine cloud: hypothesis scores
@@ -75,8 +82,10 @@ struct RegistrationLink {
   int inliers = 0;      // fine pairs within overlap_distance
   bool used = false;    // accepted and kept by the pose graph
   double weight = 0;    // line-process weight (0 when never in the graph)
-  std::string status;   // "used", "switched off", "ambiguous", "unconstrained", "low overlap",
-                        // "free-space conflict", "no match", "too few points"
+  std::string status;   // "used", "switched off", "inconsistent" (the joined poses agree with
+                        // none of its hypotheses), "ambiguous", "not joined to the reference",
+                        // "unconstrained", "low overlap", "free-space conflict", "no match",
+                        // "too few points"
 };
 
 struct RegistrationResult {
