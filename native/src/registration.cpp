@@ -767,9 +767,6 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
     if (l.status == "accepted") {
       const bool in_graph = reached[l.a] && reached[l.b];
       l.status = l.used ? "used" : (in_graph ? "switched off" : "not joined to the reference");
-    } else if (l.status == "accepted" || (!outcome[k].candidates.empty() && l.status != "inconsistent" &&
-                                          !outcome[k].ambiguous)) {
-      l.status = "not joined to the reference";
     }
     if (joined[l.a] && joined[l.b] && (outcome[k].chosen >= 0 || l.overlap > 0)) {
       const Eigen::Matrix4d T = inverse_rigid(pose[l.a]) * pose[l.b];
