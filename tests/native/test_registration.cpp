@@ -108,12 +108,8 @@ Scene cluttered_room(unsigned seed) {
 
 rq::RegistrationOptions test_options() {
   rq::RegistrationOptions o;
-  o.fine_voxel = 0.03f;
+  o.fine_voxel = 0.03f;  // the sizes of these small scenes; every decision at its default
   o.fine_points = 8000;
-  // Every hypothesis through the fine ICP: with the default 3 of 8 (ranked on the coarse cloud)
-  // the four-scan room below picks wrong twins for two scans (known issue, see docs/benchmarks.md).
-  o.hypotheses = 4;
-  o.fine_hypotheses = 4;
   return o;
 }
 
