@@ -2,10 +2,10 @@
 import bpy
 
 from . import (cache, components, finish, holes, import_scan, landmarks, meshes, panels, planes, point_draw, pose,
-               props, registration, scene_project, web)
+               props, registration, scene_project, walk, web)
 
 _modules = (props, cache, import_scan, pose, registration, landmarks, planes, components, meshes, holes, finish,
-            scene_project, web, panels, point_draw)
+            scene_project, web, walk, panels, point_draw)
 
 
 def _gltf_numpy_compat():

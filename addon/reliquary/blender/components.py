@@ -107,7 +107,10 @@ def apply_segmentation(context, result):
     """Main thread: replaces previous component objects with the new ones; returns the objects."""
     from .scene_cloud import create_preview_object, scan_objects
 
+    from .overlay import assign_component_colors
+
     settings = context.scene.reliquary
+    assign_component_colors(settings)  # each component drawn in its own colour
     remove_component_objects(context)
     coll = components_collection(context)
     objs = {}
@@ -202,8 +205,11 @@ class RELIQUARY_OT_add_component(bpy.types.Operator):
         if name in names:
             self.report({"ERROR"}, "a component named %r exists" % name)
             return {"CANCELLED"}
+        from .overlay import palette_color
+
         comp = settings.components.add()
         comp.name = name
+        comp.color = palette_color(len(settings.components) - 1)
         settings.active_component = len(settings.components) - 1
         return {"FINISHED"}
 
@@ -313,13 +319,22 @@ class RELIQUARY_OT_component_store_selection(bpy.types.Operator):
 
 
 class RELIQUARY_UL_components(bpy.types.UIList):
+    """Components: colour swatch, name (full width; rename below the list), points after Segment"""
+
     def draw_item(self, context, layout, data, item, icon, active_data, active_propname, index=0):
         from .panels import short_count
 
-        split = layout.split(factor=0.62, align=True)
-        split.prop(item, "name", text="", emboss=False, icon="OUTLINER_OB_POINTCLOUD")
-        split.label(text=("" if item.points < 0 else short_count(item.points)) +
-                    (" +sel" if item.manual == "add" else " -sel" if item.manual == "subtract" else ""))
+        row = layout.row(align=True)
+        sw = row.row(align=True)
+        sw.ui_units_x = 1.0
+        sw.prop(item, "color", text="")
+        row.label(text=item.name)  # a label: the name is not squeezed beside an edit field
+        extra = ("" if item.points < 0 else short_count(item.points)) + (
+            " +sel" if item.manual == "add" else " -sel" if item.manual == "subtract" else "")
+        if extra:
+            sub = row.row(align=True)
+            sub.alignment = "RIGHT"
+            sub.label(text=extra)
 
 
 classes = (RELIQUARY_OT_segment, RELIQUARY_OT_add_component, RELIQUARY_OT_remove_component,

@@ -190,8 +190,26 @@ def export_glb(context, obj, path):
     return path
 
 
+def export_path(context, path):
+    """An absolute path for an export. A relative one ("//model.glb") is relative to the .blend;
+    while the .blend is unsaved, to the project file's folder (loaded or saved), else to the first
+    scan's folder. Raises ValueError when there is none of these."""
+    if not path.startswith("//"):
+        return os.path.abspath(path)
+    if bpy.data.filepath:
+        return os.path.abspath(bpy.path.abspath(path))
+    base = context.scene.get("reliquary_project_path")
+    if not base:
+        from .scene_cloud import scan_objects
+
+        base = next((o["reliquary_source"] for o in scan_objects(context.scene) if o.get("reliquary_source")), None)
+    if not base:
+        raise ValueError("export: save the .blend or the project first, or give an absolute path")
+    return os.path.join(os.path.dirname(os.path.abspath(base)), path[2:])
+
+
 class RELIQUARY_OT_export_web(bpy.types.Operator):
-    """Export the web model (or the merged model) as .glb with vertex colours, through Blender's glTF exporter"""
+    """Export the web model (or the merged model) as .glb with vertex colours, through Blender's glTF exporter (an unsaved .blend: beside the project file)"""
 
     bl_idname = "reliquary.export_web"
     bl_label = "Export Web Model"
@@ -203,12 +221,8 @@ class RELIQUARY_OT_export_web(bpy.types.Operator):
         if obj is None:
             self.report({"ERROR"}, "export: merge the model first")
             return {"CANCELLED"}
-        path = self.filepath or context.scene.reliquary.finish.glb_path
-        if path.startswith("//") and not bpy.data.filepath:
-            self.report({"ERROR"}, "export: save the .blend first, or give an absolute path")
-            return {"CANCELLED"}
         try:
-            path = export_glb(context, obj, path)
+            path = export_glb(context, obj, export_path(context, self.filepath or context.scene.reliquary.finish.glb_path))
         except (RuntimeError, OSError, ValueError) as exc:
             self.report({"ERROR"}, "export: %s" % exc)
             return {"CANCELLED"}
@@ -244,7 +258,7 @@ def add_camera(context, view, lens=24.0):
 
 
 class RELIQUARY_OT_add_camera(bpy.types.Operator):
-    """Add a camera at eye height on the model's floor, looking along the room; then View > Navigation > Walk"""
+    """Add a camera at eye height in the open on the model's floor, looking along the longest free line of sight; then Walk"""
 
     bl_idname = "reliquary.add_camera"
     bl_label = "Add Walkthrough Camera"
@@ -270,6 +284,9 @@ class RELIQUARY_OT_add_camera(bpy.types.Operator):
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
         add_camera(context, view, lens=self.lens)
+        from .viewport import set_walk_navigation
+
+        set_walk_navigation(self.eye_height)  # Shift+`: gravity at eye height
         if self.look_through and context.window_manager is not None:
             for window in context.window_manager.windows:
                 for area in window.screen.areas:
@@ -277,8 +294,10 @@ class RELIQUARY_OT_add_camera(bpy.types.Operator):
                         area.spaces.active.region_3d.view_perspective = "CAMERA"
                         area.spaces.active.clip_start = 0.05
         loc = view["location"]
-        self.report({"INFO"}, "Camera at %.2f %.2f %.2f (floor z %.2f); Shift+` (View > Navigation > Walk) to walk" % (
-            loc[0], loc[1], loc[2], view["floor_z"]))
+        self.report({"INFO"}, "Camera at %.2f %.2f %.2f (floor z %.2f, %.1f m clear, %.1f m free ahead); "
+                              "Walk (collision) in the panel, or Shift+`" % (
+                                  loc[0], loc[1], loc[2], view["floor_z"], view.get("clearance", 0.0),
+                                  view.get("free_distance", 0.0)))
         return {"FINISHED"}
 
 

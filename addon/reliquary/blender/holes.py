@@ -145,22 +145,43 @@ def frame_active_hole(context):
             outline.select_set(True)
             context.view_layer.objects.active = outline
     centre = Vector(hole.centroid)
-    normal = Vector(hole.normal)
-    inside = interior_point(context)
-    if inside is not None and normal.dot(Vector(inside) - centre) < 0:
-        normal = -normal  # look from the room's side
     distance = max(3.0 * hole.radius, 0.6)
+    view = hole_viewpoint(context, hole, distance)
     for window in context.window_manager.windows:
         for area in window.screen.areas:
             if area.type != "VIEW_3D":
                 continue
             rv3d = area.spaces.active.region_3d
             rv3d.view_location = centre
-            rv3d.view_distance = distance
-            if normal.length > 0.5:
-                # look at the hole face-on from the side its normal points to
-                rv3d.view_rotation = (-normal).to_track_quat("-Z", "Y")  # eye on the normal's side
+            rv3d.view_distance = view["distance"]
+            # look at the hole from the open side: nothing between the eye and the hole
+            rv3d.view_rotation = Vector(view["direction"]).to_track_quat("-Z", "Y")
+            area.spaces.active.clip_start = min(area.spaces.active.clip_start, 0.02)
             area.tag_redraw()
+
+
+def hole_viewpoint(context, hole, distance):
+    """walkthrough.open_viewpoint against every visible mesh of the scene (the hole's own mesh,
+    the other components, inserts, the model): dict(eye, direction, distance, free, tilt)."""
+    from ..walkthrough import open_viewpoint
+    from .meshes import interior_point
+
+    vs, fs, n = [], [], 0
+    for o in context.scene.objects:
+        if o.type != "MESH" or o.get("reliquary_kind") not in ("mesh", "insert", "model", "web"):
+            continue
+        if not o.visible_get() and o.name != context.scene.reliquary.holes_object:
+            continue
+        m = object_mesh(o)  # the scene frame
+        vs.append(m.vertices)
+        fs.append(np.asarray(m.faces).reshape(-1, 3) + n)
+        n += len(m.vertices)
+    normal = np.asarray(hole.normal, dtype=np.float64)
+    if not vs or np.linalg.norm(normal) < 0.5:
+        d = np.array([0.0, 0.0, -1.0])
+        return dict(eye=np.asarray(hole.centroid) - distance * d, direction=d, distance=distance, free=np.inf, tilt=0.0)
+    return open_viewpoint(np.concatenate(vs), np.concatenate(fs), hole.centroid, normal, distance,
+                          towards=interior_point(context))
 
 
 def show_box_faces(context, component, faces):

@@ -84,12 +84,17 @@ def snap(context, obj, world_point):
     return transform_points(cloud.positions[i:i + 1], m)[0]
 
 
+def _next_number(scene, group):
+    """1 + the highest lmNN number in the group (a deleted landmark's name is never reused twice)."""
+    return 1 + max((_number(o) for o in landmark_objects(scene, group)), default=0)
+
+
 def new_landmark(context, group, location, snapped_to=None):
     coll = group_collection(context, group)
-    n = len(landmark_objects(context.scene, group)) + 1
+    n = _next_number(context.scene, group)
     empty = bpy.data.objects.new("%s.lm%02d" % (group, n), None)
     empty.empty_display_type = "SPHERE"
-    empty.empty_display_size = 0.03
+    empty.empty_display_size = 0.03  # the GPU overlay (landmark_draw.py) draws it large, in front
     empty.location = [float(v) for v in location]
     empty["reliquary_landmark_group"] = group
     if snapped_to is not None:
@@ -99,7 +104,12 @@ def new_landmark(context, group, location, snapped_to=None):
 
 
 def place_landmark(context, origin, direction, group=None):
-    """Picks along a world ray and adds a snapped landmark; returns the empty or raises ValueError."""
+    """Picks along a world ray and adds a snapped landmark; returns the empty or raises ValueError.
+
+    The empty's "reliquary_warning" holds why the click looks wrong (landmark_check: snapped far
+    from the ray hit, or far from the plane of the group's others); absent when it looks right."""
+    from ..landmark_check import check_landmark
+
     settings = context.scene.reliquary
     group = group or settings.landmark_group
     if not group:
@@ -107,7 +117,44 @@ def place_landmark(context, origin, direction, group=None):
     obj, hit = pick(context, origin, direction, settings.pick_tolerance)
     if obj is None:
         raise ValueError("no scan point under the mouse (within %.2f°)" % np.degrees(settings.pick_tolerance))
-    return new_landmark(context, group, snap(context, obj, hit), snapped_to=obj.name)
+    point = snap(context, obj, hit)
+    others = [list(o.matrix_world.translation) for o in landmark_objects(context.scene, group)]
+    check = check_landmark(point, hit, others, settings.landmark_warn_distance)
+    empty = new_landmark(context, group, point, snapped_to=obj.name)
+    if check["warnings"]:
+        empty["reliquary_warning"] = "; ".join(check["warnings"])
+    return empty
+
+
+def remove_landmark(context, name=None, group=None):
+    """Deletes a landmark empty (default: the last one of the group); returns its name or None."""
+    scene = context.scene
+    if name:
+        obj = scene.objects.get(name)
+        if obj is None or not obj.get("reliquary_landmark_group"):
+            return None
+    else:
+        marks = landmark_objects(scene, group or scene.reliquary.landmark_group)
+        if not marks:
+            return None
+        obj = max(marks, key=lambda o: (_number(o), o.name))
+    removed = obj.name
+    bpy.data.objects.remove(obj, do_unlink=True)
+    return removed
+
+
+def _number(obj):
+    tail = obj.name.rsplit(".lm", 1)[-1][:2]
+    return int(tail) if tail.isdigit() else 0
+
+
+def _report_placed(op, empty):
+    warning = empty.get("reliquary_warning")
+    if warning:
+        op.report({"WARNING"}, "Landmark %s: %s. Keep it, or drop it: Backspace / Ctrl+Z (in the tool) "
+                               "or the ✕ in the Landmarks panel" % (empty.name, warning))
+    else:
+        op.report({"INFO"}, "Landmark %s at %.3f %.3f %.3f" % ((empty.name,) + tuple(empty.location)))
 
 
 def _native_missing(op):
@@ -153,12 +200,12 @@ class RELIQUARY_OT_add_landmark(bpy.types.Operator):
         except (ValueError, np.linalg.LinAlgError) as exc:
             self.report({"ERROR"}, str(exc))
             return {"CANCELLED"}
-        self.report({"INFO"}, "Landmark %s at %.3f %.3f %.3f" % ((empty.name,) + tuple(empty.location)))
+        _report_placed(self, empty)
         return {"FINISHED"}
 
 
 class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
-    """Click on the cloud to place landmarks for the current plane (right-click or Esc: done)"""
+    """Click on the cloud to place landmarks for the current plane (Backspace or Ctrl+Z: undo the last; right-click or Esc: done)"""
 
     bl_idname = "reliquary.place_landmarks"
     bl_label = "Place Landmarks"
@@ -174,7 +221,7 @@ class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
         if not pickable_objects(context):
             self.report({"ERROR"}, "import a scan first")
             return {"CANCELLED"}
-        self._added = 0
+        self._added = []  # names placed in this session, for Backspace / Ctrl+Z
         self._warm_indices(context)
         self._header(context)
         context.window_manager.modal_handler_add(self)
@@ -192,9 +239,11 @@ class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
                 pass
         warm_point_indices(paths, scene_offset(context.scene))
 
-    def _header(self, context):
-        context.area.header_text_set("Landmarks for '%s': click on the cloud (%d placed) — "
-                                     "right-click / Esc / Enter: done" % (context.scene.reliquary.landmark_group, self._added))
+    def _header(self, context, note=""):
+        group = context.scene.reliquary.landmark_group
+        n = len(landmark_objects(context.scene, group))  # the same count as the panel's list
+        context.area.header_text_set("Landmarks for '%s': %d — click on the cloud; Backspace / Ctrl+Z: undo the "
+                                     "last; right-click / Esc / Enter: done%s" % (group, n, note))
 
     def modal(self, context, event):
         from bpy_extras import view3d_utils
@@ -202,6 +251,16 @@ class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
         if event.type in {"RIGHTMOUSE", "ESC", "RET"} and event.value == "PRESS":
             context.area.header_text_set(None)
             return {"FINISHED"} if self._added else {"CANCELLED"}
+        if event.value == "PRESS" and (event.type in {"BACK_SPACE", "DEL"} or (event.type == "Z" and event.ctrl)):
+            while self._added and self._added[-1] not in context.scene.objects:
+                self._added.pop()  # deleted meanwhile by other means
+            if not self._added:
+                self.report({"INFO"}, "No landmark of this session left to undo")
+                return {"RUNNING_MODAL"}
+            name = remove_landmark(context, self._added.pop())
+            self.report({"INFO"}, "Dropped landmark %s" % name)
+            self._header(context, " (dropped %s)" % name)
+            return {"RUNNING_MODAL"}
         if event.type == "LEFTMOUSE" and event.value == "PRESS":
             region, rv3d = context.region, context.region_data
             if region is None or rv3d is None or region.type != "WINDOW":
@@ -214,9 +273,10 @@ class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
             except Exception as exc:  # never into Blender
                 self.report({"WARNING"}, str(exc))
                 return {"RUNNING_MODAL"}
-            self._added += 1
-            self.report({"INFO"}, "Landmark %s" % empty.name)
-            self._header(context)
+            self._added.append(empty.name)
+            _report_placed(self, empty)
+            self._header(context, " — last one looks wrong: %s" % empty["reliquary_warning"]
+                         if empty.get("reliquary_warning") else "")
             return {"RUNNING_MODAL"}
         return {"PASS_THROUGH"}  # navigation keeps working
 
@@ -250,6 +310,42 @@ class RELIQUARY_OT_snap_landmarks(bpy.types.Operator):
         return {"FINISHED"}
 
 
+class RELIQUARY_OT_remove_landmark(bpy.types.Operator):
+    """Delete a landmark (default: the last one of the current plane)"""
+
+    bl_idname = "reliquary.remove_landmark"
+    bl_label = "Remove Landmark"
+    bl_options = {"REGISTER", "UNDO"}
+
+    name: StringProperty(name="Landmark", description="Landmark empty; empty: the current plane's last")
+    group: StringProperty(name="Plane", description="Landmark group; empty: the scene's current one")
+
+    def execute(self, context):
+        removed = remove_landmark(context, self.name or None, self.group or None)
+        if removed is None:
+            self.report({"ERROR"}, "remove: no such landmark")
+            return {"CANCELLED"}
+        self.report({"INFO"}, "Removed landmark %s" % removed)
+        return {"FINISHED"}
+
+
+class RELIQUARY_OT_keep_landmark(bpy.types.Operator):
+    """Keep a landmark that was flagged as far from its ray hit or from its plane"""
+
+    bl_idname = "reliquary.keep_landmark"
+    bl_label = "Keep Landmark"
+    bl_options = {"REGISTER", "UNDO"}
+
+    name: StringProperty(name="Landmark")
+
+    def execute(self, context):
+        obj = context.scene.objects.get(self.name)
+        if obj is None or "reliquary_warning" not in obj:
+            return {"CANCELLED"}
+        del obj["reliquary_warning"]
+        return {"FINISHED"}
+
+
 class RELIQUARY_OT_new_landmark_group(bpy.types.Operator):
     """Start landmarks for a new cutting plane"""
 
@@ -274,4 +370,4 @@ class RELIQUARY_OT_new_landmark_group(bpy.types.Operator):
 
 
 classes = (RELIQUARY_OT_add_landmark, RELIQUARY_OT_place_landmarks, RELIQUARY_OT_snap_landmarks,
-           RELIQUARY_OT_new_landmark_group)
+           RELIQUARY_OT_remove_landmark, RELIQUARY_OT_keep_landmark, RELIQUARY_OT_new_landmark_group)

@@ -129,6 +129,9 @@ def create_mesh_object(context, name, mesh, collection, kind, component=None, pa
     for k, val in (extra or {}).items():
         obj[k] = val
     scene_collection(context, collection).objects.link(obj)
+    from .viewport import show_attribute_colors
+
+    show_attribute_colors(context.scene)  # Solid shading shows the colours, not grey
     if parent is not None:
         obj.parent = parent  # both at identity: no parent inverse needed
     return obj

@@ -103,8 +103,12 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
         row.operator("reliquary.new_landmark_group", text="", icon="ADD")
         col = layout.column(align=True)
         col.operator("reliquary.place_landmarks", icon="RESTRICT_SELECT_OFF")
-        col.operator("reliquary.snap_landmarks", icon="SNAP_ON")
-        col.prop(settings, "pick_tolerance", text="Pick cone")
+        row = col.row(align=True)
+        row.operator("reliquary.remove_landmark", text="Undo Last", icon="LOOP_BACK")
+        row.operator("reliquary.snap_landmarks", icon="SNAP_ON")
+        row = col.row(align=True)
+        row.prop(settings, "pick_tolerance", text="Pick cone")
+        row.prop(settings, "landmark_warn_distance", text="Warn")
         col = layout.column(align=True)
         col.prop(settings, "fit_method", text="Fit")
         col.operator("reliquary.plane_from_landmarks", icon="MESH_PLANE")
@@ -131,6 +135,13 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
                 else:
                     state = "needs %d more" % (3 - len(marks))
                 col.label(text="%s: %d, %s" % (g, len(marks), state), icon=icon)
+                for m in marks:  # flagged clicks: keep or drop each
+                    if m.get("reliquary_warning"):
+                        r = col.row(align=True)
+                        r.alert = True
+                        r.label(text="%s: %s" % (m.name, m["reliquary_warning"]), icon="ERROR")
+                        r.operator("reliquary.keep_landmark", text="", icon="CHECKMARK").name = m.name
+                        r.operator("reliquary.remove_landmark", text="", icon="X").name = m.name
             for o in plane_objects(context.scene):
                 if o.get("reliquary_offset_of"):
                     col.label(text="%s: %s %+.2f m" % (o.name, o["reliquary_offset_of"], o["reliquary_offset_distance"]),
@@ -166,7 +177,10 @@ class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
             for i, use in enumerate(comp.planes):
                 c = box.column(align=True)
                 r = c.row(align=True)
-                r.prop(use, "plane", text="")
+                if use.plane is None:  # an empty slot: choose its plane here
+                    r.prop(use, "plane", text="")
+                else:  # the name only: a pointer field would add its own second ✕
+                    r.label(text=use.plane.name, icon="MESH_PLANE")
                 r.operator("reliquary.component_remove_plane", text="", icon="X").index = i
                 r = c.row(align=True)
                 r.prop(use, "keep", text="")
@@ -177,6 +191,9 @@ class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
             r.operator("reliquary.component_store_selection", text="", icon="RESTRICT_SELECT_OFF").mode = \
                 "subtract" if comp.manual == "subtract" else "add"
         layout.prop(settings, "remainder_name", text="Rest")
+        row = layout.row(align=True)
+        row.prop(settings, "show_kept_side", icon="MOD_MASK")
+        row.prop(settings, "component_colors", icon="COLOR")
         layout.operator("reliquary.segment", icon="MOD_BOOLEAN")
         if any(c.points >= 0 for c in settings.components):
             col = layout.column(align=True)
@@ -360,7 +377,8 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
         layout.operator("reliquary.add_camera", icon="VIEW_CAMERA")
         cam = context.scene.camera
         if cam is not None and cam.get("reliquary_kind") == "camera":
-            layout.label(text="Walk: Shift+`", icon="MOD_DYNAMICPAINT")
+            layout.operator("reliquary.walk", icon="MOD_DYNAMICPAINT")
+            layout.label(text="or Shift+` (gravity on)")
         layout.operator("reliquary.export_web_site", icon="URL")  # blender/web.py: the walkthrough site
 
 

@@ -54,21 +54,21 @@ def _material():
 
 
 def _plane_mesh(name, size):
-    """A square grid (size x size) in local xy, drawn as wire so the cloud shows through."""
+    """One square (size x size) in local xy, drawn as an outline: the plane's place, not a grid
+    over everything (overlay.py tints the side the active component keeps)."""
     mesh = bpy.data.meshes.new(name)
-    n = 8
-    s = np.linspace(-size / 2, size / 2, n + 1)
-    xx, yy = np.meshgrid(s, s)
-    verts = np.c_[xx.ravel(), yy.ravel(), np.zeros(xx.size)]
-    faces = []
-    for j in range(n):
-        for i in range(n):
-            a = j * (n + 1) + i
-            faces.append((a, a + 1, a + n + 2, a + n + 1))
-    mesh.from_pydata(verts.tolist(), [], faces)
+    h = size / 2
+    mesh.from_pydata([(-h, -h, 0.0), (h, -h, 0.0), (h, h, 0.0), (-h, h, 0.0)], [], [(0, 1, 2, 3)])
     mesh.update()
     mesh.materials.append(_material())
     return mesh
+
+
+def plane_size(points, scene_size):
+    """Edge of a plane's square: its landmarks' spread plus a margin, at most the scene's size."""
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    spread = 2.0 * float(np.max(np.linalg.norm(p - p.mean(axis=0), axis=1))) if len(p) else scene_size
+    return float(min(scene_size, max(0.5, spread + 0.5)))
 
 
 def create_plane_object(context, name, matrix, size, props):
@@ -119,8 +119,11 @@ def fit_group(context, group, method, flip=False):
 
 def make_landmark_plane(context, group, method, flip=False, matrix=None):
     """Creates or refits the plane object of a landmark group; returns (object, fit)."""
+    from .landmarks import landmark_objects
+
     fit, count = fit_group(context, group, method, flip)
     _, size = scene_centre_and_size(context)
+    size = plane_size([list(m.matrix_world.translation) for m in landmark_objects(context.scene, group)], size)
     existing = [o for o in plane_objects(context.scene) if o.get("reliquary_landmarks") == group
                 and not o.get("reliquary_offset_of")]
     props = {"reliquary_landmarks": group, "reliquary_method": method, "reliquary_rms": float(fit["rms"]),
@@ -144,7 +147,7 @@ def make_offset_plane(context, source, distance, name=None, matrix=None):
 
     src_m = object_matrix(source)
     # rigid part only: the source may have been scaled in the UI
-    _, size = scene_centre_and_size(context)
+    size = max(source.dimensions[0], source.dimensions[1]) or scene_centre_and_size(context)[1]
     m = offset_matrix(_rigid(src_m), distance) if matrix is None else matrix
     name = name or "%s%+.2f" % (source.name, distance)
     return create_plane_object(context, name, m, size, {

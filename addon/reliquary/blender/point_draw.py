@@ -1,4 +1,5 @@
-"""Draws scan preview objects as coloured points in every shading mode (GPU draw handler).
+"""Draws scan preview objects as coloured points in every shading mode (GPU draw handler), with
+the overlays of overlay.py (component colours, the kept side, landmarks in front).
 
 Vertex-only meshes are invisible in object mode, and geometry-nodes point clouds lose their
 colours in Solid mode, so previews are drawn here from their mesh data: one GPU batch per object,
@@ -28,9 +29,12 @@ def is_preview(obj):
 
 
 def _batch(obj, shader):
+    from .overlay import component_color, tint
+
     mesh = obj.data
     n = len(mesh.vertices)
-    key = (mesh.as_pointer(), n, mesh.get("reliquary_revision", 0))
+    color = component_color(bpy.context.scene, obj)
+    key = (mesh.as_pointer(), n, mesh.get("reliquary_revision", 0), color)
     cached = _batches.get(obj.name)
     if cached and cached[0] == key:
         return cached[1]
@@ -45,17 +49,22 @@ def _batch(obj, shader):
         rgba[:] = 0.8
     rgba = rgba.reshape(-1, 4)
     rgba[:, 3] = 1.0
+    if color is not None:  # after Segment: each component in its own colour (toggle: scan colours)
+        rgba = tint(rgba, color)
     batch = batch_for_shader(shader, "POINTS", {"pos": co.reshape(-1, 3), "color": rgba})
     _batches[obj.name] = (key, batch)
     return batch
 
 
 def _draw():
+    from . import overlay
+
     context = bpy.context
     objects = [o for o in context.visible_objects if is_preview(o)]
-    if not objects:
-        return
     shader = _shader()
+    if not objects:
+        overlay.draw_landmarks(shader)
+        return
     gpu.state.point_size_set(POINT_SIZE)
     gpu.state.depth_test_set("LESS_EQUAL")
     for obj in objects:
@@ -67,6 +76,8 @@ def _draw():
             gpu.matrix.multiply_matrix(obj.matrix_world)
             shader.bind()
             batch.draw(shader)
+    overlay.draw_kept_side(shader, objects)
+    overlay.draw_landmarks(shader)  # last, depth test off: in front of the cloud
     gpu.state.depth_test_set("NONE")
     gpu.state.point_size_set(1.0)
 

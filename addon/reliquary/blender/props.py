@@ -4,6 +4,7 @@ import bpy
 from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty, FloatVectorProperty,
                        IntProperty, PointerProperty, StringProperty)
 
+from ..landmark_check import WARN_DISTANCE as LANDMARK_WARN
 from ..settings import FillSettings, FinishSettings, HolesSettings, MeshSettings, PatchSettings, format_radii
 
 M, H, F = MeshSettings.default, HolesSettings.default, FinishSettings.default  # every default is defined there
@@ -122,8 +123,18 @@ class ReliquaryFinish(bpy.types.PropertyGroup):
     glb_path: StringProperty(name="Web model", subtype="FILE_PATH", default="//model.glb")
 
 
+def _redraw(self, context):
+    for window in getattr(context.window_manager, "windows", ()):
+        for area in window.screen.areas:
+            if area.type == "VIEW_3D":
+                area.tag_redraw()
+
+
 class ReliquaryComponent(bpy.types.PropertyGroup):
-    name: StringProperty(name="Name", default="component")
+    name: StringProperty(name="Name", default="component",
+                         description="The component's name (its objects and cache files are named after it)")
+    color: FloatVectorProperty(name="Colour", size=3, subtype="COLOR", min=0.0, max=1.0, default=(0.8, 0.5, 0.2),
+                               update=_redraw, description="How the component is drawn after Segment")
     mesh: PointerProperty(type=ReliquaryMeshSettings)
     planes: CollectionProperty(type=ReliquaryComponentPlane)
     active_plane: IntProperty(default=0)
@@ -139,11 +150,20 @@ class ReliquarySettings(bpy.types.PropertyGroup):
     fit_method: EnumProperty(items=METHOD_ITEMS, name="Fit", default="orthogonal")
     offset_distance: FloatProperty(name="Distance", default=0.1, subtype="DISTANCE", unit="LENGTH",
                                    description="How far the parallel copy moves along the normal")
+    landmark_warn_distance: FloatProperty(
+        name="Warn beyond", default=LANDMARK_WARN, min=0.001, max=5.0, subtype="DISTANCE", unit="LENGTH",
+        description="Warn when a click snaps this far from where the ray met the cloud, or lands this far "
+                    "from the plane of the group's other landmarks")
+    component_colors: BoolProperty(name="Component colours", default=True,
+                                   description="Draw each component in its own colour (off: the scan's colours)")
+    show_kept_side: BoolProperty(name="Tint kept side", default=True,
+                                 description="Tint the scan points the active component's planes keep")
     pick_tolerance: FloatProperty(name="Pick tolerance", default=0.01, min=0.0005, max=0.2,
                                   subtype="ANGLE", description="Cone around the mouse ray that a point must be in")
     preview_points: IntProperty(name="Preview points", default=2_000_000, min=1000, max=50_000_000,
                                 description="Total preview cap for segmentation results")
-    remainder_name: StringProperty(name="Remainder", default="remainder")
+    remainder_name: StringProperty(name="Remainder", default="remainder",
+                                   description="The points no component takes (meshed as one more part)")
     remainder_points: IntProperty(default=-1)
     pose: StringProperty(default="none", description="Last pose applied: none, pca or upright")
     hide_scans_after_segment: BoolProperty(name="Hide scans after segmenting", default=True)

@@ -225,6 +225,7 @@ class RELIQUARY_OT_save_project(bpy.types.Operator, ExportHelper):
 
         try:
             path = project_io.save(self.filepath, export_project(context))
+            context.scene["reliquary_project_path"] = os.path.abspath(path)  # exports go beside it
         except (ValueError, OSError) as exc:
             self.report({"ERROR"}, "save project: %s" % exc)
             return {"CANCELLED"}
@@ -251,6 +252,7 @@ class RELIQUARY_OT_load_project(JobOperator, bpy.types.Operator, ImportHelper):
 
     def finish_job(self, context, results):
         built = build_scene(context, self._project, results)
+        context.scene["reliquary_project_path"] = os.path.abspath(self.filepath)  # exports go beside it
         self.report({"INFO"}, "Loaded project %s: %d scans, %d planes, %d components" % (
             self._project["name"], len(built["scans"]), len(built["planes"]), len(self._project["components"])))
         return {"FINISHED"}

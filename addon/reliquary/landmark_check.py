@@ -1,0 +1,47 @@
+"""Checks on a new landmark (bpy-free): did the click land where the user meant?
+
+Two symptoms of a click that landed on another surface (a floor behind boxes, a door reveal, a
+shelf partition): the snapped scan point is far from where the mouse ray met the preview, or the
+landmark is far from the plane the group's other landmarks already define.
+"""
+import numpy as np
+
+WARN_DISTANCE = 0.05  # metres: farther from the ray hit or from the others' plane -> a warning
+
+
+def plane_of(points):
+    """Orthogonal least-squares plane of (N >= 3, 3) points: (centroid, unit normal, rms)."""
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if len(p) < 3:
+        raise ValueError("a plane needs at least 3 points, got %d" % len(p))
+    c = p.mean(axis=0)
+    _, s, vt = np.linalg.svd(p - c, full_matrices=False)
+    n = vt[-1]
+    return c, n / np.linalg.norm(n), float(s[-1] / np.sqrt(len(p)))
+
+
+def check_landmark(point, hit=None, others=(), warn_distance=WARN_DISTANCE):
+    """How far a new landmark is from where the ray hit and from the plane of the group's others.
+
+    point: (3,) snapped world position; hit: (3,) where the mouse ray met the cloud (None: not
+    known); others: (K, 3) the group's earlier landmarks (the plane test needs K >= 3 that are not
+    collinear). Returns dict(ray_gap, plane_distance (None when not tested), warnings: list of
+    one-line messages, empty when the landmark looks right).
+    """
+    p = np.asarray(point, dtype=np.float64).reshape(3)
+    out = dict(ray_gap=None, plane_distance=None, warnings=[])
+    if hit is not None:
+        out["ray_gap"] = float(np.linalg.norm(p - np.asarray(hit, dtype=np.float64).reshape(3)))
+        if out["ray_gap"] > warn_distance:
+            out["warnings"].append("snapped %.2f m from where the click met the cloud" % out["ray_gap"])
+    others = np.asarray(others, dtype=np.float64).reshape(-1, 3)
+    if len(others) >= 3:
+        c, n, rms = plane_of(others)
+        spread = np.linalg.svd(others - c, compute_uv=False)
+        if spread[1] > 1e-6 * max(spread[0], 1e-12):  # collinear landmarks define no plane
+            out["plane_distance"] = float(abs(np.dot(p - c, n)))
+            limit = max(warn_distance, 3.0 * rms)
+            if out["plane_distance"] > limit:
+                out["warnings"].append("%.2f m off the plane of the other %d landmarks" % (
+                    out["plane_distance"], len(others)))
+    return out
