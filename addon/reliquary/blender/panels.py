@@ -63,12 +63,22 @@ class VIEW3D_PT_reliquary_scans(_Panel, bpy.types.Panel):
             col.label(text="%s: %s (%s shown)" % (o.name, short_count(o.get("reliquary_points", 0)),
                                                   short_count(o.get("reliquary_preview_points", 0))),
                       icon="OUTLINER_OB_POINTCLOUD")
+        from .cache import missing_caches, reimport_hint
+
+        for o in missing_caches(context.scene):  # never silently: say what is missing and the way back
+            box = layout.box()
+            box.alert = True
+            box.label(text="%s: cache file missing" % o.name, icon="ERROR")
+            box.label(text=reimport_hint(o))
+            if o.get("reliquary_kind") == "scan":
+                box.operator("reliquary.reimport_cache", icon="FILE_REFRESH").name = o.name
         from .registration import draw_panel as draw_registration
 
         draw_registration(layout, context)
         col = layout.column(align=True)
         col.operator("reliquary.load_project", icon="FILE_FOLDER", text="Load Project")
         col.operator("reliquary.save_project", icon="FILE_TICK", text="Save Project")
+        layout.prop(context.scene.reliquary, "pack_caches")
 
 
 class VIEW3D_PT_reliquary_pose(_Panel, bpy.types.Panel):

@@ -166,6 +166,9 @@ class ReliquarySettings(bpy.types.PropertyGroup):
                                    description="The points no component takes (meshed as one more part)")
     remainder_points: IntProperty(default=-1)
     pose: StringProperty(default="none", description="Last pose applied: none, pca or upright")
+    pack_caches: BoolProperty(name="Copy caches on Save As", default=False,
+                              description="Give a Save As copy its own copies of the full-resolution caches "
+                                          "(off: the copies share the files through hard links, no second copy on disk)")
     hide_scans_after_segment: BoolProperty(name="Hide scans after segmenting", default=True)
     # Workflow II
     remainder_mesh: PointerProperty(type=ReliquaryMeshSettings)
