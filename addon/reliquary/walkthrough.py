@@ -107,6 +107,10 @@ class Walker:
         self.index = _index(vertices, faces)
         self.eye_height, self.radius, self.step_height = float(eye_height), float(radius), float(step_height)
 
+    def _heights(self, p):
+        feet = p[2] - self.eye_height
+        return np.linspace(feet + self.step_height, p[2], 4)  # from above a step up to the eye
+
     def blocked(self, position, move):
         """Distance free along the horizontal move from `position` (inf when nothing is hit)."""
         p = np.asarray(position, dtype=np.float64)
@@ -115,10 +119,18 @@ class Walker:
         if length == 0:
             return np.inf
         d /= length
-        feet = p[2] - self.eye_height
-        heights = np.linspace(feet + self.step_height, p[2], 4)  # from above a step up to the eye
-        origins = np.c_[np.full(4, p[0]), np.full(4, p[1]), heights]
-        return float(_cast(self.index, origins, np.tile(d, (4, 1))).min())
+        heights = self._heights(p)
+        origins = np.c_[np.full(len(heights), p[0]), np.full(len(heights), p[1]), heights]
+        return float(_cast(self.index, origins, np.tile(d, (len(heights), 1))).min())
+
+    def clearance(self, position, directions=12):
+        """Horizontal distance from `position` to the nearest wall or object above step height."""
+        p = np.asarray(position, dtype=np.float64)
+        a = np.arange(directions) * (2 * np.pi / directions)
+        dirs = np.c_[np.cos(a), np.sin(a), np.zeros(directions)]
+        heights = self._heights(p)
+        origins = np.repeat(np.c_[np.full(len(heights), p[0]), np.full(len(heights), p[1]), heights], directions, axis=0)
+        return float(_cast(self.index, origins, np.tile(dirs, (len(heights), 1))).min())
 
     def ground(self, position):
         """The eye height over the surface below (z), or the position's z when nothing is below."""
@@ -131,13 +143,20 @@ class Walker:
         """The new eye position after a horizontal displacement `move` (2 or 3 numbers; z ignored)."""
         p = np.asarray(position, dtype=np.float64).copy()
         move = np.array([move[0], move[1]], dtype=np.float64)
+        here = None
         for part in (move, np.array([move[0], 0.0]), np.array([0.0, move[1]])):  # straight, else slide
             length = np.linalg.norm(part)
-            if length == 0:
+            if length == 0 or self.blocked(p, part) <= length:
                 continue
-            if self.blocked(p, part) > length + self.radius:
-                p[:2] += part
-                break
+            q = p.copy()
+            q[:2] += part
+            room = self.clearance(q)
+            if room < self.radius:  # too close to a wall there; allowed only when moving away from it
+                here = self.clearance(p) if here is None else here
+                if room <= here:
+                    continue
+            p = q
+            break
         p[2] = self.ground(p)
         return p
 

@@ -39,8 +39,12 @@ w = plinth.get("reliquary_warning", "")
 assert "off the plane of the other 3 landmarks" in w and w.startswith("0.6"), w
 # the overlay draws it red, the group's others in the current group's colour
 scene.reliquary.landmark_group = "floor"
-pos, col = overlay.landmark_points(scene)
+pos, col, cur = overlay.landmark_points(scene)
 assert len(pos) == 4 and np.allclose(col[3, :3], overlay.LANDMARK_WARN) and np.allclose(col[0, :3], overlay.LANDMARK_ACTIVE)
+assert cur.all()  # all drawn large: the current group
+scene.reliquary.landmark_group = "other"
+assert overlay.landmark_points(scene)[2].tolist() == [False, False, False, True]  # the flagged one stays large
+scene.reliquary.landmark_group = "floor"
 # drop it: the last landmark of the group goes; the next one gets the next free number
 assert bpy.ops.reliquary.remove_landmark() == {"FINISHED"}
 assert "floor.lm04" not in scene.objects

@@ -55,6 +55,32 @@ def overview(lens=30.0):
         ui.look(centre, np.asarray(centre) + size * np.array([-0.35, -0.75, 0.55]), lens=lens, clip_start=0.02)
 
 
+def inside(lens=14.0):
+    """From high in the south-west corner inside the room, across to the north-east shelves."""
+    from reliquary.blender.planes import scene_centre_and_size
+
+    centre, size = scene_centre_and_size(bpy.context)
+    if centre is None:
+        return
+    from reliquary.blender.scene_cloud import preview_world_positions, scan_objects
+
+    w = np.concatenate([preview_world_positions(o) for o in scan_objects(bpy.context.scene, kinds=("scan", "component"))])
+    lo, hi = np.percentile(w, 2, axis=0), np.percentile(w, 98, axis=0)
+    ext = hi - lo
+    ui.look(lo + np.array([0.75, 0.9, 0.3]) * ext, lo + np.array([0.06, 0.12, 0.6]) * ext, lens=lens, clip_start=0.01)
+
+
+def scroll_sidebar(steps):
+    """Scrolls the sidebar (mouse wheel over it): positive steps go down."""
+    win, area, _ = ui.view3d()
+    sb = [r for r in area.regions if r.type == "UI"][0]
+    x, y = sb.x + sb.width // 2, sb.y + sb.height // 2
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+    for _ in range(abs(steps)):
+        kind = "WHEELDOWNMOUSE" if steps > 0 else "WHEELUPMOUSE"
+        win.event_simulate(type=kind, value="PRESS", x=x, y=y)
+
+
 def modal(op, **kw):
     with ui.override():
         r = op("EXEC_DEFAULT", **kw)
@@ -102,7 +128,7 @@ def workflow():
     yield 1.0
 
     # landmarks: the tool, clicked at the projected positions; flagged clicks dropped and redone
-    clicks = flagged = 0
+    clicks = flagged = redo = 0
     warnings = []
     groups = list(project["landmarks"].items())
     for gi, (group, pts) in enumerate(groups):
@@ -139,17 +165,21 @@ def workflow():
         key(win, "RIGHTMOUSE", "PRESS", region.x + 10, region.y + 10)
         key(win, "RIGHTMOUSE", "RELEASE", region.x + 10, region.y + 10)
         yield 0.3
-        # the user clicks again where the dropped ones should be: here by the scriptable operator,
-        # a ray from the room's centre onto the project's landmark
+        # the user zooms in and clicks again where the dropped ones should be: here by the
+        # scriptable operator, a ray from 0.5 m in front of the project's landmark onto it
         have = [np.array(o.location) for o in lm.landmark_objects(scene, group)]
         for p in pts:
             if have and min(np.linalg.norm(h - p) for h in have) < 0.1:
                 continue
-            o = np.asarray(room_centre, dtype=float)
+            p = np.asarray(p, dtype=float)
+            towards = np.asarray(room_centre, dtype=float) - p
+            o = p + 0.5 * towards / np.linalg.norm(towards)
             with ui.override():
-                bpy.ops.reliquary.add_landmark(group=group, origin=o.tolist(), direction=(np.asarray(p) - o).tolist())
-    log("landmarks: %d clicks, %d flagged and dropped: %s" % (clicks, flagged, warnings[:6]))
-    RESULT["landmark_clicks"], RESULT["landmark_flagged"] = clicks, flagged
+                bpy.ops.reliquary.add_landmark(group=group, origin=o.tolist(), direction=(p - o).tolist())
+            redo += 1
+    log("landmarks: %d clicks, %d flagged and dropped, %d placed again: %s" % (clicks, flagged, redo, warnings))
+    RESULT["landmark_clicks"], RESULT["landmark_flagged"], RESULT["landmark_redone"] = clicks, flagged, redo
+    RESULT["landmark_warnings"] = warnings
     counts = {g: len(lm.landmark_objects(scene, g)) for g, _ in groups}
     log("landmarks per group %s" % counts)
 
@@ -169,18 +199,25 @@ def workflow():
                 bpy.ops.reliquary.component_add_plane(plane=u["plane"], keep=u["keep"], offset=u["offset"])
     settings.remainder_name = project["remainder"]
     settings.active_component = [c.name for c in settings.components].index("wall-shelf-2")
-    overview()
+    for o in scene.objects:  # the landmarks did their work
+        if o.get("reliquary_landmark_group"):
+            o.hide_set(True)
+    inside()
     yield 1.0
     screenshot("byhand-03-planes-kept-side")
+    scroll_sidebar(25)  # down to the components' list and the active one's plane rows
+    yield 1.0
+    screenshot("byhand-03b-components-list")
     modal(bpy.ops.reliquary.segment)
     yield from wait_for(lambda: any(o.get("reliquary_kind") == "component" for o in bpy.data.objects))
     for o in scene.objects:
         if o.get("reliquary_plane") or o.get("reliquary_plane_arrow"):
             o.hide_set(True)
     settings.show_kept_side = False
-    overview()
+    inside()
     yield 1.0
     screenshot("byhand-04-components-coloured")
+    scroll_sidebar(-40)
 
     # Workflow II with every mesh and hole setting at its default
     names = [c.name for c in settings.components]

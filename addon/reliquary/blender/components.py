@@ -128,6 +128,9 @@ def apply_segmentation(context, result):
     if settings.hide_scans_after_segment:
         for o in scan_objects(context.scene):
             o.hide_set(True)
+        for o in context.scene.objects:  # landmarks and plane outlines did their work: the components show
+            if o.get("reliquary_landmark_group") or o.get("reliquary_plane") or o.get("reliquary_plane_arrow"):
+                o.hide_set(True)
     return objs, counts
 
 

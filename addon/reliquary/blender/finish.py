@@ -293,6 +293,10 @@ class RELIQUARY_OT_add_camera(bpy.types.Operator):
                     if area.type == "VIEW_3D":
                         area.spaces.active.region_3d.view_perspective = "CAMERA"
                         area.spaces.active.clip_start = 0.05
+                        region = next((r for r in area.regions if r.type == "WINDOW"), None)
+                        if region is not None:  # the camera's frame fills the view, not a small box in it
+                            with context.temp_override(window=window, area=area, region=region):
+                                bpy.ops.view3d.view_center_camera()
         loc = view["location"]
         self.report({"INFO"}, "Camera at %.2f %.2f %.2f (floor z %.2f, %.1f m clear, %.1f m free ahead); "
                               "Walk (collision) in the panel, or Shift+`" % (

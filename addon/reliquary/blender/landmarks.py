@@ -118,11 +118,13 @@ def place_landmark(context, origin, direction, group=None):
     if obj is None:
         raise ValueError("no scan point under the mouse (within %.2f°)" % np.degrees(settings.pick_tolerance))
     point = snap(context, obj, hit)
-    others = [list(o.matrix_world.translation) for o in landmark_objects(context.scene, group)]
+    others = [list(o.matrix_world.translation) for o in landmark_objects(context.scene, group)
+              if not o.get("reliquary_warning")]  # a flagged one (not yet kept or dropped) defines no plane
     check = check_landmark(point, hit, others, settings.landmark_warn_distance)
     empty = new_landmark(context, group, point, snapped_to=obj.name)
     if check["warnings"]:
         empty["reliquary_warning"] = "; ".join(check["warnings"])
+        empty["reliquary_warning_distance"] = max(d for d in (check["ray_gap"], check["plane_distance"]) if d is not None)
     return empty
 
 
@@ -240,6 +242,8 @@ class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
         warm_point_indices(paths, scene_offset(context.scene))
 
     def _header(self, context, note=""):
+        for area in context.window.screen.areas:  # the panel's list and the outliner count the same now
+            area.tag_redraw()
         group = context.scene.reliquary.landmark_group
         n = len(landmark_objects(context.scene, group))  # the same count as the panel's list
         context.area.header_text_set("Landmarks for '%s': %d — click on the cloud; Backspace / Ctrl+Z: undo the "
@@ -343,6 +347,8 @@ class RELIQUARY_OT_keep_landmark(bpy.types.Operator):
         if obj is None or "reliquary_warning" not in obj:
             return {"CANCELLED"}
         del obj["reliquary_warning"]
+        if "reliquary_warning_distance" in obj:
+            del obj["reliquary_warning_distance"]
         return {"FINISHED"}
 
 

@@ -58,36 +58,44 @@ def tint(rgba, color, amount=0.75):
 # --- landmarks ----------------------------------------------------------------------------------
 
 def landmark_points(scene):
-    """World positions (K, 3) float32 and colours (K, 4) of the visible landmarks."""
+    """World positions (K, 3) float32, colours (K, 4) and current-group flags (K,) of the visible
+    landmarks: the current plane's group yellow, other groups cyan, flagged ones red."""
     from .landmarks import landmark_objects
 
     group = scene.reliquary.landmark_group
-    pos, col = [], []
+    pos, col, cur = [], [], []
     for o in landmark_objects(scene):
         if not o.visible_get():
             continue
         pos.append(tuple(o.matrix_world.translation))
-        c = LANDMARK_WARN if o.get("reliquary_warning") else (
-            LANDMARK_ACTIVE if o["reliquary_landmark_group"] == group else LANDMARK_COLOR)
+        mine = o["reliquary_landmark_group"] == group
+        c = LANDMARK_WARN if o.get("reliquary_warning") else (LANDMARK_ACTIVE if mine else LANDMARK_COLOR)
         col.append(c + (1.0,))
-    return np.asarray(pos, dtype=np.float32).reshape(-1, 3), np.asarray(col, dtype=np.float32).reshape(-1, 4)
+        cur.append(mine or bool(o.get("reliquary_warning")))
+    return (np.asarray(pos, dtype=np.float32).reshape(-1, 3), np.asarray(col, dtype=np.float32).reshape(-1, 4),
+            np.asarray(cur, dtype=bool))
 
 
 def draw_landmarks(shader):
+    """Screen-space squares in front of the cloud: LANDMARK_SIZE px for the current group and
+    flagged ones, half that for the other groups; a black rim keeps them readable on any colour."""
     import gpu
     from gpu_extras.batch import batch_for_shader
 
-    pos, col = landmark_points(bpy.context.scene)
+    pos, col, cur = landmark_points(bpy.context.scene)
     if not len(pos):
         return
     gpu.state.depth_test_set("NONE")  # in front of the cloud
-    gpu.state.point_size_set(LANDMARK_SIZE + 4)
-    outline = np.zeros_like(col)
-    outline[:, 3] = 1.0
     shader.bind()
-    batch_for_shader(shader, "POINTS", {"pos": pos, "color": outline}).draw(shader)
-    gpu.state.point_size_set(LANDMARK_SIZE)
-    batch_for_shader(shader, "POINTS", {"pos": pos, "color": col}).draw(shader)
+    for sel, size in ((~cur, LANDMARK_SIZE / 2), (cur, LANDMARK_SIZE)):
+        if not sel.any():
+            continue
+        outline = np.zeros((int(sel.sum()), 4), dtype=np.float32)
+        outline[:, 3] = 1.0
+        gpu.state.point_size_set(size + 4)
+        batch_for_shader(shader, "POINTS", {"pos": pos[sel], "color": outline}).draw(shader)
+        gpu.state.point_size_set(size)
+        batch_for_shader(shader, "POINTS", {"pos": pos[sel], "color": col[sel]}).draw(shader)
 
 
 # --- kept side ----------------------------------------------------------------------------------

@@ -114,11 +114,10 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
         col = layout.column(align=True)
         col.operator("reliquary.place_landmarks", icon="RESTRICT_SELECT_OFF")
         row = col.row(align=True)
-        row.operator("reliquary.remove_landmark", text="Undo Last", icon="LOOP_BACK")
-        row.operator("reliquary.snap_landmarks", icon="SNAP_ON")
-        row = col.row(align=True)
-        row.prop(settings, "pick_tolerance", text="Pick cone")
-        row.prop(settings, "landmark_warn_distance", text="Warn")
+        row.operator("reliquary.remove_landmark", text="Undo last", icon="LOOP_BACK")
+        row.operator("reliquary.snap_landmarks", text="Snap", icon="SNAP_ON")
+        col.prop(settings, "pick_tolerance", text="Pick cone")
+        col.prop(settings, "landmark_warn_distance", text="Warn beyond")
         col = layout.column(align=True)
         col.prop(settings, "fit_method", text="Fit")
         col.operator("reliquary.plane_from_landmarks", icon="MESH_PLANE")
@@ -149,7 +148,8 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
                     if m.get("reliquary_warning"):
                         r = col.row(align=True)
                         r.alert = True
-                        r.label(text="%s: %s" % (m.name, m["reliquary_warning"]), icon="ERROR")
+                        r.label(text="%s %.2f m off" % (m.name.rsplit(".", 1)[-1], m.get("reliquary_warning_distance", 0.0)),
+                                icon="ERROR")
                         r.operator("reliquary.keep_landmark", text="", icon="CHECKMARK").name = m.name
                         r.operator("reliquary.remove_landmark", text="", icon="X").name = m.name
             for o in plane_objects(context.scene):
@@ -202,8 +202,8 @@ class VIEW3D_PT_reliquary_components(_Panel, bpy.types.Panel):
                 "subtract" if comp.manual == "subtract" else "add"
         layout.prop(settings, "remainder_name", text="Rest")
         row = layout.row(align=True)
-        row.prop(settings, "show_kept_side", icon="MOD_MASK")
-        row.prop(settings, "component_colors", icon="COLOR")
+        row.prop(settings, "show_kept_side", text="Kept side", icon="MOD_MASK")
+        row.prop(settings, "component_colors", text="Colours", icon="COLOR")
         layout.operator("reliquary.segment", icon="MOD_BOOLEAN")
         if any(c.points >= 0 for c in settings.components):
             col = layout.column(align=True)

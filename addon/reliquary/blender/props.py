@@ -169,7 +169,9 @@ class ReliquarySettings(bpy.types.PropertyGroup):
     pack_caches: BoolProperty(name="Copy caches on Save As", default=False,
                               description="Give a Save As copy its own copies of the full-resolution caches "
                                           "(off: the copies share the files through hard links, no second copy on disk)")
-    hide_scans_after_segment: BoolProperty(name="Hide scans after segmenting", default=True)
+    hide_scans_after_segment: BoolProperty(name="Hide scans after segmenting", default=True,
+                                           description="After Segment, hide the scans, landmarks and cutting planes "
+                                                       "so the components show (the outliner shows them again)")
     # Workflow II
     remainder_mesh: PointerProperty(type=ReliquaryMeshSettings)
     mesh_remainder: BoolProperty(name="Mesh the remainder", default=False,
