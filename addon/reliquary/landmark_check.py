@@ -7,6 +7,7 @@ landmark is far from the plane the group's other landmarks already define.
 import numpy as np
 
 WARN_DISTANCE = 0.05  # metres: farther from the ray hit or from the others' plane -> a warning
+MIN_SPAN_RATIO = 0.1  # the others' second spread over their first: below it they define no plane
 
 
 def plane_of(points):
@@ -24,8 +25,8 @@ def check_landmark(point, hit=None, others=(), warn_distance=WARN_DISTANCE):
     """How far a new landmark is from where the ray hit and from the plane of the group's others.
 
     point: (3,) snapped world position; hit: (3,) where the mouse ray met the cloud (None: not
-    known); others: (K, 3) the group's earlier landmarks (the plane test needs K >= 3 that are not
-    collinear). Returns dict(ray_gap, plane_distance (None when not tested), warnings: list of
+    known); others: (K, 3) the group's earlier landmarks (the plane test needs K >= 3 spread in
+    both directions of their plane: MIN_SPAN_RATIO). Returns dict(ray_gap, plane_distance (None when not tested), warnings: list of
     one-line messages, empty when the landmark looks right).
     """
     p = np.asarray(point, dtype=np.float64).reshape(3)
@@ -38,7 +39,9 @@ def check_landmark(point, hit=None, others=(), warn_distance=WARN_DISTANCE):
     if len(others) >= 3:
         c, n, rms = plane_of(others)
         spread = np.linalg.svd(others - c, compute_uv=False)
-        if spread[1] > 1e-6 * max(spread[0], 1e-12):  # collinear landmarks define no plane
+        # nearly collinear landmarks (a vertical line up a partition) leave the plane free to turn
+        # about their line: no test until they span both directions of the plane
+        if spread[1] >= MIN_SPAN_RATIO * spread[0]:
             out["plane_distance"] = float(abs(np.dot(p - c, n)))
             limit = max(warn_distance, 3.0 * rms)
             if out["plane_distance"] > limit:

@@ -68,6 +68,9 @@ c = check_landmark([0, 0, 0], hit=[0.3, 0, 0])
 assert c["ray_gap"] == 0.3 and "snapped 0.30 m" in c["warnings"][0], c
 assert check_landmark([0, 0, 0.01], None, [[0, 0, 0], [1, 0, 0], [0, 1, 0]])["warnings"] == []
 assert check_landmark([0, 0, 1], None, [[0, 0, 0], [1, 0, 0], [2, 0, 0]])["plane_distance"] is None  # collinear
+# nearly collinear (a partition's landmarks up one vertical line): the plane could turn, no test
+assert check_landmark([3.0, 4.5, 2.6], None, [[3.008, 4.10, 0.42], [3.004, 4.109, 1.09], [3.006, 4.098, 1.80]])[
+    "plane_distance"] is None
 
 # --- planes: a square the size of its landmarks, not of the whole scene ----------------------
 _setup.add_landmarks("wall-x0", [_setup.towards_minus_x(0.5, -9.5), _setup.towards_minus_x(2.5, -9.5),

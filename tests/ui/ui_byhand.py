@@ -128,7 +128,7 @@ def workflow():
     yield 1.0
 
     # landmarks: the tool, clicked at the projected positions; flagged clicks dropped and redone
-    clicks = flagged = redo = 0
+    clicks = flagged = redo = moved = wrong = false_flags = unflagged = 0
     warnings = []
     groups = list(project["landmarks"].items())
     for gi, (group, pts) in enumerate(groups):
@@ -151,8 +151,11 @@ def workflow():
             clicks += 1
             yield 0.3
             marks = lm.landmark_objects(scene, group)
+            off = len(marks) > before and np.linalg.norm(np.array(marks[-1].location) - p) > 0.05
+            wrong += int(off)
             if len(marks) > before and marks[-1].get("reliquary_warning"):
                 flagged += 1
+                false_flags += int(not off)
                 warnings.append("%s: %s" % (marks[-1].name, marks[-1]["reliquary_warning"]))
                 if flagged == 1:
                     screenshot("byhand-02-landmark-warning")
@@ -165,20 +168,43 @@ def workflow():
         key(win, "RIGHTMOUSE", "PRESS", region.x + 10, region.y + 10)
         key(win, "RIGHTMOUSE", "RELEASE", region.x + 10, region.y + 10)
         yield 0.3
-        # the user zooms in and clicks again where the dropped ones should be: here by the
-        # scriptable operator, a ray from 0.5 m in front of the project's landmark onto it
+        # the user looks straight at the surface and clicks again where the dropped ones should
+        # be: here by the scriptable operator, a ray along the plane's normal (the project's
+        # landmarks' plane, from the room's side) onto the project's landmark
+        from reliquary.landmark_check import plane_of
+
+        _, normal, _ = plane_of(pts)
+        if np.dot(np.asarray(room_centre) - np.mean(pts, axis=0), normal) < 0:
+            normal = -normal
+        for o in lm.landmark_objects(scene, group):  # wrong clicks the tool could not flag (fewer than 3 before)
+            if min(np.linalg.norm(np.array(o.location) - np.asarray(q)) for q in pts) > 0.05:
+                unflagged += 1
+                with ui.override():
+                    bpy.ops.reliquary.remove_landmark(name=o.name)
         have = [np.array(o.location) for o in lm.landmark_objects(scene, group)]
         for p in pts:
             if have and min(np.linalg.norm(h - p) for h in have) < 0.1:
                 continue
             p = np.asarray(p, dtype=float)
-            towards = np.asarray(room_centre, dtype=float) - p
-            o = p + 0.5 * towards / np.linalg.norm(towards)
+            o = p + 0.3 * normal
             with ui.override():
-                bpy.ops.reliquary.add_landmark(group=group, origin=o.tolist(), direction=(p - o).tolist())
+                bpy.ops.reliquary.add_landmark(group=group, origin=o.tolist(), direction=(-normal).tolist())
             redo += 1
-    log("landmarks: %d clicks, %d flagged and dropped, %d placed again: %s" % (clicks, flagged, redo, warnings))
+            last = lm.landmark_objects(scene, group)[-1]
+            if last.get("reliquary_warning") or np.linalg.norm(np.array(last.location) - p) > 0.05:
+                # still on another surface: drop it, put one where it belongs and snap it (a drag + Snap)
+                with ui.override():
+                    bpy.ops.reliquary.remove_landmark(name=last.name)
+                lm.new_landmark(bpy.context, group, p)
+                moved += 1
+    with ui.override():
+        bpy.ops.reliquary.snap_landmarks()
+    log("landmarks: %d clicks, %d landed > 5 cm from the intended point; %d flagged (%d of them wrongly) and "
+        "dropped; %d wrong ones not flagged; %d placed again (%d of them moved into place): %s" % (
+            clicks, wrong, flagged, false_flags, unflagged, redo, moved, warnings))
+    RESULT.update(landmark_wrong=wrong, landmark_false_flags=false_flags, landmark_unflagged_wrong=unflagged)
     RESULT["landmark_clicks"], RESULT["landmark_flagged"], RESULT["landmark_redone"] = clicks, flagged, redo
+    RESULT["landmark_moved"] = moved
     RESULT["landmark_warnings"] = warnings
     counts = {g: len(lm.landmark_objects(scene, g)) for g, _ in groups}
     log("landmarks per group %s" % counts)
