@@ -59,7 +59,7 @@ assert [m.name for m in landmarks.landmark_objects(scene, "floor")] == ["floor.l
 # keep a flagged one: the warning goes, the landmark stays
 _setup.add_landmarks("floor", [_setup.down(2.0, 1.5)])
 assert scene.objects["floor.lm06"].get("reliquary_warning")
-assert bpy.ops.reliquary.keep_landmark(name="floor.lm06") == {"FINISHED"}
+assert bpy.ops.reliquary.remove_landmark(name="floor.lm06", keep=True) == {"FINISHED"}
 assert "reliquary_warning" not in scene.objects["floor.lm06"]
 bpy.ops.reliquary.remove_landmark(name="floor.lm06")
 # a snap far from the ray hit is flagged too (bpy-free check)

@@ -133,3 +133,15 @@ def run(steps, log, screenshot, failed="failed"):
             os._exit(1)
 
     bpy.app.timers.register(runner, first_interval=1.0)
+
+
+def reporter(name, out):
+    """(log, screenshot) for a UI script: log prints "name: msg"; screenshot(stem) writes out/stem.png."""
+    def log(msg):
+        print("%s: %s" % (name, msg), flush=True)
+
+    def shot(stem):
+        path = os.path.join(out, stem + ".png")
+        screenshot(path)
+        log("screenshot " + path)
+    return log, shot

@@ -1,7 +1,7 @@
-"""UI test: a new user's by-hand pass (issue 18) in a real Blender window (run scripts/ui_byhand.sh).
+"""UI test: a new user's by-hand pass (issue 18) in a real Blender window under Xvfb:
 
-    xvfb-run -s "-screen 0 1600x1000x24" blender --factory-startup --enable-event-simulate \
-        -P tests/ui/ui_byhand.py -- [PROJECT.json] --out DIR
+    xvfb-run -a -s "-screen 0 1600x1000x24" blender --factory-startup --enable-event-simulate \
+        -P tests/ui/ui_byhand.py -- [PROJECT.json] --out DIR     (default: the chapel, out/ui_byhand)
 
 The project file is only read for where things are (scan path, landmark positions, plane and
 component definitions), never loaded: the scan is imported, landmarks are clicked with the Place
@@ -19,28 +19,15 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(SOURCE, "addon"))
-sys.path.insert(0, HERE)
-
+sys.path[:0] = [HERE, os.path.join(SOURCE, "addon")]
+import _ui as ui  # noqa: E402
 import bpy  # noqa: E402
 import numpy as np  # noqa: E402
 
-import _ui as ui  # noqa: E402
-
 OUT, rest = ui.arguments(os.path.join(SOURCE, "out", "ui_byhand"))
 PROJECT = os.path.abspath(rest[0]) if rest else os.path.join(SOURCE, "assets", "chapel", "project.json")
-drawn = {}
-RESULT = {}
-
-
-def log(msg):
-    print("ui_byhand:", msg, flush=True)
-
-
-def screenshot(name):
-    path = os.path.join(OUT, name + ".png")
-    ui.screenshot(path)
-    log("screenshot " + path)
+log, screenshot = ui.reporter("ui_byhand", OUT)
+drawn, RESULT = {}, {}
 
 
 def wait_for(pred, timeout=900.0):

@@ -8,6 +8,8 @@ import bpy
 import numpy as np
 from bpy.props import FloatVectorProperty, IntVectorProperty, StringProperty
 
+from .viewport import View3DTool
+
 LANDMARKS = "Landmarks"
 
 
@@ -206,16 +208,12 @@ class RELIQUARY_OT_add_landmark(bpy.types.Operator):
         return {"FINISHED"}
 
 
-class RELIQUARY_OT_place_landmarks(bpy.types.Operator):
+class RELIQUARY_OT_place_landmarks(View3DTool, bpy.types.Operator):
     """Click on the cloud to place landmarks for the current plane (Backspace or Ctrl+Z: undo the last; right-click or Esc: done)"""
 
     bl_idname = "reliquary.place_landmarks"
     bl_label = "Place Landmarks"
-    bl_options = {"REGISTER", "UNDO"}
 
-    @classmethod
-    def poll(cls, context):
-        return context.area is not None and context.area.type == "VIEW_3D"
 
     def invoke(self, context, event):
         if _native_missing(self):
@@ -315,7 +313,7 @@ class RELIQUARY_OT_snap_landmarks(bpy.types.Operator):
 
 
 class RELIQUARY_OT_remove_landmark(bpy.types.Operator):
-    """Delete a landmark (default: the last one of the current plane)"""
+    """Delete a landmark (default: the last one of the current plane); with Keep, keep a flagged one and clear its warning"""
 
     bl_idname = "reliquary.remove_landmark"
     bl_label = "Remove Landmark"
@@ -323,32 +321,23 @@ class RELIQUARY_OT_remove_landmark(bpy.types.Operator):
 
     name: StringProperty(name="Landmark", description="Landmark empty; empty: the current plane's last")
     group: StringProperty(name="Plane", description="Landmark group; empty: the scene's current one")
+    keep: bpy.props.BoolProperty(name="Keep", default=False,
+                                 description="Keep the landmark: clear its warning (far from its ray hit or plane)")
 
     def execute(self, context):
+        if self.keep:
+            obj = context.scene.objects.get(self.name)
+            if obj is None or "reliquary_warning" not in obj:
+                return {"CANCELLED"}
+            for k in ("reliquary_warning", "reliquary_warning_distance"):
+                if k in obj:
+                    del obj[k]
+            return {"FINISHED"}
         removed = remove_landmark(context, self.name or None, self.group or None)
         if removed is None:
             self.report({"ERROR"}, "remove: no such landmark")
             return {"CANCELLED"}
         self.report({"INFO"}, "Removed landmark %s" % removed)
-        return {"FINISHED"}
-
-
-class RELIQUARY_OT_keep_landmark(bpy.types.Operator):
-    """Keep a landmark that was flagged as far from its ray hit or from its plane"""
-
-    bl_idname = "reliquary.keep_landmark"
-    bl_label = "Keep Landmark"
-    bl_options = {"REGISTER", "UNDO"}
-
-    name: StringProperty(name="Landmark")
-
-    def execute(self, context):
-        obj = context.scene.objects.get(self.name)
-        if obj is None or "reliquary_warning" not in obj:
-            return {"CANCELLED"}
-        del obj["reliquary_warning"]
-        if "reliquary_warning_distance" in obj:
-            del obj["reliquary_warning_distance"]
         return {"FINISHED"}
 
 
@@ -376,4 +365,4 @@ class RELIQUARY_OT_new_landmark_group(bpy.types.Operator):
 
 
 classes = (RELIQUARY_OT_add_landmark, RELIQUARY_OT_place_landmarks, RELIQUARY_OT_snap_landmarks,
-           RELIQUARY_OT_remove_landmark, RELIQUARY_OT_keep_landmark, RELIQUARY_OT_new_landmark_group)
+           RELIQUARY_OT_remove_landmark, RELIQUARY_OT_new_landmark_group)

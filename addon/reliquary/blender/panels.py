@@ -150,7 +150,8 @@ class VIEW3D_PT_reliquary_landmarks(_Panel, bpy.types.Panel):
                         r.alert = True
                         r.label(text="%s %.2f m off" % (m.name.rsplit(".", 1)[-1], m.get("reliquary_warning_distance", 0.0)),
                                 icon="ERROR")
-                        r.operator("reliquary.keep_landmark", text="", icon="CHECKMARK").name = m.name
+                        keep = r.operator("reliquary.remove_landmark", text="", icon="CHECKMARK")
+                        keep.name, keep.keep = m.name, True
                         r.operator("reliquary.remove_landmark", text="", icon="X").name = m.name
             for o in plane_objects(context.scene):
                 if o.get("reliquary_offset_of"):

@@ -3,6 +3,16 @@ with gravity at eye height for the walkthrough (collision with walls: walk.py)."
 import bpy
 
 
+class View3DTool:
+    """Mixin of the modal tools that work in a 3D view (Place Landmarks, Walk): one undo step."""
+
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        return context.area is not None and context.area.type == "VIEW_3D"
+
+
 def view3d_spaces():
     """Every 3D view space of every screen (saved with the .blend, so a headless run sets them too)."""
     for screen in bpy.data.screens:

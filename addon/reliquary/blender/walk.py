@@ -10,6 +10,8 @@ import math
 import bpy
 import numpy as np
 
+from .viewport import View3DTool
+
 WALK_SPEED = 1.4  # m/s
 TURN = 0.004  # radians per pixel of mouse movement
 KEYS = {"W": (1, 0), "UP_ARROW": (1, 0), "S": (-1, 0), "DOWN_ARROW": (-1, 0),
@@ -69,16 +71,12 @@ def step_camera(cam, walker, forward, right, distance):
     return p
 
 
-class RELIQUARY_OT_walk(bpy.types.Operator):
+class RELIQUARY_OT_walk(View3DTool, bpy.types.Operator):
     """Walk the walkthrough camera through the model: W/A/S/D or arrows move, the mouse turns; walls stop you and the floor carries you (Esc / right-click / Enter: done)"""
 
     bl_idname = "reliquary.walk"
     bl_label = "Walk (gravity, collision)"
-    bl_options = {"REGISTER", "UNDO"}
 
-    @classmethod
-    def poll(cls, context):
-        return context.area is not None and context.area.type == "VIEW_3D"
 
     def invoke(self, context, event):
         cam = context.scene.camera
