@@ -61,6 +61,12 @@ _setup.add_landmarks("floor", [_setup.down(2.0, 1.5)])
 assert scene.objects["floor.lm06"].get("reliquary_warning")
 assert bpy.ops.reliquary.remove_landmark(name="floor.lm06", keep=True) == {"FINISHED"}
 assert "reliquary_warning" not in scene.objects["floor.lm06"]
+# the next floor click agrees with the others: the kept plinth landmark is flagged as the odd one
+_setup.add_landmarks("floor", [_setup.down(3.0, 2.2)])
+assert not scene.objects["floor.lm07"].get("reliquary_warning")
+assert scene.objects["floor.lm07"]["reliquary_flagged_other"] == "floor.lm06"
+assert "off the plane of the other 5 landmarks" in scene.objects["floor.lm06"]["reliquary_warning"]
+bpy.ops.reliquary.remove_landmark(name="floor.lm07")
 bpy.ops.reliquary.remove_landmark(name="floor.lm06")
 # a snap far from the ray hit is flagged too (bpy-free check)
 from reliquary.landmark_check import check_landmark  # noqa: E402

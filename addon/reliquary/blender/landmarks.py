@@ -120,14 +120,29 @@ def place_landmark(context, origin, direction, group=None):
     if obj is None:
         raise ValueError("no scan point under the mouse (within %.2f°)" % np.degrees(settings.pick_tolerance))
     point = snap(context, obj, hit)
-    others = [list(o.matrix_world.translation) for o in landmark_objects(context.scene, group)
-              if not o.get("reliquary_warning")]  # a flagged one (not yet kept or dropped) defines no plane
-    check = check_landmark(point, hit, others, settings.landmark_warn_distance)
+    earlier = [o for o in landmark_objects(context.scene, group)
+               if not o.get("reliquary_warning")]  # a flagged one (not yet kept or dropped) defines no plane
+    check = check_landmark(point, hit, [list(o.matrix_world.translation) for o in earlier],
+                           settings.landmark_warn_distance)
     empty = new_landmark(context, group, point, snapped_to=obj.name)
     if check["warnings"]:
-        empty["reliquary_warning"] = "; ".join(check["warnings"])
-        empty["reliquary_warning_distance"] = max(d for d in (check["ray_gap"], check["plane_distance"]) if d is not None)
+        flag(empty, "; ".join(check["warnings"]),
+             max(d for d in (check["ray_gap"], check["plane_distance"]) if d is not None))
+    if check["suspect"] is not None:  # the new one agrees with the rest: an earlier click was off
+        from ..landmark_check import plane_of
+
+        odd = earlier[check["suspect"]]
+        rest = [list(o.matrix_world.translation) for o in earlier if o != odd] + [list(point)]
+        c, n, _ = plane_of(rest)
+        d = float(abs(np.dot(np.array(odd.matrix_world.translation) - c, n)))
+        flag(odd, "%.2f m off the plane of the other %d landmarks" % (d, len(rest)), d)
+        empty["reliquary_flagged_other"] = odd.name
     return empty
+
+
+def flag(obj, warning, distance):
+    obj["reliquary_warning"] = warning
+    obj["reliquary_warning_distance"] = float(distance)
 
 
 def remove_landmark(context, name=None, group=None):
@@ -154,7 +169,12 @@ def _number(obj):
 
 def _report_placed(op, empty):
     warning = empty.get("reliquary_warning")
-    if warning:
+    other = empty.get("reliquary_flagged_other")
+    if other and other in bpy.data.objects:
+        op.report({"WARNING"}, "Landmark %s agrees with the rest; the earlier %s does not: %s. Keep or drop it "
+                               "in the Landmarks panel" % (empty.name, other, bpy.data.objects[other].get(
+                                   "reliquary_warning", "")))
+    elif warning:
         op.report({"WARNING"}, "Landmark %s: %s. Keep it, or drop it: Backspace / Ctrl+Z (in the tool) "
                                "or the ✕ in the Landmarks panel" % (empty.name, warning))
     else:
