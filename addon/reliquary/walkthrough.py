@@ -80,9 +80,15 @@ def walkthrough_view(vertices, faces, eye_height=EYE_HEIGHT, bin_size=0.05, grid
     for h in (0.5, eye_height):
         origins = np.repeat(np.c_[spots, np.full(m, floor_z + h)], directions, axis=0)
         dist[h] = _cast(index, origins, np.tile(dirs, (m, 1))).reshape(m, directions)
-    diag = float(np.linalg.norm(v.max(axis=0) - v.min(axis=0)))
-    clearance = np.minimum(dist[0.5], dist[eye_height]).min(axis=1)  # a miss (an opening) counts as far
-    clearance = np.where(np.isfinite(clearance), clearance, diag)
+    # a miss (an opening, or a wall the model lacks) counts as far as the model's extent that way
+    lo, hi = v[:, :2].min(axis=0), v[:, :2].max(axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tx = np.where(dirs[None, :, 0] > 1e-9, (hi[0] - spots[:, :1]) / dirs[None, :, 0],
+                      np.where(dirs[None, :, 0] < -1e-9, (lo[0] - spots[:, :1]) / dirs[None, :, 0], np.inf))
+        ty = np.where(dirs[None, :, 1] > 1e-9, (hi[1] - spots[:, 1:]) / dirs[None, :, 1],
+                      np.where(dirs[None, :, 1] < -1e-9, (lo[1] - spots[:, 1:]) / dirs[None, :, 1], np.inf))
+    to_edge = np.minimum(tx, ty)
+    clearance = np.min([np.where(np.isfinite(d), d, to_edge) for d in dist.values()], axis=0).min(axis=1)
     sight = np.where(np.isfinite(dist[eye_height]), dist[eye_height], 0.0)  # looking out of an opening shows nothing
     half = max(1, int(round(directions * 15 / 360)))
     window = np.min([np.roll(sight, k, axis=1) for k in range(-half, half + 1)], axis=0)

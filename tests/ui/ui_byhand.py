@@ -293,18 +293,21 @@ def workflow():
     yield 0.5
     x, y = region.x + region.width // 2, region.y + region.height // 2
     key(win, "W", "PRESS", x, y)
-    t0 = time.monotonic()
-    yield from wait_for(lambda: time.monotonic() - t0 > 8.0, 20)
+    track = [float(cam.location.x)]
+    while len(track) < 4 or abs(track[-1] - track[-4]) > 1e-3:  # W held until the camera stops
+        yield 1.0
+        track.append(float(cam.location.x))
+        assert len(track) < 300, "the walk never stopped"
     key(win, "W", "RELEASE", x, y)
     yield 0.5
     RESULT["walk_end"] = [round(float(v), 3) for v in cam.location]
-    log("walked east for 8 s from %s to %s" % (RESULT["camera"], RESULT["walk_end"]))
+    log("walked east (W held %d s) from %s to %s" % (len(track), RESULT["camera"], RESULT["walk_end"]))
     screenshot("byhand-08-walk-at-wall")
     key(win, "ESC", "PRESS", x, y)
     key(win, "ESC", "RELEASE", x, y)
     yield 0.5
-    assert RESULT["walk_end"][0] != RESULT["camera"][0], "the walk moved the camera"
-    assert RESULT["walk_end"][0] < 9.0, "the walk went through the east wall"
+    assert RESULT["walk_end"][0] > RESULT["camera"][0] + 0.5, "the walk moved the camera"
+    assert RESULT["walk_end"][0] < 9.0 - 0.2, "the walk went through the east wall"
 
     # the model's F-score against the ground truth (the evaluator the headless run uses)
     from reliquary import cloud as cloud_io, workflow
