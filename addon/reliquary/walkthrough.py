@@ -52,8 +52,9 @@ def walkthrough_view(vertices, faces, eye_height=EYE_HEIGHT, bin_size=0.05, grid
     horizontal region. Candidate spots (one per `grid` metres of floor) are kept when nothing
     stands on them up to eye height; of those, the one farthest from any wall or object
     (horizontal rays at knee and eye height) is chosen, and the view looks along the direction
-    with the longest free line of sight (the shortest hit within ±15° of it, so not through a
-    slit). Returns dict(location (3,), direction (3,) unit horizontal, floor_z, floor_min (2,),
+    with the longest free line of sight (the shortest hit within ±7.5° of it, so not through a
+    slit), at knee and at eye height (so not over a box just ahead); a ray that leaves the model
+    counts as far as the model's extent that way. Returns dict(location (3,), direction (3,) unit horizontal, floor_z, floor_min (2,),
     floor_max (2,), clearance (m to the nearest wall or object), free_distance (m ahead)).
     """
     v = np.asarray(vertices, dtype=np.float64)
@@ -88,9 +89,10 @@ def walkthrough_view(vertices, faces, eye_height=EYE_HEIGHT, bin_size=0.05, grid
         ty = np.where(dirs[None, :, 1] > 1e-9, (hi[1] - spots[:, 1:]) / dirs[None, :, 1],
                       np.where(dirs[None, :, 1] < -1e-9, (lo[1] - spots[:, 1:]) / dirs[None, :, 1], np.inf))
     to_edge = np.minimum(tx, ty)
-    clearance = np.min([np.where(np.isfinite(d), d, to_edge) for d in dist.values()], axis=0).min(axis=1)
-    sight = np.where(np.isfinite(dist[eye_height]), dist[eye_height], 0.0)  # looking out of an opening shows nothing
-    half = max(1, int(round(directions * 15 / 360)))
+    free = np.min([np.where(np.isfinite(d), d, to_edge) for d in dist.values()], axis=0)  # (spots, directions)
+    clearance = free.min(axis=1)
+    sight = free  # free at knee and eye height: not looking over a box just ahead
+    half = max(1, int(round(directions * 7.5 / 360)))
     window = np.min([np.roll(sight, k, axis=1) for k in range(-half, half + 1)], axis=0)
     best_clear = clearance.max()
     candidates = np.flatnonzero(clearance >= 0.9 * best_clear)  # in the open; then the longest view
