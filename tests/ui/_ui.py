@@ -145,3 +145,48 @@ def reporter(name, out):
         screenshot(path)
         log("screenshot " + path)
     return log, shot
+
+
+def clean_window(drawn, panel, widen):
+    """A generator: an empty scene, the 3D view without floor and axes, the sidebar open and
+    `widen` px wider on the Reliquary tab (until `panel` draws). Returns the sidebar region."""
+    _, area, _ = view3d()
+    for o in list(bpy.data.objects):
+        bpy.data.objects.remove(o)
+    space = area.spaces.active
+    space.show_region_ui = True
+    overlay = space.overlay
+    overlay.show_floor = overlay.show_axis_x = overlay.show_axis_y = False
+    yield 0.5
+    return (yield from open_sidebar(drawn, panel, widen))
+
+
+def define_planes_and_components(project):
+    """The project's cutting planes (fitted to the scene's landmark groups, or offset copies) and
+    components (planes, sides, offsets) made by the operators a user presses, and its remainder."""
+    for p in project["planes"]:
+        with override():
+            if "offset_of" in p:
+                r = bpy.ops.reliquary.offset_plane("EXEC_DEFAULT", plane=p["offset_of"], distance=p["distance"],
+                                                   name=p["name"])
+            else:
+                r = bpy.ops.reliquary.plane_from_landmarks(group=p["landmarks"], method=p["method"], flip=p["flip"])
+        assert r == {"FINISHED"}, (p["name"], r)
+    for c in project["components"]:
+        with override():
+            assert bpy.ops.reliquary.add_component(name=c["name"]) == {"FINISHED"}
+            for u in c["planes"]:
+                r = bpy.ops.reliquary.component_add_plane(plane=u["plane"], keep=u["keep"], offset=u["offset"])
+                assert r == {"FINISHED"}, (c["name"], u, r)
+    bpy.context.scene.reliquary.remainder_name = project["remainder"]
+
+
+def aim_at(points, room_centre, lens=18.0):
+    """Looks at the centre of `points` from inside the room (beyond its centre, so the surface
+    meant is the front-most under the mouse); returns (window, region, region_3d)."""
+    import numpy as np
+
+    win, area, region = view3d()
+    centre, room = np.mean(points, axis=0), np.asarray(room_centre, dtype=float)
+    look(centre, room + 0.3 * (room - centre), lens=lens, clip_start=0.01)
+    return win, region, area.spaces.active.region_3d

@@ -90,15 +90,7 @@ def workflow():
     ui.record_draws(panels.classes, drawn)
     reliquary.register()
     yield 1.0
-    win, area, region = ui.view3d()
-    for o in list(bpy.data.objects):
-        bpy.data.objects.remove(o)
-    space = area.spaces.active
-    space.show_region_ui = True
-    space.overlay.show_floor = False
-    space.overlay.show_axis_x = space.overlay.show_axis_y = False
-    yield 0.5
-    sidebar = yield from ui.open_sidebar(drawn, "VIEW3D_PT_reliquary_scans", widen=120)
+    sidebar = yield from ui.clean_window(drawn, "VIEW3D_PT_reliquary_scans", widen=120)
     log("sidebar width %d" % sidebar.width)
 
     # import the scan as a new user would (File > Import), not the project
@@ -121,10 +113,7 @@ def workflow():
     for gi, (group, pts) in enumerate(groups):
         with ui.override():
             bpy.ops.reliquary.new_landmark_group(name=group)
-        win, area, region = ui.view3d()
-        rv3d = area.spaces.active.region_3d
-        centre = np.mean(pts, axis=0)
-        ui.look(centre, np.asarray(room_centre) + 0.3 * (np.asarray(room_centre) - centre), lens=18.0, clip_start=0.01)
+        win, region, rv3d = ui.aim_at(pts, room_centre)
         yield 0.5
         with ui.override():
             assert bpy.ops.reliquary.place_landmarks("INVOKE_DEFAULT") == {"RUNNING_MODAL"}
@@ -197,20 +186,7 @@ def workflow():
     log("landmarks per group %s" % counts)
 
     # planes and components by operator calls (project definitions), then Segment
-    for p in project["planes"]:
-        with ui.override():
-            if "offset_of" in p:
-                r = bpy.ops.reliquary.offset_plane("EXEC_DEFAULT", plane=p["offset_of"], distance=p["distance"],
-                                                   name=p["name"])
-            else:
-                r = bpy.ops.reliquary.plane_from_landmarks(group=p["landmarks"], method=p["method"], flip=p["flip"])
-        assert r == {"FINISHED"}, (p["name"], r)
-    for c in project["components"]:
-        with ui.override():
-            bpy.ops.reliquary.add_component(name=c["name"])
-            for u in c["planes"]:
-                bpy.ops.reliquary.component_add_plane(plane=u["plane"], keep=u["keep"], offset=u["offset"])
-    settings.remainder_name = project["remainder"]
+    ui.define_planes_and_components(project)
     settings.active_component = [c.name for c in settings.components].index("wall-shelf-2")
     for o in scene.objects:  # the landmarks did their work
         if o.get("reliquary_landmark_group"):
@@ -284,8 +260,6 @@ def workflow():
     RESULT["camera"] = [round(float(x), 3) for x in cam.location]
     yield 1.0
     screenshot("byhand-07-walkthrough-camera")
-    from reliquary.blender import walk
-
     # walk straight ahead (the camera looks along its longest free line) until something stops it
     win, area, region = ui.view3d()
     with ui.override():

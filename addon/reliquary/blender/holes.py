@@ -122,8 +122,6 @@ def frame_active_hole(context):
     """Outlines the active hole, selects its loop on the mesh and points every 3D view at it from the room."""
     from mathutils import Vector
 
-    from .meshes import interior_point
-
     settings = context.scene.reliquary
     i = settings.active_hole
     if not 0 <= i < len(settings.holes):
