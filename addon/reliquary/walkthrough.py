@@ -50,9 +50,9 @@ def walkthrough_view(vertices, faces, eye_height=EYE_HEIGHT, bin_size=0.05, grid
 
     vertices (V, 3), faces (F, 3) of the model (z up). The floor is the model's lowest large
     horizontal region. Candidate spots (one per `grid` metres of floor) are kept when nothing
-    stands on them up to eye height; of those, the one farthest from any wall or object
-    (horizontal rays at knee and eye height) is chosen, and the view looks along the direction
-    with the longest free line of sight (the shortest hit within ±7.5° of it, so not through a
+    stands on them up to eye height; of those at least half as far from any wall or object as the
+    most open one (horizontal rays at knee and eye height), the one with the longest free line of
+    sight is chosen, looking along it (the shortest hit within ±7.5° of it, so not through a
     slit), at knee and at eye height (so not over a box just ahead); a ray that leaves the model
     counts as far as the model's extent that way. Returns dict(location (3,), direction (3,) unit horizontal, floor_z, floor_min (2,),
     floor_max (2,), clearance (m to the nearest wall or object), free_distance (m ahead)).
@@ -95,10 +95,19 @@ def walkthrough_view(vertices, faces, eye_height=EYE_HEIGHT, bin_size=0.05, grid
     half = max(1, int(round(directions * 7.5 / 360)))
     window = np.min([np.roll(sight, k, axis=1) for k in range(-half, half + 1)], axis=0)
     best_clear = clearance.max()
-    candidates = np.flatnonzero(clearance >= 0.9 * best_clear)  # in the open; then the longest view
+    candidates = np.flatnonzero(clearance >= 0.5 * best_clear)  # in the open (an aisle counts); then the longest view
     pick = candidates[np.argmax(window[candidates].max(axis=1))]
     j = int(np.argmax(window[pick]))
-    return dict(location=np.array([spots[pick, 0], spots[pick, 1], floor_z + eye_height]), direction=dirs[j].copy(),
+    # the middle of the plateau of near-best directions around j (a room's axis, not one ray step off it)
+    good = window[pick] >= 0.9 * window[pick, j]
+    lo_k = hi_k = 0
+    while lo_k < directions // 2 and good[(j - lo_k - 1) % directions]:
+        lo_k += 1
+    while hi_k < directions // 2 and good[(j + hi_k + 1) % directions]:
+        hi_k += 1
+    a = angles[j] + (hi_k - lo_k) * np.pi / directions
+    d = np.array([np.cos(a), np.sin(a), 0.0])
+    return dict(location=np.array([spots[pick, 0], spots[pick, 1], floor_z + eye_height]), direction=d,
                 floor_z=floor_z, floor_min=fmin, floor_max=fmax, clearance=float(clearance[pick]),
                 free_distance=float(window[pick, j]))
 

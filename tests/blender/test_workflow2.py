@@ -296,7 +296,8 @@ x, y, z = cam.location
 assert abs(z - (_setup.FLOOR_Z + 1.6)) < 0.05, z
 assert 0.2 < x < 3.8 and 0.2 < y < 2.8, (x, y)
 look = cam.matrix_world.to_3x3() @ __import__("mathutils").Vector((0, 0, -1))
-assert abs(look.z) < 1e-6 and abs(look.x) > 0.99, "looks along the room's long (x) axis"
+# along the longest free line of sight (walkthrough.walkthrough_view): along the room, within 25° of its long axis
+assert abs(look.z) < 1e-6 and abs(look.x) > 0.9, ("looks along the room's long (x) axis", tuple(look), x, y)
 assert bpy.ops.reliquary.add_camera() == {"FINISHED"}
 assert len([o for o in scene.objects if o.get("reliquary_kind") == "camera"]) == 1
 

@@ -33,7 +33,7 @@ def test_camera_stands_in_the_open_and_looks_along_the_free_line():
     x, y, z = view["location"]
     assert abs(z - 1.6) < 1e-6 and view["floor_z"] == pytest.approx(0.0, abs=1e-6)
     assert not (3.4 - 0.25 < x < 4.6 + 0.25 and 1.4 - 0.25 < y < 2.6 + 0.25), view  # not on or against the box
-    assert view["clearance"] > 1.0, view
+    assert view["clearance"] > 0.5, view
     # along the room's long axis (8 m), past the box: at least 3 m of free sight ahead
     assert abs(view["direction"][0]) > 0.9 and view["free_distance"] > 3.0, view
 
