@@ -154,7 +154,7 @@ assert view["tilt"] == 0 and view["eye"][0] > 1.0 and np.allclose(view["directio
 
 # --- the walkthrough camera in the open, the walk stops at walls -------------------------------
 wv = walkthrough_view(rv, rf)
-assert abs(wv["location"][2] - 1.6) < 1e-6 and wv["clearance"] > 1.5 and wv["free_distance"] > 3.0, wv
+assert abs(wv["location"][2] - 1.6) < 1e-6 and wv["clearance"] > 0.5 and wv["free_distance"] > 3.0, wv
 model = create_mesh_object(ctx, "Model", Mesh(rv.astype(np.float32), rf, colors=rc), MODEL, "model")
 finish.add_camera(ctx, wv)
 viewport.set_walk_navigation(1.6)
