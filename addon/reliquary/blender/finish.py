@@ -188,8 +188,26 @@ def export_glb(context, obj, path):
     return path
 
 
+def export_path(context, path):
+    """An absolute path for an export. A relative one ("//model.glb") is relative to the .blend;
+    while the .blend is unsaved, to the project file's folder (loaded or saved), else to the first
+    scan's folder. Raises ValueError when there is none of these."""
+    if not path.startswith("//"):
+        return os.path.abspath(path)
+    if bpy.data.filepath:
+        return os.path.abspath(bpy.path.abspath(path))
+    base = context.scene.get("reliquary_project_path")
+    if not base:
+        from .scene_cloud import scan_objects
+
+        base = next((o["reliquary_source"] for o in scan_objects(context.scene) if o.get("reliquary_source")), None)
+    if not base:
+        raise ValueError("save the .blend or the project first, or give an absolute path")
+    return os.path.join(os.path.dirname(os.path.abspath(base)), path[2:])
+
+
 class RELIQUARY_OT_export_web(Operator, bpy.types.Operator):
-    """Export the web model (or the merged model) as .glb with vertex colours, through Blender's glTF exporter"""
+    """Export the web model (or the merged model) as .glb with vertex colours, through Blender's glTF exporter (an unsaved .blend: beside the project file)"""
 
     bl_idname = "reliquary.export_web"
     bl_label = "Export Web Model"
@@ -201,11 +219,8 @@ class RELIQUARY_OT_export_web(Operator, bpy.types.Operator):
         obj = model_object(context.scene)
         if obj is None:
             raise ValueError("export: merge the model first")
-        path = self.filepath or context.scene.reliquary.finish.glb_path
-        if path.startswith("//") and not bpy.data.filepath:
-            raise ValueError("export: save the .blend first, or give an absolute path")
         try:
-            path = export_glb(context, obj, path)
+            path = export_glb(context, obj, export_path(context, self.filepath or context.scene.reliquary.finish.glb_path))
         except (RuntimeError, OSError, ValueError) as exc:
             raise ValueError("export: %s" % exc) from exc
         self.report({"INFO"}, "Exported %s (%d triangles) to %s" % (obj.name, len(obj.data.polygons), path))
@@ -239,7 +254,7 @@ def add_camera(context, view, lens=24.0):
 
 
 class RELIQUARY_OT_add_camera(Operator, bpy.types.Operator):
-    """Add a camera at eye height on the model's floor, looking along the room; then View > Navigation > Walk"""
+    """Add a camera at eye height in the open on the model's floor, looking along the longest free line of sight; then Walk"""
 
     bl_idname = "reliquary.add_camera"
     bl_label = "Add Walkthrough Camera"
@@ -259,15 +274,24 @@ class RELIQUARY_OT_add_camera(Operator, bpy.types.Operator):
         m = object_mesh(obj)
         view = walkthrough_view(m.vertices, m.faces, eye_height=self.eye_height)
         add_camera(context, view, lens=self.lens)
+        from .viewport import set_walk_navigation
+
+        set_walk_navigation(self.eye_height)  # Shift+`: gravity at eye height
         if self.look_through and context.window_manager is not None:
             for window in context.window_manager.windows:
                 for area in window.screen.areas:
                     if area.type == "VIEW_3D":
                         area.spaces.active.region_3d.view_perspective = "CAMERA"
                         area.spaces.active.clip_start = 0.05
+                        region = next((r for r in area.regions if r.type == "WINDOW"), None)
+                        if region is not None:  # the camera's frame fills the view, not a small box in it
+                            with context.temp_override(window=window, area=area, region=region):
+                                bpy.ops.view3d.view_center_camera()
         loc = view["location"]
-        self.report({"INFO"}, "Camera at %.2f %.2f %.2f (floor z %.2f); Shift+` (View > Navigation > Walk) to walk" % (
-            loc[0], loc[1], loc[2], view["floor_z"]))
+        self.report({"INFO"}, "Camera at %.2f %.2f %.2f (floor z %.2f, %.1f m clear, %.1f m free ahead); "
+                              "Walk (collision) in the panel, or Shift+`" % (
+                                  loc[0], loc[1], loc[2], view["floor_z"], view.get("clearance", 0.0),
+                                  view.get("free_distance", 0.0)))
 
 
 classes = (RELIQUARY_OT_merge, RELIQUARY_OT_simplify, RELIQUARY_OT_export_web, RELIQUARY_OT_add_camera)
