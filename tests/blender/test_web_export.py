@@ -42,12 +42,12 @@ cam = web.scene_camera(ctx.scene)
 assert abs(cam["eye_height"] - 1.6) < 1e-6 and abs(cam["direction"][2]) < 1e-6, cam
 
 out = os.path.join(tempfile.mkdtemp(prefix="reliquary-webexport-"), "site")
-# the operator refuses an unsaved .blend with a relative folder, then works with an absolute one
+# an unsaved .blend with no project or scan file to stand beside: a relative folder is refused; an absolute one works
 try:
     bpy.ops.reliquary.export_web_site(directory="//web")
     raise AssertionError("an unsaved .blend with a relative folder must be refused")
 except RuntimeError as exc:
-    assert "save the .blend first" in str(exc), exc
+    assert "save the .blend or the project first" in str(exc), exc
 state = lambda: ({o.name: (len(o.data.uv_layers), [m.name for m in o.data.materials]) for o in (full, coarse)},
                  len(bpy.data.images), len(bpy.data.materials))
 scene_before = state()

@@ -13,10 +13,9 @@ import bpy
 from bpy.props import BoolProperty, IntProperty, StringProperty
 
 from ..settings import FinishSettings
-from .finish import CAMERA_NAME
+from .finish import CAMERA_NAME, export_path
 from .jobs import JobOperator
-
-from .objects import MODEL, create_mesh_object, object_mesh, objects_of
+from .objects import object_mesh, objects_of
 
 ANNOTATIONS = "Annotations"
 
@@ -145,10 +144,10 @@ class RELIQUARY_OT_export_web_site(JobOperator, bpy.types.Operator):
                               description="Side of the baked texture, texels")
 
     def prepare(self, context):
-        path = self.directory
-        if path.startswith("//") and not bpy.data.filepath:
-            raise ValueError("web: save the .blend first, or give an absolute folder")
-        out = os.path.abspath(bpy.path.abspath(path))
+        try:
+            out = export_path(context, self.directory)  # an unsaved .blend: beside the project file
+        except ValueError as exc:
+            raise ValueError("web: %s" % exc) from exc
         work = site_work(gather_site(context, out, self.title), self.texture_size if self.bake else 0)
         return work, "Writing the web walkthrough"
 
