@@ -21,15 +21,15 @@ import numpy as np  # noqa: E402
 
 _setup.fresh_scene()
 _setup.register()
-from reliquary.blender import finish, web  # noqa: E402
+from reliquary.blender import finish, objects, web  # noqa: E402
 from reliquary.reconstruction import Mesh  # noqa: E402
 from room import box_room  # noqa: E402
 
 ctx = bpy.context
 v, f, c = box_room(cells=0.1)
-full = web.create_mesh_object(ctx, "Model", Mesh(v, f, colors=c), web.MODEL, "model")
+full = objects.create_mesh_object(ctx, "Model", Mesh(v, f, colors=c), objects.MODEL, "model")
 v2, f2, c2 = box_room(cells=1.0)
-coarse = web.create_mesh_object(ctx, "Model-web", Mesh(v2, f2, colors=c2), web.MODEL, "web")
+coarse = objects.create_mesh_object(ctx, "Model-web", Mesh(v2, f2, colors=c2), objects.MODEL, "web")
 view = finish.walkthrough_view(v, f)
 finish.add_camera(ctx, view)
 web.add_annotation(ctx, "Shelf", "crania", (3.0, 3.9, 1.2))
