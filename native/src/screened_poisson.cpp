@@ -778,9 +778,12 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     node_stencils(mid, std::max(L.n, 2), L.h, Kc, nullptr);
     Stencils S;
     std::copy(Kc, Kc + 27, S.K);
-    // The paper's energy as written: alpha x (sample area) x chi^2 at every level. Scaling alpha
-    // by 2^d (stronger screening on finer levels) fitted the noise: 3x the mean error on a noisy torus.
-    const double alpha = opt.point_weight;
+    // Screening weight alpha 2^d at depth d (Kazhdan & Hoppe 2013, as PoissonRecon does): the
+    // Laplacian term of a surface grows as 1/h (chi jumps by 1 across about one cell), the
+    // screening term of the same surface does not, so a constant alpha fades with depth: at
+    // depth 10 it was 1000x weaker than Open3D's and the thin bones and shelf edges were
+    // smoothed away (F 0.50 against Open3D's 0.60 on a chapel crop at depth 8; equal with 2^d).
+    const double alpha = opt.point_weight * double(int64_t(1) << d);
     // CG on the correction x (0 on the fixed nodes), chi = prolonged coarse chi + x
     std::vector<float> r(ns), q(ns);
     apply(L, S, alpha, L.u, q);

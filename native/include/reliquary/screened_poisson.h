@@ -10,7 +10,8 @@
 // energy  int |grad chi - V|^2 + alpha sum_s w_s chi(p_s)^2  (V: the oriented points splatted
 // into the finest level with a quadratic B-spline kernel; w_s: the area of a finest cell per
 // occupied cell, so the density of the scan does not weight the surface; the screening term pulls
-// chi to 0 at the samples, aggregated per cell at each level) is solved level by
+// chi to 0 at the samples, aggregated per cell at each level, with alpha scaled by 2^d at depth d
+// as in the paper) is solved level by
 // level, coarse to fine (cascadic multigrid, conjugate gradients per level): each finer level
 // solves for a correction inside its band with the coarser solution fixed around it. The
 // iso-surface chi = mean chi(samples) is extracted by marching tetrahedra (six Kuhn tetrahedra
@@ -34,7 +35,9 @@ struct ScreenedPoissonOptions {
   double spacing = 0.0;
   // Side of the reconstruction cube / largest side of the points' bounding box (>= 1).
   double scale = 1.1;
-  // Screening weight alpha (Kazhdan & Hoppe's default 4); 0 = the unscreened Poisson equation.
+  // Screening weight alpha (Kazhdan & Hoppe's default 4), applied as alpha 2^d at depth d (the
+  // paper's scaling, so the screening keeps pace with the Laplacian as cells shrink); 0 = the
+  // unscreened Poisson equation.
   double point_weight = 4.0;
   // Levels up to this depth are solved on the full grid; finer levels only near the samples.
   int full_depth = 5;
