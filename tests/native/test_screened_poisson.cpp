@@ -201,6 +201,42 @@ TEST(ScreenedPoisson, TrimmingRemovesTheSurfaceFarFromTheData) {
   EXPECT_GT(topology(trimmed.faces).boundary_edges, 0);  // the cap's rim is now open
 }
 
+TEST(ScreenedPoisson, AThinRodOnAFloorKeepsItsShape) {
+  // A rod one finest cell in radius lying on a one-sided floor (a bone on a shelf): the screening
+  // (alpha 2^d at depth d) must keep it. With the finest level's screening as weak as a constant
+  // alpha made it (point_weight 4 / 2^7 here) only 27 % of the rod's points were within half a
+  // cell of a mesh vertex.
+  const int depth = 7;
+  const double cell = 1.1 / double(1 << depth), r = cell;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int nf = 20000, nr = 3000;
+  Cloud c{RowMatX3f(nf + nr, 3), RowMatX3f(nf + nr, 3), RowMatX3u8(0, 3)};
+  for (int i = 0; i < nf; ++i) {
+    c.P.row(i) << float(u(rng) - 0.5), float(u(rng) - 0.5), 0.f;
+    c.N.row(i) << 0.f, 0.f, 1.f;
+  }
+  for (int i = nf; i < nf + nr; ++i) {
+    const double a = 2 * kPi * u(rng), x = 0.8 * u(rng) - 0.4;
+    c.P.row(i) << float(x), float(r * std::cos(a)), float(0.05 + r * std::sin(a));
+    c.N.row(i) << 0.f, float(std::cos(a)), float(std::sin(a));
+  }
+  rq::ScreenedPoissonOptions o;
+  o.depth = depth;
+  const auto res = rq::screened_poisson(c.P, c.N, c.C, o);
+  std::vector<Eigen::Vector3f> near;  // the vertices around the rod
+  for (Eigen::Index i = 0; i < res.vertices.rows(); ++i)
+    if (std::abs(res.vertices(i, 1)) < 4 * r && res.vertices(i, 2) > 0.05f - 4 * float(r)) near.push_back(res.vertices.row(i));
+  int covered = 0;
+  for (int i = nf; i < nf + nr; ++i) {
+    float best = INFINITY;
+    for (const auto& v : near) best = std::min(best, (v - c.P.row(i).transpose()).norm());
+    covered += best < 0.5 * cell;
+  }
+  EXPECT_GT(double(covered) / nr, 0.9);
+  EXPECT_EQ(topology(res.faces).nonmanifold_edges, 0);
+}
+
 TEST(ScreenedPoisson, ColoursComeFromTheNearestPoints) {
   const Cloud c = sphere(20000, 5);
   rq::ScreenedPoissonOptions o;
