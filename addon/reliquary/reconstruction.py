@@ -168,12 +168,23 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     check_progress(progress, 0.5)
     if s.method == "poisson":
         return poisson_mesh(sampled, s, report, times, sub_progress(progress, 0.5, 1.0))
+    if s.method == "auto":
+        from .mesh_choice import mesh_auto
+
+        return mesh_auto(full, sampled, s, report, times, progress=sub_progress(progress, 0.5, 1.0))
+    return ball_pivoting_mesh(sampled, s, report, times, sub_progress(progress, 0.5, 1.0))
+
+
+def ball_pivoting_mesh(sampled, s, report, times, progress=None):
+    """The ball-pivoting Mesh of the oriented, sampled points of a component (its vertices are
+    sampled points with their scan colours)."""
+    nat = native.load()
     t0 = time.perf_counter()
     r = nat.ball_pivoting(sampled.positions, sampled.normals, radii=s.radii, min_component=s.min_component,
-                          progress=sub_progress(progress, 0.5, 1.0))
+                          progress=progress)
     times["ball_pivoting"] = time.perf_counter() - t0
     bp = r["report"]
-    mesh = Mesh(sampled.positions, r["faces"], cloud.offset, sampled.colors)
+    mesh = Mesh(sampled.positions, r["faces"], sampled.offset, sampled.colors)
     mesh = compact(mesh)  # points the balls never touched are not mesh vertices
     report.update(faces=len(mesh.faces), vertices=len(mesh.vertices), mean_spacing=float(bp["mean_spacing"]),
                   radii_abs=[float(x) for x in bp["radii"]], faces_per_pass=[int(x) for x in bp["faces_per_pass"]],
@@ -190,15 +201,17 @@ def poisson_mesh(sampled, s, report, times, progress=None):
     get = lambda k: getattr(s, k)  # noqa: E731
     t0 = time.perf_counter()
     depth = int(get("poisson_depth"))
+    support = float(getattr(s, "poisson_support", 0.0)) * support_unit(sampled, s)
     r = native.load().screened_poisson(sampled.positions, sampled.normals, colors=sampled.colors,
                                        depth=depth or 8, spacing=0.0 if depth else float(get("size")),
-                                       trim_quantile=float(get("poisson_trim")), progress=progress)
+                                       trim_quantile=float(get("poisson_trim")), trim_distance=support,
+                                       progress=progress)
     times["screened_poisson"] = time.perf_counter() - t0
     rep = r["report"]
     mesh = Mesh(r["vertices"], r["faces"], sampled.offset, r["colors"])
     report.update(faces=len(mesh.faces), vertices=len(mesh.vertices), method="poisson",
-                  poisson={k: rep[k] for k in ("depth", "cell", "iso_value", "samples", "trimmed_vertices",
-                                               "trim_threshold")},
+                  poisson=dict({k: rep[k] for k in ("depth", "cell", "iso_value", "samples", "trimmed_vertices",
+                                                    "trim_threshold", "trimmed_by_distance")}, support_m=support),
                   time_s={k: round(v, 3) for k, v in times.items()})
     topo = topology(mesh) if len(mesh.faces) else {"boundary_edges": 0, "nonmanifold_edges": 0}
     report["boundary_edges"] = int(topo["boundary_edges"])
@@ -206,6 +219,15 @@ def poisson_mesh(sampled, s, report, times, progress=None):
     report["message"] = ""
     mesh.report = report
     return mesh
+
+
+def support_unit(sampled, s):
+    """The length poisson_support multiplies: the sampling size (Poisson-disk radius, voxel edge:
+    every surface point of a Poisson-disk sample is about that close to a sample), or, when the
+    sample is by count or there is none, twice the sampled points' mean spacing."""
+    if s.sampling != "none" and s.by == "radius":
+        return float(s.size)
+    return 2.0 * float(native.load().mean_spacing(sampled.positions, k=1))
 
 
 def compact(mesh):

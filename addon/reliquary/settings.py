@@ -120,6 +120,7 @@ def format_radii(radii):
 
 
 SAMPLINGS = ("poisson", "voxel", "none")
+MESH_METHODS = ("auto", "ball_pivoting", "poisson")
 SAMPLING_BY = ("radius", "count")
 FILL_MODES = ("holes", "hull")
 
@@ -141,11 +142,14 @@ class MeshSettings(Settings):
     smooth: bool = setting(True, "move the sampled points onto the scan's robust MLS surface first")
     smooth_radius: float = setting(0.04, "metres: only scan points this close shape the surface (fewer than 10: "
                                          "the point stays, so sparse scans keep their detail)", lo=1e-4, hi=10.0)
-    method: str = setting("ball_pivoting", "ball_pivoting, or poisson (screened Poisson, watertight)",
-                          choices=("ball_pivoting", "poisson"))
+    method: str = setting("auto", "auto (mesh both, keep the one that covers more of the component's scan "
+                                  "points), ball_pivoting, or poisson (screened Poisson)", choices=MESH_METHODS)
     poisson_depth: int = setting(0, "screened Poisson octree depth (0: the finest cell is size)", lo=0, hi=11)
     poisson_trim: float = setting(0.0, "screened Poisson: density quantile of the vertices removed "
                                        "(0 keeps the closed surface)", lo=0.0, hi=0.999)
+    poisson_support: float = setting(1.0, "screened Poisson: surface farther than this many sampling sizes (size) "
+                                          "from every sampled point is removed (0 keeps the closed surface)",
+                                     lo=0.0, hi=100.0)
 
     @classmethod
     def _parse_field(cls, name, value, where):

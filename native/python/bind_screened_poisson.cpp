@@ -11,7 +11,7 @@ void bind_screened_poisson(py::module_& m) {
       "screened_poisson",
       [](py::object positions, py::object normals, py::object colors, int depth, double spacing, double scale,
          double point_weight, int full_depth, int band, int iterations, int full_iterations, double tolerance,
-         double trim_quantile, double trim_density, py::object progress) {
+         double trim_quantile, double trim_density, double trim_distance, py::object progress) {
         auto p = as_matrix<float>(positions, "positions", -1, 3);
         auto n = as_matrix<float>(normals, "normals", p.shape(0), 3);
         py::array_t<uint8_t, py::array::c_style> c;
@@ -28,6 +28,7 @@ void bind_screened_poisson(py::module_& m) {
         o.tolerance = tolerance;
         o.trim_quantile = trim_quantile;
         o.trim_density = trim_density;
+        o.trim_distance = trim_distance;
         Eigen::Map<const RowMatX3f> P(p.data(), p.shape(0), 3), N(n.data(), n.shape(0), 3);
         Eigen::Map<const RowMatX3u8> C(colors.is_none() ? nullptr : c.data(), colors.is_none() ? 0 : c.shape(0), 3);
         ScreenedPoissonResult r = run_released(progress, [&](ProgressCallback cb) {
@@ -49,6 +50,7 @@ void bind_screened_poisson(py::module_& m) {
         rd["trimmed_vertices"] = rep.trimmed_vertices;
         rd["trimmed_faces"] = rep.trimmed_faces;
         rd["trim_threshold"] = rep.trim_threshold;
+        rd["trimmed_by_distance"] = rep.trimmed_by_distance;
         d["vertices"] = to_numpy(std::move(r.vertices));
         d["faces"] = to_numpy(std::move(r.faces));
         d["density"] = to_numpy(std::move(r.density));
@@ -60,10 +62,11 @@ void bind_screened_poisson(py::module_& m) {
       py::arg("spacing") = 0.0, py::arg("scale") = 1.1, py::arg("point_weight") = 4.0, py::arg("full_depth") = 5,
       py::arg("band") = 1, py::arg("iterations") = 16, py::arg("full_iterations") = 100,
       py::arg("tolerance") = 1e-5, py::arg("trim_quantile") = 0.0, py::arg("trim_density") = 0.0,
-      py::arg("progress") = py::none(),
+      py::arg("trim_distance") = 0.0, py::arg("progress") = py::none(),
       "Screened Poisson reconstruction (Kazhdan & Hoppe 2013) of oriented points. depth: octree "
       "depth (finest cell = scale x bbox side / 2^depth), or spacing > 0: the finest cell size in "
-      "metres. trim_quantile: drop vertices below this quantile of density. Returns dict(vertices "
+      "metres. trim_quantile: drop vertices below this quantile of density; trim_distance: drop "
+      "vertices farther than this from every input point. Returns dict(vertices "
       "(V, 3) float32, faces (F, 3) int32, density (V,) float32, colors (V, 3) uint8 or None, "
       "report dict). The mesh is watertight and edge-manifold.");
 }

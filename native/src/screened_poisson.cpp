@@ -416,6 +416,8 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   require(opt.tolerance >= 0, "tolerance must be >= 0");
   require(opt.trim_quantile >= 0 && opt.trim_quantile < 1, "trim_quantile must be in [0, 1), got " + std::to_string(opt.trim_quantile));
   require(opt.trim_density >= 0, "trim_density must be >= 0, got " + std::to_string(opt.trim_density));
+  require(opt.trim_distance >= 0 && std::isfinite(opt.trim_distance),
+          "trim_distance must be >= 0 and finite, got " + std::to_string(opt.trim_distance));
   report_progress(progress, 0.f);
 
   // ---- bounding cube
@@ -958,7 +960,29 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   std::vector<VertRec>().swap(verts);
   levels.clear();
 
-  // ---- trimming by density
+  // ---- the nearest input point of every vertex: its colour, and its support for trim_distance
+  std::vector<uint32_t> nearest;
+  std::vector<float> nearest_d2;
+  const bool want_colors = C.rows() > 0;
+  if ((want_colors || opt.trim_distance > 0) && nv > 0) {
+    RowMatX3f Pc = P;  // contiguous copy for the search engine
+    auto search = detail::make_embree_search(Pc.data(), size_t(np));
+    nearest.resize(size_t(nv));
+    nearest_d2.resize(size_t(nv));
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nv), [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
+        uint32_t idx = 0;
+        float d2 = INFINITY;
+        const float q[3] = {V(i, 0), V(i, 1), V(i, 2)};
+        if (search->knn(q, 1, &idx, &d2) < 1) idx = 0, d2 = INFINITY;
+        nearest[size_t(i)] = idx;
+        nearest_d2[size_t(i)] = d2;
+      }
+    });
+  }
+  report_progress(progress, 0.93f);
+
+  // ---- trimming by density (quantile, absolute) and by the distance to the nearest input point
   double thr = opt.trim_density;
   if (opt.trim_quantile > 0 && nv > 0) {
     std::vector<float> sorted(dens.data(), dens.data() + nv);
@@ -967,11 +991,16 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     thr = std::max(thr, double(sorted[q]));
   }
   rep.trim_threshold = thr;
-  if (thr > 0) {
+  const double max_d2 = opt.trim_distance * opt.trim_distance;
+  std::vector<int32_t> from;  // result vertex -> row of V
+  if (thr > 0 || opt.trim_distance > 0) {
     std::vector<int32_t> remap(size_t(nv), -1);
     Eigen::Index kept = 0;
-    for (Eigen::Index i = 0; i < nv; ++i)
-      if (double(dens[i]) >= thr) remap[size_t(i)] = int32_t(kept++);
+    for (Eigen::Index i = 0; i < nv; ++i) {
+      const bool far = opt.trim_distance > 0 && double(nearest_d2[size_t(i)]) > max_d2;
+      if (double(dens[i]) >= thr && !far) remap[size_t(i)] = int32_t(kept++);
+      else rep.trimmed_by_distance += far;
+    }
     Eigen::Index kf = 0;
     for (Eigen::Index f = 0; f < nf; ++f) {
       const int32_t a = remap[size_t(F(f, 0))], b = remap[size_t(F(f, 1))], c = remap[size_t(F(f, 2))];
@@ -992,6 +1021,7 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
       used[size_t(m)] = int32_t(nk);
       V2.row(nk) = V.row(i);
       d2[nk] = dens[i];
+      from.push_back(int32_t(i));
       ++nk;
     }
     for (Eigen::Index f = 0; f < kf; ++f)
@@ -1006,22 +1036,14 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
     res.density = std::move(dens);
     res.faces = std::move(F);
   }
-  report_progress(progress, 0.95f);
+  report_progress(progress, 0.97f);
 
   // ---- colours: the nearest input point's
-  if (C.rows() > 0 && res.vertices.rows() > 0) {
-    RowMatX3f Pc = P;  // contiguous copy for the search engine
-    auto search = detail::make_embree_search(Pc.data(), size_t(np));
-    res.colors.resize(res.vertices.rows(), 3);
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, res.vertices.rows()), [&](const tbb::blocked_range<Eigen::Index>& r) {
-      for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
-        uint32_t idx = 0;
-        float d2 = 0;
-        const float q[3] = {res.vertices(i, 0), res.vertices(i, 1), res.vertices(i, 2)};
-        if (search->knn(q, 1, &idx, &d2) < 1) idx = 0;
-        res.colors.row(i) = C.row(idx);
-      }
-    });
+  if (want_colors) {
+    const Eigen::Index nr = res.vertices.rows();
+    res.colors.resize(nr, 3);
+    for (Eigen::Index i = 0; i < nr; ++i)
+      res.colors.row(i) = C.row(nearest[from.empty() ? size_t(i) : size_t(from[size_t(i)])]);
   } else {
     res.colors.resize(0, 3);
   }

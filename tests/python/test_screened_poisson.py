@@ -67,7 +67,8 @@ def test_cli_mesh_poisson_writes_a_watertight_coloured_mesh(cli, tmp_path):
 def test_mesh_component_poisson_method_interior_faces_the_station():
     P, N, C = sphere(6000, inward=True)  # scanned from the centre: normals point inwards
     c = PointCloud(positions=P, normals=N, colors=C, offset=np.array([10.0, 20.0, 0.0]))
-    m = R.mesh_component(c, {"method": "poisson", "sampling": "none", "size": 0.04, "smooth": False})
+    m = R.mesh_component(c, {"method": "poisson", "sampling": "none", "size": 0.04, "smooth": False,
+                              "poisson_support": 0})  # the closed surface
     assert m.report["method"] == "poisson" and m.report["nonmanifold_edges"] == 0
     assert m.report["boundary_edges"] == 0
     assert m.report["poisson"]["cell"] <= 0.04
@@ -81,10 +82,13 @@ def test_mesh_component_poisson_method_interior_faces_the_station():
 def test_mesh_settings_method_errors():
     from reliquary.settings import MeshSettings
 
-    assert MeshSettings.parse().method == "ball_pivoting"
-    with pytest.raises(ValueError, match=r"mesh.method: expected one of 'ball_pivoting', 'poisson', got 'marching'"):
+    assert MeshSettings.parse().method == "auto"
+    with pytest.raises(ValueError, match=r"mesh.method: expected one of 'auto', 'ball_pivoting', 'poisson', "
+                                         r"got 'marching'"):
         MeshSettings.parse({"method": "marching"})
     with pytest.raises(ValueError, match=r"mesh.poisson_depth: expected 0..11, got 40"):
         MeshSettings.parse({"poisson_depth": 40})
     with pytest.raises(ValueError, match=r"mesh.poisson_trim"):
         MeshSettings.parse({"poisson_trim": -0.1})
+    with pytest.raises(ValueError, match=r"mesh.poisson_support"):
+        MeshSettings.parse({"poisson_support": -1})

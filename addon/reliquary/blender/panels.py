@@ -224,11 +224,12 @@ class VIEW3D_PT_reliquary_meshes(_Panel, bpy.types.Panel):
                          text=("Radius" if ms.sampling == "poisson" else "Voxel") if ms.by == "radius" else "Points")
             col.prop(ms, "normals_k", text="Normals k")
             col.prop(ms, "method", text="")
-            if ms.method == "poisson":
+            if ms.method in ("poisson", "auto"):
                 row = col.row(align=True)
                 row.prop(ms, "poisson_depth")
                 row.prop(ms, "poisson_trim")
-            else:
+                row.prop(ms, "poisson_support")
+            if ms.method in ("ball_pivoting", "auto"):
                 col.label(text="Ball radii, multiples of r:")
                 col.prop(ms, "radii", text="")
                 col.prop(ms, "min_component", text="Min piece")

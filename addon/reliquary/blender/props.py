@@ -84,13 +84,17 @@ class ReliquaryMeshSettings(bpy.types.PropertyGroup):
                                  subtype="DISTANCE", unit="LENGTH",
                                  description="Only scan points this close shape the local surface; where fewer "
                                              "than 10 lie this close the point stays (sparse scans keep detail)")
-    method: EnumProperty(items=(("ball_pivoting", "Ball pivoting", "Balls of the radii below roll over the points"),
+    method: EnumProperty(items=(("auto", "Automatic", "Mesh both ways, keep the one that agrees better with "
+                                                      "the component's scan points"),
+                                ("ball_pivoting", "Ball pivoting", "Balls of the radii below roll over the points"),
                                 ("poisson", "Screened Poisson", "A watertight surface (Kazhdan & Hoppe 2013)")),
                          name="Method", default=M("method"), description=MeshSettings.doc("method"))
     poisson_depth: IntProperty(name="Depth", default=M("poisson_depth"), min=0, max=11,
                                description=MeshSettings.doc("poisson_depth"))
     poisson_trim: FloatProperty(name="Trim", default=M("poisson_trim"), min=0.0, max=0.999,
                                 description=MeshSettings.doc("poisson_trim"))
+    poisson_support: FloatProperty(name="Support", default=M("poisson_support"), min=0.0, max=100.0,
+                                   description=MeshSettings.doc("poisson_support"))
     close_max_edges: IntProperty(name="Close up to", default=H("close_max_edges"), min=0,
                                  description="Close holes with at most this many edges (0: do not close)")
     fills: CollectionProperty(type=ReliquaryFill)

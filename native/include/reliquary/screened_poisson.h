@@ -53,6 +53,10 @@ struct ScreenedPoissonOptions {
   double trim_quantile = 0.0;
   // ... and vertices whose density is below this absolute value (samples; 0 = off).
   double trim_density = 0.0;
+  // ... and vertices farther than this from every input point (points' units; 0 = off): the
+  // surface the solve invents away from the data (under objects, behind shelves) goes, the
+  // surface between neighbouring samples stays. Scan-only, so it can decide per component.
+  double trim_distance = 0.0;
 };
 
 struct ScreenedPoissonReport {
@@ -69,6 +73,7 @@ struct ScreenedPoissonReport {
   long long faces = 0;
   long long trimmed_vertices = 0; // removed by trimming
   long long trimmed_faces = 0;
+  long long trimmed_by_distance = 0;  // of trimmed_vertices, those removed by trim_distance
   double trim_threshold = 0.0;    // density below which vertices were removed
 };
 

@@ -1,0 +1,61 @@
+"""The mesh method chosen per component from its own scan (MeshSettings.method = "auto").
+
+Both meshes are made from the same oriented, sampled points: ball pivoting (interpolates the
+sample; thin, tangled surfaces such as heaps of bones leave it holes) and screened Poisson
+trimmed to the scan's support (an implicit surface; it bridges the gaps between neighbouring
+samples). The one that agrees better with the component's scan points is kept. The rule reads
+only the scan, never a ground truth:
+
+- coverage: the share of the component's scan points within `tau` of the mesh (`tau` = the
+  sampling size, or the sample's mean spacing when sampling by count);
+- precision: the share of the mesh's area (seeded uniform samples) within `tau` of a scan point;
+- score: their harmonic mean. Poisson is kept only when its score is higher by more than
+  `margin`; otherwise ball pivoting (the default of the paper) stays.
+
+The report of the kept mesh gets `choice` = {"method", "scores": {method: {coverage, precision,
+score}}, "tau"}.
+"""
+from dataclasses import replace
+
+import numpy as np
+
+from . import native
+from .pipeline import sub_progress
+
+MARGIN = 0.005      # Poisson must beat ball pivoting's score by more than this
+MAX_POINTS = 200000  # scan points / mesh samples scored (a fixed-stride subset beyond this)
+
+
+def scan_agreement(mesh, points, tau, samples=MAX_POINTS, seed=1):
+    """{coverage, precision, score} of a Mesh against scan points in the mesh's frame (N, 3)."""
+    nat = native.load()
+    pts = np.ascontiguousarray(points, dtype=np.float32)
+    if len(mesh.faces) == 0 or len(pts) == 0:
+        return dict(coverage=0.0, precision=0.0, score=0.0)
+    step = max(1, len(pts) // samples)
+    q = np.ascontiguousarray(pts[::step])
+    d = np.asarray(nat.MeshIndex(mesh.vertices, mesh.faces).closest_points(q, max_distance=tau)["distances"])
+    coverage = float(np.mean(d <= tau))
+    s = nat.sample_surface(mesh.vertices, mesh.faces, count=min(samples, max(1000, 4 * len(mesh.faces))), seed=seed)
+    dm = np.asarray(nat.PointIndex(pts).nearest(np.ascontiguousarray(s["points"]))[1])
+    precision = float(np.mean(dm <= tau))
+    score = 0.0 if coverage + precision == 0 else 2 * coverage * precision / (coverage + precision)
+    return dict(coverage=round(coverage, 5), precision=round(precision, 5), score=round(score, 5))
+
+
+def mesh_auto(full, sampled, s, report, times, progress=None):
+    """Ball pivoting and screened Poisson of `sampled` (oriented), scored against the scan points
+    `full` (same frame); returns the kept Mesh."""
+    from .reconstruction import ball_pivoting_mesh, poisson_mesh, support_unit
+
+    tau = support_unit(sampled, s)
+    bp = ball_pivoting_mesh(sampled, s, dict(report), dict(times), sub_progress(progress, 0.0, 0.3))
+    sp = poisson_mesh(sampled, replace(s, method="poisson"), dict(report), dict(times),
+                      sub_progress(progress, 0.3, 0.85))
+    scores = {"ball_pivoting": scan_agreement(bp, full.positions, tau),
+              "poisson": scan_agreement(sp, full.positions, tau)}
+    keep = "poisson" if scores["poisson"]["score"] > scores["ball_pivoting"]["score"] + MARGIN else "ball_pivoting"
+    mesh = sp if keep == "poisson" else bp
+    mesh.report["method"] = keep
+    mesh.report["choice"] = {"method": keep, "scores": scores, "tau": tau}
+    return mesh
