@@ -1,19 +1,22 @@
 """The mesh method chosen per component from its own scan (MeshSettings.method = "auto").
 
-Both meshes are made from the same oriented, sampled points: ball pivoting (interpolates the
-sample; thin, tangled surfaces such as heaps of bones leave it holes) and screened Poisson
-trimmed to the scan's support (an implicit surface; it bridges the gaps between neighbouring
-samples). The one that agrees better with the component's scan points is kept. The rule reads
+Ball pivoting runs first (the paper's method). Where it leaves more than TRY_POISSON_BELOW of the
+component's scan points uncovered (thin, tangled surfaces such as heaps of bones, where the balls
+fall through), screened Poisson of the same oriented sample, trimmed to the scan's support
+(poisson_support), is made too, and the mesh that covers more of the scan is kept. The rule reads
 only the scan, never a ground truth:
 
 - coverage: the share of the component's scan points within `tau` of the mesh (`tau` = the
-  sampling size, or the sample's mean spacing when sampling by count);
-- precision: the share of the mesh's area (seeded uniform samples) within `tau` of a scan point;
-- score: their harmonic mean. Poisson is kept only when its score is higher by more than
-  `margin`; otherwise ball pivoting (the default of the paper) stays.
+  sampling size, or twice the sample's mean spacing when sampling by count or not at all);
+- Poisson is kept only when its coverage is higher by more than MARGIN; otherwise ball pivoting
+  stays. Poisson cannot win by inventing surface: nothing farther than its support from the
+  sample is kept.
 
-The report of the kept mesh gets `choice` = {"method", "scores": {method: {coverage, precision,
-score}}, "tau"}.
+(A precision term, the share of the mesh's area within `tau` of a scan point, was tried and
+left out of the decision: on a scan sparser than `tau` it penalises every interpolating surface,
+the correct ones included; it is still reported.) The report of the kept mesh gets `choice` =
+{"method", "scores": {method: {coverage, precision, score}}, "tau"}; "poisson" is absent there
+when ball pivoting covered enough not to try it.
 """
 from dataclasses import replace
 
@@ -22,8 +25,9 @@ import numpy as np
 from . import native
 from .pipeline import sub_progress
 
-MARGIN = 0.005      # Poisson must beat ball pivoting's score by more than this
-MAX_POINTS = 200000  # scan points / mesh samples scored (a fixed-stride subset beyond this)
+MARGIN = 0.005            # Poisson must cover this much more of the scan than ball pivoting
+TRY_POISSON_BELOW = 0.9   # ball pivoting's coverage below which Poisson is tried (it costs more)
+MAX_POINTS = 200000       # scan points / mesh samples scored (a fixed-stride subset beyond this)
 
 
 def scan_agreement(mesh, points, tau, samples=MAX_POINTS, seed=1):
@@ -50,12 +54,14 @@ def mesh_auto(full, sampled, s, report, times, progress=None):
 
     tau = support_unit(sampled, s)
     bp = ball_pivoting_mesh(sampled, s, dict(report), dict(times), sub_progress(progress, 0.0, 0.3))
-    sp = poisson_mesh(sampled, replace(s, method="poisson"), dict(report), dict(times),
-                      sub_progress(progress, 0.3, 0.85))
-    scores = {"ball_pivoting": scan_agreement(bp, full.positions, tau),
-              "poisson": scan_agreement(sp, full.positions, tau)}
-    keep = "poisson" if scores["poisson"]["score"] > scores["ball_pivoting"]["score"] + MARGIN else "ball_pivoting"
-    mesh = sp if keep == "poisson" else bp
+    scores = {"ball_pivoting": scan_agreement(bp, full.positions, tau)}
+    mesh, keep = bp, "ball_pivoting"
+    if scores["ball_pivoting"]["coverage"] < TRY_POISSON_BELOW:
+        sp = poisson_mesh(sampled, replace(s, method="poisson"), dict(report), dict(times),
+                          sub_progress(progress, 0.3, 0.9))
+        scores["poisson"] = scan_agreement(sp, full.positions, tau)
+        if scores["poisson"]["coverage"] > scores["ball_pivoting"]["coverage"] + MARGIN:
+            mesh, keep = sp, "poisson"
     mesh.report["method"] = keep
     mesh.report["choice"] = {"method": keep, "scores": scores, "tau": tau}
     return mesh

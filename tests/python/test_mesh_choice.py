@@ -29,15 +29,15 @@ def test_scan_agreement_is_one_on_the_surface_and_zero_off_it():
     assert a["coverage"] == 1.0 and 0.45 < a["precision"] < 0.56
 
 
-def test_auto_keeps_ball_pivoting_on_a_plain_wall_and_reports_both_scores():
+def test_auto_keeps_ball_pivoting_on_a_plain_wall():
     rng = np.random.default_rng(1)
     P = np.c_[rng.uniform(0, 1, (20000, 2)), rng.normal(0, 0.001, 20000)].astype(np.float32)
     N = np.tile(np.float32([0, 0, 1]), (len(P), 1))
     m = R.mesh_component(PointCloud(positions=P, normals=N), {"method": "auto", "size": 0.02, "smooth": False})
     ch = m.report["choice"]
-    assert set(ch["scores"]) == {"ball_pivoting", "poisson"} and ch["tau"] == 0.02
-    assert ch["method"] == m.report["method"] == "ball_pivoting"  # a tie keeps ball pivoting
+    assert ch["tau"] == 0.02 and ch["method"] == m.report["method"] == "ball_pivoting"
     assert ch["scores"]["ball_pivoting"]["coverage"] > 0.99
+    assert "poisson" not in ch["scores"]  # covered enough: Poisson is not even tried
 
 
 def test_auto_keeps_poisson_where_the_balls_fall_through():
