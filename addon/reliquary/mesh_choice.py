@@ -52,7 +52,7 @@ def mesh_auto(full, sampled, s, report, times, progress=None):
     `full` (same frame); returns the kept Mesh."""
     from .reconstruction import ball_pivoting_mesh, poisson_mesh, support_unit
 
-    tau = support_unit(sampled, s)
+    tau = float(s.size) if s.sampling != "none" and s.by == "radius" else support_unit(sampled, s)
     bp = ball_pivoting_mesh(sampled, s, dict(report), dict(times), sub_progress(progress, 0.0, 0.3))
     scores = {"ball_pivoting": scan_agreement(bp, full.positions, tau)}
     mesh, keep = bp, "ball_pivoting"

@@ -222,12 +222,14 @@ def poisson_mesh(sampled, s, report, times, progress=None):
 
 
 def support_unit(sampled, s):
-    """The length poisson_support multiplies: the sampling size (Poisson-disk radius, voxel edge:
-    every surface point of a Poisson-disk sample is about that close to a sample), or, when the
-    sample is by count or there is none, twice the sampled points' mean spacing."""
+    """The length poisson_support multiplies: the sampling size (Poisson-disk radius, voxel edge),
+    but at least twice the sampled points' mean spacing, so the kept surface stays one sheet
+    between neighbouring samples of a scan sparser than the sampling size (a smaller support
+    leaves a disk around each sample: it scores well and looks like confetti)."""
+    spacing = 2.0 * float(native.load().mean_spacing(sampled.positions, k=1))
     if s.sampling != "none" and s.by == "radius":
-        return float(s.size)
-    return 2.0 * float(native.load().mean_spacing(sampled.positions, k=1))
+        return max(float(s.size), spacing)
+    return spacing
 
 
 def compact(mesh):
