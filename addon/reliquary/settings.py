@@ -142,13 +142,15 @@ class MeshSettings(Settings):
     smooth: bool = setting(True, "move the sampled points onto the scan's robust MLS surface first")
     smooth_radius: float = setting(0.04, "metres: only scan points this close shape the surface (fewer than 10: "
                                          "the point stays, so sparse scans keep their detail)", lo=1e-4, hi=10.0)
-    method: str = setting("auto", "auto (mesh both, keep the one that covers more of the component's scan "
-                                  "points), ball_pivoting, or poisson (screened Poisson)", choices=MESH_METHODS)
+    method: str = setting("auto", "auto (ball pivoting; where it leaves > 10 % of the scan uncovered, also "
+                                  "screened Poisson, and the one covering more of the scan is kept), "
+                                  "ball_pivoting, or poisson (screened Poisson)", choices=MESH_METHODS)
     poisson_depth: int = setting(0, "screened Poisson octree depth (0: the finest cell is size)", lo=0, hi=11)
     poisson_trim: float = setting(0.0, "screened Poisson: density quantile of the vertices removed "
                                        "(0 keeps the closed surface)", lo=0.0, hi=0.999)
-    poisson_support: float = setting(1.0, "screened Poisson: surface farther than this many sampling sizes (size) "
-                                          "from every sampled point is removed (0 keeps the closed surface)",
+    poisson_support: float = setting(1.0, "screened Poisson: surface farther than this many times max(size, 2 x "
+                                          "the sample's mean spacing) from every sampled point is removed "
+                                          "(0 keeps the closed surface)",
                                      lo=0.0, hi=100.0)
 
     @classmethod
