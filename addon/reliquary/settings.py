@@ -142,7 +142,7 @@ class MeshSettings(Settings):
     smooth: bool = setting(True, "move the sampled points onto the scan's robust MLS surface first")
     smooth_radius: float = setting(0.04, "metres: only scan points this close shape the surface (fewer than 10: "
                                          "the point stays, so sparse scans keep their detail)", lo=1e-4, hi=10.0)
-    method: str = setting("auto", "auto (ball pivoting; where it leaves > 10 % of the scan uncovered, also "
+    method: str = setting("ball_pivoting", "auto (ball pivoting; where it leaves > 10 % of the scan uncovered, also "
                                   "screened Poisson, and the one covering more of the scan is kept), "
                                   "ball_pivoting, or poisson (screened Poisson)", choices=MESH_METHODS)
     poisson_depth: int = setting(0, "screened Poisson octree depth (0: the finest cell is size)", lo=0, hi=11)

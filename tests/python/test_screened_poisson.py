@@ -82,7 +82,7 @@ def test_mesh_component_poisson_method_interior_faces_the_station():
 def test_mesh_settings_method_errors():
     from reliquary.settings import MeshSettings
 
-    assert MeshSettings.parse().method == "auto"
+    assert MeshSettings.parse().method == "ball_pivoting"
     with pytest.raises(ValueError, match=r"mesh.method: expected one of 'auto', 'ball_pivoting', 'poisson', "
                                          r"got 'marching'"):
         MeshSettings.parse({"method": "marching"})
