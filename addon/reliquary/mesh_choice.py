@@ -47,12 +47,12 @@ def scan_agreement(mesh, points, tau, samples=MAX_POINTS, seed=1):
     return dict(coverage=round(coverage, 5), precision=round(precision, 5), score=round(score, 5))
 
 
-def mesh_auto(full, sampled, s, report, times, progress=None):
+def mesh_auto(full, sampled, s, report, times, ball_pivoting_mesh, poisson_mesh, unit, progress=None):
     """Ball pivoting and screened Poisson of `sampled` (oriented), scored against the scan points
-    `full` (same frame); returns the kept Mesh."""
-    from .reconstruction import ball_pivoting_mesh, poisson_mesh, support_unit
-
-    tau = float(s.size) if s.sampling != "none" and s.by == "radius" else support_unit(sampled, s)
+    `full` (same frame); returns the kept Mesh. The two meshers (reconstruction's, passed in so
+    this module does not import it back) take (sampled, settings, report, times, progress); `unit`
+    is reconstruction.support_unit of the sample."""
+    tau = float(s.size) if s.sampling != "none" and s.by == "radius" else unit
     bp = ball_pivoting_mesh(sampled, s, dict(report), dict(times), sub_progress(progress, 0.0, 0.3))
     scores = {"ball_pivoting": scan_agreement(bp, full.positions, tau)}
     mesh, keep = bp, "ball_pivoting"

@@ -171,7 +171,8 @@ def mesh_component(cloud, settings=None, progress=None, interior_point=None):
     if s.method == "auto":
         from .mesh_choice import mesh_auto
 
-        return mesh_auto(full, sampled, s, report, times, progress=sub_progress(progress, 0.5, 1.0))
+        return mesh_auto(full, sampled, s, report, times, ball_pivoting_mesh, poisson_mesh, support_unit(sampled, s),
+                         progress=sub_progress(progress, 0.5, 1.0))
     return ball_pivoting_mesh(sampled, s, report, times, sub_progress(progress, 0.5, 1.0))
 
 
