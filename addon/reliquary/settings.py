@@ -126,6 +126,7 @@ DERIVED_SIZE_FACTOR = 0.5       # size 0: Poisson radius / voxel edge = this x t
 SPACING_QUERIES = 200000        # the spacing is measured on at most this many evenly strided points
 AUTO_FILL_NEAR = 0.08           # fill 'auto': a face is box-like when this share of the points lie near it
 PCA_TILT_WARN_DEG = 3.0         # pose 'pca' warns when it tilts the scan's own vertical by more (pose.py)
+MESH_METHODS = ("auto", "ball_pivoting", "poisson")
 SAMPLING_BY = ("radius", "count")
 FILL_MODES = ("holes", "hull")
 
@@ -149,11 +150,16 @@ class MeshSettings(Settings):
     smooth: bool = setting(True, "move the sampled points onto the scan's robust MLS surface first")
     smooth_radius: float = setting(0.04, "metres: only scan points this close shape the surface (fewer than 10: "
                                          "the point stays, so sparse scans keep their detail)", lo=1e-4, hi=10.0)
-    method: str = setting("ball_pivoting", "ball_pivoting, or poisson (screened Poisson, watertight)",
-                          choices=("ball_pivoting", "poisson"))
+    method: str = setting("ball_pivoting", "auto (ball pivoting; where it leaves > 10 % of the scan uncovered, also "
+                                  "screened Poisson, and the one covering more of the scan is kept), "
+                                  "ball_pivoting, or poisson (screened Poisson)", choices=MESH_METHODS)
     poisson_depth: int = setting(0, "screened Poisson octree depth (0: the finest cell is size)", lo=0, hi=11)
     poisson_trim: float = setting(0.0, "screened Poisson: density quantile of the vertices removed "
                                        "(0 keeps the closed surface)", lo=0.0, hi=0.999)
+    poisson_support: float = setting(1.0, "screened Poisson: surface farther than this many times max(size, 2 x "
+                                          "the sample's mean spacing) from every sampled point is removed "
+                                          "(0 keeps the closed surface)",
+                                     lo=0.0, hi=100.0)
 
     @classmethod
     def _parse_field(cls, name, value, where):
