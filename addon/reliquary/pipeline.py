@@ -32,6 +32,14 @@ def as_matrix4(m, name="matrix"):
     return a
 
 
+def rotation_about(axis, angle):
+    """(3, 3) rotation by `angle` radians about `axis` (any length but 0; Rodrigues' formula)."""
+    axis = np.asarray(axis, dtype=np.float64)
+    axis = axis / np.linalg.norm(axis)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+
+
 def transform_points(positions, matrix):
     """World positions (float64) of local positions under a 4x4 matrix."""
     m = as_matrix4(matrix)

@@ -11,6 +11,7 @@ import numpy as np
 
 from . import cloud as cloud_io
 from .cloud import PointCloud
+from .pipeline import rotation_about
 
 
 def parse(text):
@@ -24,12 +25,6 @@ def parse(text):
     return deg, metres
 
 
-def _rotation(axis, angle):
-    axis = axis / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
-
-
 def perturbations(count, deg, metres, seed):
     """`count` rigid motions: a uniform random axis, angle uniform in [0, deg], a shift of uniform
     random direction and length in [0, metres]."""
@@ -37,7 +32,7 @@ def perturbations(count, deg, metres, seed):
     out = []
     for _ in range(count):
         Q = np.eye(4)
-        Q[:3, :3] = _rotation(rng.normal(size=3), np.radians(deg) * rng.uniform())
+        Q[:3, :3] = rotation_about(rng.normal(size=3), np.radians(deg) * rng.uniform())
         d = rng.normal(size=3)
         Q[:3, 3] = d / np.linalg.norm(d) * metres * rng.uniform()
         out.append(Q)

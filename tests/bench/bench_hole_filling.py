@@ -23,6 +23,7 @@ import numpy as np
 
 import _common  # noqa: E402,F401  (puts the add-on on sys.path)
 from _common import simulated_part  # noqa: E402
+from reliquary.pipeline import rotation_about  # noqa: E402
 
 from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native  # noqa: E402
@@ -47,11 +48,8 @@ def icp_peer(rq, P):
     """ICP of the component cloud moved by 2 deg / 3 cm back onto itself: ours vs Open3D."""
     import open3d as o3d
 
-    a = np.radians(2.0)
-    axis = np.array([0.3, 0.5, 0.8]) / np.linalg.norm([0.3, 0.5, 0.8])
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
     M = np.eye(4)
-    M[:3, :3] = np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K
+    M[:3, :3] = rotation_about([0.3, 0.5, 0.8], np.radians(2.0))
     M[:3, 3] = (0.03, -0.02, 0.01)
     Minv = np.linalg.inv(M)
     S = (P.astype(np.float64) @ Minv[:3, :3].T + Minv[:3, 3]).astype(np.float32)

@@ -26,18 +26,12 @@ import _common  # noqa: F401  (puts the add-on on sys.path)
 
 from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native  # noqa: E402
+from reliquary.pipeline import rotation_about  # noqa: E402
 
 ASSETS = os.path.join(_common.SOURCE_DIR, "assets", "chapel")
 HOLE_C = np.array([4.2, 2.25])
 COPY_SHIFT = 0.75      # along the vault's axis (x)
 R_HOLE, R_PATCH = 0.2, 0.3
-
-
-def rotation(deg, axis):
-    axis = np.asarray(axis, float) / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    t = np.radians(deg)
-    return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
 
 
 def vault_scene(rq):
@@ -80,7 +74,7 @@ def error_colours(d):
 def place(PV, deg, axis, offset):
     """The user's rough placement: a rotation about the patch's centre and an offset."""
     c = PV.mean(axis=0)
-    return ((PV - c) @ rotation(deg, axis).T + c + np.asarray(offset)).astype(np.float32)
+    return ((PV - c) @ rotation_about(axis, np.radians(deg)).T + c + np.asarray(offset)).astype(np.float32)
 
 
 def score(rq, sc, PVx, tau, samples=100000):

@@ -3,14 +3,9 @@ import numpy as np
 import pytest
 
 from reliquary import native
+from reliquary.pipeline import rotation_about
 
 nat = native.load()
-
-
-def rotation(axis, angle):
-    axis = np.asarray(axis, float) / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
 
 
 def box(R, t, n=20000, seed=0):
@@ -19,7 +14,7 @@ def box(R, t, n=20000, seed=0):
 
 
 def test_pca_frame_rotated_box():
-    R = rotation([1, 2, 3], 0.7)
+    R = rotation_about([1, 2, 3], 0.7)
     P = box(R, [10, -5, 3])
     f = nat.pca_frame(P)
     assert f["center"].shape == (3,) and f["center"].dtype == np.float64
@@ -34,7 +29,7 @@ def test_pca_frame_rotated_box():
 
 
 def test_pca_frame_upright_keeps_z_and_progress():
-    P = box(rotation([0, 0, 1], 0.4), [0, 0, 0])
+    P = box(rotation_about([0, 0, 1], 0.4), [0, 0, 0])
     seen = []
     f = nat.pca_frame(P, upright=True, progress=lambda x: seen.append(x) or True)
     np.testing.assert_array_equal(f["rotation"][2], [0, 0, 1])

@@ -7,18 +7,12 @@ import pytest
 
 from reliquary import cloud as cloud_io
 from reliquary.cloud import PointCloud
-
-
-def _rotation(axis, deg):
-    axis = np.asarray(axis, float) / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    a = np.radians(deg)
-    return np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K
+from reliquary.pipeline import rotation_about
 
 
 def _motion(axis, deg, shift):
     M = np.eye(4)
-    M[:3, :3] = _rotation(axis, deg)
+    M[:3, :3] = rotation_about(axis, np.radians(deg))
     M[:3, 3] = shift
     return M
 

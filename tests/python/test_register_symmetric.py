@@ -17,6 +17,7 @@ Seeds tried with these settings: 4, 5, 6 all right (<= 0.7 mm); 7: station 1 lef
 import numpy as np
 
 from reliquary import registration
+from reliquary.pipeline import rotation_about
 
 ROOM = (np.zeros(3), np.array([8.0, 4.0, 3.0]))
 BOXES = [  # (lo, hi) solids inside the room
@@ -55,13 +56,6 @@ def scan(station, step_deg, rng):
     return c + t[:, None] * d[hit]
 
 
-def _rotation(axis, deg):
-    axis = np.asarray(axis, float) / np.linalg.norm(axis)
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    a = np.radians(deg)
-    return np.eye(3) + np.sin(a) * K + (1 - np.cos(a)) * K @ K
-
-
 def _stations(seed):
     """Scans in their own frames (Scan objects as registration.load_scans makes) and the truth."""
     rng = np.random.default_rng(seed)
@@ -69,7 +63,7 @@ def _stations(seed):
     for i, st in enumerate(STATIONS):
         world = scan(st, 0.5 + 0.1 * i, rng)
         G = np.eye(4)  # file coordinates -> world
-        G[:3, :3] = _rotation(rng.normal(size=3), rng.uniform(0, 180))
+        G[:3, :3] = rotation_about(rng.normal(size=3), np.radians(rng.uniform(0, 180)))
         G[:3, 3] = rng.uniform(-2, 2, size=3)
         inv = np.linalg.inv(G)
         local = world @ inv[:3, :3].T + inv[:3, 3]
