@@ -20,13 +20,15 @@ TAU = 0.01
 def vault(source_dir_path):
     """The bench's vault scene (one construction for both), the patch left 3 cm / 3 degrees off."""
     sys.path.insert(0, os.path.join(source_dir_path, "tests", "bench"))
-    from bench_patch_fill import rotation, vault_scene
+    from bench_patch_fill import vault_scene
+
+    from reliquary.pipeline import rotation_about
 
     rq = native.load()
     v = vault_scene(rq)
     PV = v["PV"]
     c = PV.mean(axis=0)
-    v["PV"] = ((PV - c) @ rotation(3.0, (0.3, 1.0, 0.2)).T + c + np.array([0.01, -0.02, 0.02])).astype(np.float32)
+    v["PV"] = ((PV - c) @ rotation_about((0.3, 1.0, 0.2), np.radians(3.0)).T + c + np.array([0.01, -0.02, 0.02])).astype(np.float32)
     v["rq"] = rq
     return v
 
