@@ -16,7 +16,6 @@ the shelves from the bounding plane, and scores before/after with the evaluator:
 import argparse
 import json
 import os
-import sys
 import time
 
 import numpy as np
