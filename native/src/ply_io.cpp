@@ -621,13 +621,15 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
                         (cloud.has_intensity() ? 4 : 0) + (cloud.has_stations() ? 4 : 0) + 4 * cloud.labels.size();
   std::vector<const VecXi*> labels;
   for (const auto& [lname, values] : cloud.labels) labels.push_back(&values);
-  const Eigen::Index block = 1 << 20;
-  std::vector<char> buf;
+  // Blocks of 64 k rows through one buffer that stays in cache: a buffer the size of the file
+  // cost more in first-touch page faults and zeroing than the conversion itself.
+  const Eigen::Index block = 1 << 16;
+  const Eigen::Index nf = cloud.faces.rows();
+  std::unique_ptr<char[]> buf(new char[size_t(block) * std::max<size_t>(stride, 13)]);  // not zeroed
   for (Eigen::Index b0 = 0; b0 < n; b0 += block) {
     const Eigen::Index b1 = std::min(n, b0 + block);
-    buf.resize(size_t(b1 - b0) * stride);
     tbb::parallel_for(b0, b1, [&](Eigen::Index i) {
-      char* p = buf.data() + size_t(i - b0) * stride;
+      char* p = buf.get() + size_t(i - b0) * stride;
       for (int c = 0; c < 3; ++c) {
         if (dbl) p = put(p, double(cloud.positions(i, c)) + cloud.offset[c]);
         else p = put(p, float(double(cloud.positions(i, c)) + cloud.offset[c]));
@@ -638,18 +640,18 @@ void write_ply(const std::string& path, const PointCloud& cloud, const WriteOpti
       if (cloud.has_stations()) p = put(p, cloud.station[i]);
       for (const VecXi* l : labels) p = put(p, (*l)[i]);
     });
-    f.write(buf.data(), buf.size());
-    report_progress(progress, 0.9f * float(b1) / float(n));
+    f.write(buf.get(), size_t(b1 - b0) * stride);
+    report_progress(progress, (nf > 0 ? 0.6f : 1.f) * float(b1) / float(n));
   }
-  if (cloud.faces.rows() > 0) {
-    const Eigen::Index nf = cloud.faces.rows();
-    buf.resize(size_t(nf) * 13);
-    tbb::parallel_for(Eigen::Index(0), nf, [&](Eigen::Index i) {
-      char* p = buf.data() + size_t(i) * 13;
+  for (Eigen::Index b0 = 0; b0 < nf; b0 += block) {
+    const Eigen::Index b1 = std::min(nf, b0 + block);
+    tbb::parallel_for(b0, b1, [&](Eigen::Index i) {
+      char* p = buf.get() + size_t(i - b0) * 13;
       p = put(p, uint8_t(3));
       for (int k = 0; k < 3; ++k) p = put(p, cloud.faces(i, k));
     });
-    f.write(buf.data(), buf.size());
+    f.write(buf.get(), size_t(b1 - b0) * 13);
+    report_progress(progress, 0.6f + 0.4f * float(b1) / float(nf));
   }
   report_progress(progress, 1.f);
   f.commit();

@@ -81,3 +81,45 @@ def test_closed_pipe_is_not_an_error(source_dir, monkeypatch, capsys):
     monkeypatch.setattr(sys, "stdout", ClosedPipe())
     assert cli.main(["info", source_dir + "/assets/sample/room.pts"]) == 0
     assert "Broken pipe" not in capsys.readouterr().err
+
+
+def test_huge_pages_env():
+    from reliquary.__main__ import HUGE_PAGES, huge_pages_env
+
+    env = huge_pages_env({"PATH": "/bin"})
+    if env is None:  # a kernel without transparent huge pages: nothing to ask for
+        return
+    assert env["GLIBC_TUNABLES"] == HUGE_PAGES and env["PATH"] == "/bin"
+    assert huge_pages_env({"GLIBC_TUNABLES": "glibc.malloc.arena_max=2"})["GLIBC_TUNABLES"] == \
+        "glibc.malloc.arena_max=2:" + HUGE_PAGES  # the user's tunables kept
+    assert huge_pages_env(env) is None  # the re-run process does not run again
+    assert huge_pages_env({"RELIQUARY_HUGE_PAGES": "0"}) is None
+
+
+def test_cli_process_runs_on_huge_pages(source_dir, tmp_path):
+    """The real process re-runs itself once with the tunable, then does its work (a sitecustomize
+    on the path reports the environment of each interpreter start)."""
+    import os
+    import subprocess
+    import sys
+
+    from reliquary.__main__ import HUGE_PAGES, huge_pages_env
+
+    if huge_pages_env({}) is None:
+        return
+    (tmp_path / "sitecustomize.py").write_text(
+        "import os, sys\nsys.stderr.write('start %d %s\\n' % (os.getpid(), os.environ.get('GLIBC_TUNABLES')))\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), source_dir + "/addon"]))
+    env.pop("GLIBC_TUNABLES", None)
+    env.pop("RELIQUARY_HUGE_PAGES", None)
+    r = subprocess.run([sys.executable, "-m", "reliquary", "info", source_dir + "/assets/sample/room.pts"],
+                       env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    starts = [line.split() for line in r.stderr.splitlines() if line.startswith("start ")]
+    assert [s[2] for s in starts] == ["None", HUGE_PAGES]  # once as started, once re-run
+    assert starts[0][1] == starts[1][1]  # the same process
+    assert "35600" in r.stdout.replace(" ", "")
+    env["RELIQUARY_HUGE_PAGES"] = "0"
+    r = subprocess.run([sys.executable, "-m", "reliquary", "info", source_dir + "/assets/sample/room.pts"],
+                       env=env, capture_output=True, text=True)
+    assert r.returncode == 0 and r.stderr.count("start ") == 1
