@@ -8,6 +8,7 @@ worker thread) leaves the earlier site, the scene and the folder's parent as the
 """
 import json
 import os
+import shutil
 import struct
 import sys
 import tempfile
@@ -66,6 +67,14 @@ assert doc["images"][0]["mimeType"] == "image/png" and "TEXCOORD_0" in prim["att
 assert "COLOR_0" not in prim["attributes"] and doc["samplers"][0]["minFilter"] == 9729  # LINEAR: no mipmaps
 assert state() == scene_before, "the export changed the scene"
 print("web export OK: %s, %d bytes" % (out, sum(os.path.getsize(os.path.join(out, n)) for n in os.listdir(out))))
+
+# no bake/texture_size given: the project's finish.texture decides (0: vertex colours only)
+plain = os.path.join(os.path.dirname(out), "plain")
+bpy.context.scene.reliquary.finish.texture = 0
+assert bpy.ops.reliquary.export_web_site(directory=plain) == {"FINISHED"}
+assert not json.load(open(os.path.join(plain, "site.json")))["levels"][0]["textured"]
+bpy.context.scene.reliquary.finish.texture = 2048
+shutil.rmtree(plain)
 
 # cancel (Esc, on the worker thread; here cancel_after): the earlier site stays, nothing is left behind
 files = {n: open(os.path.join(out, n), "rb").read() for n in os.listdir(out)}

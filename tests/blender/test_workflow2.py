@@ -6,6 +6,7 @@ holes, box faces + Fill from bounding plane, Fit patch, Merge (no non-manifold e
 for web, Export web model (.glb loads back through Blender's importer with colours), Add
 walkthrough camera. Cancelled and failing steps leave the scene as it was.
 """
+import json
 import os
 import sys
 import tempfile
@@ -312,6 +313,7 @@ assert data["finish"]["simplify_faces"] == settings.finish.simplify_faces
 # ... and through Save Project / Load Project (the loaded scene has the settings, not the meshes)
 settings.mesh_remainder = True
 settings.finish.simplify_faces = 12345
+settings.finish.web, settings.finish.texture = True, 1024  # the headless run's site and its texture
 path = os.path.join(tmp, "room2.json")
 assert bpy.ops.reliquary.save_project(filepath=path) == {"FINISHED"}
 assert bpy.ops.reliquary.load_project(filepath=path) == {"FINISHED"}
@@ -320,5 +322,9 @@ assert (ground.mesh.sampling, ground.mesh.radii, round(ground.mesh.size, 6)) == 
 assert [(f.face, f.mode) for f in ground.mesh.fills] == [(str(best_face), "holes")]
 assert scene.reliquary.components["wall-west"].mesh.sampling == "voxel"
 assert scene.reliquary.mesh_remainder and scene.reliquary.finish.simplify_faces == 12345
+assert (scene.reliquary.finish.web, scene.reliquary.finish.texture) == (True, 1024)
+with open(path) as f:
+    saved = json.load(f)["finish"]
+assert (saved["web"], saved["texture"]) == (True, 1024), saved
 assert not [o for o in scene.objects if o.get("reliquary_kind") in ("mesh", "insert", "model", "web", "camera")]
 print("test_workflow2: OK")

@@ -380,7 +380,9 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
         if cam is not None and cam.get("reliquary_kind") == "camera":
             layout.operator("reliquary.walk", icon="MOD_DYNAMICPAINT")
             layout.label(text="or Shift+` (gravity on)")
-        layout.operator("reliquary.export_web_site", icon="URL")  # blender/web.py: the walkthrough site
+        row = layout.row(align=True)
+        row.prop(fin, "texture", text="Texture")
+        row.operator("reliquary.export_web_site", icon="URL")  # blender/web.py: the walkthrough site
 
 
 classes = (VIEW3D_PT_reliquary_scans, VIEW3D_PT_reliquary_pose, VIEW3D_PT_reliquary_landmarks,

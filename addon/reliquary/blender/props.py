@@ -124,6 +124,12 @@ class ReliquaryFinish(bpy.types.PropertyGroup):
     simplify_faces: IntProperty(name="Triangles", default=F("simplify_faces"), min=0,
                                 description="Target triangle count of the web model (0: no decimation)")
     camera: BoolProperty(name="Walkthrough camera", default=F("camera"))
+    web: BoolProperty(name="Walkthrough site", default=F("web"),
+                      description="Headless runs of this project (reliquary reconstruct, scripts/reconstruct.py) "
+                                  "also write the walkthrough site DIR/web/")
+    texture: IntProperty(name="Texture", default=F("texture"), min=0, max=8192,
+                         description="Side of the web model's baked colour texture in the walkthrough site, "
+                                     "texels (0: vertex colours only)")
     truth: StringProperty(name="Truth", subtype="FILE_PATH",
                           description="A ground-truth mesh for the evaluator (simulations)")
     tau: FloatProperty(name="Tau", default=F("tau"), min=1e-4, subtype="DISTANCE", unit="LENGTH")

@@ -65,7 +65,7 @@ def export_project(context, name=None):
         components.append(c)
     fin = settings.finish
     finish = {"weld": clean_float(fin.weld), "simplify_faces": int(fin.simplify_faces), "camera": bool(fin.camera),
-              "tau": clean_float(fin.tau)}
+              "web": bool(fin.web), "texture": int(fin.texture), "tau": clean_float(fin.tau)}
     if fin.truth:
         finish["truth"] = bpy.path.abspath(fin.truth)
     extra = {"finish": finish}
@@ -217,6 +217,7 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
                           _with_abs_patches(project.get("remainder_holes"), project))
     fin, finish = settings.finish, FinishSettings.parse(project.get("finish"))
     fin.weld, fin.simplify_faces, fin.camera, fin.tau = finish.weld, finish.simplify_faces, finish.camera, finish.tau
+    fin.web, fin.texture = finish.web, finish.texture
     fin.truth = _project_path(finish.truth, project) if finish.truth else ""
     return dict(scans=objs, planes=plane_objs, fits=fits)
 

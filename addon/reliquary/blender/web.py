@@ -148,7 +148,10 @@ class RELIQUARY_OT_export_web_site(JobOperator, bpy.types.Operator):
             out = export_path(context, self.directory)  # an unsaved .blend: beside the project file
         except ValueError as exc:
             raise ValueError("web: %s" % exc) from exc
-        work = site_work(gather_site(context, out, self.title), self.texture_size if self.bake else 0)
+        fin = context.scene.reliquary.finish  # the project's texture unless the caller set one
+        size = self.texture_size if self.properties.is_property_set("texture_size") else (fin.texture or 2048)
+        bake = self.bake if self.properties.is_property_set("bake") else fin.texture > 0
+        work = site_work(gather_site(context, out, self.title), size if bake else 0)
         return work, "Writing the web walkthrough"
 
     def finish_job(self, context, r):
