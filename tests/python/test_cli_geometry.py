@@ -74,6 +74,33 @@ def test_align_prints_matrix_and_writes_aligned(cli, tmp_path):
     np.testing.assert_allclose(M[2, :3], [0, 0, 1])
 
 
+def test_align_levels_a_tilted_room_by_default(cli, tmp_path):
+    """The default (upright) takes the vertical from the floor and shelves, not from PCA: a long,
+    low room tilted by 10 degrees comes out level; --pca says when it tilts the vertical."""
+    from reliquary.pipeline import rotation_about
+
+    rng = np.random.default_rng(1)
+    n = 20000
+    floor = np.c_[rng.uniform(0, 8, n), rng.uniform(0, 3, n), np.zeros(n)]
+    ceiling = floor + [0, 0, 2.5]
+    wall = np.c_[rng.uniform(0, 8, n), np.zeros(n), rng.uniform(0, 2.5, n)]
+    wall2 = wall + [0, 3, 0]
+    room = np.concatenate([floor, ceiling, wall, wall2]) + rng.normal(0, 0.002, (4 * n, 3))
+    tilt = rotation_about([1, 1, 0], np.radians(10))
+    p = (room @ tilt.T).astype(np.float32)
+    src = tmp_path / "tilted.ply"
+    cloud_io.write(src, PointCloud(positions=p))
+    r = cli("align", src, tmp_path / "a.ply")
+    assert r.returncode == 0, r.stderr
+    M = np.array([list(map(float, l.split())) for l in r.stdout.splitlines()[1:5]])
+    up = M[:3, :3] @ tilt[:, 2]  # the room's true vertical after the pose
+    assert np.degrees(np.arccos(min(1.0, abs(up[2])))) < 0.5, (up, r.stdout)
+    assert "upright (vertical from the horizontal surfaces" in r.stdout
+    assert abs(M[0, :3] @ tilt[:, 0]) > 0.99  # the room's long side along x
+    out = cloud_io.read(tmp_path / "a.ply")
+    np.testing.assert_allclose(out.positions, (p - p.mean(0)) @ M[:3, :3].T, atol=1e-4)
+
+
 def test_segment_cli_world_coordinates(cli, grid_cloud, tmp_path):
     path, p = grid_cloud
     planes = {

@@ -24,10 +24,17 @@ def register(subparsers):
     p.add_argument("--seed", type=A.seed, default=0, help="Poisson-disk random seed (default 0)")
     p.set_defaults(func=sample)
 
-    p = subparsers.add_parser("align", help="PCA pose adjustment: largest-variance axis becomes x")
+    p = subparsers.add_parser("align", help="pose the scan: level and turn it (upright, the default) or full PCA",
+                              description="upright: the scan's vertical (from the stations' poses, else its "
+                                          "horizontal surfaces) becomes z, then a turn about z puts the largest "
+                                          "spread along x. pca: the paper's PCA frame (largest spread x, smallest "
+                                          "z), with a warning when it tilts the vertical (docs/user-guide.md).")
     p.add_argument("input")
     p.add_argument("output")
-    p.add_argument("--upright", action="store_true", help="keep z (levelled scans): rotate about z only")
+    p.add_argument("--mode", choices=("upright", "pca"), default="upright", help="default upright")
+    p.add_argument("--upright", action="store_const", dest="mode", const="upright",
+                   help="the same as --mode upright (the default)")
+    p.add_argument("--pca", action="store_const", dest="mode", const="pca", help="the same as --mode pca")
     p.set_defaults(func=align)
 
     p = subparsers.add_parser("segment", help="split a cloud into components by cutting planes (PLANES.json)")
@@ -68,19 +75,21 @@ def sample(args):
 
 
 def align(args):
+    from ..pose import describe, pose_matrices
+
     c = read_with_progress(args.input)
     if len(c) == 0:
         raise ValueError("%s: the cloud is empty" % args.input)
-    with TerminalProgress("PCA") as progress:
-        f = native.load().pca_frame(c.positions, upright=args.upright, progress=progress)
-    R = f["rotation"]
-    center_world = f["center"] + c.offset
-    # World -> aligned, in float64: aligned = R (world - center_world).
+    with TerminalProgress("pose") as progress:
+        _, rep = pose_matrices([c], [np.eye(4)], mode=args.mode, progress=progress)
+    # the pose acts on world coordinates (offset included) and the result is centred, in float64
+    D = np.asarray(rep["matrix"], dtype=np.float64)
+    center = c.positions.astype(np.float64).mean(axis=0) if len(c) else np.zeros(3)
     M = np.eye(4)
-    M[:3, :3] = R
-    M[:3, 3] = -R @ center_world
-    aligned = ((c.positions.astype(np.float64) - f["center"]) @ R.T).astype(np.float32)
-    normals = None if c.normals is None else (c.normals.astype(np.float64) @ R.T).astype(np.float32)
+    M[:3, :3] = D[:3, :3]
+    M[:3, 3] = -D[:3, :3] @ (center + c.offset)
+    aligned = ((c.positions.astype(np.float64) - center) @ D[:3, :3].T).astype(np.float32)
+    normals = None if c.normals is None else (c.normals.astype(np.float64) @ D[:3, :3].T).astype(np.float32)
     stations = []
     for s in c.stations:
         s = dict(s)
@@ -93,11 +102,12 @@ def align(args):
                      normals=normals, station=c.station, stations=stations, labels=dict(c.labels),
                      faces=c.faces)
     _write(args.output, out)
-    print("wrote %s: %d points aligned%s; world -> aligned matrix:" % (
-        args.output, len(out), " (upright)" if args.upright else ""))
+    print("wrote %s: %d points aligned (%s); world -> aligned matrix:" % (args.output, len(out), describe(rep)))
     for row in M:
         print("  " + " ".join("% .12g" % v for v in row))
-    print("variances along x y z: %s" % " ".join("%.6g" % v for v in f["eigenvalues"]))
+    if rep.get("warning"):
+        print("warning: " + rep["warning"])
+    print("variances along x y z: %s" % " ".join("%.6g" % v for v in rep["eigenvalues"]))
     return 0
 
 
