@@ -96,6 +96,48 @@ RowMatX3d station_rows(const std::vector<Eigen::Vector3d>& v) {
   return st;
 }
 
+// CryptParameters <-> dict, as the chapel's.
+template <class F>
+void for_each_crypt_parameter(CryptParameters& p, F&& f) {
+  f("bays", p.bays); f("bay_length", p.bay_length); f("width", p.width); f("wall_height", p.wall_height);
+  f("vault_rise", p.vault_rise); f("pier_width", p.pier_width); f("pier_depth", p.pier_depth);
+  f("arch_depth", p.arch_depth); f("grid", p.grid); f("stack_size", p.stack_size);
+  f("bones_per_stack", p.bones_per_stack); f("crania_per_stack", p.crania_per_stack);
+}
+
+py::dict crypt_to_dict(CryptParameters p) {
+  py::dict d;
+  for_each_crypt_parameter(p, [&](const char* k, auto& v) { d[k] = v; });
+  return d;
+}
+
+CryptParameters crypt_from_dict(py::object obj) {
+  CryptParameters p;
+  if (obj.is_none()) return p;
+  py::dict d = obj.cast<py::dict>();
+  py::dict known = crypt_to_dict(p);
+  for (auto [k, v] : d)
+    if (!known.contains(k)) throw py::value_error("unknown crypt parameter '" + std::string(py::str(k)) + "'");
+  for_each_crypt_parameter(p, [&](const char* k, auto& v) {
+    if (!d.contains(k)) return;
+    try {
+      v = d[k].cast<std::decay_t<decltype(v)>>();
+    } catch (const py::cast_error&) {
+      throw py::value_error(std::string("crypt parameter '") + k + "': wrong type (" +
+                            std::string(py::str(py::type::of(d[k]).attr("__name__"))) + ")");
+    }
+  });
+  return p;
+}
+
+py::dict labelled_mesh_dict(ChapelScene s) {
+  using M = LabelledMesh;
+  py::dict d = result_dict(std::move(s.mesh), RQ_FIELD(M, vertices), RQ_FIELD(M, faces), RQ_FIELD(M, colors),
+                           RQ_FIELD(M, vertex_part), RQ_FIELD(M, face_part), RQ_FIELD(M, face_material));
+  d["default_stations"] = to_numpy(station_rows(s.default_stations));  // ChapelScene: mesh + stations
+  return d;
+}
+
 }  // namespace
 
 void bind_tls_simulator(py::module_& m) {
@@ -121,11 +163,7 @@ void bind_tls_simulator(py::module_& m) {
           py::gil_scoped_release release;
           s = generate_chapel(p, seed);
         }
-        using M = LabelledMesh;
-        py::dict d = result_dict(std::move(s.mesh), RQ_FIELD(M, vertices), RQ_FIELD(M, faces), RQ_FIELD(M, colors),
-                                 RQ_FIELD(M, vertex_part), RQ_FIELD(M, face_part), RQ_FIELD(M, face_material));
-        d["default_stations"] = to_numpy(station_rows(s.default_stations));  // ChapelScene: mesh + stations
-        return d;
+        return labelled_mesh_dict(std::move(s));
       },
       py::arg("parameters") = py::none(), py::arg("seed") = 1,
       "The chapel mesh: dict(vertices, faces, colors, vertex_part, face_part, face_material, default_stations).");
@@ -168,6 +206,56 @@ void bind_tls_simulator(py::module_& m) {
       "Generates the chapel, scans it and writes truth.ply, scan.ply, scan.pts and stations/ under "
       "out_dir; returns the SimulationSummary fields as a dict (stations, per-part counts indexed by "
       "part id, timings) and the scene parameters used.");
+  m.def("default_crypt_parameters", [] { return crypt_to_dict(CryptParameters{}); },
+        "The built-in crypt parameters (metres) as a dict; override keys in generate_crypt / simulate_crypt.");
+  m.def(
+      "crypt_part_names",
+      [](py::object parameters) {
+        CryptParameters p = crypt_from_dict(parameters);
+        std::vector<std::string> names;
+        for (int i = 0; i < crypt_part_count(p); ++i) names.push_back(crypt_part_name(i, p));
+        return names;
+      },
+      py::arg("parameters") = py::none(),
+      "Crypt part names by id (0 vault, 1 ground, 2 piers, then bay-B-north, bay-B-south, bay-B-stack per bay).");
+  m.def(
+      "generate_crypt",
+      [](py::object parameters, uint64_t seed) {
+        CryptParameters p = crypt_from_dict(parameters);
+        ChapelScene s;
+        {
+          py::gil_scoped_release release;
+          s = generate_crypt(p, seed);
+        }
+        return labelled_mesh_dict(std::move(s));
+      },
+      py::arg("parameters") = py::none(), py::arg("seed") = 1,
+      "The crypt mesh: dict(vertices, faces, colors, vertex_part, face_part, face_material, default_stations).");
+  m.def(
+      "simulate_crypt",
+      [](const std::string& out_dir, py::object parameters, int64_t points, py::object stations, uint64_t seed,
+         double angular_step_deg, py::dict scanner, py::object progress) {
+        CryptParameters p = crypt_from_dict(parameters);
+        auto st = stations_from(stations);
+        ScannerOptions o = scanner_from(points, angular_step_deg, seed, scanner);
+        CryptSimulationSummary s = run_released(progress, [&](ProgressCallback cb) {
+          return simulate_crypt_to_directory(out_dir, p, seed, st, o, cb);
+        });
+        using S = CryptSimulationSummary;
+        py::dict d = result_dict(std::move(s), RQ_FIELD_AS(S, stations, list_of(station_dict)),
+                                 RQ_FIELD(S, angular_step_deg), RQ_FIELD(S, points), RQ_FIELD(S, points_per_part),
+                                 RQ_FIELD(S, triangles_per_part), RQ_FIELD(S, area_per_part), RQ_FIELD(S, vertices),
+                                 RQ_FIELD(S, triangles), RQ_FIELD(S, generate_seconds), RQ_FIELD(S, scan_seconds),
+                                 RQ_FIELD(S, write_seconds));
+        d["parameters"] = crypt_to_dict(p);
+        return d;
+      },
+      py::arg("out_dir"), py::arg("parameters") = py::none(), py::arg("points") = 1000000,
+      py::arg("stations") = py::none(), py::arg("seed") = 1, py::arg("angular_step_deg") = 0.0,
+      py::arg("scanner") = py::dict(), py::arg("progress") = py::none(),
+      "Generates the crypt, scans it station by station streaming to out_dir/scan.ply (never the whole "
+      "scan in memory) and writes out_dir/truth.ply; returns the CryptSimulationSummary fields as a dict "
+      "(per-part lists indexed by crypt part id) and the crypt parameters used.");
 }
 
 }  // namespace rq::py_bind

@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <tuple>
 
 #include "reliquary/tls_simulator.h"
 
@@ -120,6 +121,29 @@ struct Builder {
     F.emplace_back(a, b, c);
     fpart.push_back(part);
     fmat.push_back(material);
+  }
+
+  // The mesh built so far as a LabelledMesh.
+  LabelledMesh mesh() const {
+    LabelledMesh m;
+    const Eigen::Index nv = Eigen::Index(V.size()), nf = Eigen::Index(F.size());
+    m.vertices.resize(nv, 3);
+    m.colors.resize(nv, 3);
+    m.vertex_part.resize(nv);
+    for (Eigen::Index i = 0; i < nv; ++i) {
+      m.vertices.row(i) = V[i].transpose();
+      m.colors.row(i) = C[i].transpose();
+      m.vertex_part[i] = vpart[i];
+    }
+    m.faces.resize(nf, 3);
+    m.face_part.resize(nf);
+    m.face_material.resize(nf);
+    for (Eigen::Index i = 0; i < nf; ++i) {
+      m.faces.row(i) = F[i].transpose();
+      m.face_part[i] = fpart[i];
+      m.face_material[i] = fmat[i];
+    }
+    return m;
   }
 
   // A parametric patch p(u, v), u, v in [0, 1], nu x nv quads.
@@ -248,6 +272,87 @@ void add_long_bone(Builder& b, std::mt19937_64& rng, const Vec3& centre, const V
   b.lathe(prof, 8, R, centre, part, BONE, tint);
 }
 
+// A run of shelves with crania along a long wall at y (the room on the side of W / 2), x in [x0, x1]:
+// uprights, boards at P.shelf_levels, crania in up to three rows on each board (and the floor).
+void add_shelf_run(Builder& b, std::mt19937_64& rng, double x0, double x1, double wall_y, int part) {
+  const ChapelParameters& P = b.P;
+  std::uniform_real_distribution<double> u01(0, 1), u(-1, 1);
+  if (x1 - x0 < 0.3) return;
+  std::vector<double> levels = P.shelf_levels;
+  std::sort(levels.begin(), levels.end());
+  const double in = wall_y > 0 ? -1.0 : 1.0;  // into the room
+  const double y0 = wall_y, y1 = wall_y + in * P.shelf_depth;
+  const double ylo = std::min(y0, y1), yhi = std::max(y0, y1);
+  const double top = levels.empty() ? 0.0 : levels.back() + 0.25;
+  if (!levels.empty()) {  // uprights: at both ends and every shelf_bay or less
+    const int bays = std::max(1, int(std::ceil((x1 - x0) / std::max(0.2, P.shelf_bay) - 1e-9)));
+    for (int k = 0; k <= bays; ++k) {
+      const double xc = std::clamp(x0 + (x1 - x0) * k / bays, x0 + 0.02, x1 - 0.02);
+      b.box(Vec3(xc - 0.015, ylo, 0), Vec3(xc + 0.015, yhi, top), part, WOOD);
+    }
+  }
+  std::vector<double> surfaces;
+  if (P.crania_on_floor) surfaces.push_back(0.0);
+  for (double z : levels) {
+    b.box(Vec3(x0 + 0.035, ylo, z - P.shelf_thickness), Vec3(x1 - 0.035, yhi, z), part, WOOD);
+    surfaces.push_back(z);
+  }
+  for (double z : surfaces) {
+    for (double x = x0 + 0.05 + 0.5 * P.cranium_spacing; x < x1 - 0.05 - 0.4 * P.cranium_spacing;
+         x += P.cranium_spacing * (0.9 + 0.2 * u01(rng))) {
+      for (int row = 0; row < 3; ++row) {  // front, back, and stacked on the front one
+        if (row == 1 && u01(rng) >= P.back_row_probability) continue;
+        if (row == 2 && u01(rng) >= P.second_tier_probability) continue;
+        const double size = P.cranium_length * (1 + P.cranium_jitter * u(rng));
+        const double depth = row == 1 ? 0.27 : 0.62;
+        const double lift = row == 2 ? 0.3 * P.cranium_length * 1.0 + 0.33 * size : 0.33 * size;
+        const Vec3 c(x + 0.02 * u(rng), wall_y + in * P.shelf_depth * (depth + 0.05 * u(rng)),
+                     z + lift + (row == 2 ? 0.33 * size : 0));
+        // Faces look into the room, give or take.
+        const double facing = (in > 0 ? kPi / 2 : -kPi / 2) + 0.6 * u(rng);
+        add_cranium(b, rng, c, size, rotation(facing, 0.2 * u(rng), 0.15 * u(rng)), part);
+      }
+    }
+  }
+}
+
+// A stack of bones filling the box [lo, hi]: long bones lying roughly level around a solid core
+// (P.box_core_inset), crania among them (P.bones_per_box, P.crania_per_box).
+void add_bone_stack(Builder& b, std::mt19937_64& rng, const Vec3& lo, const Vec3& hi, int part) {
+  const ChapelParameters& P = b.P;
+  std::uniform_real_distribution<double> u01(0, 1), u(-1, 1);
+  const Vec3 size = hi - lo;
+  if (P.box_core_inset > 0 && 2 * P.box_core_inset < std::min(size.x(), size.y()) && P.box_core_inset < size.z())
+    b.box(lo + Vec3(P.box_core_inset, P.box_core_inset, 0), hi - Vec3::Constant(P.box_core_inset), part, BONE);
+  for (int i = 0; i < P.bones_per_box; ++i) {
+    const double len = P.bone_length_min + (P.bone_length_max - P.bone_length_min) * u01(rng);
+    const double rad = P.bone_radius_min + (P.bone_radius_max - P.bone_radius_min) * u01(rng);
+    const double az = 2 * kPi * u01(rng), el = 0.45 * u(rng);
+    const Vec3 axis(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    const Vec3 half = (0.5 * len * axis.cwiseAbs()).array() + 1.6 * rad;
+    // Centres in the shell around the core (bones deep inside would never be seen).
+    const Vec3 core_lo = lo + Vec3(P.box_core_inset, P.box_core_inset, 0), core_hi = hi - Vec3::Constant(P.box_core_inset);
+    Vec3 c;
+    for (int attempt = 0; attempt < 30; ++attempt) {
+      for (int a = 0; a < 3; ++a) {
+        const double l = lo[a] + half[a], h = hi[a] - half[a];
+        c[a] = l < h ? l + (h - l) * u01(rng) : 0.5 * (lo[a] + hi[a]);
+      }
+      double depth = 1e9;  // how far inside the core
+      for (int a = 0; a < 3; ++a) depth = std::min({depth, c[a] - core_lo[a] + (a == 2 ? 1e9 : 0.0), core_hi[a] - c[a]});
+      if (P.box_core_inset <= 0 || depth < 0.02) break;
+    }
+    add_long_bone(b, rng, c, axis, len, rad, part);
+  }
+  for (int i = 0; i < P.crania_per_box; ++i) {
+    const double s = P.cranium_length * (1 + P.cranium_jitter * u(rng));
+    Vec3 c;
+    for (int a = 0; a < 3; ++a) c[a] = lo[a] + 0.6 * s + (size[a] - 1.2 * s) * u01(rng);
+    if (i % 3 == 0) c.z() = hi.z() - 0.3 * s;  // some on top of the heap
+    add_cranium(b, rng, c, s, rotation(2 * kPi * u01(rng), u(rng), u(rng)), part);
+  }
+}
+
 void validate(const ChapelParameters& P) {
   auto positive = [](double v, const char* name) {
     if (!(v > 0) || !std::isfinite(v))
@@ -284,7 +389,6 @@ ChapelScene generate_chapel(const ChapelParameters& P, uint64_t seed) {
   validate(P);
   Builder b(P, seed);
   std::mt19937_64 rng(splitmix(seed));
-  std::uniform_real_distribution<double> u01(0, 1), u(-1, 1);
   const double L = P.length, W = P.width, H = P.wall_height;
 
   // Ground.
@@ -343,100 +447,17 @@ ChapelScene generate_chapel(const ChapelParameters& P, uint64_t seed) {
          WOOD);  // the closed outer door
 
   // Shelves with crania on each wall segment.
-  std::vector<double> levels = P.shelf_levels;
-  std::sort(levels.begin(), levels.end());
-  for (const Segment& s : segments) {
-    if (s.x1 - s.x0 < 0.3) continue;
-    const double in = s.y > 0 ? -1.0 : 1.0;  // into the room
-    const double y0 = s.y, y1 = s.y + in * P.shelf_depth;
-    const double ylo = std::min(y0, y1), yhi = std::max(y0, y1);
-    const double top = levels.empty() ? 0.0 : levels.back() + 0.25;
-    if (!levels.empty()) {  // uprights: at both ends and every shelf_bay or less
-      const int bays = std::max(1, int(std::ceil((s.x1 - s.x0) / std::max(0.2, P.shelf_bay) - 1e-9)));
-      for (int k = 0; k <= bays; ++k) {
-        const double xc = std::clamp(s.x0 + (s.x1 - s.x0) * k / bays, s.x0 + 0.02, s.x1 - 0.02);
-        b.box(Vec3(xc - 0.015, ylo, 0), Vec3(xc + 0.015, yhi, top), s.part, WOOD);
-      }
-    }
-    std::vector<double> surfaces;
-    if (P.crania_on_floor) surfaces.push_back(0.0);
-    for (double z : levels) {
-      b.box(Vec3(s.x0 + 0.035, ylo, z - P.shelf_thickness), Vec3(s.x1 - 0.035, yhi, z), s.part, WOOD);
-      surfaces.push_back(z);
-    }
-    for (double z : surfaces) {
-      for (double x = s.x0 + 0.05 + 0.5 * P.cranium_spacing; x < s.x1 - 0.05 - 0.4 * P.cranium_spacing;
-           x += P.cranium_spacing * (0.9 + 0.2 * u01(rng))) {
-        for (int row = 0; row < 3; ++row) {  // front, back, and stacked on the front one
-          if (row == 1 && u01(rng) >= P.back_row_probability) continue;
-          if (row == 2 && u01(rng) >= P.second_tier_probability) continue;
-          const double size = P.cranium_length * (1 + P.cranium_jitter * u(rng));
-          const double depth = row == 1 ? 0.27 : 0.62;
-          const double lift = row == 2 ? 0.3 * P.cranium_length * 1.0 + 0.33 * size : 0.33 * size;
-          const Vec3 c(x + 0.02 * u(rng), s.y + in * P.shelf_depth * (depth + 0.05 * u(rng)), z + lift + (row == 2 ? 0.33 * size : 0));
-          // Faces look into the room, give or take.
-          const double facing = (in > 0 ? kPi / 2 : -kPi / 2) + 0.6 * u(rng);
-          add_cranium(b, rng, c, size, rotation(facing, 0.2 * u(rng), 0.15 * u(rng)), s.part);
-        }
-      }
-    }
-  }
+  for (const Segment& s : segments) add_shelf_run(b, rng, s.x0, s.x1, s.y, s.part);
 
   // Two boxes of stacked bones: long bones lying roughly level, crania among them.
   for (int k = 0; k < 2; ++k) {
-    const int part = k == 0 ? BOX1 : BOX2;
     const Vec3 size(P.box_size[0], P.box_size[1], P.box_size[2]);
-    const Vec3 lo(P.box_centre_x[k] - size.x() / 2, W / 2 - size.y() / 2, 0), hi = lo + size;
-    if (P.box_core_inset > 0 && 2 * P.box_core_inset < std::min(size.x(), size.y()) && P.box_core_inset < size.z())
-      b.box(lo + Vec3(P.box_core_inset, P.box_core_inset, 0), hi - Vec3::Constant(P.box_core_inset), part, BONE);
-    for (int i = 0; i < P.bones_per_box; ++i) {
-      const double len = P.bone_length_min + (P.bone_length_max - P.bone_length_min) * u01(rng);
-      const double rad = P.bone_radius_min + (P.bone_radius_max - P.bone_radius_min) * u01(rng);
-      const double az = 2 * kPi * u01(rng), el = 0.45 * u(rng);
-      const Vec3 axis(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-      const Vec3 half = (0.5 * len * axis.cwiseAbs()).array() + 1.6 * rad;
-      // Centres in the shell around the core (bones deep inside would never be seen).
-      const Vec3 core_lo = lo + Vec3(P.box_core_inset, P.box_core_inset, 0), core_hi = hi - Vec3::Constant(P.box_core_inset);
-      Vec3 c;
-      for (int attempt = 0; attempt < 30; ++attempt) {
-        for (int a = 0; a < 3; ++a) {
-          const double l = lo[a] + half[a], h = hi[a] - half[a];
-          c[a] = l < h ? l + (h - l) * u01(rng) : 0.5 * (lo[a] + hi[a]);
-        }
-        double depth = 1e9;  // how far inside the core
-        for (int a = 0; a < 3; ++a) depth = std::min({depth, c[a] - core_lo[a] + (a == 2 ? 1e9 : 0.0), core_hi[a] - c[a]});
-        if (P.box_core_inset <= 0 || depth < 0.02) break;
-      }
-      add_long_bone(b, rng, c, axis, len, rad, part);
-    }
-    for (int i = 0; i < P.crania_per_box; ++i) {
-      const double s = P.cranium_length * (1 + P.cranium_jitter * u(rng));
-      Vec3 c;
-      for (int a = 0; a < 3; ++a) c[a] = lo[a] + 0.6 * s + (size[a] - 1.2 * s) * u01(rng);
-      if (i % 3 == 0) c.z() = hi.z() - 0.3 * s;  // some on top of the heap
-      add_cranium(b, rng, c, s, rotation(2 * kPi * u01(rng), u(rng), u(rng)), part);
-    }
+    const Vec3 lo(P.box_centre_x[k] - size.x() / 2, W / 2 - size.y() / 2, 0);
+    add_bone_stack(b, rng, lo, lo + size, k == 0 ? BOX1 : BOX2);
   }
 
   ChapelScene scene;
-  LabelledMesh& m = scene.mesh;
-  const Eigen::Index nv = Eigen::Index(b.V.size()), nf = Eigen::Index(b.F.size());
-  m.vertices.resize(nv, 3);
-  m.colors.resize(nv, 3);
-  m.vertex_part.resize(nv);
-  for (Eigen::Index i = 0; i < nv; ++i) {
-    m.vertices.row(i) = b.V[i].transpose();
-    m.colors.row(i) = b.C[i].transpose();
-    m.vertex_part[i] = b.vpart[i];
-  }
-  m.faces.resize(nf, 3);
-  m.face_part.resize(nf);
-  m.face_material.resize(nf);
-  for (Eigen::Index i = 0; i < nf; ++i) {
-    m.faces.row(i) = b.F[i].transpose();
-    m.face_part[i] = b.fpart[i];
-    m.face_material[i] = b.fmat[i];
-  }
+  scene.mesh = b.mesh();
   scene.default_stations = chapel_stations(P, 17, seed);
   return scene;
 }
@@ -472,6 +493,133 @@ std::vector<Eigen::Vector3d> chapel_stations(const ChapelParameters& P, int coun
     if (free) all.push_back(p);
   }
   return all;
+}
+
+// --- the crypt ----------------------------------------------------------------------------------
+
+int crypt_part_count(const CryptParameters& P) { return 3 + 3 * std::max(0, P.bays); }
+
+std::string crypt_part_name(int part, const CryptParameters& P) {
+  if (part == 0) return "vault";
+  if (part == 1) return "ground";
+  if (part == 2) return "piers";
+  if (part < 0 || part >= crypt_part_count(P)) return "unknown";
+  static const char* kinds[3] = {"north", "south", "stack"};
+  return "bay-" + std::to_string((part - 3) / 3 + 1) + "-" + kinds[(part - 3) % 3];
+}
+
+namespace {
+
+void validate_crypt(const CryptParameters& P) {
+  if (P.bays < 1 || P.bays > 200) throw std::invalid_argument("crypt: bays must be in [1, 200], got " + std::to_string(P.bays));
+  const std::pair<double, const char*> sizes[] = {
+      {P.bay_length, "bay_length"}, {P.width, "width"}, {P.wall_height, "wall_height"}, {P.vault_rise, "vault_rise"},
+      {P.pier_width, "pier_width"}, {P.pier_depth, "pier_depth"}, {P.arch_depth, "arch_depth"}, {P.grid, "grid"},
+      {P.stack_size[0], "stack_size"}, {P.stack_size[1], "stack_size"}, {P.stack_size[2], "stack_size"}};
+  for (const auto& [v, name] : sizes)
+    if (!(v > 0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("crypt: ") + name + " must be a positive number, got " + std::to_string(v));
+  if (P.grid > 1.0 || P.bay_length * P.bays / P.grid > 20000 || P.width / P.grid > 5000)
+    throw std::invalid_argument("crypt: grid must be in (0, 1] m and give at most 20000 cells along the crypt");
+  if (P.vault_rise > P.width / 2) throw std::invalid_argument("crypt: vault_rise must be at most width / 2");
+  if (P.pier_width >= 0.5 * P.bay_length) throw std::invalid_argument("crypt: pier_width must be below bay_length / 2");
+  if (P.pier_depth <= 0.4 || 2 * P.pier_depth >= P.width - P.stack_size[1])
+    throw std::invalid_argument("crypt: pier_depth must exceed the shelves (0.4 m) and leave aisles beside the stacks");
+  if (P.arch_depth >= P.vault_rise) throw std::invalid_argument("crypt: arch_depth must be below vault_rise");
+  if (P.stack_size[0] >= P.bay_length - P.pier_width || P.stack_size[2] >= P.wall_height)
+    throw std::invalid_argument("crypt: a stack must fit between the piers and under the springing");
+  if (P.bones_per_stack < 0 || P.crania_per_stack < 0 || P.bones_per_stack > 100000 || P.crania_per_stack > 10000)
+    throw std::invalid_argument("crypt: bones_per_stack and crania_per_stack must be non-negative (and modest)");
+}
+
+// A crypt bay's stations: 8 in the aisles either side of the stack, 1.5 m high.
+std::vector<Eigen::Vector3d> crypt_stations(const CryptParameters& P) {
+  const double W = P.width, ys = 0.5 * (P.pier_depth + 0.5 * (W - P.stack_size[1])), yn = W - ys;
+  std::vector<Eigen::Vector3d> out;
+  for (int b = 0; b < P.bays; ++b)
+    for (double f : {0.2, 0.4, 0.6, 0.8}) {
+      out.emplace_back((b + f) * P.bay_length, ys, 1.5);
+      out.emplace_back((b + f) * P.bay_length, yn, 1.5);
+    }
+  return out;
+}
+
+}  // namespace
+
+ChapelScene generate_crypt(const CryptParameters& P, uint64_t seed) {
+  validate_crypt(P);
+  ChapelParameters cp;  // shelves, crania and bones as in the chapel
+  cp.grid = P.grid;
+  cp.wall_height = P.wall_height;
+  cp.bones_per_box = P.bones_per_stack;
+  cp.crania_per_box = P.crania_per_stack;
+  Builder b(cp, seed);
+  std::mt19937_64 rng(splitmix(seed ^ 0xC4197ull));
+  const double L = P.bays * P.bay_length, W = P.width, H = P.wall_height, B = P.bay_length;
+  const double pw = P.pier_width, pd = P.pier_depth;
+  enum { VAULT = 0, FLOORS = 1, PIERS = 2 };
+
+  b.rect(Vec3(0, 0, 0), Vec3(L, 0, 0), Vec3(0, W, 0), FLOORS, FLOOR);
+  // Segmental arcs across the crypt: the vaults' (y 0..W) and the arches' soffits (y pd..W-pd).
+  auto segmental = [](double y0, double y1, double z0, double rise) {
+    const double half = 0.5 * (y1 - y0);
+    const double R = (half * half + rise * rise) / (2 * rise), zc = z0 + rise - R;
+    const double phi0 = std::asin(std::min(1.0, half / R));
+    return std::make_tuple(R, zc, phi0, 0.5 * (y0 + y1));
+  };
+  const auto [R, zc, phi0, ym] = segmental(0, W, H, P.vault_rise);
+  const auto [Ra, zca, phia, yma] = segmental(pd, W - pd, H, P.vault_rise - P.arch_depth);
+  auto vault_arc = [&](double v) {
+    const double phi = -phi0 + 2 * phi0 * v;
+    return Vec3(0, ym + R * std::sin(phi), zc + R * std::cos(phi));
+  };
+  auto arch_arc = [&](double v) {
+    const double phi = -phia + 2 * phia * v;
+    return Vec3(0, yma + Ra * std::sin(phi), zca + Ra * std::cos(phi));
+  };
+  const int n_arc = b.cells(2 * phi0 * R);
+  for (int k = 0; k < P.bays; ++k) {  // each bay's vault between its arches
+    const double xa = k == 0 ? 0.0 : k * B + pw / 2, xb = k == P.bays - 1 ? L : (k + 1) * B - pw / 2;
+    b.patch([&](double uu, double v) { Vec3 p = vault_arc(v); p.x() = xa + uu * (xb - xa); return p; },
+            b.cells(xb - xa), n_arc, VAULT, PLASTER, true);
+  }
+  for (int end = 0; end < 2; ++end) {  // the end walls under the first and last vault
+    const double x = end == 0 ? 0.0 : L;
+    b.patch([&](double v, double w) { Vec3 p = vault_arc(v); return Vec3(x, p.y(), w * p.z()); }, n_arc,
+            b.cells(H + P.vault_rise), VAULT, STONE, end == 1);
+  }
+  for (int k = 1; k < P.bays; ++k) {  // piers and the transverse arch on them
+    const double x0 = k * B - pw / 2, x1 = k * B + pw / 2;
+    b.box(Vec3(x0, 0, 0), Vec3(x1, pd, H), PIERS, STONE);
+    b.box(Vec3(x0, W - pd, 0), Vec3(x1, W, H), PIERS, STONE);
+    b.patch([&](double uu, double v) { Vec3 p = arch_arc(v); p.x() = x0 + uu * pw; return p; }, b.cells(pw), n_arc,
+            VAULT, STONE, true);
+    for (int side = 0; side < 2; ++side) {  // the arch's faces: from the vault down to the soffit
+      const double x = side == 0 ? x0 : x1;
+      b.patch([&](double v, double w) {
+        Vec3 p = vault_arc(v) + w * (arch_arc(v) - vault_arc(v));
+        p.x() = x;
+        return p;
+      }, n_arc, 3, VAULT, STONE, side == 1);
+    }
+  }
+  for (int k = 0; k < P.bays; ++k) {  // each bay: its two walls with shelves of crania, maybe a stack
+    const double xa = k == 0 ? 0.0 : k * B + pw / 2, xb = k == P.bays - 1 ? L : (k + 1) * B - pw / 2;
+    const int north = 3 + 3 * k, south = 4 + 3 * k, stack = 5 + 3 * k;
+    b.rect(Vec3(xb, W, 0), Vec3(xa - xb, 0, 0), Vec3(0, 0, H), north, STONE);
+    b.rect(Vec3(xa, 0, 0), Vec3(xb - xa, 0, 0), Vec3(0, 0, H), south, STONE);
+    add_shelf_run(b, rng, xa, xb, W, north);
+    add_shelf_run(b, rng, xa, xb, 0.0, south);
+    if (k % 2 == 1) {
+      const Vec3 size(P.stack_size[0], P.stack_size[1], P.stack_size[2]);
+      const Vec3 lo((k + 0.5) * B - size.x() / 2, W / 2 - size.y() / 2, 0);
+      add_bone_stack(b, rng, lo, lo + size, stack);
+    }
+  }
+  ChapelScene scene;
+  scene.mesh = b.mesh();
+  scene.default_stations = crypt_stations(P);
+  return scene;
 }
 
 PointCloud mesh_to_cloud(const LabelledMesh& m) {

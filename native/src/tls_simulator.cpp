@@ -130,8 +130,9 @@ void scan_station(const MeshIndex& index, const LabelledMesh& mesh, const RowMat
 
 }  // namespace
 
-TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
-                          const ScannerOptions& o, const ProgressCallback& progress) {
+double simulate_tls_scan_stream(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
+                                const ScannerOptions& o, const std::function<void(int, TlsScan&&)>& sink,
+                                const ProgressCallback& progress) {
   validate_mesh(mesh);
   if (stations.empty()) throw std::invalid_argument("simulate_tls_scan: expected at least one station");
   for (const auto& s : stations)
@@ -188,15 +189,14 @@ TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vec
   if (double(g.columns) * g.rows > 2.0e9)
     throw std::invalid_argument("simulate_tls_scan: the angular step gives more than 2e9 rays per station");
 
-  TlsScan scan;
-  scan.angular_step_deg = step;
-  std::vector<std::vector<Cell>> per_station(K);
   for (int s = 0; s < K; ++s) {
-    scan_station(index, mesh, normals, stations[s], yaw[s], g, step, o, station_seed(s), per_station[s],
+    std::vector<Cell> cells;
+    scan_station(index, mesh, normals, stations[s], yaw[s], g, step, o, station_seed(s), cells,
                  [&](int done, int total) {
                    report_progress(progress, 0.95f * (float(s) + float(done) / float(total)) / float(K));
                  });
-    // Compact right away so peak memory stays near one station's grid plus the points.
+    TlsScan one;
+    one.angular_step_deg = step;
     ScanStation st;
     st.position = stations[s];
     st.yaw = yaw[s];
@@ -204,46 +204,70 @@ TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vec
     st.pose.block<3, 1>(0, 3) = stations[s];
     st.columns = g.columns;
     st.rows = g.rows;
-    for (const Cell& c : per_station[s]) st.points += c.hit;
-    scan.stations.push_back(st);
-    // Keep only the hits, and their cells (for .ptx), to bound memory.
-    std::vector<Cell> hits;
-    hits.reserve(size_t(st.points));
-    const Eigen::Index first = scan.cell.size();
-    scan.cell.conservativeResize(first + Eigen::Index(st.points));
-    for (size_t i = 0; i < per_station[s].size(); ++i)
-      if (per_station[s][i].hit) {
-        scan.cell[first + Eigen::Index(hits.size())] = int32_t(i);
-        hits.push_back(per_station[s][i]);
-      }
-    per_station[s] = std::move(hits);
+    for (const Cell& c : cells) st.points += c.hit;
+    one.stations.push_back(st);
+    // Only the hits, with their cells (for .ptx).
+    std::vector<uint32_t> hit;
+    hit.reserve(size_t(st.points));
+    for (size_t i = 0; i < cells.size(); ++i)
+      if (cells[i].hit) hit.push_back(uint32_t(i));
+    const Eigen::Index n = Eigen::Index(hit.size());
+    PointCloud& cloud = one.cloud;
+    cloud.positions.resize(n, 3);
+    cloud.colors.resize(n, 3);
+    cloud.intensity.resize(n);
+    cloud.station = VecXi::Zero(n);
+    one.cell.resize(n);
+    VecXi part(n);
+    tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) {
+      const Cell& c = cells[hit[size_t(i)]];
+      cloud.positions.row(i) = c.position.transpose();
+      cloud.colors.row(i) = c.color.transpose();
+      cloud.intensity[i] = c.intensity;
+      part[i] = c.part;
+      one.cell[i] = int32_t(hit[size_t(i)]);
+    });
+    std::vector<Cell>().swap(cells);
+    Station cs;
+    cs.position = stations[s];
+    cs.transform = st.pose;
+    cs.has_position = true;
+    cloud.stations.push_back(cs);
+    cloud.labels["part"] = std::move(part);
+    sink(s, std::move(one));
   }
+  return step;
+}
+
+TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
+                          const ScannerOptions& o, const ProgressCallback& progress) {
+  std::vector<TlsScan> per_station(stations.size());
+  TlsScan scan;
+  scan.angular_step_deg = simulate_tls_scan_stream(
+      mesh, stations, o, [&](int s, TlsScan&& one) { per_station[size_t(s)] = std::move(one); }, progress);
   int64_t total = 0;
-  for (const auto& st : scan.stations) total += st.points;
+  for (const TlsScan& one : per_station) total += one.cloud.size();
   PointCloud& cloud = scan.cloud;
   cloud.positions.resize(total, 3);
   cloud.colors.resize(total, 3);
   cloud.intensity.resize(total);
   cloud.station.resize(total);
+  scan.cell.resize(total);
   VecXi part(total);
   int64_t at = 0;
-  for (int s = 0; s < K; ++s) {
-    const auto& hits = per_station[s];
-    tbb::parallel_for(size_t(0), hits.size(), [&](size_t i) {
-      const Cell& c = hits[i];
-      cloud.positions.row(at + int64_t(i)) = c.position.transpose();
-      cloud.colors.row(at + int64_t(i)) = c.color.transpose();
-      cloud.intensity[at + int64_t(i)] = c.intensity;
-      cloud.station[at + int64_t(i)] = s;
-      part[at + int64_t(i)] = c.part;
-    });
-    at += int64_t(hits.size());
-    std::vector<Cell>().swap(per_station[s]);
-    Station st;
-    st.position = stations[s];
-    st.transform = scan.stations[s].pose;
-    st.has_position = true;
-    cloud.stations.push_back(st);
+  for (int s = 0; s < int(per_station.size()); ++s) {
+    TlsScan& one = per_station[size_t(s)];
+    const int64_t n = one.cloud.size();
+    cloud.positions.middleRows(at, n) = one.cloud.positions;
+    cloud.colors.middleRows(at, n) = one.cloud.colors;
+    cloud.intensity.segment(at, n) = one.cloud.intensity;
+    cloud.station.segment(at, n).setConstant(s);
+    scan.cell.segment(at, n) = one.cell;
+    part.segment(at, n) = one.cloud.labels.at("part");
+    at += n;
+    scan.stations.push_back(one.stations[0]);
+    cloud.stations.push_back(one.cloud.stations[0]);
+    one = TlsScan();
   }
   cloud.labels["part"] = std::move(part);
   report_progress(progress, 1.f);

@@ -38,6 +38,9 @@ def register(subparsers):
     p.add_argument("--unregistered", default=None, metavar="DEG,M",
                    help="also write each station to OUT/unregistered/ in its own scanner frame, "
                         "turned by up to DEG degrees and moved up to M metres; true poses in scene.json")
+    p.add_argument("--crypt", type=A.int_range(1, 200), default=None, metavar="BAYS",
+                   help="simulate a crypt of BAYS vaulted bays (8 stations each) instead of the chapel, "
+                        "streamed to scan.ply (docs/simulator.md); --scene may override its parameters")
     p.set_defaults(func=run)
 
 
@@ -75,6 +78,8 @@ def run(args):
     seed = 1 if seed is None else int(seed)
     if args.points <= 0:
         raise ValueError("--points must be positive, got %d" % args.points)
+    if args.crypt is not None:
+        return run_crypt(args, parameters, scanner, stations, seed)
     m = native.load()
     if args.stations is not None:
         if args.stations < 1:
@@ -146,4 +151,19 @@ def run(args):
           "scan %.1f s, write %.1f s" % (
               args.out_dir, summary["points"], len(stations_out), summary["angular_step_deg"],
               summary["triangles"], summary["scan_seconds"], summary["write_seconds"]))
+    return 0
+
+
+def run_crypt(args, parameters, scanner, stations, seed):
+    """`simulate --crypt BAYS`: the crypt, streamed (reliquary.simulate_crypt)."""
+    from ..simulate_crypt import simulate_crypt
+
+    if args.stations is not None or args.e57 or args.unregistered:
+        raise ValueError("--crypt: --stations, --e57 and --unregistered are for the chapel (the crypt has 8 stations a bay)")
+    with TerminalProgress("simulating crypt") as progress:
+        doc = simulate_crypt(args.out_dir, args.crypt, args.points, seed=seed, parameters=parameters, scanner=scanner,
+                             stations=stations, angular_step_deg=args.angular_step, progress=progress)
+    print("wrote %s: %d points from %d stations (step %.4f deg), truth %d triangles; scan + write %.1f s" % (
+        args.out_dir, doc["points"], len(doc["stations"]), doc["angular_step_deg"], doc["triangles"],
+        doc["seconds"]["scan"]))
     return 0

@@ -10,6 +10,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,36 @@ struct ChapelScene {
 // parameters that do not make a room (non-positive sizes, door outside the wall, ...).
 ChapelScene generate_chapel(const ChapelParameters& parameters, uint64_t seed);
 
+// A crypt: `bays` barrel-vaulted bays in a row along x, transverse arches on piers between them,
+// shelves of crania in the niches between the piers along both long walls, a stack of bones in
+// every other bay (the second, fourth, ...). Metres; x along the crypt from its west end wall
+// (x = 0) to its east end wall (x = bays * bay_length), y across it (0 south wall, width north
+// wall), z up, floor at z = 0. The shelves and crania follow ChapelParameters' defaults.
+// Part ids (crypt_part_name): 0 vault (vaults, arches, end walls), 1 ground, 2 piers, then per bay
+// b (0-based) 3 + 3b bay-(b+1)-north (wall, shelves, crania), 4 + 3b bay-(b+1)-south,
+// 5 + 3b bay-(b+1)-stack (empty in bays without a stack).
+struct CryptParameters {
+  int bays = 8;                // vaulted bays in a row (1 to 200)
+  double bay_length = 4.5;     // pier centre to pier centre, m
+  double width = 5.0;          // between the long walls, m
+  double wall_height = 2.4;    // springing of the vaults, m
+  double vault_rise = 1.4;     // segmental barrel vault of each bay: apex at wall_height + vault_rise, m
+  double pier_width = 0.6;     // along x, m
+  double pier_depth = 0.45;    // into the crypt from each long wall, m (deeper than the shelves)
+  double arch_depth = 0.3;     // the transverse arches hang this far below the vaults, m
+  double grid = 0.1;           // edge length of the architecture's triangles, m
+  std::array<double, 3> stack_size = {1.8, 1.1, 1.0};  // x, y, z of each stack of bones, m
+  int bones_per_stack = 300;
+  int crania_per_stack = 20;
+};
+int crypt_part_count(const CryptParameters& parameters);      // 3 + 3 * bays
+std::string crypt_part_name(int part, const CryptParameters& parameters);  // "vault", ..., "unknown"
+
+// Builds the crypt. Deterministic for (parameters, seed). Stations (default_stations): 8 per bay
+// in the aisles either side of the stacks, 1.5 m high. Throws std::invalid_argument for
+// parameters that do not make a crypt.
+ChapelScene generate_crypt(const CryptParameters& parameters, uint64_t seed);
+
 // `count` station positions: the first of the 17 defaults when count <= 17, else the 17 plus
 // seeded random positions on free floor. Height 1.5 m.
 std::vector<Eigen::Vector3d> chapel_stations(const ChapelParameters& parameters, int count,
@@ -138,6 +169,14 @@ struct TlsScan {
 TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
                           const ScannerOptions& options, const ProgressCallback& progress = {});
 
+// The same scan, station by station: each station's points (exactly those simulate_tls_scan gives
+// it: same angular step, headings and noise) are handed to sink(station index, TlsScan of that one
+// station, its cloud's station ids 0) and not kept, so a scan bigger than memory can stream to
+// disk. Returns the angular step used (degrees).
+double simulate_tls_scan_stream(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
+                                const ScannerOptions& options, const std::function<void(int, TlsScan&&)>& sink,
+                                const ProgressCallback& progress = {});
+
 // Writes the points of `station` as a Leica .ptx block: the full grid (columns x rows, "0 0 0"
 // for cells without a return), scanner position and axes, pose; points in the scanner frame.
 // `decimals` of a metre for coordinates.
@@ -180,5 +219,24 @@ SimulationSummary simulate_chapel_to_directory(const std::string& out_dir, const
                                                const ScannerOptions& scanner,
                                                const SimulationOutputs& outputs = {},
                                                const ProgressCallback& progress = {});
+
+struct CryptSimulationSummary {
+  std::vector<ScanStation> stations;
+  double angular_step_deg = 0;
+  int64_t points = 0;
+  std::vector<int64_t> points_per_part, triangles_per_part;  // by crypt part id
+  std::vector<double> area_per_part;                          // m^2 of the true surface
+  int64_t vertices = 0, triangles = 0;
+  double generate_seconds = 0, scan_seconds = 0, write_seconds = 0;  // scan_seconds includes the writes
+};
+
+// Generates the crypt, scans it from `stations` (empty: its default_stations) one station at a
+// time and streams the points to OUT/scan.ply (binary, the chapel's scan.ply layout: station and
+// part per point, station comments; written as a temporary file renamed when complete), so the
+// scan is never whole in memory (peak about one station's grid). Also writes OUT/truth.ply.
+CryptSimulationSummary simulate_crypt_to_directory(const std::string& out_dir, const CryptParameters& parameters,
+                                                   uint64_t seed, std::vector<Eigen::Vector3d> stations,
+                                                   const ScannerOptions& scanner,
+                                                   const ProgressCallback& progress = {});
 
 }  // namespace rq
