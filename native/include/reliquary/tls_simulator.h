@@ -107,7 +107,7 @@ struct CryptParameters {
   int bays = 8;                // vaulted bays in a row (1 to 200)
   double bay_length = 4.5;     // pier centre to pier centre, m
   double width = 5.0;          // between the long walls, m
-  double wall_height = 2.4;    // springing of the vaults, m
+  double wall_height = 2.8;    // springing of the vaults, m (the shelves reach 2.3 m)
   double vault_rise = 1.4;     // segmental barrel vault of each bay: apex at wall_height + vault_rise, m
   double pier_width = 0.6;     // along x, m
   double pier_depth = 0.45;    // into the crypt from each long wall, m (deeper than the shelves)
