@@ -342,13 +342,77 @@ def component_task(name, cloud, mesh_settings, holes_settings, offset, run, inte
     return ComponentResult(name, len(cloud), m, h, {"mesh": mesh_report, "holes": holes_report})
 
 
-def reconstruct_model(project, parts, run, interior=None, runner=None):
+class _Cancel:
+    """The progress display of a component task run on a thread: none, but a cancel flag the
+    native code polls (a task on another thread is cancelled with the whole run)."""
+
+    def __init__(self, event):
+        self.event = event
+
+    def __call__(self, label):
+        return self
+
+    def __enter__(self):
+        return lambda fraction: not self.event.is_set()
+
+    def __exit__(self, *exc):
+        return False
+
+
+class _SharedMeter:
+    """A StepMeter view for tasks running at once: step peaks are the process's peak so far (one
+    peak counter per process: concurrent steps cannot each have their own)."""
+
+    def __init__(self, meter, lock):
+        self.meter, self.lock = meter, lock
+
+    def take(self):
+        with self.lock:
+            return {"peak_mb": self.meter.process_peak_mb(), "peak": "process so far (concurrent tasks)"}
+
+
+def run_components(tasks, parts, offset, run, interior, remainder, threads=1):
+    """[ComponentResult] of component_task for each of `tasks`, in their order. threads > 1: that many
+    tasks at once on threads of this process (the native steps release the GIL; each is parallel
+    itself, but find_holes, close_holes and the Python around them are not, so two tasks keep two
+    cores busy), the biggest components first; their step entries are added in project order,
+    whichever finished first, so report.json and the model do not depend on the schedule."""
+    if threads <= 1 or len(tasks) < 2:
+        return [component_task(n, parts[n], ms, hs, offset, run, interior, remainder=n == remainder)
+                for n, ms, hs in tasks]
+    import threading
+    from concurrent.futures import ThreadPoolExecutor
+
+    stop, lock = threading.Event(), threading.Lock()
+    subs = []
+    for _ in tasks:
+        sub = Run(progress=_Cancel(stop), log=run._log)
+        sub.meter = _SharedMeter(run.meter, lock)
+        subs.append(sub)
+    order = sorted(range(len(tasks)), key=lambda i: -len(parts[tasks[i][0]]))  # the longest first
+    pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="component")
+    try:
+        futures = {i: pool.submit(component_task, tasks[i][0], parts[tasks[i][0]], tasks[i][1], tasks[i][2], offset,
+                                  subs[i], interior, remainder=tasks[i][0] == remainder) for i in order}
+        results = [futures[i].result() for i in range(len(tasks))]
+    except BaseException:
+        stop.set()  # the running tasks end at their next progress check (Cancelled)
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+    for sub in subs:
+        run.steps.extend(dict(e, threads=threads) for e in sub.steps)
+    return results
+
+
+def reconstruct_model(project, parts, run, interior=None, runner=None, threads=1):
     """Workflow II on segmented components: per component mesh -> holes, then merge -> simplify ->
     camera -> evaluation (when finish.truth is set). Returns a ModelResult.
 
     runner: None runs the component tasks here, one after another; else a callable
     runner(tasks, parts, offset, run, interior, remainder=NAME) -> [ComponentResult] in the order of `tasks`
-    ([(name, MeshSettings, HolesSettings)]), e.g. distributed.Runner (Dask)."""
+    ([(name, MeshSettings, HolesSettings)]), e.g. distributed.Runner (Dask).
+    threads: without a runner, how many component tasks run at once here (run_components)."""
     finish = FinishSettings.parse(project.get("finish"))
     offset = np.asarray(project["offset"], dtype=np.float64)
     out = ModelResult(components=[])
@@ -361,8 +425,7 @@ def reconstruct_model(project, parts, run, interior=None, runner=None):
             run._log("reconstruct: warning: " + warning)
     tasks = [(n, ms, hs) for n, ms, hs in component_settings(project) if parts.get(n) is not None and len(parts[n])]
     if runner is None:
-        out.components = [component_task(n, parts[n], ms, hs, offset, run, interior, remainder=n == project["remainder"])
-                          for n, ms, hs in tasks]
+        out.components = run_components(tasks, parts, offset, run, interior, project["remainder"], threads)
     else:
         out.components = runner(tasks, parts, offset, run, interior, remainder=project["remainder"])
     for c in out.components:
@@ -507,12 +570,13 @@ class _InProcess:
     workflow_one = staticmethod(workflow_one)
 
 
-def reconstruct(project, out_dir, run, name=None, runner=None):
+def reconstruct(project, out_dir, run, name=None, runner=None, threads=1):
     """Workflows I and II without Blender: writes DIR/NAME_model.ply, DIR/NAME.glb and DIR/report.json
     (the schema of the Blender run's report). Returns the report.
 
     runner: None (all in this process, in memory) or a distributed.Runner: its workflow_one (a
-    streaming import + segment when it is out of core) and its component tasks (on Dask)."""
+    streaming import + segment when it is out of core) and its component tasks (on Dask).
+    threads: without a runner, component tasks run at once in this process (run_components)."""
     name = name or project["name"]
     parts, n_points, plane_report, interior = (runner or _InProcess).workflow_one(project, run)
     report = dict(project=project.get("path"), name=name, points=n_points, steps=run.steps,
@@ -520,7 +584,7 @@ def reconstruct(project, out_dir, run, name=None, runner=None):
     if runner is not None:
         report.update(runner.report())
     if wants_model(project) and parts:
-        result = reconstruct_model(project, parts, run, interior=interior, runner=runner)
+        result = reconstruct_model(project, parts, run, interior=interior, runner=runner, threads=threads)
         report.update(result.report)
         report.update(write_outputs(result, out_dir, name, run, project=project))
     report["process_peak_mb"] = run.meter.process_peak_mb()

@@ -25,6 +25,8 @@ def register(subparsers):
                        help=ScaleSettings.doc("memory") + "; set, the scans are read and segmented as a stream "
                        "into per-component files")
     scale.add_argument("--shared", type=A.path, metavar="DIR", help=ScaleSettings.doc("shared"))
+    scale.add_argument("--threads", type=A.int_range(1, 64), default=ScaleSettings.default("threads"), metavar="N",
+                       help=ScaleSettings.doc("threads"))
     scale.add_argument("--tile-points", type=A.int_range(0, 2_000_000_000), default=ScaleSettings.default("tile_points"),
                        metavar="N", help=ScaleSettings.doc("tile_points"))
     p.set_defaults(func=reconstruct)
@@ -60,7 +62,8 @@ def reconstruct(args):
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
     scale = ScaleSettings.parse(dict(workers=args.workers, scheduler=args.scheduler or "", memory=args.memory or "",
-                                     shared=args.shared or "", tile_points=args.tile_points), where="options")
+                                     shared=args.shared or "", tile_points=args.tile_points, threads=args.threads),
+                                where="options")
     run = Run(progress=TerminalProgress, log=print)
     if scale.scaled():
         from ..distributed import Runner
@@ -68,7 +71,7 @@ def reconstruct(args):
         with Runner(out, scale, log=print) as runner:
             report = run_project(project, out, run, name=args.name, runner=runner)
     else:
-        report = run_project(project, out, run, name=args.name)
+        report = run_project(project, out, run, name=args.name, threads=scale.threads)
     if "model" in report:
         m = report["model"]
         print("model: %d triangles from %d pieces, %d non-manifold edges, %d holes left" % (
