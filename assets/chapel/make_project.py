@@ -93,6 +93,31 @@ def snap(index, positions, spots):
     return out
 
 
+def fit_planes(draft, offsets, centre):
+    """(matrices, fits) of the draft project's planes; the offset copies (draft["planes"] ends with
+    them, in the order of `offsets`) get the sign that moves them towards `centre` (the room)."""
+    p = project_io.validate(json.loads(json.dumps(draft)))
+    matrices, fits = project_io.plane_matrices(p, scan_centre=centre)
+    first = len(draft["planes"]) - len(offsets)
+    for i, (name, src, d) in enumerate(offsets):  # flip where the fit's normal points out of the room
+        q, n = plane_of_matrix(matrices[src])
+        if np.dot(centre - q, n) < 0:
+            draft["planes"][first + i]["distance"] = -d
+    p = project_io.validate(json.loads(json.dumps(draft)))
+    return project_io.plane_matrices(p, scan_centre=centre)
+
+
+def kept_sides(matrices, uses, offset):
+    """A component's planes: for each (plane, a point on its kept side, margin) the side holding the
+    point, the margin reaching past the plane away from it."""
+    chosen = []
+    for plane, ref, margin in uses:
+        q, n = plane_of_matrix(matrices[plane])
+        s = 1.0 if np.dot(np.asarray(ref, dtype=np.float64) - offset - q, n) >= 0 else -1.0
+        chosen.append({"plane": plane, "keep": "positive" if s > 0 else "negative", "offset": round(-margin * s, 6)})
+    return chosen
+
+
 def main():
     scan = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else SCAN
     out = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else os.path.join(HERE, "project.json")
@@ -108,25 +133,11 @@ def main():
     draft = {"version": 1, "name": "chapel", "offset": offset, "preview_points": 2_000_000,
              "pose": "none", "scans": [{"name": "scan", "path": scan}], "landmarks": landmarks,
              "planes": planes, "components": [], "remainder": REMAINDER}
-    p = project_io.validate(json.loads(json.dumps(draft)))
     centre = project_io.scans_centre([c], [np.eye(4)])
-    matrices, fits = project_io.plane_matrices(p, scan_centre=centre)
-    # offset copies must move towards the room: flip the distance where the fit's normal points out
-    for i, (name, src, d) in enumerate(OFFSETS):
-        q, n = plane_of_matrix(matrices[src])
-        if np.dot(centre - q, n) < 0:
-            planes[len(SPOTS) + i]["distance"] = -d
-    p = project_io.validate(json.loads(json.dumps(draft)))
-    matrices, fits = project_io.plane_matrices(p, scan_centre=centre)
+    matrices, fits = fit_planes(draft, OFFSETS, centre)
     components = []
     for name, uses in COMPONENTS:
-        chosen = []
-        for plane, ref, margin in uses:
-            q, n = plane_of_matrix(matrices[plane])
-            s = 1.0 if np.dot(np.asarray(ref, dtype=np.float64) - c.offset - q, n) >= 0 else -1.0
-            chosen.append({"plane": plane, "keep": "positive" if s > 0 else "negative",
-                           "offset": round(-margin * s, 6)})
-        components.append({"name": name, "planes": chosen, "mesh": dict(MESH),
+        components.append({"name": name, "planes": kept_sides(matrices, uses, c.offset), "mesh": dict(MESH),
                            "holes": dict(FILLED if name in FILL else HOLES)})
     draft["components"] = components
     draft["remainder_mesh"] = dict(MESH)

@@ -23,10 +23,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "addon"))
 sys.path.insert(0, os.path.join(HERE, "..", "chapel"))
 
-from make_project import FILLED, HOLES, MESH, snap  # noqa: E402  (the chapel's: same settings)
+from make_project import FILLED, HOLES, MESH, fit_planes, kept_sides, snap  # noqa: E402  (the chapel's)
 from reliquary import project as project_io  # noqa: E402
 from reliquary.outofcore import rows_at, scan_rows  # noqa: E402
-from reliquary.pipeline import plane_of_matrix  # noqa: E402
 from reliquary.preview import preview_indices  # noqa: E402
 
 PREVIEW = 2_000_000
@@ -96,21 +95,10 @@ def main():
              "scans": [{"name": "scan", "path": scan}], "landmarks": landmarks, "planes": planes,
              "components": [], "remainder": "vault"}
     centre = np.array([params["bays"] * params["bay_length"] / 2, params["width"] / 2, 1.5])
-    p = project_io.validate(json.loads(json.dumps(draft)))
-    matrices, fits = project_io.plane_matrices(p, scan_centre=centre)
-    for i, (name, src, d) in enumerate(offsets):  # offset copies move into the crypt
-        q, nrm = plane_of_matrix(matrices[src])
-        if np.dot(centre - q, nrm) < 0:
-            planes[len(spots) + i]["distance"] = -d
-    p = project_io.validate(json.loads(json.dumps(draft)))
-    matrices, fits = project_io.plane_matrices(p, scan_centre=centre)
+    matrices, fits = fit_planes(draft, offsets, centre)
     components = []
     for name, uses in components_for(params):
-        chosen = []
-        for plane, ref, margin in uses:
-            q, nrm = plane_of_matrix(matrices[plane])
-            s = 1.0 if np.dot(np.asarray(ref, dtype=np.float64) - q, nrm) >= 0 else -1.0
-            chosen.append({"plane": plane, "keep": "positive" if s > 0 else "negative", "offset": round(-margin * s, 6)})
+        chosen = kept_sides(matrices, uses, np.zeros(3))
         filled = name.endswith("-north") or name.endswith("-south")
         components.append({"name": name, "planes": chosen, "mesh": dict(PLAIN if name == "ground" else MESH),
                            "holes": dict(FILLED if filled else HOLES)})

@@ -90,6 +90,15 @@ py::dict station_dict(ScanStation s) {
                      RQ_FIELD(S, columns), RQ_FIELD(S, rows), RQ_FIELD(S, points));
 }
 
+// A simulation summary (the chapel's or the crypt's: the same field names) as a dict.
+template <class S>
+py::dict summary_dict(S s) {
+  return result_dict(std::move(s), RQ_FIELD_AS(S, stations, list_of(station_dict)), RQ_FIELD(S, angular_step_deg),
+                     RQ_FIELD(S, points), RQ_FIELD(S, points_per_part), RQ_FIELD(S, triangles_per_part),
+                     RQ_FIELD(S, area_per_part), RQ_FIELD(S, vertices), RQ_FIELD(S, triangles),
+                     RQ_FIELD(S, generate_seconds), RQ_FIELD(S, scan_seconds), RQ_FIELD(S, write_seconds));
+}
+
 RowMatX3d station_rows(const std::vector<Eigen::Vector3d>& v) {
   RowMatX3d st(v.size(), 3);
   for (size_t i = 0; i < v.size(); ++i) st.row(i) = v[i].transpose();
@@ -190,12 +199,7 @@ void bind_tls_simulator(py::module_& m) {
         SimulationSummary s = run_released(progress, [&](ProgressCallback cb) {
           return simulate_chapel_to_directory(out_dir, p, seed, st, o, out, cb);
         });
-        using S = SimulationSummary;
-        py::dict d = result_dict(std::move(s), RQ_FIELD_AS(S, stations, list_of(station_dict)),
-                                 RQ_FIELD(S, angular_step_deg), RQ_FIELD(S, points), RQ_FIELD(S, points_per_part),
-                                 RQ_FIELD(S, triangles_per_part), RQ_FIELD(S, area_per_part), RQ_FIELD(S, vertices),
-                                 RQ_FIELD(S, triangles), RQ_FIELD(S, generate_seconds), RQ_FIELD(S, scan_seconds),
-                                 RQ_FIELD(S, write_seconds));
+        py::dict d = summary_dict(std::move(s));
         d["parameters"] = parameters_to_dict(p);  // the scene parameters used (defaults filled in)
         return d;
       },
@@ -241,12 +245,7 @@ void bind_tls_simulator(py::module_& m) {
         CryptSimulationSummary s = run_released(progress, [&](ProgressCallback cb) {
           return simulate_crypt_to_directory(out_dir, p, seed, st, o, cb);
         });
-        using S = CryptSimulationSummary;
-        py::dict d = result_dict(std::move(s), RQ_FIELD_AS(S, stations, list_of(station_dict)),
-                                 RQ_FIELD(S, angular_step_deg), RQ_FIELD(S, points), RQ_FIELD(S, points_per_part),
-                                 RQ_FIELD(S, triangles_per_part), RQ_FIELD(S, area_per_part), RQ_FIELD(S, vertices),
-                                 RQ_FIELD(S, triangles), RQ_FIELD(S, generate_seconds), RQ_FIELD(S, scan_seconds),
-                                 RQ_FIELD(S, write_seconds));
+        py::dict d = summary_dict(std::move(s));
         d["parameters"] = crypt_to_dict(p);
         return d;
       },

@@ -89,3 +89,22 @@ def test_crypt_project_and_out_of_core_run(crypt):
     assert rep["meshes"]["vault"]["tiles"] >= 2
     assert rep["model"]["nonmanifold_edges"] == 0 and rep["model"]["triangles"] > 20_000
     assert all(t["peak_mb"] < 1000 for t in rep["tasks"])
+
+
+def test_threads_give_the_same_model(crypt):
+    """In memory, --threads 2 (two component tasks at once) gives the one-thread run's model byte for
+    byte and its report steps in project order."""
+    project = os.path.join(crypt, "project.json")
+    if not os.path.exists(project):
+        test_crypt_project_and_out_of_core_run(crypt)
+    outs = []
+    for threads in ("1", "2"):
+        out = os.path.join(crypt, "threads" + threads)
+        cli("reconstruct", project, "--out", out, "--threads", threads)
+        outs.append(out)
+    a, b = (open(os.path.join(o, "crypt_model.ply"), "rb").read() for o in outs)
+    assert a == b
+    steps = [[s["step"] for s in json.load(open(os.path.join(o, "report.json")))["steps"]] for o in outs]
+    assert steps[0] == steps[1]
+    r = cli("reconstruct", project, "--out", outs[1], "--threads", "2", "--memory", "1GB", check=False)
+    assert r.returncode == 2 and "threads is for the in-memory run" in r.stderr

@@ -102,40 +102,22 @@ def run(args):
             angular_step_deg=args.angular_step, scanner=scanner_used,
             scan_pts=not args.no_pts, station_files=not args.no_station_files,
             decimals=args.decimals, progress=progress)
-    stations_out = []
-    for i, s in enumerate(summary["stations"]):
-        entry = {"index": i, "position": s["position"], "yaw": s["yaw"],
-                 "pose": s["pose"].tolist(), "columns": s["columns"], "rows": s["rows"],
-                 "points": s["points"]}
+    from ..simulate_crypt import scene_document, station_entries
+
+    stations_out = station_entries(summary["stations"])
+    for i, entry in enumerate(stations_out):
         if not args.no_station_files:
             entry["files"] = {"ptx": "stations/station_%02d.ptx" % i,
                               "pts": "stations/station_%02d.pts" % i}
-        stations_out.append(entry)
     files = {"scan_ply": "scan.ply", "truth_ply": "truth.ply"}
     if not args.no_pts:
         files["scan_pts"] = "scan.pts"
-    doc = {
-        "format": SCENE_FORMAT,
-        "seed": seed,
-        "requested_points": args.points,
-        "points": summary["points"],
-        "angular_step_deg": summary["angular_step_deg"],
-        "units": "metres; x west to east, y south to north, z up, floor at z = 0",
-        "parts": [{"id": i, "name": name, "points": summary["points_per_part"][i],
-                   "triangles": summary["triangles_per_part"][i], "area": summary["area_per_part"][i]}
-                  for i, name in enumerate(m.chapel_part_names())],
-        "materials": list(m.chapel_material_names()),
-        "truth_labels": "per vertex: 'part' and 'material' (parts and materials never share vertices)",
-        "intensity": "scan.ply/.pts: Leica units -2048..2047; .ptx: [0, 1]",
-        "stations": stations_out,
-        "scanner": scanner_used,
-        "parameters": summary["parameters"],
-        "triangles": summary["triangles"],
-        "vertices": summary["vertices"],
-        "seconds": {"generate": summary["generate_seconds"], "scan": summary["scan_seconds"],
-                    "write": summary["write_seconds"]},
-        "files": files,
-    }
+    doc = scene_document(summary, m.chapel_part_names(), stations=stations_out, scanner=scanner_used,
+                         format=SCENE_FORMAT, seed=seed, requested_points=args.points,
+                         units="metres; x west to east, y south to north, z up, floor at z = 0",
+                         truth_labels="per vertex: 'part' and 'material' (parts and materials never share vertices)",
+                         intensity="scan.ply/.pts: Leica units -2048..2047; .ptx: [0, 1]")
+    doc["files"] = files
     if args.e57:
         from ..simulate_e57 import write_stations_e57
         write_stations_e57(args.out_dir, summary["stations"])
