@@ -178,3 +178,47 @@ TEST(Simulator, OcclusionHolesBehindShelvesAndUnderStacks) {
 }
 
 }  // namespace
+
+TEST(Simulator, StreamGivesEachStationsPointsOfTheWholeScan) {
+  const rq::ChapelScene scene = rq::generate_chapel(small_chapel(), 3);
+  const std::vector<Eigen::Vector3d> stations(scene.default_stations.begin(), scene.default_stations.begin() + 4);
+  rq::ScannerOptions o;
+  o.total_points = 40000;
+  const rq::TlsScan whole = rq::simulate_tls_scan(scene.mesh, stations, o);
+  int64_t at = 0;
+  int seen = 0;
+  const double step = rq::simulate_tls_scan_stream(scene.mesh, stations, o, [&](int s, rq::TlsScan&& one) {
+    ASSERT_EQ(s, seen++);
+    ASSERT_EQ(one.stations.size(), 1u);
+    const int64_t n = one.cloud.size();
+    EXPECT_EQ(n, whole.stations[s].points);
+    EXPECT_TRUE(one.cloud.positions == whole.cloud.positions.middleRows(at, n));
+    EXPECT_TRUE(one.cloud.colors == whole.cloud.colors.middleRows(at, n));
+    EXPECT_TRUE(one.cell == whole.cell.segment(at, n));
+    EXPECT_TRUE(one.cloud.labels.at("part") == whole.cloud.labels.at("part").segment(at, n));
+    EXPECT_TRUE((one.cloud.station.array() == 0).all());
+    EXPECT_TRUE((whole.cloud.station.segment(at, n).array() == s).all());
+    at += n;
+  });
+  EXPECT_EQ(seen, 4);
+  EXPECT_EQ(at, whole.cloud.size());
+  EXPECT_DOUBLE_EQ(step, whole.angular_step_deg);
+}
+
+TEST(Crypt, BaysPiersShelvesAndStacks) {
+  rq::CryptParameters p;
+  p.bays = 3;
+  const rq::ChapelScene crypt = rq::generate_crypt(p, 1);
+  EXPECT_EQ(rq::crypt_part_count(p), 12);
+  EXPECT_EQ(rq::crypt_part_name(5, p), "bay-1-stack");
+  EXPECT_EQ(rq::crypt_part_name(12, p), "unknown");
+  std::vector<int> faces(12, 0);
+  for (Eigen::Index f = 0; f < crypt.mesh.faces.rows(); ++f) faces[crypt.mesh.face_part[f]]++;
+  for (int part : {0, 1, 2, 3, 4, 6, 7, 8, 9, 10}) EXPECT_GT(faces[part], 0) << rq::crypt_part_name(part, p);
+  EXPECT_EQ(faces[5], 0);   // no stack in the first bay
+  EXPECT_EQ(faces[11], 0);  // nor in the third
+  EXPECT_EQ(crypt.default_stations.size(), 24u);
+  EXPECT_NEAR(crypt.mesh.vertices.col(0).maxCoeff(), 13.5f, 1e-4f);
+  p.pier_depth = 0.3;  // shallower than the shelves
+  EXPECT_THROW(rq::generate_crypt(p, 1), std::invalid_argument);
+}
