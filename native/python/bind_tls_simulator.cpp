@@ -24,35 +24,46 @@ void for_each_parameter(ChapelParameters& p, F&& f) {
   f("step_tread", p.step_tread);
 }
 
-py::dict parameters_to_dict(ChapelParameters p) {
+// CryptParameters' fields, for to_dict / from_dict.
+template <class F>
+void for_each_parameter(CryptParameters& p, F&& f) {
+  f("bays", p.bays); f("bay_length", p.bay_length); f("width", p.width); f("wall_height", p.wall_height);
+  f("vault_rise", p.vault_rise); f("pier_width", p.pier_width); f("pier_depth", p.pier_depth);
+  f("arch_depth", p.arch_depth); f("grid", p.grid); f("stack_size", p.stack_size);
+  f("bones_per_stack", p.bones_per_stack); f("crania_per_stack", p.crania_per_stack);
+}
+
+// Parameters <-> dict, field by field (unknown keys are errors, so typos do not pass); `what`
+// names them in messages ("scene", "crypt").
+template <class P>
+py::dict to_dict(P p) {
   py::dict d;
   for_each_parameter(p, [&](const char* k, auto& v) { d[k] = v; });
   return d;
 }
 
-ChapelParameters parameters_from_dict(py::object obj) {
-  ChapelParameters p;
+template <class P>
+P from_dict(py::object obj, const char* what) {
+  P p;
   if (obj.is_none()) return p;
   py::dict d = obj.cast<py::dict>();
-  size_t used = 0;
+  py::dict known = to_dict(p);
+  for (auto [k, v] : d)
+    if (!known.contains(k)) throw py::value_error(std::string("unknown ") + what + " parameter '" + std::string(py::str(k)) + "'");
   for_each_parameter(p, [&](const char* k, auto& v) {
     if (!d.contains(k)) return;
-    ++used;
     try {
       v = d[k].cast<std::decay_t<decltype(v)>>();
     } catch (const py::cast_error&) {
-      throw py::value_error(std::string("scene parameter '") + k + "': wrong type (" +
+      throw py::value_error(std::string(what) + " parameter '" + k + "': wrong type (" +
                             std::string(py::str(py::type::of(d[k]).attr("__name__"))) + ")");
     }
   });
-  if (used != d.size()) {
-    ChapelParameters defaults;
-    py::dict known = parameters_to_dict(defaults);
-    for (auto [k, v] : d)
-      if (!known.contains(k)) throw py::value_error("unknown scene parameter '" + std::string(py::str(k)) + "'");
-  }
   return p;
 }
+
+py::dict parameters_to_dict(ChapelParameters p) { return to_dict(p); }
+ChapelParameters parameters_from_dict(py::object obj) { return from_dict<ChapelParameters>(obj, "scene"); }
 
 std::vector<Eigen::Vector3d> stations_from(py::object obj) {
   std::vector<Eigen::Vector3d> out;
@@ -105,39 +116,8 @@ RowMatX3d station_rows(const std::vector<Eigen::Vector3d>& v) {
   return st;
 }
 
-// CryptParameters <-> dict, as the chapel's.
-template <class F>
-void for_each_crypt_parameter(CryptParameters& p, F&& f) {
-  f("bays", p.bays); f("bay_length", p.bay_length); f("width", p.width); f("wall_height", p.wall_height);
-  f("vault_rise", p.vault_rise); f("pier_width", p.pier_width); f("pier_depth", p.pier_depth);
-  f("arch_depth", p.arch_depth); f("grid", p.grid); f("stack_size", p.stack_size);
-  f("bones_per_stack", p.bones_per_stack); f("crania_per_stack", p.crania_per_stack);
-}
-
-py::dict crypt_to_dict(CryptParameters p) {
-  py::dict d;
-  for_each_crypt_parameter(p, [&](const char* k, auto& v) { d[k] = v; });
-  return d;
-}
-
-CryptParameters crypt_from_dict(py::object obj) {
-  CryptParameters p;
-  if (obj.is_none()) return p;
-  py::dict d = obj.cast<py::dict>();
-  py::dict known = crypt_to_dict(p);
-  for (auto [k, v] : d)
-    if (!known.contains(k)) throw py::value_error("unknown crypt parameter '" + std::string(py::str(k)) + "'");
-  for_each_crypt_parameter(p, [&](const char* k, auto& v) {
-    if (!d.contains(k)) return;
-    try {
-      v = d[k].cast<std::decay_t<decltype(v)>>();
-    } catch (const py::cast_error&) {
-      throw py::value_error(std::string("crypt parameter '") + k + "': wrong type (" +
-                            std::string(py::str(py::type::of(d[k]).attr("__name__"))) + ")");
-    }
-  });
-  return p;
-}
+py::dict crypt_to_dict(CryptParameters p) { return to_dict(p); }
+CryptParameters crypt_from_dict(py::object obj) { return from_dict<CryptParameters>(obj, "crypt"); }
 
 py::dict labelled_mesh_dict(ChapelScene s) {
   using M = LabelledMesh;
@@ -145,6 +125,29 @@ py::dict labelled_mesh_dict(ChapelScene s) {
                            RQ_FIELD(M, vertex_part), RQ_FIELD(M, face_part), RQ_FIELD(M, face_material));
   d["default_stations"] = to_numpy(station_rows(s.default_stations));  // ChapelScene: mesh + stations
   return d;
+}
+
+// The scene generate() builds (the GIL released meanwhile) as a dict.
+template <class Generate>
+py::dict scene_dict(Generate&& generate) {
+  ChapelScene s;
+  {
+    py::gil_scoped_release release;
+    s = generate();
+  }
+  return labelled_mesh_dict(std::move(s));
+}
+
+// m.NAME(parameters=None, seed=1): the scene generate(from_dict(parameters), seed) builds, as a dict.
+template <class FromDict, class Generate>
+void def_scene(py::module_& m, const char* name, FromDict from_dict, Generate generate, const char* doc) {
+  m.def(
+      name,
+      [from_dict, generate](py::object parameters, uint64_t seed) {
+        const auto p = from_dict(parameters);
+        return scene_dict([&] { return generate(p, seed); });
+      },
+      py::arg("parameters") = py::none(), py::arg("seed") = 1, doc);
 }
 
 }  // namespace
@@ -163,19 +166,8 @@ void bind_tls_simulator(py::module_& m) {
   m.def("default_chapel_parameters", [] { return parameters_to_dict(ChapelParameters{}); },
         "The built-in chapel parameters (metres) as a dict; override keys in simulate_chapel().");
 
-  m.def(
-      "generate_chapel",
-      [](py::object parameters, uint64_t seed) {
-        ChapelParameters p = parameters_from_dict(parameters);
-        ChapelScene s;
-        {
-          py::gil_scoped_release release;
-          s = generate_chapel(p, seed);
-        }
-        return labelled_mesh_dict(std::move(s));
-      },
-      py::arg("parameters") = py::none(), py::arg("seed") = 1,
-      "The chapel mesh: dict(vertices, faces, colors, vertex_part, face_part, face_material, default_stations).");
+  def_scene(m, "generate_chapel", parameters_from_dict, generate_chapel, "The chapel mesh: dict(vertices, faces, colors, vertex_part, face_part, "
+            "face_material, default_stations).");
 
   m.def(
       "chapel_stations",
@@ -222,19 +214,8 @@ void bind_tls_simulator(py::module_& m) {
       },
       py::arg("parameters") = py::none(),
       "Crypt part names by id (0 vault, 1 ground, 2 piers, then bay-B-north, bay-B-south, bay-B-stack per bay).");
-  m.def(
-      "generate_crypt",
-      [](py::object parameters, uint64_t seed) {
-        CryptParameters p = crypt_from_dict(parameters);
-        ChapelScene s;
-        {
-          py::gil_scoped_release release;
-          s = generate_crypt(p, seed);
-        }
-        return labelled_mesh_dict(std::move(s));
-      },
-      py::arg("parameters") = py::none(), py::arg("seed") = 1,
-      "The crypt mesh: dict(vertices, faces, colors, vertex_part, face_part, face_material, default_stations).");
+  def_scene(m, "generate_crypt", crypt_from_dict, generate_crypt, "The crypt mesh: dict(vertices, faces, colors, vertex_part, face_part, "
+            "face_material, default_stations).");
   m.def(
       "simulate_crypt",
       [](const std::string& out_dir, py::object parameters, int64_t points, py::object stations, uint64_t seed,
