@@ -130,8 +130,9 @@ void scan_station(const MeshIndex& index, const LabelledMesh& mesh, const RowMat
 
 }  // namespace
 
-TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
-                          const ScannerOptions& o, const ProgressCallback& progress) {
+double simulate_tls_scan_stream(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
+                                const ScannerOptions& o, const std::function<void(int, TlsScan&&)>& sink,
+                                const ProgressCallback& progress) {
   validate_mesh(mesh);
   if (stations.empty()) throw std::invalid_argument("simulate_tls_scan: expected at least one station");
   for (const auto& s : stations)
@@ -188,15 +189,14 @@ TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vec
   if (double(g.columns) * g.rows > 2.0e9)
     throw std::invalid_argument("simulate_tls_scan: the angular step gives more than 2e9 rays per station");
 
-  TlsScan scan;
-  scan.angular_step_deg = step;
-  std::vector<std::vector<Cell>> per_station(K);
   for (int s = 0; s < K; ++s) {
-    scan_station(index, mesh, normals, stations[s], yaw[s], g, step, o, station_seed(s), per_station[s],
+    std::vector<Cell> cells;
+    scan_station(index, mesh, normals, stations[s], yaw[s], g, step, o, station_seed(s), cells,
                  [&](int done, int total) {
                    report_progress(progress, 0.95f * (float(s) + float(done) / float(total)) / float(K));
                  });
-    // Compact right away so peak memory stays near one station's grid plus the points.
+    TlsScan one;
+    one.angular_step_deg = step;
     ScanStation st;
     st.position = stations[s];
     st.yaw = yaw[s];
@@ -204,46 +204,70 @@ TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vec
     st.pose.block<3, 1>(0, 3) = stations[s];
     st.columns = g.columns;
     st.rows = g.rows;
-    for (const Cell& c : per_station[s]) st.points += c.hit;
-    scan.stations.push_back(st);
-    // Keep only the hits, and their cells (for .ptx), to bound memory.
-    std::vector<Cell> hits;
-    hits.reserve(size_t(st.points));
-    const Eigen::Index first = scan.cell.size();
-    scan.cell.conservativeResize(first + Eigen::Index(st.points));
-    for (size_t i = 0; i < per_station[s].size(); ++i)
-      if (per_station[s][i].hit) {
-        scan.cell[first + Eigen::Index(hits.size())] = int32_t(i);
-        hits.push_back(per_station[s][i]);
-      }
-    per_station[s] = std::move(hits);
+    for (const Cell& c : cells) st.points += c.hit;
+    one.stations.push_back(st);
+    // Only the hits, with their cells (for .ptx).
+    std::vector<uint32_t> hit;
+    hit.reserve(size_t(st.points));
+    for (size_t i = 0; i < cells.size(); ++i)
+      if (cells[i].hit) hit.push_back(uint32_t(i));
+    const Eigen::Index n = Eigen::Index(hit.size());
+    PointCloud& cloud = one.cloud;
+    cloud.positions.resize(n, 3);
+    cloud.colors.resize(n, 3);
+    cloud.intensity.resize(n);
+    cloud.station = VecXi::Zero(n);
+    one.cell.resize(n);
+    VecXi part(n);
+    tbb::parallel_for(Eigen::Index(0), n, [&](Eigen::Index i) {
+      const Cell& c = cells[hit[size_t(i)]];
+      cloud.positions.row(i) = c.position.transpose();
+      cloud.colors.row(i) = c.color.transpose();
+      cloud.intensity[i] = c.intensity;
+      part[i] = c.part;
+      one.cell[i] = int32_t(hit[size_t(i)]);
+    });
+    std::vector<Cell>().swap(cells);
+    Station cs;
+    cs.position = stations[s];
+    cs.transform = st.pose;
+    cs.has_position = true;
+    cloud.stations.push_back(cs);
+    cloud.labels["part"] = std::move(part);
+    sink(s, std::move(one));
   }
+  return step;
+}
+
+TlsScan simulate_tls_scan(const LabelledMesh& mesh, const std::vector<Eigen::Vector3d>& stations,
+                          const ScannerOptions& o, const ProgressCallback& progress) {
+  std::vector<TlsScan> per_station(stations.size());
+  TlsScan scan;
+  scan.angular_step_deg = simulate_tls_scan_stream(
+      mesh, stations, o, [&](int s, TlsScan&& one) { per_station[size_t(s)] = std::move(one); }, progress);
   int64_t total = 0;
-  for (const auto& st : scan.stations) total += st.points;
+  for (const TlsScan& one : per_station) total += one.cloud.size();
   PointCloud& cloud = scan.cloud;
   cloud.positions.resize(total, 3);
   cloud.colors.resize(total, 3);
   cloud.intensity.resize(total);
   cloud.station.resize(total);
+  scan.cell.resize(total);
   VecXi part(total);
   int64_t at = 0;
-  for (int s = 0; s < K; ++s) {
-    const auto& hits = per_station[s];
-    tbb::parallel_for(size_t(0), hits.size(), [&](size_t i) {
-      const Cell& c = hits[i];
-      cloud.positions.row(at + int64_t(i)) = c.position.transpose();
-      cloud.colors.row(at + int64_t(i)) = c.color.transpose();
-      cloud.intensity[at + int64_t(i)] = c.intensity;
-      cloud.station[at + int64_t(i)] = s;
-      part[at + int64_t(i)] = c.part;
-    });
-    at += int64_t(hits.size());
-    std::vector<Cell>().swap(per_station[s]);
-    Station st;
-    st.position = stations[s];
-    st.transform = scan.stations[s].pose;
-    st.has_position = true;
-    cloud.stations.push_back(st);
+  for (int s = 0; s < int(per_station.size()); ++s) {
+    TlsScan& one = per_station[size_t(s)];
+    const int64_t n = one.cloud.size();
+    cloud.positions.middleRows(at, n) = one.cloud.positions;
+    cloud.colors.middleRows(at, n) = one.cloud.colors;
+    cloud.intensity.segment(at, n) = one.cloud.intensity;
+    cloud.station.segment(at, n).setConstant(s);
+    scan.cell.segment(at, n) = one.cell;
+    part.segment(at, n) = one.cloud.labels.at("part");
+    at += n;
+    scan.stations.push_back(one.stations[0]);
+    cloud.stations.push_back(one.cloud.stations[0]);
+    one = TlsScan();
   }
   cloud.labels["part"] = std::move(part);
   report_progress(progress, 1.f);
@@ -293,6 +317,97 @@ void close_file(std::unique_ptr<detail::AtomicFile>& f, const std::string& path)
   (void)path;
   f->commit();
 }
+
+// Triangles and true area (m^2) per part id in [0, parts), added to triangles[] and area[].
+void tally_parts(const LabelledMesh& m, int parts, int64_t* triangles, double* area) {
+  for (Eigen::Index f = 0; f < m.faces.rows(); ++f) {
+    const int p = m.face_part[f];
+    if (p < 0 || p >= parts) continue;
+    const Eigen::Vector3d a = m.vertices.row(m.faces(f, 0)).cast<double>(), b = m.vertices.row(m.faces(f, 1)).cast<double>(),
+                          c = m.vertices.row(m.faces(f, 2)).cast<double>();
+    triangles[p] += 1;
+    area[p] += 0.5 * (b - a).cross(c - a).norm();
+  }
+}
+
+// The scene from generate(), timed, its sizes and per-part triangles and areas in `sum` (whose
+// per-part arrays are sized already); empty `stations` become the scene's default ones.
+template <class Summary, class Generate>
+ChapelScene summarised_scene(Summary& sum, Generate&& generate, std::vector<Eigen::Vector3d>& stations) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ChapelScene scene = generate();
+  if (stations.empty()) stations = scene.default_stations;
+  sum.generate_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.vertices = scene.mesh.vertices.rows();
+  sum.triangles = scene.mesh.faces.rows();
+  tally_parts(scene.mesh, int(sum.triangles_per_part.size()), sum.triangles_per_part.data(), sum.area_per_part.data());
+  return scene;
+}
+
+// scan.ply written as it comes: room for the header (its vertex count and station comments are
+// known only at the end) is reserved at the start and filled in when complete; the header's last
+// comment pads it to the reserved size. Rows: x y z float, red green blue uchar, intensity float,
+// station int, part int (little endian), as write_ply lays out the chapel's scan.
+class StreamedScanPly {
+ public:
+  StreamedScanPly(const std::string& path, size_t stations) : path_(path), file_(path) {
+    reserved_ = 4096 + 64 * stations;
+    std::vector<char> zeros(reserved_, ' ');
+    file_.write(zeros.data(), zeros.size());
+  }
+
+  void append(const TlsScan& one, int station) {
+    const PointCloud& c = one.cloud;
+    const VecXi& part = c.labels.at("part");
+    const int64_t n = c.size();
+    constexpr size_t stride = 12 + 3 + 4 + 4 + 4;
+    const int64_t block = 1 << 16;
+    std::vector<char> buf(size_t(block) * stride);
+    for (int64_t b0 = 0; b0 < n; b0 += block) {
+      const int64_t b1 = std::min(n, b0 + block);
+      char* p = buf.data();
+      for (int64_t i = b0; i < b1; ++i, p += stride) {
+        const float xyz[3] = {c.positions(i, 0), c.positions(i, 1), c.positions(i, 2)};
+        std::memcpy(p, xyz, 12);
+        for (int k = 0; k < 3; ++k) p[12 + k] = char(c.colors(i, k));
+        std::memcpy(p + 15, &c.intensity[i], 4);
+        const int32_t ids[2] = {station, part[i]};
+        std::memcpy(p + 19, ids, 8);
+      }
+      file_.write(buf.data(), size_t(b1 - b0) * stride);
+    }
+    rows_ += n;
+  }
+
+  void commit(const std::vector<ScanStation>& stations) {
+    std::string head = "ply\nformat binary_little_endian 1.0\ncomment written by Reliquary (crypt simulation)\n";
+    char line[160];
+    for (size_t s = 0; s < stations.size(); ++s) {
+      std::snprintf(line, sizeof line, "comment station %zu %.6f %.6f %.6f\n", s, stations[s].position.x(),
+                    stations[s].position.y(), stations[s].position.z());
+      head += line;
+    }
+    head += "element vertex " + std::to_string(rows_) + "\n";
+    for (const char* prop : {"float x", "float y", "float z", "uchar red", "uchar green", "uchar blue",
+                             "float intensity", "int station", "int part"})
+      head += std::string("property ") + prop + "\n";
+    const std::string tail = "end_header\n";
+    const size_t pad_line = std::strlen("comment ") + 1;  // "comment <spaces>\n"
+    if (head.size() + tail.size() + pad_line > reserved_)
+      throw std::runtime_error("crypt simulation: the header of '" + path_ + "' outgrew its reserved room");
+    head += "comment " + std::string(reserved_ - head.size() - tail.size() - pad_line, ' ') + "\n" + tail;
+    if (std::fflush(file_.file()) != 0 || std::fseek(file_.file(), 0, SEEK_SET) != 0)
+      throw std::runtime_error("cannot write '" + path_ + "': seek failed");
+    file_.write(head.data(), head.size());
+    file_.commit();
+  }
+
+ private:
+  std::string path_;
+  detail::AtomicFile file_;
+  size_t reserved_ = 0;
+  int64_t rows_ = 0;
+};
 
 std::vector<int64_t> station_starts(const TlsScan& scan) {
   std::vector<int64_t> start(scan.stations.size() + 1, 0);
@@ -389,27 +504,14 @@ SimulationSummary simulate_chapel_to_directory(const std::string& out_dir, const
   using clock = std::chrono::steady_clock;
   auto seconds = [](clock::time_point a) { return std::chrono::duration<double>(clock::now() - a).count(); };
   SimulationSummary sum;
-  auto t0 = clock::now();
-  ChapelScene scene = generate_chapel(parameters, seed);
-  if (stations.empty()) stations = scene.default_stations;
-  sum.generate_seconds = seconds(t0);
+  ChapelScene scene = summarised_scene(sum, [&] { return generate_chapel(parameters, seed); }, stations);
   const LabelledMesh& m = scene.mesh;
-  sum.vertices = m.vertices.rows();
-  sum.triangles = m.faces.rows();
-  for (Eigen::Index f = 0; f < m.faces.rows(); ++f) {
-    const int p = m.face_part[f];
-    if (p < 0 || p >= kChapelPartCount) continue;
-    const Eigen::Vector3d a = m.vertices.row(m.faces(f, 0)).cast<double>(), b = m.vertices.row(m.faces(f, 1)).cast<double>(),
-                          c = m.vertices.row(m.faces(f, 2)).cast<double>();
-    sum.triangles_per_part[p] += 1;
-    sum.area_per_part[p] += 0.5 * (b - a).cross(c - a).norm();
-  }
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(out_dir) / "stations", ec);
   if (ec) throw std::runtime_error("cannot create '" + out_dir + "/stations': " + ec.message());
 
   const ProgressCallback& outer = progress;
-  t0 = clock::now();
+  auto t0 = clock::now();
   TlsScan scan = simulate_tls_scan(m, stations, scanner, [&](float f) { return !outer || outer(0.9f * f); });
   sum.scan_seconds = seconds(t0);
   sum.stations = scan.stations;
@@ -446,6 +548,50 @@ SimulationSummary simulate_chapel_to_directory(const std::string& out_dir, const
       step_done();
     }
   sum.write_seconds = seconds(t0);
+  return sum;
+}
+
+CryptSimulationSummary simulate_crypt_to_directory(const std::string& out_dir, const CryptParameters& parameters,
+                                                   uint64_t seed, std::vector<Eigen::Vector3d> stations,
+                                                   const ScannerOptions& scanner, const ProgressCallback& progress) {
+  using clock = std::chrono::steady_clock;
+  auto seconds = [](clock::time_point a) { return std::chrono::duration<double>(clock::now() - a).count(); };
+  CryptSimulationSummary sum;
+  const int parts = crypt_part_count(parameters);
+  sum.points_per_part.assign(size_t(parts), 0);
+  sum.triangles_per_part.assign(size_t(parts), 0);
+  sum.area_per_part.assign(size_t(parts), 0.0);
+  ChapelScene scene = summarised_scene(sum, [&] { return generate_crypt(parameters, seed); }, stations);
+  const LabelledMesh& m = scene.mesh;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error("cannot create '" + out_dir + "': " + ec.message());
+  const std::filesystem::path dir(out_dir);
+  auto t0 = clock::now();
+  write_ply((dir / "truth.ply").string(), mesh_to_cloud(m));
+  double writing = seconds(t0);
+
+  t0 = clock::now();
+  StreamedScanPly ply((dir / "scan.ply").string(), stations.size());
+  sum.angular_step_deg = simulate_tls_scan_stream(
+      m, stations, scanner,
+      [&](int s, TlsScan&& one) {
+        const auto w0 = clock::now();
+        ply.append(one, s);
+        writing += seconds(w0);
+        sum.stations.push_back(one.stations[0]);
+        sum.points += one.cloud.size();
+        const VecXi& part = one.cloud.labels.at("part");
+        for (Eigen::Index i = 0; i < part.size(); ++i)
+          if (part[i] >= 0 && part[i] < parts) sum.points_per_part[size_t(part[i])] += 1;
+      },
+      progress);
+  const auto w0 = clock::now();
+  ply.commit(sum.stations);
+  writing += seconds(w0);
+  sum.scan_seconds = seconds(t0);
+  sum.write_seconds = writing;
+  report_progress(progress, 1.f);
   return sum;
 }
 

@@ -38,6 +38,9 @@ def register(subparsers):
     p.add_argument("--unregistered", default=None, metavar="DEG,M",
                    help="also write each station to OUT/unregistered/ in its own scanner frame, "
                         "turned by up to DEG degrees and moved up to M metres; true poses in scene.json")
+    p.add_argument("--crypt", type=A.int_range(1, 200), default=None, metavar="BAYS",
+                   help="simulate a crypt of BAYS vaulted bays (8 stations each) instead of the chapel, "
+                        "streamed to scan.ply (docs/simulator.md); --scene may override its parameters")
     p.set_defaults(func=run)
 
 
@@ -75,6 +78,8 @@ def run(args):
     seed = 1 if seed is None else int(seed)
     if args.points <= 0:
         raise ValueError("--points must be positive, got %d" % args.points)
+    if args.crypt is not None:
+        return run_crypt(args, parameters, scanner, stations, seed)
     m = native.load()
     if args.stations is not None:
         if args.stations < 1:
@@ -97,40 +102,22 @@ def run(args):
             angular_step_deg=args.angular_step, scanner=scanner_used,
             scan_pts=not args.no_pts, station_files=not args.no_station_files,
             decimals=args.decimals, progress=progress)
-    stations_out = []
-    for i, s in enumerate(summary["stations"]):
-        entry = {"index": i, "position": s["position"], "yaw": s["yaw"],
-                 "pose": s["pose"].tolist(), "columns": s["columns"], "rows": s["rows"],
-                 "points": s["points"]}
+    from ..simulate_crypt import scene_document, station_entries
+
+    stations_out = station_entries(summary["stations"])
+    for i, entry in enumerate(stations_out):
         if not args.no_station_files:
             entry["files"] = {"ptx": "stations/station_%02d.ptx" % i,
                               "pts": "stations/station_%02d.pts" % i}
-        stations_out.append(entry)
     files = {"scan_ply": "scan.ply", "truth_ply": "truth.ply"}
     if not args.no_pts:
         files["scan_pts"] = "scan.pts"
-    doc = {
-        "format": SCENE_FORMAT,
-        "seed": seed,
-        "requested_points": args.points,
-        "points": summary["points"],
-        "angular_step_deg": summary["angular_step_deg"],
-        "units": "metres; x west to east, y south to north, z up, floor at z = 0",
-        "parts": [{"id": i, "name": name, "points": summary["points_per_part"][i],
-                   "triangles": summary["triangles_per_part"][i], "area": summary["area_per_part"][i]}
-                  for i, name in enumerate(m.chapel_part_names())],
-        "materials": list(m.chapel_material_names()),
-        "truth_labels": "per vertex: 'part' and 'material' (parts and materials never share vertices)",
-        "intensity": "scan.ply/.pts: Leica units -2048..2047; .ptx: [0, 1]",
-        "stations": stations_out,
-        "scanner": scanner_used,
-        "parameters": summary["parameters"],
-        "triangles": summary["triangles"],
-        "vertices": summary["vertices"],
-        "seconds": {"generate": summary["generate_seconds"], "scan": summary["scan_seconds"],
-                    "write": summary["write_seconds"]},
-        "files": files,
-    }
+    doc = scene_document(summary, m.chapel_part_names(), stations=stations_out, scanner=scanner_used,
+                         format=SCENE_FORMAT, seed=seed, requested_points=args.points,
+                         units="metres; x west to east, y south to north, z up, floor at z = 0",
+                         truth_labels="per vertex: 'part' and 'material' (parts and materials never share vertices)",
+                         intensity="scan.ply/.pts: Leica units -2048..2047; .ptx: [0, 1]")
+    doc["files"] = files
     if args.e57:
         from ..simulate_e57 import write_stations_e57
         write_stations_e57(args.out_dir, summary["stations"])
@@ -146,4 +133,19 @@ def run(args):
           "scan %.1f s, write %.1f s" % (
               args.out_dir, summary["points"], len(stations_out), summary["angular_step_deg"],
               summary["triangles"], summary["scan_seconds"], summary["write_seconds"]))
+    return 0
+
+
+def run_crypt(args, parameters, scanner, stations, seed):
+    """`simulate --crypt BAYS`: the crypt, streamed (reliquary.simulate_crypt)."""
+    from ..simulate_crypt import simulate_crypt
+
+    if args.stations is not None or args.e57 or args.unregistered:
+        raise ValueError("--crypt: --stations, --e57 and --unregistered are for the chapel (the crypt has 8 stations a bay)")
+    with TerminalProgress("simulating crypt") as progress:
+        doc = simulate_crypt(args.out_dir, args.crypt, args.points, seed=seed, parameters=parameters, scanner=scanner,
+                             stations=stations, angular_step_deg=args.angular_step, progress=progress)
+    print("wrote %s: %d points from %d stations (step %.4f deg), truth %d triangles; scan + write %.1f s" % (
+        args.out_dir, doc["points"], len(doc["stations"]), doc["angular_step_deg"], doc["triangles"],
+        doc["seconds"]["scan"]))
     return 0
