@@ -64,6 +64,23 @@ def dataset(args):
     return scan, truth, project
 
 
+def mesh_variant(project, overrides, out):
+    """A copy of the project at `out` whose components and remainder are meshed with `overrides`
+    (mesh settings) on top of their own; returns its path."""
+    with open(project) as f:
+        data = json.load(f)
+    for sc in data["scans"]:  # the copy lives elsewhere: its scans by absolute path
+        sc["path"] = os.path.join(os.path.dirname(os.path.abspath(project)), sc["path"])
+    for c in data["components"]:
+        c["mesh"] = dict(c.get("mesh") or {}, **overrides)
+    if data.get("remainder_mesh") is not False:
+        data["remainder_mesh"] = dict(data.get("remainder_mesh") or {}, **overrides)
+    with open(out + ".tmp", "w") as f:
+        json.dump(data, f, indent=1)
+    os.replace(out + ".tmp", out)
+    return out
+
+
 def ply_vertex_property(path, name):
     """One per-vertex property of a binary little-endian PLY (our reader keeps only `part`)."""
     types = {"float": "<f4", "double": "<f8", "uchar": "u1", "char": "i1", "int": "<i4", "uint": "<u4",
@@ -293,6 +310,10 @@ def main():
     ap.add_argument("--fill-visibility", choices=("on", "off"), default="on",
                     help="off: the plane fills get no stations, so no visibility test and the auto face is the "
                          "one with most points near (how this bench ran before issue 20)")
+    ap.add_argument("--mesh", default="", help="JSON object of mesh settings applied to every component and the "
+                    "remainder of the project (a copy of it is written beside the results), e.g. "
+                    "'{\"size\": 0.01, \"radii\": [1, 2, 4]}'; its results go to a folder of their own")
+    ap.add_argument("--tag", default="", help="name of that folder's variant (default: the --mesh text)")
     ap.add_argument("--keep", action="store_true", help="keep the meshes (in the scratch folder)")
     ap.add_argument("--reuse", default="", help="methods whose kept mesh of an earlier run (same size and "
                     "settings) is scored again instead of recomputed, e.g. poisson")
@@ -313,7 +334,11 @@ def main():
     methods = [m for m in args.methods.split(",") if m]
     out_dir = os.path.join(os.path.abspath(args.scratch), "workflow_%s" % args.size + (
         "" if args.seed == 1 else "_seed%d" % args.seed) + ("" if args.fill_visibility == "on" else "_novis"))
+    if args.mesh:
+        out_dir += "_" + "".join(ch if ch.isalnum() or ch in ".-" else "_" for ch in (args.tag or args.mesh)).strip("_")
     os.makedirs(out_dir, exist_ok=True)
+    if args.mesh:
+        project = mesh_variant(project, json.loads(args.mesh), os.path.join(out_dir, "project.json"))
     load = open("/proc/loadavg").read().split()[:3]
     print("uptime load before: %s" % " ".join(load), flush=True)
 
@@ -321,7 +346,7 @@ def main():
     reuse = [m for m in args.reuse.split(",") if m]
     for method in methods:
         mesh = os.path.join(out_dir, method + ".ply")
-        key = dict(scan=scan, poisson_depth=args.poisson_depth, poisson_trim=args.poisson_trim,
+        key = dict(scan=scan, mesh=args.mesh, poisson_depth=args.poisson_depth, poisson_trim=args.poisson_trim,
                    fill_input=args.fill_input if method == "ours" else None,
                    fill_visibility=args.fill_visibility if method == "ours" else None)
         if method in reuse and os.path.exists(mesh) and os.path.exists(mesh + ".json"):
