@@ -144,8 +144,9 @@ class MeshSettings(Settings):
     count: int = setting(200000, "target point count when by is count", lo=100)
     normals_k: int = setting(16, "neighbours for the PCA normals", lo=3, hi=256)
     # 1 r first: a ball rolls only over surface curved no tighter than itself, and 1.5 r (about 1.7 cm
-    # at a 1 cm sample) is larger than a bone (docs/benchmarks.md, Workflow II, 2026-12-18)
-    radii: list = setting([1.0, 2.0, 4.0], "ball radii, increasing multiples of the sampled cloud's measured mean "
+    # at a 1 cm sample) is larger than a bone; 3 r last: a larger ball bridges the gaps between bones
+    # and crania (docs/benchmarks.md, Workflow II, 2026-12-18)
+    radii: list = setting([1.0, 2.0, 3.0], "ball radii, increasing multiples of the sampled cloud's measured mean "
                                            "spacing r",
                           kind="radii")
     min_component: int = setting(50, "drop mesh pieces with fewer faces (0 keeps all)", lo=0)

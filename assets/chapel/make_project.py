@@ -64,12 +64,16 @@ COMPONENTS = [
 ]
 REMAINDER = "roof"  # the vault and the two plain end walls
 
-# Workflow II (paper sections 3.3-3.4): Poisson-disk sampling at 1.2 cm, ball pivoting with radii
-# 1.5, 3 and 6 r (on this sample F-score 0.93 on a shelf against 0.88 with 2, 4 r), holes of up
+# Workflow II (paper sections 3.3-3.4): Poisson-disk sampling at 1.2 cm (1 cm for a scan of more
+# than DENSE points: the 10 M chapel's F-score at 5 mm 0.930 -> 0.954 with it and radii 1, 2, 3 r,
+# docs/benchmarks.md, Workflow II, 2026-12-18; on this 300 k sample the 1 cm disk keeps more points
+# for no better F and doubles the seams step), ball pivoting with radii 1, 2 and 3 r (the first ball
+# no larger than a bone: box F 0.806 / 0.802 -> 0.832 / 0.847 here against 1.5, 3, 6 r), holes of up
 # to 30 edges closed; the walls behind all five shelf runs are filled from their bounding box
 # (face auto: the busiest face looking away from the scanners, i.e. the wall).
-MESH = {"sampling": "poisson", "by": "radius", "size": 0.012, "normals_k": 16, "radii": [1.5, 3.0, 6.0],
+MESH = {"sampling": "poisson", "by": "radius", "size": 0.012, "normals_k": 16, "radii": [1.0, 2.0, 3.0],
         "min_component": 50}
+DENSE, DENSE_SIZE = 5_000_000, 0.01
 HOLES = {"close_max_edges": 30, "fill": [], "patches": []}
 FILLED = {"close_max_edges": 30, "fill": [{"face": "auto", "mode": "holes"}], "patches": []}
 FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3", "wall-shelf-4", "wall-shelf-5")
@@ -97,6 +101,7 @@ def main():
     scan = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else SCAN
     out = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else os.path.join(HERE, "project.json")
     c = cloud_io.read(scan)
+    mesh = dict(MESH, size=DENSE_SIZE) if len(c) > DENSE else dict(MESH)
     from reliquary import native
 
     index = native.load().PointIndex(c.positions)  # positions are the scene frame (local to the offset)
@@ -126,10 +131,10 @@ def main():
             s = 1.0 if np.dot(np.asarray(ref, dtype=np.float64) - c.offset - q, n) >= 0 else -1.0
             chosen.append({"plane": plane, "keep": "positive" if s > 0 else "negative",
                            "offset": round(-margin * s, 6)})
-        components.append({"name": name, "planes": chosen, "mesh": dict(MESH),
+        components.append({"name": name, "planes": chosen, "mesh": dict(mesh),
                            "holes": dict(FILLED if name in FILL else HOLES)})
     draft["components"] = components
-    draft["remainder_mesh"] = dict(MESH)
+    draft["remainder_mesh"] = dict(mesh)
     draft["finish"] = dict(FINISH)
     draft["openings"] = OPENINGS
     with open(os.path.join(HERE, "annotations.json"), encoding="utf-8") as f:  # the site's hotspots

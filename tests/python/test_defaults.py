@@ -40,7 +40,7 @@ def test_settings_written_in_the_project_win():
     assert (s.size, s.radii, derived) == (0.012, [2.0, 4.0], {})
     assert defaults.resolve_mesh(c, {"sampling": "none"})[1] == {}          # no size needed
     assert defaults.resolve_mesh(c, {"by": "count", "count": 500})[1] == {}
-    assert MeshSettings().size == 0.0 and MeshSettings().radii == [1.0, 2.0, 4.0]
+    assert MeshSettings().size == 0.0 and MeshSettings().radii == [1.0, 2.0, 3.0]
     with pytest.raises(ValueError, match=r"mesh.size: expected 0 \(derived from the spacing\) or 0.0001..100"):
         MeshSettings.parse({"size": 5e-5})
     # holes: fill 'auto' unless the project lists fills (an empty list is "no fill")

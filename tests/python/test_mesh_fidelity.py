@@ -3,7 +3,7 @@
 A ball pivots only over surface whose curvature radius is not much smaller than its own: with
 1.5 r as the first ball (r = the sample's mean spacing, about 1.1 cm at a 1 cm Poisson disk) the
 first ball is larger than a 1.5 cm bone, rolls over it and leaves its flanks open. The defaults
-(MeshSettings.radii 1, 2, 4 r; docs/benchmarks.md "Workflow II", 2026-12-18) start at 1 r."""
+(MeshSettings.radii 1, 2, 3 r; docs/benchmarks.md "Workflow II", 2026-12-18) start at 1 r."""
 import numpy as np
 import pytest
 
@@ -58,7 +58,7 @@ def scores(P, N, centres, axes, radii):
 
 
 def test_default_radii_start_at_one_spacing():
-    assert MeshSettings().radii == [1.0, 2.0, 4.0]
+    assert MeshSettings().radii == [1.0, 2.0, 3.0]
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
@@ -66,7 +66,8 @@ def test_default_radii_cover_thin_bones_better_than_the_old_ones(seed):
     P, N, centres, axes = bones(seed)
     p_new, cover_new = scores(P, N, centres, axes, MeshSettings().radii)
     p_old, cover_old = scores(P, N, centres, axes, [1.5, 3.0, 6.0])
-    # measured (seeds 0, 1, 2): coverage 0.902 / 0.877 / 0.893 against 0.849 / 0.834 / 0.856
+    # measured (seeds 0, 1, 2): coverage 0.902 / 0.877 / 0.895 against 0.849 / 0.834 / 0.856
     assert cover_new >= 0.86 and cover_new >= cover_old + 0.03
-    # and what is meshed stays on the bones (precision 0.91-0.96 for both)
-    assert p_new >= 0.89 and p_new >= p_old - 0.02
+    # and fewer triangles bridge the gaps between the bones: precision at 5 mm 0.955 / 0.965 / 0.948
+    # against 0.918 / 0.957 / 0.922
+    assert p_new >= 0.94 and p_new >= p_old

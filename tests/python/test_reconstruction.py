@@ -40,7 +40,7 @@ def wall_cloud(hole=True, spacing=0.01, seed=5):
 
 def test_mesh_settings_defaults_and_errors():
     s = MeshSettings.parse()
-    assert s == MeshSettings.parse({}) and s.radii == [1.0, 2.0, 4.0] and s == MeshSettings()
+    assert s == MeshSettings.parse({}) and s.radii == [1.0, 2.0, 3.0] and s == MeshSettings()
     assert s.size == 0.0  # derived from the component's measured spacing (defaults.resolve_mesh)
     assert MeshSettings.parse({"radii": "3, 6"}).radii == [3.0, 6.0]
     with pytest.raises(ValueError, match=r"mesh.size: expected 0..100, got -1"):
