@@ -166,7 +166,7 @@ void bind_hole_filling(py::module_& m) {
   m.def(
       "close_holes",
       [](py::handle vertices, py::handle faces, int max_edges, bool refine, bool fair, bool keep_outer,
-         std::vector<int32_t> keep_open, py::object progress) {
+         std::vector<int32_t> keep_open, py::object progress, int max_polygon) {
         auto V = f3(vertices, "vertices");
         auto F = i3(faces, "faces");
         CloseHolesOptions o;
@@ -175,15 +175,18 @@ void bind_hole_filling(py::module_& m) {
         o.fair = fair;
         o.keep_outer = keep_outer;
         o.keep_open = std::move(keep_open);
+        o.max_polygon = max_polygon;
         CloseHolesResult r = run_released(progress, [&](ProgressCallback cb) { return close_holes(V.map(), F.map(), o, cb); });
         using R = CloseHolesResult;
         return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, faces), RQ_FIELD(R, closed),
-                           RQ_FIELD(R, skipped), RQ_FIELD(R, new_vertices), RQ_FIELD(R, new_faces));
+                           RQ_FIELD(R, skipped), RQ_FIELD(R, new_vertices), RQ_FIELD(R, new_faces),
+                           RQ_FIELD(R, face_hole));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("max_edges") = 60, py::arg("refine") = true,
       py::arg("fair") = true, py::arg("keep_outer") = true, py::arg("keep_open") = std::vector<int32_t>{},
-      py::arg("progress") = py::none(),
+      py::arg("progress") = py::none(), py::arg("max_polygon") = CloseHolesOptions{}.max_polygon,
       "Closes holes of at most max_edges edges (Liepa 2003), except loops through a vertex of keep_open; "
+      "loops longer than max_polygon are cut by chords first. face_hole: the find_holes index of each new face; "
       "the originals come first in the result.");
 
   m.def(

@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <array>
-#include <functional>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -16,6 +16,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
+
+#include "detail/edge_table.h"
 
 namespace rq {
 
@@ -38,52 +40,90 @@ void validate(const Eigen::Ref<const RowMatX3f>& V, const Eigen::Ref<const RowMa
                                     std::to_string(F(f, k)) + ", expected [0, " + std::to_string(V.rows()) + ")");
 }
 
-// Loops of "hole half-edges" b->a for every face edge a->b without a twin: new triangles
-// containing them in this direction are oriented like the mesh.
-std::vector<std::vector<int32_t>> boundary_loops(const Eigen::Ref<const RowMatX3i>& F) {
-  std::unordered_map<Edge, int, EdgeHash> directed;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) directed[{F(f, k), F(f, (k + 1) % 3)}]++;
-  std::unordered_map<Edge, int, EdgeHash> count;
-  for (auto& [e, n] : directed) count[undirected(e.first, e.second)] += n;
-  std::unordered_map<int, std::vector<int>> out;  // vertex -> heads of hole half-edges
-  std::vector<Edge> hole_edges;
-  for (auto& [e, n] : directed)
-    if (count[undirected(e.first, e.second)] == 1) {
-      out[e.second].push_back(e.first);
-      hole_edges.push_back({e.second, e.first});
+// Boundary loops traced around each vertex's face fan, so the faces' orientation does not matter
+// (a merged model may hold pieces, or twisted patches, meshed with opposite normals): from a
+// boundary edge a-b arriving at b, the next boundary edge is the one met by turning about b
+// through the faces sharing manifold edges. Each loop is then directed so that most of its faces
+// run against it (a "hole half-edge" b->a for a face edge a->b): new triangles containing the
+// loop's edges in its direction are oriented like the faces around it. A loop that comes back to
+// a vertex (several boundaries meeting there) is split at that vertex.
+std::vector<std::vector<int32_t>> boundary_loops(const Eigen::Ref<const RowMatX3i>& F, const detail::EdgeTable& table) {
+  std::vector<Edge> boundary;
+  table.each_edge([&](uint64_t k, int n) {
+    const int a = detail::EdgeTable::first(k), b = detail::EdgeTable::second(k);
+    if (n == 1 && a != b) boundary.push_back({a, b});
+  });  // sorted: a deterministic order
+  auto only_face = [&](int a, int b) { return *table.faces(a, b).first; };
+  std::unordered_map<int, std::vector<int>> at;  // vertex -> other ends of its boundary edges
+  for (const Edge& e : boundary) { at[e.first].push_back(e.second); at[e.second].push_back(e.first); }
+  std::unordered_set<Edge, EdgeHash> used;
+  auto third = [&](int f, int a, int b) {
+    for (int k = 0; k < 3; ++k)
+      if (F(f, k) != a && F(f, k) != b) return int(F(f, k));
+    return -1;
+  };
+  // the boundary edge after (a, b) about b: turn through b's fan starting at (a, b)'s face
+  auto next = [&](int a, int b) -> int {
+    int f = only_face(a, b), p = a;
+    for (size_t step = 0; step < 4096; ++step) {
+      const int x = third(f, p, b);
+      if (x < 0) return -1;  // a degenerate face
+      const auto fs = table.faces(b, x);
+      if (fs.second - fs.first == 1) return x;
+      if (fs.second - fs.first != 2) break;  // non-manifold edge: no fan to turn through
+      f = fs.first[0] == f ? fs.first[1] : fs.first[0];
+      p = x;
     }
-  std::sort(hole_edges.begin(), hole_edges.end());  // deterministic order
-  for (auto& [v, heads] : out) std::sort(heads.begin(), heads.end());
+    for (int c : at[b])  // fallback: any unused boundary edge at b
+      if (c != a && !used.count(undirected(b, c))) return c;
+    return -1;
+  };
+  auto runs = [&](int f, int a, int b) {
+    for (int k = 0; k < 3; ++k)
+      if (F(f, k) == a && F(f, (k + 1) % 3) == b) return true;
+    return false;
+  };
   std::vector<std::vector<int32_t>> loops;
-  for (const Edge& start : hole_edges) {
-    auto& heads0 = out[start.first];
-    auto it0 = std::find(heads0.begin(), heads0.end(), start.second);
-    if (it0 == heads0.end()) continue;  // used
+  for (const Edge& start : boundary) {
+    if (used.count(start)) continue;
     std::vector<int32_t> path{start.first};
-    std::unordered_map<int, size_t> pos{{start.first, 0}};
-    int v = start.first;
-    while (true) {
-      auto& heads = out[v];
-      if (heads.empty()) { path.clear(); break; }  // open chain (inconsistent orientation)
-      int w = (v == start.first && path.size() == 1) ? start.second : heads.front();
-      heads.erase(std::find(heads.begin(), heads.end(), w));
-      auto p = pos.find(w);
-      if (p != pos.end()) {
-        // closed a loop at w: emit path[p..], continue from w with the rest
-        std::vector<int32_t> loop(path.begin() + p->second, path.end());
-        for (size_t k = p->second + 1; k < path.size(); ++k) pos.erase(path[k]);
-        path.resize(p->second + 1);
-        if (loop.size() >= 3) loops.push_back(loop);
-        if (path.size() == 1 && w == start.first) break;
-        v = w;
-        if (out[v].empty()) break;
+    used.insert(start);
+    int a = start.first, b = start.second;
+    bool closed = false;
+    for (size_t step = 0; step <= boundary.size(); ++step) {
+      if (b == start.first) { closed = true; break; }
+      path.push_back(b);
+      const int c = next(a, b);
+      if (c < 0 || used.count(undirected(b, c))) break;
+      used.insert(undirected(b, c));
+      a = b;
+      b = c;
+    }
+    if (!closed || path.size() < 3) continue;
+    // direct it: most faces run against the loop
+    int against = 0;
+    const size_t n = path.size();
+    for (size_t i = 0; i < n; ++i) {
+      const int p = path[i], q = path[(i + 1) % n];
+      against += runs(only_face(p, q), q, p) ? 1 : -1;
+    }
+    if (against < 0) std::reverse(path.begin(), path.end());
+    // split where it comes back to a vertex
+    std::unordered_map<int32_t, size_t> pos;
+    std::vector<int32_t> stack;
+    for (int32_t v : path) {
+      auto it = pos.find(v);
+      if (it != pos.end()) {
+        std::vector<int32_t> loop(stack.begin() + std::ptrdiff_t(it->second), stack.end());
+        for (size_t k = it->second + 1; k < stack.size(); ++k) pos.erase(stack[k]);
+        stack.resize(it->second + 1);
+        if (loop.size() >= 3) loops.push_back(std::move(loop));
         continue;
       }
-      pos[w] = path.size();
-      path.push_back(w);
-      v = w;
+      pos[v] = stack.size();
+      stack.push_back(v);
     }
+    if (stack.size() >= 3) loops.push_back(std::move(stack));
   }
   return loops;
 }
@@ -120,48 +160,49 @@ Hole describe(const Eigen::Ref<const RowMatX3f>& V, std::vector<int32_t> loop) {
 
 // --- Liepa: minimum-weight triangulation -------------------------------------------------
 
+// Weights compare the largest dihedral angle first, as 1 - cos (monotone in the angle, no acos),
+// then the area. A triangle without area weighs more than any fold, so it is only made when
+// nothing else closes the polygon.
 struct Weight {
   double angle = 0, area = 0;
   bool operator<(const Weight& o) const {
-    if (std::abs(angle - o.angle) > 1e-9) return angle < o.angle;
+    if (std::abs(angle - o.angle) > 1e-12) return angle < o.angle;
     return area < o.area;
   }
 };
 const Weight kInfinite{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+constexpr double kFlat = 2.0, kDegenerate = 3.0;  // 1 - cos of an unknown neighbour; a triangle without area
 
 Eigen::Vector3d normal_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   Eigen::Vector3d n = (b - a).cross(c - a);
   double l = n.norm();
-  return l > 0 ? Eigen::Vector3d(n / l) : Eigen::Vector3d::Zero();
+  return l > 1e-300 ? Eigen::Vector3d(n / l) : Eigen::Vector3d::Zero();
 }
 double dihedral(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2) {
-  if (n1.isZero() || n2.isZero()) return M_PI;
-  return std::acos(std::clamp(n1.dot(n2), -1.0, 1.0));
+  if (n1.isZero() || n2.isZero()) return kFlat;
+  return 1.0 - std::clamp(n1.dot(n2), -1.0, 1.0);
 }
 
-// Triangles (as loop positions i < m < k) of the minimum-weight triangulation, or empty.
-// `outer_normal[i]` is the normal of the mesh face beyond hole edge (i, i+1 mod n).
+// Triangles (as polygon positions i < m < k) of the minimum-weight triangulation, or empty.
+// `outer_normal[i]` is the normal of the face beyond polygon edge (i, i+1 mod n) (zero: unknown);
+// forbidden(i, k): the diagonal would repeat an edge of the mesh.
+template <class Forbidden>
 std::vector<std::array<int, 3>> min_weight_triangulation(const std::vector<Eigen::Vector3d>& P,
                                                          const std::vector<Eigen::Vector3d>& outer_normal,
-                                                         const std::vector<std::vector<uint8_t>>& forbidden) {
+                                                         Forbidden&& forbidden) {
   const int n = int(P.size());
   std::vector<Weight> W(size_t(n) * n);
   std::vector<int> L(size_t(n) * n, -1);
+  std::vector<Eigen::Vector3d> N(size_t(n) * n, Eigen::Vector3d::Zero());  // normal of the triangle on (i, k)
   auto at = [n](int i, int k) { return size_t(i) * n + k; };
-  auto tri_normal = [&](int i, int m, int k) { return normal_of(P[i], P[m], P[k]); };
-  // normal of the triangle on edge (i, k) inside sub-polygon [i, k], or the mesh's for a hole edge
-  std::function<Eigen::Vector3d(int, int)> inner = [&](int i, int k) -> Eigen::Vector3d {
-    if (k == i + 1) return outer_normal[i];
-    int m = L[at(i, k)];
-    return m < 0 ? Eigen::Vector3d::Zero() : tri_normal(i, m, k);
-  };
+  auto inner = [&](int i, int k) -> const Eigen::Vector3d& { return k == i + 1 ? outer_normal[i] : N[at(i, k)]; };
   for (int i = 0; i + 1 < n; ++i) W[at(i, i + 1)] = Weight{};
   for (int len = 2; len < n; ++len)
     for (int i = 0; i + len < n; ++i) {
       const int k = i + len;
       Weight best = kInfinite;
       int best_m = -1;
-      if (!(i == 0 && k == n - 1) && forbidden[i][k]) {
+      if (!(i == 0 && k == n - 1) && forbidden(i, k)) {
         W[at(i, k)] = kInfinite;
         continue;
       }
@@ -169,14 +210,21 @@ std::vector<std::array<int, 3>> min_weight_triangulation(const std::vector<Eigen
         const Weight& a = W[at(i, m)];
         const Weight& b = W[at(m, k)];
         if (std::isinf(a.angle) || std::isinf(b.angle)) continue;
-        Eigen::Vector3d nt = tri_normal(i, m, k);
-        double ang = std::max(dihedral(nt, inner(i, m)), dihedral(nt, inner(m, k)));
-        if (i == 0 && k == n - 1) ang = std::max(ang, dihedral(nt, outer_normal[n - 1]));
-        Weight w{std::max({a.angle, b.angle, ang}), a.area + b.area + 0.5 * (P[m] - P[i]).cross(P[k] - P[i]).norm()};
+        const Eigen::Vector3d c = (P[m] - P[i]).cross(P[k] - P[i]);
+        const double twice = c.norm();
+        double ang;
+        if (!(twice > 1e-300)) ang = kDegenerate;
+        else {
+          const Eigen::Vector3d nt = c / twice;
+          ang = std::max(dihedral(nt, inner(i, m)), dihedral(nt, inner(m, k)));
+          if (i == 0 && k == n - 1) ang = std::max(ang, dihedral(nt, outer_normal[n - 1]));
+        }
+        Weight w{std::max({a.angle, b.angle, ang}), a.area + b.area + 0.5 * twice};
         if (w < best) { best = w; best_m = m; }
       }
       W[at(i, k)] = best;
       L[at(i, k)] = best_m;
+      if (best_m >= 0) N[at(i, k)] = normal_of(P[i], P[best_m], P[k]);
     }
   std::vector<std::array<int, 3>> tris;
   if (L[at(0, n - 1)] < 0) return tris;
@@ -194,14 +242,42 @@ std::vector<std::array<int, 3>> min_weight_triangulation(const std::vector<Eigen
   return tris;
 }
 
-}  // namespace
+// Splits a polygon (positions into a loop of n points, in order) by chords until every piece has
+// at most `leaf` corners, so the cubic triangulation stays cheap on long loops: each cut is the
+// chord with the smallest length relative to the shorter way round between its ends (it crosses
+// the loop's narrowest part), both sides keeping at least a quarter of the corners.
+// ok(i, k): the chord between loop positions i and k may be made.
+template <class Ok>
+void split_polygon(const std::vector<Eigen::Vector3d>& P, std::vector<int> poly, int leaf, Ok&& ok,
+                   std::vector<std::vector<int>>& out) {
+  const int m = int(poly.size());
+  if (m <= leaf) { out.push_back(std::move(poly)); return; }
+  std::vector<double> cum(size_t(m) + 1, 0.0);
+  for (int j = 0; j < m; ++j) cum[size_t(j) + 1] = cum[size_t(j)] + (P[poly[size_t((j + 1) % m)]] - P[poly[size_t(j)]]).norm();
+  const double total = cum[size_t(m)];
+  const int min_side = std::max(3, m / 4);
+  double best = std::numeric_limits<double>::infinity();
+  int ba = -1, bb = -1;
+  for (int a = 0; a < m; ++a)
+    for (int b = a + min_side; b <= a + m - min_side && b < m; ++b) {
+      const double along = cum[size_t(b)] - cum[size_t(a)];
+      const double way = std::min(along, total - along);
+      if (!(way > 0)) continue;
+      const double score = (P[poly[size_t(a)]] - P[poly[size_t(b)]]).norm() / way;
+      if (score < best && ok(poly[size_t(a)], poly[size_t(b)])) { best = score; ba = a; bb = b; }
+    }
+  if (ba < 0) { out.push_back(std::move(poly)); return; }  // no chord: the triangulation decides
+  std::vector<int> one(poly.begin() + ba, poly.begin() + bb + 1), two(poly.begin() + bb, poly.end());
+  two.insert(two.end(), poly.begin(), poly.begin() + ba + 1);
+  split_polygon(P, std::move(one), leaf, ok, out);
+  split_polygon(P, std::move(two), leaf, ok, out);
+}
 
-std::vector<Hole> find_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::Ref<const RowMatX3i>& F,
-                             const HoleOptions& o) {
-  validate(V, F, "find_holes");
+std::vector<Hole> holes_of(const Eigen::Ref<const RowMatX3f>& V, const Eigen::Ref<const RowMatX3i>& F,
+                           const detail::EdgeTable& table, const HoleOptions& o) {
   std::vector<Hole> holes;
-  for (auto& loop : boundary_loops(F)) holes.push_back(describe(V, std::move(loop)));
-  std::sort(holes.begin(), holes.end(), [](const Hole& a, const Hole& b) { return a.perimeter > b.perimeter; });
+  for (auto& loop : boundary_loops(F, table)) holes.push_back(describe(V, std::move(loop)));
+  std::stable_sort(holes.begin(), holes.end(), [](const Hole& a, const Hole& b) { return a.perimeter > b.perimeter; });
   for (size_t i = 0; i < holes.size(); ++i) {
     Hole& h = holes[i];
     if (i == 0 && o.mark_outer && holes.size() >= 2) h.kind = HoleClass::outer;
@@ -212,55 +288,87 @@ std::vector<Hole> find_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
   return holes;
 }
 
+}  // namespace
+
+std::vector<Hole> find_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::Ref<const RowMatX3i>& F,
+                             const HoleOptions& o) {
+  validate(V, F, "find_holes");
+  return holes_of(V, F, detail::EdgeTable(F), o);
+}
+
 CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::Ref<const RowMatX3i>& F,
                              const CloseHolesOptions& o, const ProgressCallback& progress) {
   validate(V, F, "close_holes");
   if (V.rows() == 0 || F.rows() == 0) throw std::invalid_argument("close_holes: the mesh is empty (no faces)");
-  if (o.max_edges < 3) throw std::invalid_argument("close_holes: max_edges must be >= 3");
+  if (o.max_edges < 3) throw std::invalid_argument("close_holes: max_edges must be >= 3, got " + std::to_string(o.max_edges));
+  if (o.max_polygon < 8)
+    throw std::invalid_argument("close_holes: max_polygon must be >= 8, got " + std::to_string(o.max_polygon));
+  const detail::EdgeTable table(F);
   HoleOptions ho;
   ho.mark_outer = o.keep_outer;
-  std::vector<Hole> holes = find_holes(V, F, ho);
+  std::vector<Hole> holes = holes_of(V, F, table, ho);
+  report_progress(progress, 0.05f);
 
   std::vector<Eigen::Vector3d> pos(V.rows());
   for (Eigen::Index i = 0; i < V.rows(); ++i) pos[i] = vec(V, int(i));
-  std::vector<std::array<int, 3>> faces(F.rows());
-  for (Eigen::Index f = 0; f < F.rows(); ++f) faces[f] = {F(f, 0), F(f, 1), F(f, 2)};
-  std::unordered_map<Edge, std::vector<int>, EdgeHash> edge_faces;
-  for (size_t f = 0; f < faces.size(); ++f)
-    for (int k = 0; k < 3; ++k) edge_faces[undirected(faces[f][k], faces[f][(k + 1) % 3])].push_back(int(f));
-  // Liepa's scale attribute: mean length of the edges at a vertex.
-  std::vector<double> sigma(V.rows(), 0.0);
-  std::vector<int> degree(V.rows(), 0);
-  for (auto& [e, fs] : edge_faces) {
-    double l = (pos[e.first] - pos[e.second]).norm();
-    sigma[e.first] += l; sigma[e.second] += l;
-    degree[e.first]++; degree[e.second]++;
-  }
-  for (size_t i = 0; i < sigma.size(); ++i) if (degree[i]) sigma[i] /= degree[i];
-
-  std::unordered_set<int32_t> keep_open(o.keep_open.begin(), o.keep_open.end());
-  CloseHolesResult res;
-  const size_t original_vertices = pos.size(), original_faces = faces.size();
-  auto face_normal = [&](int f) { return normal_of(pos[faces[f][0]], pos[faces[f][1]], pos[faces[f][2]]); };
-  auto add_face = [&](std::array<int, 3> t) {
-    int id = int(faces.size());
-    faces.push_back(t);
-    for (int k = 0; k < 3; ++k) edge_faces[undirected(t[k], t[(k + 1) % 3])].push_back(id);
-    return id;
+  const size_t original_vertices = pos.size(), original_faces = size_t(F.rows());
+  // faces by id: the originals are read from F, the new ones live in `added`
+  std::vector<std::array<int, 3>> added;
+  std::vector<int32_t> added_hole;
+  auto face = [&](int f) -> std::array<int, 3> {
+    if (size_t(f) < original_faces) return {F(f, 0), F(f, 1), F(f, 2)};
+    return added[size_t(f) - original_faces];
   };
-  auto remove_face_edges = [&](int f) {
+  std::unordered_map<uint64_t, std::vector<int>> new_edges;  // edge -> new faces on it
+  auto faces_on = [&](int a, int b) {
+    auto r = table.faces(a, b);
+    std::vector<int> fs(r.first, r.second);
+    auto it = new_edges.find(detail::EdgeTable::key(a, b));
+    if (it != new_edges.end()) fs.insert(fs.end(), it->second.begin(), it->second.end());
+    return fs;
+  };
+  auto edge_used = [&](int a, int b) {
+    if (table.count(a, b) > 0) return true;
+    auto it = new_edges.find(detail::EdgeTable::key(a, b));
+    return it != new_edges.end() && !it->second.empty();
+  };
+  auto learn = [&](int f) {
+    const auto t = face(f);
+    for (int k = 0; k < 3; ++k) new_edges[detail::EdgeTable::key(t[k], t[(k + 1) % 3])].push_back(f);
+  };
+  auto forget = [&](int f) {
+    const auto t = face(f);
     for (int k = 0; k < 3; ++k) {
-      auto& v = edge_faces[undirected(faces[f][k], faces[f][(k + 1) % 3])];
+      auto& v = new_edges[detail::EdgeTable::key(t[k], t[(k + 1) % 3])];
       v.erase(std::find(v.begin(), v.end(), f));
     }
   };
-  auto edge_used = [&](int a, int b) {
-    auto it = edge_faces.find(undirected(a, b));
-    return it != edge_faces.end() && !it->second.empty();
+  auto add_face = [&](std::array<int, 3> t, int hole) {
+    const int id = int(original_faces + added.size());
+    added.push_back(t);
+    added_hole.push_back(hole);
+    learn(id);
+    return id;
   };
+  // Liepa's scale attribute: mean length of the edges at a vertex.
+  std::vector<double> sigma(V.rows(), 0.0);
+  {
+    std::vector<int> degree(V.rows(), 0);
+    table.each_edge([&](uint64_t k, int) {
+      const int a = detail::EdgeTable::first(k), b = detail::EdgeTable::second(k);
+      const double l = (pos[a] - pos[b]).norm();
+      sigma[a] += l; sigma[b] += l;
+      degree[a]++; degree[b]++;
+    });
+    for (size_t i = 0; i < sigma.size(); ++i) if (degree[i]) sigma[i] /= degree[i];
+  }
+
+  std::unordered_set<int32_t> keep_open(o.keep_open.begin(), o.keep_open.end());
+  CloseHolesResult res;
+  auto face_normal = [&](int f) { const auto t = face(f); return normal_of(pos[t[0]], pos[t[1]], pos[t[2]]); };
 
   for (size_t hi = 0; hi < holes.size(); ++hi) {
-    report_progress(progress, 0.8f * float(hi) / float(holes.size()));
+    report_progress(progress, 0.05f + 0.75f * float(hi) / float(holes.size()));
     const Hole& h = holes[hi];
     const int n = h.edges;
     if (h.kind == HoleClass::outer || n > o.max_edges) { res.skipped++; continue; }
@@ -272,61 +380,84 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
     std::vector<Eigen::Vector3d> P(n);
     std::vector<Eigen::Vector3d> outer(n);
     bool ok = true;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && ok; ++i) {
       P[i] = pos[h.loop[i]];
-      auto it = edge_faces.find(undirected(h.loop[i], h.loop[(i + 1) % n]));
-      if (it == edge_faces.end() || it->second.size() != 1) { ok = false; break; }
-      outer[i] = face_normal(it->second[0]);
+      const auto fs = faces_on(h.loop[i], h.loop[(i + 1) % n]);
+      if (fs.size() != 1) { ok = false; break; }
+      // the neighbour's normal as if it ran against the loop (it may be oriented the other way)
+      const auto t = face(fs[0]);
+      bool along = false;
+      for (int k = 0; k < 3; ++k) along |= t[k] == h.loop[i] && t[(k + 1) % 3] == h.loop[(i + 1) % n];
+      outer[i] = along ? Eigen::Vector3d(-face_normal(fs[0])) : face_normal(fs[0]);
     }
     if (!ok) { res.skipped++; continue; }
-    std::vector<std::vector<uint8_t>> forbidden(n, std::vector<uint8_t>(n, 0));
-    for (int i = 0; i < n; ++i)
-      for (int k = i + 2; k < n; ++k)
-        if (!(i == 0 && k == n - 1) && (h.loop[i] == h.loop[k] || edge_used(h.loop[i], h.loop[k]))) forbidden[i][k] = 1;
-    auto tris = min_weight_triangulation(P, outer, forbidden);
+    auto chord_ok = [&](int i, int k) { return h.loop[i] != h.loop[k] && !edge_used(h.loop[i], h.loop[k]); };
+    std::vector<int> all(n);
+    std::iota(all.begin(), all.end(), 0);
+    std::vector<std::vector<int>> pieces;
+    split_polygon(P, std::move(all), o.max_polygon, chord_ok, pieces);
+    std::vector<std::array<int, 3>> tris;  // loop positions
+    std::set<uint64_t> chords;
+    for (const auto& poly : pieces) {
+      const int m = int(poly.size());
+      std::vector<Eigen::Vector3d> Q(m), N(m);
+      for (int j = 0; j < m; ++j) {
+        Q[j] = P[poly[j]];
+        const int next = poly[(j + 1) % m];
+        N[j] = next == (poly[j] + 1) % n ? outer[poly[j]] : h.normal;  // a chord: the hole's plane
+      }
+      auto piece = min_weight_triangulation(Q, N, [&](int i, int k) { return !chord_ok(poly[i], poly[k]); });
+      if (piece.empty()) { tris.clear(); break; }
+      for (auto& t : piece) tris.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+    }
+    // a diagonal made in two pieces would carry more than two faces: refuse the whole hole
+    std::map<uint64_t, int> uses;
+    for (auto& t : tris)
+      for (int k = 0; k < 3; ++k) uses[detail::EdgeTable::key(h.loop[t[k]], h.loop[t[(k + 1) % 3]])]++;
+    for (auto& [e, c] : uses) if (c > 2) tris.clear();
     if (tris.empty()) { res.skipped++; continue; }
+    const int hole_id = int(hi);
     std::vector<int> patch;
-    for (auto& t : tris) patch.push_back(add_face({h.loop[t[0]], h.loop[t[1]], h.loop[t[2]]}));
+    for (auto& t : tris) patch.push_back(add_face({h.loop[t[0]], h.loop[t[1]], h.loop[t[2]]}, hole_id));
 
     if (o.refine) {
       auto interior_edge = [&](int a, int b) {
-        auto it = edge_faces.find(undirected(a, b));
-        return it != edge_faces.end() && it->second.size() == 2 && size_t(it->second[0]) >= original_faces &&
-               size_t(it->second[1]) >= original_faces;
+        if (table.count(a, b) != 0) return false;
+        auto it = new_edges.find(detail::EdgeTable::key(a, b));
+        return it != new_edges.end() && it->second.size() == 2;
       };
+      auto set_face = [&](int f, std::array<int, 3> t) { added[size_t(f) - original_faces] = t; };
       // Swaps edge (a, b) when the opposite angles sum to more than pi (not locally Delaunay).
       auto relax = [&](int a, int b) -> bool {
         if (!interior_edge(a, b)) return false;
-        auto fs = edge_faces[undirected(a, b)];
-        int f1 = fs[0], f2 = fs[1];
-        auto opposite = [&](int f) { for (int k = 0; k < 3; ++k) if (faces[f][k] != a && faces[f][k] != b) return faces[f][k]; return -1; };
-        int c = opposite(f1), d = opposite(f2);
+        const auto fs = new_edges[detail::EdgeTable::key(a, b)];
+        const int f1 = fs[0], f2 = fs[1];
+        const auto t1o = face(f1), t2o = face(f2);
+        auto opposite = [&](const std::array<int, 3>& t) { for (int k = 0; k < 3; ++k) if (t[k] != a && t[k] != b) return t[k]; return -1; };
+        const int c = opposite(t1o), d = opposite(t2o);
         if (c < 0 || d < 0 || c == d || edge_used(c, d)) return false;
         auto angle = [&](int apex, int p, int q) {
           Eigen::Vector3d u = pos[p] - pos[apex], v = pos[q] - pos[apex];
           return std::atan2(u.cross(v).norm(), u.dot(v));
         };
         if (angle(c, a, b) + angle(d, a, b) <= M_PI + 1e-9) return false;
-        // orientation: f1 has a->b or b->a; rebuild both keeping the orientation of f1
         int k1 = 0;
-        while (faces[f1][k1] != a) ++k1;
-        const bool ab = faces[f1][(k1 + 1) % 3] == b;  // f1 = (a, b, c) else (b, a, c)
-        remove_face_edges(f1);
-        remove_face_edges(f2);
-        std::array<int, 3> t1 = ab ? std::array<int, 3>{a, d, c} : std::array<int, 3>{a, c, d};
-        std::array<int, 3> t2 = ab ? std::array<int, 3>{d, b, c} : std::array<int, 3>{c, b, d};
-        faces[f1] = t1;
-        faces[f2] = t2;
-        for (int f : {f1, f2})
-          for (int k = 0; k < 3; ++k) edge_faces[undirected(faces[f][k], faces[f][(k + 1) % 3])].push_back(f);
+        while (t1o[k1] != a) ++k1;
+        const bool ab = t1o[(k1 + 1) % 3] == b;  // f1 = (a, b, c) else (b, a, c)
+        forget(f1);
+        forget(f2);
+        set_face(f1, ab ? std::array<int, 3>{a, d, c} : std::array<int, 3>{a, c, d});
+        set_face(f2, ab ? std::array<int, 3>{d, b, c} : std::array<int, 3>{c, b, d});
+        learn(f1);
+        learn(f2);
         return true;
       };
       for (int pass = 0; pass < 50; ++pass) {
         bool split = false;
         const size_t count = patch.size();
         for (size_t pi = 0; pi < count; ++pi) {
-          int f = patch[pi];
-          auto t = faces[f];
+          const int f = patch[pi];
+          const auto t = face(f);
           Eigen::Vector3d c = (pos[t[0]] + pos[t[1]] + pos[t[2]]) / 3.0;
           double sc = (sigma[t[0]] + sigma[t[1]] + sigma[t[2]]) / 3.0;
           bool big = true;
@@ -335,23 +466,28 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
             big = l > sc && l > sigma[t[k]];
           }
           if (!big) continue;
-          int vc = int(pos.size());
+          const int vc = int(pos.size());
           pos.push_back(c);
           sigma.push_back(sc);
-          remove_face_edges(f);
-          faces[f] = {t[0], t[1], vc};
-          for (int k = 0; k < 3; ++k) edge_faces[undirected(faces[f][k], faces[f][(k + 1) % 3])].push_back(f);
-          patch.push_back(add_face({t[1], t[2], vc}));
-          patch.push_back(add_face({t[2], t[0], vc}));
+          forget(f);
+          set_face(f, {t[0], t[1], vc});
+          learn(f);
+          patch.push_back(add_face({t[1], t[2], vc}, hole_id));
+          patch.push_back(add_face({t[2], t[0], vc}, hole_id));
           for (int k = 0; k < 3; ++k) relax(t[k], t[(k + 1) % 3]);
           split = true;
         }
-        // relax every interior edge of the patch
-        for (int sweep = 0; sweep < 20; ++sweep) {
+        for (int sweep = 0; sweep < 20; ++sweep) {  // relax every interior edge of the patch
           bool swapped = false;
-          std::set<Edge> edges;
-          for (int f : patch) for (int k = 0; k < 3; ++k) edges.insert(undirected(faces[f][k], faces[f][(k + 1) % 3]));
-          for (const Edge& e : edges) swapped |= relax(e.first, e.second);
+          std::vector<uint64_t> edges;
+          edges.reserve(patch.size() * 3);
+          for (int f : patch) {
+            const auto t = face(f);
+            for (int k = 0; k < 3; ++k) edges.push_back(detail::EdgeTable::key(t[k], t[(k + 1) % 3]));
+          }
+          std::sort(edges.begin(), edges.end());
+          edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+          for (uint64_t e : edges) swapped |= relax(detail::EdgeTable::first(e), detail::EdgeTable::second(e));
           if (!swapped) break;
         }
         if (!split) break;
@@ -361,48 +497,67 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
   }
   report_progress(progress, 0.85f);
 
-  const int added = int(pos.size() - original_vertices);
-  if (o.fair && added > 0) {
-    // Bi-Laplacian (uniform weights) on the new vertices, every original vertex fixed.
-    std::vector<std::vector<int>> nb(pos.size());
-    for (auto& [e, fs] : edge_faces)
-      if (!fs.empty()) { nb[e.first].push_back(e.second); nb[e.second].push_back(e.first); }
+  const int n_added = int(pos.size() - original_vertices);
+  if (o.fair && n_added > 0) {
+    // Bi-Laplacian (uniform weights) on the new vertices, every original vertex fixed. Neighbours
+    // of the new vertices and of the rims they touch: the new faces' edges and the mesh's.
+    std::unordered_map<int, std::vector<int>> nb;
+    auto link = [&](int a, int b) {
+      auto& x = nb[a];
+      if (std::find(x.begin(), x.end(), b) == x.end()) x.push_back(b);
+    };
+    for (const auto& t : added)
+      for (int k = 0; k < 3; ++k) { link(t[k], t[(k + 1) % 3]); link(t[(k + 1) % 3], t[k]); }
+    {  // the rim vertices' original neighbours (one pass over the mesh's edges)
+      std::vector<uint8_t> rim(original_vertices, 0);
+      for (const auto& t : added)
+        for (int v : t) if (size_t(v) < original_vertices) rim[size_t(v)] = 1;
+      table.each_edge([&](uint64_t k, int) {
+        const int a = detail::EdgeTable::first(k), b = detail::EdgeTable::second(k);
+        if (rim[size_t(a)]) link(a, b);
+        if (rim[size_t(b)]) link(b, a);
+      });
+    }
     std::vector<int> unknown(pos.size(), -1);
-    for (int i = 0; i < added; ++i) unknown[original_vertices + i] = i;
-    // (L L x)_i = (Lx)_i - mean_j (Lx)_j with (Lx)_v = x_v - mean_{u in N(v)} x_u
+    for (int i = 0; i < n_added; ++i) unknown[original_vertices + i] = i;
     auto lap_row = [&](int v, double scale, std::map<int, double>& row) {
+      const auto& x = nb[v];
       row[v] += scale;
-      for (int u : nb[v]) row[u] -= scale / double(nb[v].size());
+      for (int u : x) row[u] -= scale / double(x.size());
     };
     std::vector<Eigen::Triplet<double>> trip;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(added, 3);
-    for (int i = 0; i < added; ++i) {
-      int v = int(original_vertices) + i;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n_added, 3);
+    for (int i = 0; i < n_added; ++i) {
+      const int v = int(original_vertices) + i;
       std::map<int, double> row;
       lap_row(v, 1.0, row);
-      for (int u : nb[v]) lap_row(u, -1.0 / double(nb[v].size()), row);
+      const auto x = nb[v];
+      for (int u : x) lap_row(u, -1.0 / double(x.size()), row);
       for (auto& [u, w] : row) {
         if (unknown[u] >= 0) trip.emplace_back(i, unknown[u], w);
         else rhs.row(i) -= w * pos[u].transpose();
       }
     }
-    Eigen::SparseMatrix<double> A(added, added);
+    Eigen::SparseMatrix<double> A(n_added, n_added);
     A.setFromTriplets(trip.begin(), trip.end());
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
     lu.compute(A);
     if (lu.info() == Eigen::Success) {
       Eigen::MatrixXd x = lu.solve(rhs);
       if (lu.info() == Eigen::Success && x.allFinite())
-        for (int i = 0; i < added; ++i) pos[original_vertices + i] = x.row(i).transpose();
+        for (int i = 0; i < n_added; ++i) pos[original_vertices + i] = x.row(i).transpose();
     }
   }
   report_progress(progress, 1.f);
   res.vertices.resize(Eigen::Index(pos.size()), 3);
   for (size_t i = 0; i < pos.size(); ++i) res.vertices.row(Eigen::Index(i)) = pos[i].cast<float>().transpose();
-  res.faces.resize(Eigen::Index(faces.size()), 3);
-  for (size_t f = 0; f < faces.size(); ++f) res.faces.row(Eigen::Index(f)) << faces[f][0], faces[f][1], faces[f][2];
-  res.new_vertices = added;
-  res.new_faces = int(faces.size() - original_faces);
+  res.faces.resize(Eigen::Index(original_faces + added.size()), 3);
+  res.faces.topRows(F.rows()) = F;
+  for (size_t f = 0; f < added.size(); ++f)
+    res.faces.row(Eigen::Index(original_faces + f)) << added[f][0], added[f][1], added[f][2];
+  res.face_hole = Eigen::Map<const VecXi>(added_hole.data(), Eigen::Index(added_hole.size()));
+  res.new_vertices = n_added;
+  res.new_faces = int(added.size());
   return res;
 }
 

@@ -34,7 +34,8 @@ struct HoleOptions {
 
 // Boundary loops of a mesh (edges with one incident triangle), each as a Hole.
 //   V  #V by 3;  F  #F by 3 in [0, #V)
-// Loops through a vertex where several boundaries meet are split at that vertex.
+// Loops are traced through each vertex's fan of faces, so faces need not be consistently
+// oriented; loops through a vertex where several boundaries meet are split at that vertex.
 // Throws std::invalid_argument on faces out of range or non-finite vertices.
 std::vector<Hole> find_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::Ref<const RowMatX3i>& F,
                              const HoleOptions& options = {});
@@ -46,6 +47,8 @@ struct CloseHolesOptions {
   bool fair = true;            // bi-Laplacian fairing of the new vertices (uniform weights)
   bool keep_outer = true;      // never close the loop of largest perimeter
   std::vector<int32_t> keep_open;  // vertex ids: a loop through any of them stays open (openings)
+  int max_polygon = 120;       // loops longer than this are first cut by chords into pieces of at
+                               // most this many corners (the triangulation is cubic in a piece's size)
 };
 
 struct CloseHolesResult {
@@ -54,11 +57,15 @@ struct CloseHolesResult {
   int closed = 0;      // loops closed
   int skipped = 0;     // loops not closed: too long, the outer loop, or no manifold triangulation
   int new_vertices = 0, new_faces = 0;
+  VecXi face_hole;     // #F' - #F: for each new face, the index of its loop in find_holes' order
 };
 
 // Closes small holes (Liepa 2003). Each loop is triangulated by the minimum-weight
 // triangulation (weights: largest dihedral angle, then area), refusing any edge already in the
-// mesh, so no non-manifold edge is created; then refined and faired.
+// mesh, so no non-manifold edge is created; then refined and faired. Loops are traced without
+// needing consistently oriented faces (the new faces follow the faces around each loop); a loop
+// longer than max_polygon is cut by its shortest relative chords first (cost O(n^2) per cut
+// instead of O(n^3)), and a triangle without area is only made when nothing else closes a piece.
 CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::Ref<const RowMatX3i>& F,
                              const CloseHolesOptions& options = {}, const ProgressCallback& progress = {});
 
