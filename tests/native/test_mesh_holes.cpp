@@ -6,6 +6,7 @@
 #include <set>
 
 #include "../../native/src/detail/sphere_mesh.h"
+#include "reliquary/evaluate.h"
 #include "reliquary/mesh_holes.h"
 
 namespace {
@@ -150,6 +151,57 @@ TEST(MeshHoles, RespectsMaxEdgesAndOuterAndErrors) {
   RowMatX3i bad = F;
   bad(0, 0) = -1;
   EXPECT_THROW(rq::find_holes(V, bad), std::invalid_argument);
+}
+
+// Faces with x below `x` turned over (a piece meshed with opposite normals, welded on).
+RowMatX3i flip_left(const RowMatX3f& V, RowMatX3i F, float x) {
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    if ((V(F(f, 0), 0) + V(F(f, 1), 0) + V(F(f, 2), 0)) / 3 < x) std::swap(F(f, 1), F(f, 2));
+  return F;
+}
+
+TEST(MeshHoles, LoopsNeedNoConsistentOrientation) {
+  RowMatX3f V;
+  RowMatX3i F;
+  grid_with_holes(20, 0.1f, block(6, 6, 8), V, F);  // an 8 x 8 cell hole across x = 1
+  const RowMatX3i G = flip_left(V, F, 1.0f);        // half of the hole's rim runs the other way
+  auto holes = rq::find_holes(V, G);
+  ASSERT_EQ(holes.size(), 2u);  // the outline and the hole: neither chain is dropped
+  EXPECT_EQ(holes[0].edges, 80);
+  EXPECT_EQ(holes[1].edges, 32);
+  EXPECT_NEAR(holes[1].area, 0.64, 1e-5);
+  rq::CloseHolesResult r = rq::close_holes(V, G);
+  EXPECT_EQ(r.closed, 1);
+  const rq::MeshTopology t = rq::mesh_topology(r.vertices, r.faces);
+  EXPECT_EQ(t.boundary_edges, 80);  // only the outline is left
+  EXPECT_EQ(t.nonmanifold_edges, 0);
+  EXPECT_EQ(t.degenerate_triangles, 0);
+  EXPECT_LT(r.vertices.col(2).cwiseAbs().maxCoeff(), 1e-6f);  // a flat hole stays flat
+  EXPECT_EQ(r.face_hole.size(), r.new_faces);
+  for (Eigen::Index f = 0; f < r.face_hole.size(); ++f) EXPECT_EQ(r.face_hole(f), 1);  // find_holes' order
+}
+
+TEST(MeshHoles, LongLoopIsCutByChordsAndClosed) {
+  RowMatX3f V;
+  RowMatX3i F;
+  std::set<std::pair<int, int>> removed;
+  for (int j = 10; j < 16; ++j)
+    for (int i = 5; i < 55; ++i) removed.insert({i, j});  // a 50 x 6 cell slot: 112 edges
+  grid_with_holes(60, 0.02f, removed, V, F);
+  rq::CloseHolesOptions o;
+  o.max_edges = 1000;
+  o.max_polygon = 20;  // cut into pieces of at most 20 corners
+  rq::CloseHolesResult r = rq::close_holes(V, F, o);
+  EXPECT_EQ(r.closed, 1);
+  const rq::MeshTopology t = rq::mesh_topology(r.vertices, r.faces);
+  EXPECT_EQ(t.boundary_edges, 4 * 60);
+  EXPECT_EQ(t.nonmanifold_edges, 0);
+  EXPECT_EQ(t.degenerate_triangles, 0);  // the rim is straight: slivers were possible
+  const rq::MeshTopology added = rq::mesh_topology(r.vertices, r.faces.bottomRows(r.new_faces));
+  EXPECT_NEAR(added.area, 50 * 6 * 0.02 * 0.02, 1e-6);  // exactly the slot, flat
+  EXPECT_LT(r.vertices.col(2).cwiseAbs().maxCoeff(), 1e-6f);
+  o.max_polygon = 4;
+  EXPECT_THROW(rq::close_holes(V, F, o), std::invalid_argument);
 }
 
 }  // namespace
