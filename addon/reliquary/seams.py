@@ -63,10 +63,10 @@ def _edge_parts(faces):
 
 
 def seen_through(model, points, scan_index, stations, tolerance):
-    """Mask of `points` (closing samples) a station saw through: some station's ray reaches the
-    point unblocked by `model` (a MeshIndex) and no scan point lies within `tolerance` of it.
-    Without stations every point counts as reached (occlusion unknown: only closings the scan
-    supports pass); without scan points nothing is seen."""
+    """Mask of `points` (closing samples) without station views: a station's ray reaches the point
+    unblocked by `model` (a MeshIndex) and no scan point lies within `tolerance` of it. Without
+    stations every point counts as reached (occlusion unknown: only closings the scan supports
+    pass); without scan points nothing is seen. With station views use StationViews.seen_through."""
     points = np.ascontiguousarray(points, np.float32)
     if len(points) == 0 or scan_index is None:
         return np.zeros(len(points), bool)
@@ -86,13 +86,31 @@ def seen_through(model, points, scan_index, stations, tolerance):
     return seen & ~near
 
 
-def close_model(model, settings=None, openings=None, scan=None, stations=None, progress=None):
+def _sample_faces(group, per_group):
+    """Indices of at most `per_group` faces of each group (evenly spread over its faces)."""
+    order = np.argsort(group, kind="stable")
+    g = group[order]
+    start = np.searchsorted(g, g, side="left")
+    n = np.bincount(g)[g]
+    rank = np.arange(len(g)) - start
+    step = np.maximum(1, n // per_group)
+    return np.sort(order[(rank % step == 0) & (rank // step < per_group)])
+
+
+def _centroid(x):
+    return [round(float(v), 3) for v in x]
+
+
+def close_model(model, settings=None, openings=None, views=None, scan=None, stations=None, progress=None):
     """The merged Mesh with its seams bridged and its loops closed; returns (Mesh, inserts, report).
 
-    inserts: [(kind, key, Mesh)] with kind "seams" or "close" (each its own piece; vertices are
-    copies of the model's, so it welds back exactly). scan: (N, 3) scan points in the model's
-    frame; stations: (S, 3) scanner positions (without stations a closing needs scan points under
-    it; without a scan no closing is refused for being seen through)."""
+    inserts: [(kind, key, Mesh)]: "seams" (the strips), "close" "small" (every closing below
+    SeamsSettings.piece_area, together) and "close" "NN" (each larger closing its own piece);
+    vertices are copies of the model's, so each welds back exactly.
+    views: a StationViews (station_views.py) of the scan: a closing some station saw through is
+    refused. Without views, scan (N, 3) and stations (S, 3) give the older test (a mesh ray cast
+    and a scan point within seen_tolerance; without stations a closing needs scan points under it;
+    without a scan nothing is refused)."""
     from .pipeline import sub_progress
 
     s = SeamsSettings.parse(settings)
@@ -101,7 +119,7 @@ def close_model(model, settings=None, openings=None, scan=None, stations=None, p
     report = dict(settings=s.to_dict())
     before = topology(model)
     report["before"] = {"boundary_edges": int(before["boundary_edges"]), "holes": len(find_holes(model))}
-    b = nat.bridge_seams(V0, model.faces, gap=s.gap, max_angle=s.max_angle, progress=sub_progress(progress, 0.0, 0.4))
+    b = nat.bridge_seams(V0, model.faces, gap=s.gap, max_angle=s.max_angle, progress=sub_progress(progress, 0.0, 0.3))
     F1 = np.asarray(b["faces"], np.int32)
     n0 = len(model.faces)
     report["seams"] = {"strips": int(b["strips"]), "faces": int(b["new_faces"]), "flipped_faces": int(b["flipped_faces"]),
@@ -109,55 +127,95 @@ def close_model(model, settings=None, openings=None, scan=None, stations=None, p
                        "area": round(float(np.sum(b["strip_area"])), 4),
                        "median_gap": round(float(np.median(b["strip_gap"])), 4) if len(b["strip_gap"]) else None}
     bridged = Mesh(V0, F1, model.offset, model.colors)
-    loops = find_holes(bridged) if len(F1) else []
+    loops = find_holes(bridged) if len(F1) else []  # the order close_holes' face_hole refers to
     open_loops, keep_open = [], []
     for h in loops:
         name = opening_of(V0[h["loop"]].astype(np.float64), openings)
         if name is not None:
             open_loops.append(dict(edges=h["edges"], perimeter=round(h["perimeter"], 3), reason="opening " + name,
-                                   centroid=[round(float(x), 3) for x in h["centroid"]]))
+                                   centroid=_centroid(h["centroid"])))
             keep_open.extend(int(v) for v in h["loop"])
         elif h["edges"] > s.close_max_edges:
             open_loops.append(dict(edges=h["edges"], perimeter=round(h["perimeter"], 3), reason="too long",
-                                   centroid=[round(float(x), 3) for x in h["centroid"]]))
+                                   centroid=_centroid(h["centroid"])))
     V2, F2 = V0, F1
-    closings = []
+    closings, pieces = [], []
     if s.close_max_edges > 0 and loops:
         r = nat.close_holes(V0, F1, max_edges=int(s.close_max_edges), keep_outer=False, keep_open=keep_open,
-                            progress=sub_progress(progress, 0.4, 0.8))
+                            max_polygon=int(s.max_polygon), progress=sub_progress(progress, 0.3, 0.85))
         V2, F2 = np.asarray(r["vertices"], np.float32), np.asarray(r["faces"], np.int32)
         caps = F2[len(F1):]
-        part = _edge_parts(caps)
-        ids = np.unique(part)
-        refuse = np.zeros(len(caps), bool)
-        scan_index = nat.PointIndex(np.ascontiguousarray(scan, np.float32)) if scan is not None and len(scan) else None
-        mesh_index = nat.MeshIndex(V2, F1) if stations is not None and len(stations) else None
-        centres = V2[caps].mean(axis=1)
-        seen = seen_through(mesh_index, centres, scan_index, stations, s.seen_tolerance)
-        tri_area = 0.5 * np.linalg.norm(np.cross(V2[caps[:, 1]] - V2[caps[:, 0]], V2[caps[:, 2]] - V2[caps[:, 0]]), axis=1)
-        for i in ids:
-            sel = part == i
-            a = float(tri_area[sel].sum())
-            frac = float(np.sum(tri_area[sel & seen]) / a) if a > 0 else 0.0
-            entry = dict(kind="liepa", faces=int(sel.sum()), area=round(a, 5), seen_fraction=round(frac, 3),
-                         centroid=[round(float(x), 3) for x in centres[sel].mean(axis=0)])
+        hole = np.asarray(r["face_hole"], np.int64)
+        piece = np.asarray(r["face_piece"], np.int64)
+        tri = V2[caps].astype(np.float64)
+        cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        tri_area = 0.5 * np.linalg.norm(cross, axis=1)
+        seen = np.zeros(len(caps), bool)
+        sample = _sample_faces(piece, s.max_samples)  # a bounded number of faces per piece
+        centres = tri[sample].mean(axis=1)
+        if views is not None:
+            normals = cross[sample] / np.maximum(2 * tri_area[sample], 1e-30)[:, None]
+            seen[sample] = views.seen_through(centres, normals, s.seen_tolerance)
+        else:
+            scan_index = nat.PointIndex(np.ascontiguousarray(scan, np.float32)) if scan is not None and len(scan) else None
+            mesh_index = nat.MeshIndex(V2, F1) if stations is not None and len(stations) else None
+            seen[sample] = seen_through(mesh_index, centres, scan_index, stations, s.seen_tolerance)
+        sampled = np.zeros(len(caps), bool)
+        sampled[sample] = True
+        n_pieces = int(piece.max()) + 1 if len(piece) else 0
+        area = np.bincount(piece, weights=tri_area, minlength=n_pieces)
+        sampled_area = np.bincount(piece, weights=tri_area * sampled, minlength=n_pieces)
+        seen_area = np.bincount(piece, weights=tri_area * (seen & sampled), minlength=n_pieces)
+        count = np.bincount(piece, minlength=n_pieces)
+        pieces_of = {}
+        for pc, h in zip(piece, hole):
+            pieces_of.setdefault(int(h), set()).add(int(pc))
+        keep = np.ones(len(caps), bool)
+        centre_of = np.zeros((n_pieces, 3))
+        np.add.at(centre_of, piece, tri.mean(axis=1) * tri_area[:, None])
+        entry_of = {}
+        for pc in np.unique(piece):
+            faces = piece == pc
+            h = loops[int(hole[faces][0])]
+            a = float(area[pc])
+            frac = float(seen_area[pc] / sampled_area[pc]) if sampled_area[pc] > 0 else 0.0
+            cuts = len(pieces_of[int(hole[faces][0])])
+            entry = dict(kind="liepa" if cuts == 1 else "liepa-cut", loop_edges=h["edges"], faces=int(count[pc]),
+                         area=round(a, 5), seen_fraction=round(frac, 3),
+                         centroid=_centroid(centre_of[pc] / a if a > 0 else h["centroid"]))
+            if cuts > 1:
+                entry["loop_pieces"] = cuts
             if frac > s.max_seen_fraction:
-                refuse |= sel
+                keep[faces] = False
                 open_loops.append(dict(entry, reason="seen through (an opening, or scanned surface behind it)"))
             else:
                 closings.append(entry)
-        F2 = np.concatenate([F1, caps[~refuse]])
+                entry_of[int(pc)] = entry
+        F2 = np.concatenate([F1, caps[keep]])
+        piece = piece[keep]
+        large = [int(pc) for pc in entry_of if area[pc] >= s.piece_area]  # each its own piece
+        for c in closings:
+            c["piece"] = "small"
+        for k, pc in enumerate(large):
+            entry_of[pc]["piece"] = "%02d" % (k + 1)
+        pieces = [("small", np.flatnonzero(~np.isin(piece, large)))] + [
+            ("%02d" % (k + 1), np.flatnonzero(piece == pc)) for k, pc in enumerate(large)]
     colors = model.colors
     if colors is not None and len(V2) > len(V0):  # new (fairing) vertices: the nearest original's colour
         idx = np.asarray(nat.PointIndex(V0).nearest(V2[len(V0):])[0])
         colors = np.concatenate([colors, colors[idx]])
-    out = drop_degenerate(compact(Mesh(V2, F2, model.offset, colors)))  # Liepa's slivers on collinear rims
+    out = drop_degenerate(compact(Mesh(V2, F2, model.offset, colors)))  # slivers on collinear rims
     inserts = []
-    for kind, faces in (("seams", F1[n0:]), ("close", F2[len(F1):])):
+
+    def piece(kind, key, faces):
         if len(faces):
             used, inv = np.unique(faces.ravel(), return_inverse=True)
-            inserts.append((kind, "", Mesh(V2[used], inv.reshape(-1, 3), model.offset,
-                                           None if colors is None else colors[used])))
+            inserts.append((kind, key, Mesh(V2[used], inv.reshape(-1, 3), model.offset,
+                                            None if colors is None else colors[used])))
+    piece("seams", "", F1[n0:])
+    caps = F2[len(F1):]
+    for key, rows in pieces:
+        piece("close", key, caps[rows])
     after = topology(out)
     left = find_holes(out) if len(out.faces) else []
     report["closings"] = closings

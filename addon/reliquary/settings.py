@@ -259,10 +259,16 @@ class SeamsSettings(Settings):
     gap: float = setting(0.05, "bridge facing borders at most this far apart, metres", lo=1e-4, hi=1.0)
     max_angle: float = setting(60.0, "a bridge leaves each border within this angle of its hole direction, degrees",
                                lo=1.0, hi=179.0)
-    close_max_edges: int = setting(300, "close loops of at most this many edges (Liepa 2003; 0: bridge only)",
-                                   lo=0, hi=5000)
-    seen_tolerance: float = setting(0.03, "a closing point counts as seen through when a station's ray passes it "
-                                          "with no scan point within this distance, metres", lo=1e-4, hi=1.0)
+    close_max_edges: int = setting(20000, "close loops of at most this many edges (Liepa 2003; 0: bridge only)",
+                                   lo=0, hi=1_000_000)
+    max_polygon: int = setting(120, "longer loops are first cut by chords into pieces of at most this many corners "
+                                    "(Liepa's triangulation is cubic in a piece's size)", lo=8, hi=2000)
+    max_samples: int = setting(400, "faces of each closing tested against the stations' rays (evenly spread)",
+                               lo=1, hi=1_000_000)
+    piece_area: float = setting(0.05, "closings at least this large are each their own piece (smaller ones share "
+                                      "one), square metres", lo=0.0, hi=1e6)
+    seen_tolerance: float = setting(0.03, "a closing point counts as seen through when a station's ray passes within "
+                                          "this distance of it and ends more than this behind it, metres", lo=1e-4, hi=1.0)
     max_seen_fraction: float = setting(0.1, "a closing seen through at more of its points than this fraction is "
                                             "refused (an opening or scanned surface behind it)", lo=0.0, hi=1.0)
 

@@ -236,16 +236,33 @@ def merge(pieces, settings=None, progress=None):
 
 def seams(model, project, parts, progress=None):
     """The merged model with its seams bridged and its loops closed but the openings (seams.close_model):
-    returns (Mesh, inserts [(kind, key, Mesh)], report)."""
-    from .reconstruction import station_positions
-    from .seams import close_model
+    returns (Mesh, inserts [(kind, key, Mesh)], report).
 
-    clouds = [p.load() if hasattr(p, "load") else p for p in parts.values() if len(p)]  # out of core: spilled
-    scan = [c.positions for c in clouds]
-    stations = [st for st in (station_positions(c) for c in clouds) if st is not None]
-    stations = np.unique(np.concatenate(stations), axis=0) if stations else None
-    return close_model(model, project.get("seams"), openings=project.get("openings"),
-                       scan=np.concatenate(scan) if scan else None, stations=stations, progress=progress)
+    The closings are judged by the stations' range images (station_views.py), built part by part:
+    out of core one spilled part is in memory at a time, and no index of every scan point is made.
+    Without station positions the scan points themselves are needed (seams.seen_through)."""
+    from .reconstruction import station_arrays
+    from .seams import close_model
+    from .station_views import StationViews
+
+    views, scan, missing = None, [], False
+    for p in parts.values():
+        if not len(p):
+            continue
+        c = p.load() if hasattr(p, "load") else p  # out of core: one spilled part at a time
+        st = station_arrays(c)
+        if st is None:
+            missing = True
+            scan.append(c.positions)
+            continue
+        views = views or StationViews()
+        views.add(c.positions, st[0], st[1])
+        del c
+    if missing:  # a part without station positions: the older test, on every scan point
+        views = None
+        scan = [(p.load() if hasattr(p, "load") else p).positions for p in parts.values() if len(p)]
+    return close_model(model, project.get("seams"), openings=project.get("openings"), views=views,
+                       scan=np.concatenate(scan) if scan else None, progress=progress)
 
 
 def simplify(model, settings=None, progress=None):

@@ -180,13 +180,13 @@ void bind_hole_filling(py::module_& m) {
         using R = CloseHolesResult;
         return result_dict(std::move(r), RQ_FIELD(R, vertices), RQ_FIELD(R, faces), RQ_FIELD(R, closed),
                            RQ_FIELD(R, skipped), RQ_FIELD(R, new_vertices), RQ_FIELD(R, new_faces),
-                           RQ_FIELD(R, face_hole));
+                           RQ_FIELD(R, face_hole), RQ_FIELD(R, face_piece));
       },
       py::arg("vertices"), py::arg("faces"), py::arg("max_edges") = 60, py::arg("refine") = true,
       py::arg("fair") = true, py::arg("keep_outer") = true, py::arg("keep_open") = std::vector<int32_t>{},
       py::arg("progress") = py::none(), py::arg("max_polygon") = CloseHolesOptions{}.max_polygon,
       "Closes holes of at most max_edges edges (Liepa 2003), except loops through a vertex of keep_open; "
-      "loops longer than max_polygon are cut by chords first. face_hole: the find_holes index of each new face; "
+      "loops longer than max_polygon are cut by chords first. face_hole: the find_holes index of each new face, face_piece its piece; "
       "the originals come first in the result.");
 
   m.def(

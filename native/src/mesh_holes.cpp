@@ -314,7 +314,8 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
   const size_t original_vertices = pos.size(), original_faces = size_t(F.rows());
   // faces by id: the originals are read from F, the new ones live in `added`
   std::vector<std::array<int, 3>> added;
-  std::vector<int32_t> added_hole;
+  std::vector<int32_t> added_hole, added_piece;
+  int pieces_made = 0;
   auto face = [&](int f) -> std::array<int, 3> {
     if (size_t(f) < original_faces) return {F(f, 0), F(f, 1), F(f, 2)};
     return added[size_t(f) - original_faces];
@@ -343,10 +344,11 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
       v.erase(std::find(v.begin(), v.end(), f));
     }
   };
-  auto add_face = [&](std::array<int, 3> t, int hole) {
+  auto add_face = [&](std::array<int, 3> t, int hole, int piece) {
     const int id = int(original_faces + added.size());
     added.push_back(t);
     added_hole.push_back(hole);
+    added_piece.push_back(piece);
     learn(id);
     return id;
   };
@@ -365,6 +367,7 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
 
   std::unordered_set<int32_t> keep_open(o.keep_open.begin(), o.keep_open.end());
   CloseHolesResult res;
+  std::vector<Eigen::Vector3d> lift;  // per new vertex: its hole's normal (fairing moves it along it)
   auto face_normal = [&](int f) { const auto t = face(f); return normal_of(pos[t[0]], pos[t[1]], pos[t[2]]); };
 
   for (size_t hi = 0; hi < holes.size(); ++hi) {
@@ -397,8 +400,9 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
     std::vector<std::vector<int>> pieces;
     split_polygon(P, std::move(all), o.max_polygon, chord_ok, pieces);
     std::vector<std::array<int, 3>> tris;  // loop positions
-    std::set<uint64_t> chords;
-    for (const auto& poly : pieces) {
+    std::vector<int> tri_piece;
+    for (size_t pi = 0; pi < pieces.size(); ++pi) {
+      const auto& poly = pieces[pi];
       const int m = int(poly.size());
       std::vector<Eigen::Vector3d> Q(m), N(m);
       for (int j = 0; j < m; ++j) {
@@ -408,7 +412,10 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
       }
       auto piece = min_weight_triangulation(Q, N, [&](int i, int k) { return !chord_ok(poly[i], poly[k]); });
       if (piece.empty()) { tris.clear(); break; }
-      for (auto& t : piece) tris.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+      for (auto& t : piece) {
+        tris.push_back({poly[t[0]], poly[t[1]], poly[t[2]]});
+        tri_piece.push_back(pieces_made + int(pi));
+      }
     }
     // a diagonal made in two pieces would carry more than two faces: refuse the whole hole
     std::map<uint64_t, int> uses;
@@ -418,13 +425,17 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
     if (tris.empty()) { res.skipped++; continue; }
     const int hole_id = int(hi);
     std::vector<int> patch;
-    for (auto& t : tris) patch.push_back(add_face({h.loop[t[0]], h.loop[t[1]], h.loop[t[2]]}, hole_id));
+    for (size_t ti = 0; ti < tris.size(); ++ti)
+      patch.push_back(add_face({h.loop[tris[ti][0]], h.loop[tris[ti][1]], h.loop[tris[ti][2]]}, hole_id, tri_piece[ti]));
+    pieces_made += int(pieces.size());
 
     if (o.refine) {
       auto interior_edge = [&](int a, int b) {
         if (table.count(a, b) != 0) return false;
         auto it = new_edges.find(detail::EdgeTable::key(a, b));
-        return it != new_edges.end() && it->second.size() == 2;
+        // two new faces of one piece (a chord between pieces stays, so each piece keeps its outline)
+        return it != new_edges.end() && it->second.size() == 2 &&
+               added_piece[size_t(it->second[0]) - original_faces] == added_piece[size_t(it->second[1]) - original_faces];
       };
       auto set_face = [&](int f, std::array<int, 3> t) { added[size_t(f) - original_faces] = t; };
       // Swaps edge (a, b) when the opposite angles sum to more than pi (not locally Delaunay).
@@ -468,16 +479,18 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
           if (!big) continue;
           const int vc = int(pos.size());
           pos.push_back(c);
+          lift.push_back(h.normal);
           sigma.push_back(sc);
           forget(f);
           set_face(f, {t[0], t[1], vc});
           learn(f);
-          patch.push_back(add_face({t[1], t[2], vc}, hole_id));
-          patch.push_back(add_face({t[2], t[0], vc}, hole_id));
+          const int pc = added_piece[size_t(f) - original_faces];
+          patch.push_back(add_face({t[1], t[2], vc}, hole_id, pc));
+          patch.push_back(add_face({t[2], t[0], vc}, hole_id, pc));
           for (int k = 0; k < 3; ++k) relax(t[k], t[(k + 1) % 3]);
           split = true;
         }
-        for (int sweep = 0; sweep < 20; ++sweep) {  // relax every interior edge of the patch
+        for (int sweep = 0; sweep < 4; ++sweep) {  // relax every interior edge of the patch
           bool swapped = false;
           std::vector<uint64_t> edges;
           edges.reserve(patch.size() * 3);
@@ -499,8 +512,11 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
 
   const int n_added = int(pos.size() - original_vertices);
   if (o.fair && n_added > 0) {
-    // Bi-Laplacian (uniform weights) on the new vertices, every original vertex fixed. Neighbours
-    // of the new vertices and of the rims they touch: the new faces' edges and the mesh's.
+    // Bi-Laplacian (uniform weights) on the new vertices, every original vertex fixed; each new
+    // vertex moves only along its hole's normal (x = p + t n), so the refined triangulation's
+    // layout in the hole's plane stays (uniform weights would drag vertices sideways, out over the
+    // rim, on long cut holes). Neighbours of the new vertices and of the rims they touch: the new
+    // faces' edges and the mesh's.
     std::unordered_map<int, std::vector<int>> nb;
     auto link = [&](int a, int b) {
       auto& x = nb[a];
@@ -526,16 +542,17 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
       for (int u : x) row[u] -= scale / double(x.size());
     };
     std::vector<Eigen::Triplet<double>> trip;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n_added, 3);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_added);
     for (int i = 0; i < n_added; ++i) {
       const int v = int(original_vertices) + i;
+      const Eigen::Vector3d& ni = lift[size_t(i)];
       std::map<int, double> row;
       lap_row(v, 1.0, row);
       const auto x = nb[v];
       for (int u : x) lap_row(u, -1.0 / double(x.size()), row);
-      for (auto& [u, w] : row) {
-        if (unknown[u] >= 0) trip.emplace_back(i, unknown[u], w);
-        else rhs.row(i) -= w * pos[u].transpose();
+      for (auto& [u, w] : row) {  // (L L x)_i . n_i = 0 with x_u = p_u + t_u n_u
+        rhs(i) -= w * pos[u].dot(ni);
+        if (unknown[u] >= 0) trip.emplace_back(i, unknown[u], w * lift[size_t(unknown[u])].dot(ni));
       }
     }
     Eigen::SparseMatrix<double> A(n_added, n_added);
@@ -543,9 +560,9 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
     lu.compute(A);
     if (lu.info() == Eigen::Success) {
-      Eigen::MatrixXd x = lu.solve(rhs);
-      if (lu.info() == Eigen::Success && x.allFinite())
-        for (int i = 0; i < n_added; ++i) pos[original_vertices + i] = x.row(i).transpose();
+      Eigen::VectorXd t = lu.solve(rhs);
+      if (lu.info() == Eigen::Success && t.allFinite())
+        for (int i = 0; i < n_added; ++i) pos[original_vertices + i] += t(i) * lift[size_t(i)];
     }
   }
   report_progress(progress, 1.f);
@@ -556,6 +573,7 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
   for (size_t f = 0; f < added.size(); ++f)
     res.faces.row(Eigen::Index(original_faces + f)) << added[f][0], added[f][1], added[f][2];
   res.face_hole = Eigen::Map<const VecXi>(added_hole.data(), Eigen::Index(added_hole.size()));
+  res.face_piece = Eigen::Map<const VecXi>(added_piece.data(), Eigen::Index(added_piece.size()));
   res.new_vertices = n_added;
   res.new_faces = int(added.size());
   return res;

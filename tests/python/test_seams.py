@@ -7,6 +7,7 @@ import pytest
 from reliquary import project as project_io
 from reliquary import seams
 from reliquary.reconstruction import Mesh, merge, topology
+from reliquary.station_views import StationViews
 
 
 def tube(r=0.2, z0=0.0, z1=0.3, n=48, m=12):
@@ -34,19 +35,28 @@ def disk_points(z, r=0.2, n=2000, seed=3):
     return np.stack([rr * np.cos(t), rr * np.sin(t), np.full(n, z)], axis=1).astype(np.float32)
 
 
+def views_of(scan, station):
+    """StationViews of one station that took every point of `scan`."""
+    v = StationViews()
+    v.add(scan, np.zeros(len(scan), np.int32), station)
+    return v
+
+
 def test_seam_bridged_and_scanned_ends_closed():
     model = two_tubes()
     assert topology(model)["boundary_edges"] == 4 * 48
     scan = np.concatenate([disk_points(0.0), disk_points(0.6)])  # the ends were scanned: surface there
     station = np.array([[0.0, 0.0, 0.3]], np.float32)
     # Liepa's fairing domes a tube's end cap by ~4 cm over its 40 cm: points within 8 cm support it
-    out, inserts, report = seams.close_model(model, {"seen_tolerance": 0.08}, scan=scan, stations=station)
+    out, inserts, report = seams.close_model(model, {"seen_tolerance": 0.08}, views=views_of(scan, station))
     topo = topology(out)
     assert topo["boundary_edges"] == 0 and topo["nonmanifold_edges"] == 0
     assert report["seams"]["bridged_edges"] == 2 * 48 and report["closed"] == 2
     assert report["after"] == {"boundary_edges": 0, "holes": 0, "nonmanifold_edges": 0}
     kinds = {k: m for k, _, m in inserts}
     assert set(kinds) == {"seams", "close"}
+    assert [c["kind"] for c in report["closings"]] == ["liepa", "liepa"]
+    assert all(c["piece"] != "small" for c in report["closings"])  # 0.12 m2 each: their own pieces
     band = 48 * 2 * 0.2 * np.sin(np.pi / 48) * 0.025  # the 48-gon band of the cut
     assert report["seams"]["area"] == pytest.approx(band, rel=1e-3)
     disk = 0.5 * 48 * 0.2 ** 2 * np.sin(2 * np.pi / 48)
@@ -59,9 +69,10 @@ def test_seam_bridged_and_scanned_ends_closed():
 
 def test_an_end_seen_through_stays_open():
     model = two_tubes()
-    scan = disk_points(0.0)  # only the bottom end was scanned; the station saw out of the top one
+    # the bottom end was scanned; through the top one the station saw a ceiling 0.4 m above it
+    scan = np.concatenate([disk_points(0.0), disk_points(1.0, r=0.3)])
     station = np.array([[0.0, 0.0, 0.3]], np.float32)
-    out, _, report = seams.close_model(model, {"seen_tolerance": 0.08}, scan=scan, stations=station)
+    out, _, report = seams.close_model(model, {"seen_tolerance": 0.08}, views=views_of(scan, station))
     assert report["closed"] == 1
     assert topology(out)["boundary_edges"] == 48
     (left,) = report["open"]
@@ -95,3 +106,67 @@ def test_bridge_only_and_bad_openings():
     with pytest.raises(ValueError, match="seams.gap"):
         seams.close_model(model, {"gap": -1})
     assert json.dumps(report)  # the report is plain JSON
+
+
+def box_face(axis, side, n=25, h=0.04, removed=()):
+    """One face of the cube [0, 1]^3 as an n x n grid (outward normal), minus the cells in `removed`."""
+    u, w = [a for a in range(3) if a != axis]
+    v = np.zeros(((n + 1) ** 2, 3), np.float32)
+    ij = np.array([(i, j) for j in range(n + 1) for i in range(n + 1)])
+    v[:, u], v[:, w], v[:, axis] = ij[:, 0] * h, ij[:, 1] * h, side
+    f = []
+    for j in range(n):
+        for i in range(n):
+            if (i, j) in removed:
+                continue
+            a = j * (n + 1) + i
+            t = [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
+            f += t if side > 0 else [x[::-1] for x in t]  # not all outward: orientation is inconsistent
+    return Mesh(v, np.array(f, np.int32))
+
+
+def cells(i0, j0, a, b=None):
+    return {(i, j) for j in range(j0, j0 + (b or a)) for i in range(i0, i0 + a)}
+
+
+def holed_box():
+    """A 1 m box surface meshed face by face (welded), with holes of each kind:
+    small (3 x 3 cells on the floor), large and planar (14 x 14 cells on the east wall: 56 edges,
+    cut by chords with max_polygon 20), an opening (the doorway, 4 x 8 cells in the south wall) and a
+    window (4 x 4 cells in the north wall) through which the station saw a wall 0.5 m outside."""
+    faces = [box_face(2, 0.0, removed=cells(5, 5, 3)), box_face(2, 1.0),
+             box_face(0, 0.0), box_face(0, 1.0, removed=cells(5, 5, 14)),
+             box_face(1, 0.0, removed=cells(10, 0, 4, 8)), box_face(1, 1.0, removed=cells(10, 10, 4))]
+    return merge(faces)
+
+
+def test_a_box_with_holes_of_each_kind():
+    model = holed_box()
+    assert topology(model)["nonmanifold_edges"] == 0
+    rng = np.random.default_rng(5)
+    inside = rng.random((60000, 3)).astype(np.float32)  # the scanner saw every wall where it is (occluded holes)
+    axis = rng.integers(0, 3, len(inside))
+    inside[np.arange(len(inside)), axis] = rng.integers(0, 2, len(inside))
+    outside = np.c_[rng.random(3000) * 2 - 0.5, np.full(3000, 1.5), rng.random(3000) * 2 - 0.5].astype(np.float32)
+    window = (inside[:, 1] == 1) & (np.abs(inside[:, 0] - 0.48) < 0.08) & (np.abs(inside[:, 2] - 0.48) < 0.08)
+    scan = np.concatenate([inside[~window], outside])
+    station = np.array([[0.5, 0.45, 0.5]], np.float32)
+    openings = project_io.validate({"version": 2, "scans": [{"name": "s", "path": "s.ply"}],
+                                    "openings": [{"name": "doorway", "min": [0.35, -0.1, -0.1],
+                                                  "max": [0.6, 0.1, 0.4]}]})["openings"]
+    out, inserts, report = seams.close_model(model, {"max_polygon": 20, "seen_tolerance": 0.02}, openings=openings,
+                                             views=views_of(scan, station))
+    assert report["before"]["holes"] == 4
+    reasons = sorted(o["reason"].split(" (")[0] for o in report["open"])
+    assert reasons == ["opening doorway", "seen through"]
+    kinds = sorted(c["kind"] for c in report["closings"])
+    assert kinds[0] == "liepa" and kinds[1:] and set(kinds[1:]) == {"liepa-cut"}
+    topo = topology(out)
+    assert topo["nonmanifold_edges"] == 0
+    assert topo["boundary_edges"] == 2 * (4 + 8) + 4 * 4  # only the doorway and the window are left
+    assert report["after"]["holes"] == 2
+    assert report["closed_area"] == pytest.approx((9 + 196) * 0.04 ** 2, rel=1e-3)  # flat fills, exactly the holes
+    v = out.vertices.astype(np.float64)
+    f = out.faces
+    assert np.all(np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1) > 0)
+    assert {k for k, key, _ in inserts} == {"close"}  # nothing to bridge

@@ -44,7 +44,8 @@ struct CloseHolesOptions {
   int max_edges = 60;          // close loops with at most this many edges
   bool refine = true;          // Liepa's refinement: split triangles to the surrounding density
   double density = 1.4142135;  // Liepa's alpha (sqrt 2)
-  bool fair = true;            // bi-Laplacian fairing of the new vertices (uniform weights)
+  bool fair = true;            // bi-Laplacian fairing of the new vertices (uniform weights), each moved
+                               // along its hole's normal only
   bool keep_outer = true;      // never close the loop of largest perimeter
   std::vector<int32_t> keep_open;  // vertex ids: a loop through any of them stays open (openings)
   int max_polygon = 120;       // loops longer than this are first cut by chords into pieces of at
@@ -58,6 +59,8 @@ struct CloseHolesResult {
   int skipped = 0;     // loops not closed: too long, the outer loop, or no manifold triangulation
   int new_vertices = 0, new_faces = 0;
   VecXi face_hole;     // #F' - #F: for each new face, the index of its loop in find_holes' order
+  VecXi face_piece;    // #F' - #F: for each new face, its piece (a loop cut by chords has several; a
+                       // piece can be removed on its own: its outline is the loop's and chord edges)
 };
 
 // Closes small holes (Liepa 2003). Each loop is triangulated by the minimum-weight
