@@ -321,6 +321,8 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
     return added[size_t(f) - original_faces];
   };
   std::unordered_map<uint64_t, std::vector<int>> new_edges;  // edge -> new faces on it
+  new_edges.reserve(1 << 16);
+  std::vector<int> dirty;  // new faces changed in the current refinement pass
   auto faces_on = [&](int a, int b) {
     auto r = table.faces(a, b);
     std::vector<int> fs(r.first, r.second);
@@ -457,17 +459,21 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
         const bool ab = t1o[(k1 + 1) % 3] == b;  // f1 = (a, b, c) else (b, a, c)
         forget(f1);
         forget(f2);
+        dirty.push_back(f1);
+        dirty.push_back(f2);
         set_face(f1, ab ? std::array<int, 3>{a, d, c} : std::array<int, 3>{a, c, d});
         set_face(f2, ab ? std::array<int, 3>{d, b, c} : std::array<int, 3>{c, b, d});
         learn(f1);
         learn(f2);
         return true;
       };
-      for (int pass = 0; pass < 50; ++pass) {
-        bool split = false;
-        const size_t count = patch.size();
-        for (size_t pi = 0; pi < count; ++pi) {
-          const int f = patch[pi];
+      // Only faces made or changed in the last pass are tested again (the others were small
+      // enough and stay so), and only their edges relaxed: linear in the patch, not quadratic.
+      std::vector<int> work = patch;
+      for (int pass = 0; pass < 50 && !work.empty(); ++pass) {
+        dirty.clear();
+        if (pass == 0) dirty = patch;  // the first triangulation is relaxed too
+        for (const int f : work) {
           const auto t = face(f);
           Eigen::Vector3d c = (pos[t[0]] + pos[t[1]] + pos[t[2]]) / 3.0;
           double sc = (sigma[t[0]] + sigma[t[1]] + sigma[t[2]]) / 3.0;
@@ -485,25 +491,27 @@ CloseHolesResult close_holes(const Eigen::Ref<const RowMatX3f>& V, const Eigen::
           set_face(f, {t[0], t[1], vc});
           learn(f);
           const int pc = added_piece[size_t(f) - original_faces];
-          patch.push_back(add_face({t[1], t[2], vc}, hole_id, pc));
-          patch.push_back(add_face({t[2], t[0], vc}, hole_id, pc));
+          dirty.push_back(f);
+          dirty.push_back(add_face({t[1], t[2], vc}, hole_id, pc));
+          dirty.push_back(add_face({t[2], t[0], vc}, hole_id, pc));
           for (int k = 0; k < 3; ++k) relax(t[k], t[(k + 1) % 3]);
-          split = true;
         }
-        for (int sweep = 0; sweep < 4; ++sweep) {  // relax every interior edge of the patch
-          bool swapped = false;
+        for (int sweep = 0; sweep < 4 && !dirty.empty(); ++sweep) {  // relax the edges of what changed
           std::vector<uint64_t> edges;
-          edges.reserve(patch.size() * 3);
-          for (int f : patch) {
+          edges.reserve(dirty.size() * 3);
+          for (int f : dirty) {
             const auto t = face(f);
             for (int k = 0; k < 3; ++k) edges.push_back(detail::EdgeTable::key(t[k], t[(k + 1) % 3]));
           }
           std::sort(edges.begin(), edges.end());
           edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-          for (uint64_t e : edges) swapped |= relax(detail::EdgeTable::first(e), detail::EdgeTable::second(e));
-          if (!swapped) break;
+          const size_t before = dirty.size();
+          for (uint64_t e : edges) relax(detail::EdgeTable::first(e), detail::EdgeTable::second(e));
+          if (dirty.size() == before) break;
         }
-        if (!split) break;
+        std::sort(dirty.begin(), dirty.end());
+        dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
+        work.swap(dirty);
       }
     }
     res.closed++;

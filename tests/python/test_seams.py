@@ -109,20 +109,15 @@ def test_bridge_only_and_bad_openings():
 
 
 def box_face(axis, side, n=25, h=0.04, removed=()):
-    """One face of the cube [0, 1]^3 as an n x n grid (outward normal), minus the cells in `removed`."""
+    """One face of the cube [0, 1]^3 as an n x n grid, minus the cells in `removed`; faces at side 0
+    are turned over (the pieces' orientation is inconsistent, as after a careless weld)."""
+    from test_hole_filling import grid_mesh
+
+    g, f = grid_mesh(n, h, removed)
     u, w = [a for a in range(3) if a != axis]
-    v = np.zeros(((n + 1) ** 2, 3), np.float32)
-    ij = np.array([(i, j) for j in range(n + 1) for i in range(n + 1)])
-    v[:, u], v[:, w], v[:, axis] = ij[:, 0] * h, ij[:, 1] * h, side
-    f = []
-    for j in range(n):
-        for i in range(n):
-            if (i, j) in removed:
-                continue
-            a = j * (n + 1) + i
-            t = [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
-            f += t if side > 0 else [x[::-1] for x in t]  # not all outward: orientation is inconsistent
-    return Mesh(v, np.array(f, np.int32))
+    v = np.zeros_like(g)
+    v[:, u], v[:, w], v[:, axis] = g[:, 0], g[:, 1], side
+    return Mesh(v, f if side > 0 else f[:, ::-1].copy())
 
 
 def cells(i0, j0, a, b=None):
@@ -140,20 +135,29 @@ def holed_box():
     return merge(faces)
 
 
-def test_a_box_with_holes_of_each_kind():
-    model = holed_box()
-    assert topology(model)["nonmanifold_edges"] == 0
+def box_scan():
+    """Scan points of the holed box from a station inside it: every wall where it is (the holes are
+    occlusion holes the scanner saw over), but through the window a wall 0.5 m outside."""
     rng = np.random.default_rng(5)
-    inside = rng.random((60000, 3)).astype(np.float32)  # the scanner saw every wall where it is (occluded holes)
+    inside = rng.random((60000, 3)).astype(np.float32)
     axis = rng.integers(0, 3, len(inside))
     inside[np.arange(len(inside)), axis] = rng.integers(0, 2, len(inside))
     outside = np.c_[rng.random(3000) * 2 - 0.5, np.full(3000, 1.5), rng.random(3000) * 2 - 0.5].astype(np.float32)
     window = (inside[:, 1] == 1) & (np.abs(inside[:, 0] - 0.48) < 0.08) & (np.abs(inside[:, 2] - 0.48) < 0.08)
-    scan = np.concatenate([inside[~window], outside])
-    station = np.array([[0.5, 0.45, 0.5]], np.float32)
-    openings = project_io.validate({"version": 2, "scans": [{"name": "s", "path": "s.ply"}],
-                                    "openings": [{"name": "doorway", "min": [0.35, -0.1, -0.1],
-                                                  "max": [0.6, 0.1, 0.4]}]})["openings"]
+    return np.concatenate([inside[~window], outside]), np.array([[0.5, 0.45, 0.5]], np.float32)
+
+
+def box_openings():
+    return project_io.validate({"version": 2, "scans": [{"name": "s", "path": "s.ply"}],
+                                "openings": [{"name": "doorway", "min": [0.35, -0.1, -0.1],
+                                              "max": [0.6, 0.1, 0.4]}]})["openings"]
+
+
+def test_a_box_with_holes_of_each_kind():
+    model = holed_box()
+    assert topology(model)["nonmanifold_edges"] == 0
+    scan, station = box_scan()
+    openings = box_openings()
     out, inserts, report = seams.close_model(model, {"max_polygon": 20, "seen_tolerance": 0.02}, openings=openings,
                                              views=views_of(scan, station))
     assert report["before"]["holes"] == 4
