@@ -188,6 +188,9 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
             if frac > s.max_seen_fraction:
                 keep[faces] = False
                 open_loops.append(dict(entry, reason="seen through (an opening, or scanned surface behind it)"))
+            elif a > s.max_area:
+                keep[faces] = False
+                open_loops.append(dict(entry, reason="too large"))
             else:
                 closings.append(entry)
                 entry_of[int(pc)] = entry

@@ -265,6 +265,8 @@ class SeamsSettings(Settings):
                                     "(Liepa's triangulation is cubic in a piece's size)", lo=8, hi=2000)
     max_samples: int = setting(400, "faces of each closing tested against the stations' rays (evenly spread)",
                                lo=1, hi=1_000_000)
+    max_area: float = setting(2.0, "a closing (or a piece of a cut loop) larger than this is refused: a membrane "
+                                   "that large spans clutter or the inside of a solid, square metres", lo=0.0, hi=1e6)
     piece_area: float = setting(0.05, "closings at least this large are each their own piece (smaller ones share "
                                       "one), square metres", lo=0.0, hi=1e6)
     seen_tolerance: float = setting(0.03, "a closing point counts as seen through when a station's ray passes within "

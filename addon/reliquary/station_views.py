@@ -72,10 +72,12 @@ class StationViews:
                                    (nat.PointIndex(np.ascontiguousarray(p / r[:, None], np.float32)), p, r))
         return self._index
 
-    def seen_through(self, points, normals, tolerance, k=8):
+    def seen_through(self, points, normals, tolerance, reach=3.0, k=16):
         """Mask of `points` (N, 3) with unit `normals` (N, 3) of the insert there that a station saw
-        through: one of its k rays nearest in direction passes within `tolerance` of the point and
-        ends more than `tolerance` behind the insert's plane (seen from the station)."""
+        through: one of its k rays nearest in direction crosses the insert's plane at `points`
+        within reach x tolerance of the point and ends more than `tolerance` behind that plane.
+        (A ray that crosses next to a closing's rim ends on the real surface, in the plane: not
+        behind it, so rays passing beside an insert do not count.)"""
         q = np.asarray(points, np.float64).reshape(-1, 3)
         n = np.asarray(normals, np.float64).reshape(-1, 3)
         seen = np.zeros(len(q), bool)
@@ -90,12 +92,14 @@ class StationViews:
             u = d / np.maximum(r, 1e-12)[:, None]
             idx, _ = index.knn(np.ascontiguousarray(u, np.float32), min(k, len(ranges)))
             idx = np.asarray(idx, np.int64)
-            rd = rays[idx] / ranges[idx][..., None]                       # (N, k, 3) unit rays
-            along = np.einsum("nkj,nj->nk", rd, d)                        # where each ray passes q
-            lateral = np.linalg.norm(rd * along[..., None] - d[:, None, :], axis=2)
-            front = np.einsum("nj,nj->n", n, -d)                          # station side of the plane
-            behind = np.einsum("nkj,nj->nk", rays[idx] - d[:, None, :], n)  # the return vs the plane
-            crossed = (np.sign(behind) != np.sign(front)[:, None]) & (np.abs(behind) > tolerance)
-            hit = (along > 0) & (lateral < tolerance) & (ranges[idx] > along + tolerance) & crossed
+            rd = rays[idx] / ranges[idx][..., None]                          # (N, k, 3) unit rays
+            facing = np.einsum("nkj,nj->nk", rd, n)
+            plane = np.einsum("nj,nj->n", d, n)                              # station to the plane along n
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t = plane[:, None] / facing                                  # where each ray meets the plane
+            cross = rd * t[..., None] - d[:, None, :]
+            near = np.linalg.norm(cross, axis=2) < reach * tolerance
+            behind = (ranges[idx] - t) * np.abs(facing) > tolerance          # the return beyond the plane
+            hit = np.isfinite(t) & (t > 0) & near & behind
             seen |= hit.any(axis=1)
         return seen
