@@ -5,8 +5,9 @@ tests/bench/render_mesh.py (faces on a boundary red, closings green, the rest gr
   blender -b --factory-startup --python tests/bench/render_mesh.py -- OUTDIR/box_before.ply docs/img/seams-box-before.png --axis x --size 700
   blender -b --factory-startup --python tests/bench/render_mesh.py -- OUTDIR/box_after.ply docs/img/seams-box-after.png --axis x --size 700
 
-The camera looks along +x at the east wall (the large hole, cut by chords) with the floor's small
-hole, the doorway (an opening: stays open) and the window (seen through: stays open) behind it.
+The camera looks along +x at the east wall (the large hole, cut by chords) with the west wall cut
+away; the floor's small hole, the doorway (an opening: stays open) and the window (seen through:
+stays open) are seen edge-on at the bottom, left and right.
 """
 import os
 import sys
@@ -32,6 +33,8 @@ def painted(mesh, inserted=None):
     if inserted is not None:
         colors[inserted] = (60, 170, 60)
     colors[on_rim] = (220, 40, 40)
+    west = np.all(mesh.vertices[f][:, :, 0] < 1e-6, axis=1)  # a cutaway: the near wall is left out
+    f, colors = f[~west], colors[~west]
     v = mesh.vertices[f.ravel()]
     return Mesh(v, np.arange(len(v), dtype=np.int32).reshape(-1, 3), mesh.offset, np.repeat(colors, 3, axis=0))
 
