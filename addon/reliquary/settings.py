@@ -267,7 +267,7 @@ class SeamsSettings(Settings):
                                lo=1, hi=1_000_000)
     max_area: float = setting(2.0, "a closing (or a piece of a cut loop) larger than this is refused: a membrane "
                                    "that large spans clutter or the inside of a solid, square metres", lo=0.0, hi=1e6)
-    piece_area: float = setting(0.05, "closings at least this large are each their own piece (smaller ones share "
+    piece_area: float = setting(0.25, "closings at least this large are each their own piece (smaller ones share "
                                       "one), square metres", lo=0.0, hi=1e6)
     seen_tolerance: float = setting(0.03, "a closing point counts as seen through when a station's ray passes within "
                                           "this distance of it and ends more than this behind it, metres", lo=1e-4, hi=1.0)

@@ -78,7 +78,8 @@ assert report["model"]["nonmanifold_edges"] == 0 and report["model"]["pieces"] >
 assert abs(report["web"]["triangles"] - 20000) < 1000, report["web"]
 ev = report["evaluation"]["figures"]
 model_inserts = set(report["model"]["inserts"])  # the seams step's own inserts, evaluated on their own
-assert model_inserts <= {"model-seams", "model-close"} and report["seams"]["after"]["nonmanifold_edges"] == 0
+assert all(n == "model-seams" or n.startswith("model-close-") for n in model_inserts), model_inserts  # small, 01, ...
+assert report["seams"]["after"]["nonmanifold_edges"] == 0
 assert set(ev) == set(names) | {"model"} | model_inserts, ev.keys()
 assert ev["model"]["precision"] > 0.9 and ev["model"]["recall"] > 0.8, ev["model"]
 assert ev["ground"]["recall"] > 0.9, ev["ground"]

@@ -48,7 +48,8 @@ def test_seam_bridged_and_scanned_ends_closed():
     scan = np.concatenate([disk_points(0.0), disk_points(0.6)])  # the ends were scanned: surface there
     station = np.array([[0.0, 0.0, 0.3]], np.float32)
     # Liepa's fairing domes a tube's end cap by ~4 cm over its 40 cm: points within 8 cm support it
-    out, inserts, report = seams.close_model(model, {"seen_tolerance": 0.08}, views=views_of(scan, station))
+    out, inserts, report = seams.close_model(model, {"seen_tolerance": 0.08, "piece_area": 0.1},
+                                             views=views_of(scan, station))
     topo = topology(out)
     assert topo["boundary_edges"] == 0 and topo["nonmanifold_edges"] == 0
     assert report["seams"]["bridged_edges"] == 2 * 48 and report["closed"] == 2
@@ -56,7 +57,7 @@ def test_seam_bridged_and_scanned_ends_closed():
     kinds = {k: m for k, _, m in inserts}
     assert set(kinds) == {"seams", "close"}
     assert [c["kind"] for c in report["closings"]] == ["liepa", "liepa"]
-    assert all(c["piece"] != "small" for c in report["closings"])  # 0.12 m2 each: their own pieces
+    assert all(c["piece"] != "small" for c in report["closings"])  # 0.12 m2 each, over piece_area: their own pieces
     band = 48 * 2 * 0.2 * np.sin(np.pi / 48) * 0.025  # the 48-gon band of the cut
     assert report["seams"]["area"] == pytest.approx(band, rel=1e-3)
     disk = 0.5 * 48 * 0.2 ** 2 * np.sin(2 * np.pi / 48)
