@@ -42,6 +42,7 @@ void set_options(RegistrationOptions& o, const py::dict& d) {
     else if (k == "check_points") o.check_points = v.cast<int>();
     else if (k == "fine_points") o.fine_points = v.cast<int>();
     else if (k == "overlap_distance") o.overlap_distance = v.cast<float>();
+    else if (k == "plane_distance") o.plane_distance = v.cast<float>();
     else if (k == "min_overlap") o.min_overlap = v.cast<float>();
     else if (k == "ambiguity_ratio") o.ambiguity_ratio = v.cast<float>();
     else if (k == "min_constraint") o.min_constraint = v.cast<float>();

@@ -179,6 +179,8 @@ void require_valid_start(const Eigen::Matrix4d& initial, const IcpOptions& o) {
   if (o.max_iterations < 1) throw std::invalid_argument("icp: max_iterations must be >= 1");
   if (!(o.max_correspondence_distance > 0.f))
     throw std::invalid_argument("icp: max_correspondence_distance must be > 0");
+  if (!(o.max_plane_distance > 0.f))
+    throw std::invalid_argument("icp: max_plane_distance must be > 0, got " + std::to_string(o.max_plane_distance));
 }
 
 }  // namespace
@@ -230,6 +232,13 @@ IcpResult run_icp(const Eigen::Ref<const RowMatX3f>& S, const Target& target, co
     report_progress(progress, float(it) / float(o.max_iterations));
     RowMatX3f moved = transform_points(S, res.transform);
     std::vector<Pair> pairs = target.pairs(moved, o.max_correspondence_distance);
+    if (o.method == IcpMethod::point_to_plane && std::isfinite(o.max_plane_distance))
+      pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                                 [&](const Pair& p) {
+                                   return !(std::abs(p.n.dot(moved.row(p.source).transpose() - p.q)) <=
+                                            o.max_plane_distance);
+                                 }),
+                  pairs.end());
     if (o.trim_fraction > 0.f && !pairs.empty()) {
       size_t keep = std::max<size_t>(1, size_t(std::ceil(double(pairs.size()) * (1.0 - o.trim_fraction))));
       std::nth_element(pairs.begin(), pairs.begin() + (keep - 1), pairs.end(),

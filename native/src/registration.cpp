@@ -227,6 +227,9 @@ bool refine(const Prepared& A, const Prepared& B, const RegistrationOptions& o, 
     }
     M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, icp_options(2.f * o.overlap_distance, 30), M).transform;
     M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, icp_options(o.overlap_distance, 40), M).transform;
+    IcpOptions tight = icp_options(o.overlap_distance, 40);
+    tight.max_plane_distance = o.plane_distance;
+    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, tight, M).transform;
     out = M;
     return out.allFinite();
   } catch (const std::invalid_argument&) {
@@ -567,6 +570,7 @@ void validate_options(const RegistrationOptions& o) {
   positive(o.keypoint_voxel, "keypoint_voxel");
   positive(o.match_tolerance, "match_tolerance");
   positive(o.overlap_distance, "overlap_distance");
+  positive(o.plane_distance, "plane_distance");
   if (o.max_keypoints < 10) throw std::invalid_argument("register_scans: max_keypoints must be >= 10");
   if (o.fine_points < 100) throw std::invalid_argument("register_scans: fine_points must be >= 100");
   if (o.hypotheses < 1) throw std::invalid_argument("register_scans: hypotheses must be >= 1");

@@ -111,6 +111,31 @@ TEST(Icp, TrimmingIgnoresOutliers) {
   expect_recovered(r.transform, M);
 }
 
+// A quarter of the source 1.5 cm off the surface, inside the correspondence distance (points the
+// target never saw, as between two scanner stations): they bias plain point-to-plane by mm;
+// max_plane_distance rejects them and the motion is recovered.
+TEST(Icp, PlaneDistanceRejectsPointsWithNoCounterpart) {
+  RowMatX3f V;
+  RowMatX3i F;
+  bumpy_mesh(40, V, F);
+  RowMatX3f on_surface = sample_on(V, F, 2000, 5);
+  for (int i = 0; i < 500; ++i) on_surface(i * 4, 2) += 0.015f;
+  const Eigen::Matrix4d M = known_motion();
+  RowMatX3f S = rq::transform_points(on_surface, M.inverse());
+  rq::IcpOptions o;
+  o.method = rq::IcpMethod::point_to_plane;
+  o.max_iterations = 200;
+  o.max_correspondence_distance = 0.05f;
+  const rq::IcpResult plain = rq::icp(S, V, F, o, M);
+  EXPECT_GT((plain.transform.topRightCorner<3, 1>() - M.topRightCorner<3, 1>()).norm(), 1e-3);
+  o.max_plane_distance = 0.01f;
+  const rq::IcpResult gated = rq::icp(S, V, F, o, M);
+  expect_recovered(gated.transform, M);
+  EXPECT_EQ(gated.correspondences, 1500);
+  o.max_plane_distance = 0.f;
+  EXPECT_THROW(rq::icp(S, V, F, o), std::invalid_argument);
+}
+
 TEST(Icp, ClearErrors) {
   RowMatX3f V;
   RowMatX3i F;

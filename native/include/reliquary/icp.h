@@ -23,6 +23,11 @@ struct IcpOptions {
   int max_iterations = 50;
   // Pairs farther apart than this are rejected (length unit of the inputs); inf = keep all.
   float max_correspondence_distance = std::numeric_limits<float>::infinity();
+  // Point-to-plane only: pairs whose distance along the target normal exceeds this are rejected
+  // too (length unit; inf = keep all). A pair within max_correspondence_distance whose residual
+  // is several noise sigmas is a point with no counterpart (the other side of a shelf board, a
+  // surface the target scanner did not see) and pulls the fit along the baseline between scanners.
+  float max_plane_distance = std::numeric_limits<float>::infinity();
   // After distance rejection, drop this fraction of the worst pairs (trimmed ICP), in [0, 1).
   float trim_fraction = 0.f;
   // Converged when one step moves by less than both of these ...

@@ -40,6 +40,12 @@ struct RegistrationOptions {
                                   // that pass are kept as the pair's candidates
   int fine_points = 20000;        // ICP source points sampled from the fine cloud per pair
   float overlap_distance = 0.05f; // a fine point with a partner this close overlaps
+  float plane_distance = 0.01f;   // the last fine ICP rounds (and the pose graph's information)
+                                  // keep only pairs this close along the target normal: a pair
+                                  // within overlap_distance but farther off the plane is a point
+                                  // the other scanner did not see (the far side of a board, a
+                                  // cranium's back); kept, such pairs bias every link toward its
+                                  // other station, a drift of mm along a long room
   // Acceptance of a pair (a link):
   float min_overlap = 0.1f;       // overlap (fraction of the smaller fine sample) needed
   float ambiguity_ratio = 0.9f;   // a join of groups is made only when its second-best distinct
