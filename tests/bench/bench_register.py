@@ -1,13 +1,16 @@
 """Target-less registration of the simulated 17-station chapel: Reliquary against Open3D.
 
-    /usr/bin/python3 tests/bench/bench_register.py [--points 6000000] [--deg 180] [--metres 2]
+    /usr/bin/python3 tests/bench/bench_register.py [--points 6000000] [--deg 180] [--metres 2] [--seed 1]
                                                     [--out /tmp/reliquary_bench_register] [--skip-open3d]
+                                                    [--open3d-limit 600]
 
 The chapel is simulated once with `simulate OUT --unregistered DEG,M`: every station in its own
 scanner frame, turned by up to DEG about a random axis and moved up to M, true poses in
 scene.json. Cases, each a whole process (read, work, write), in the same run:
   reliquary   `python3 -m reliquary register OUT/unregistered/*.ply -o reg.ply --poses poses.json`
-  o3d-first   Open3D's textbook pipeline (the "global registration" tutorial): voxel 5 cm, normals
+  o3d-first   Open3D's textbook pipeline (the "global registration" tutorial) on the same stations
+              downsampled to 2 cm (our fine voxel; written once before the timings, so Open3D reads
+              about 1/4 of the points): voxel 5 cm (the tutorial's), normals
               r 10 cm, FPFH r 25 cm, RANSAC on feature matching (mutual filter, 1.5 voxel,
               edge-length + distance checkers, 100000 iterations, 0.999), then point-to-plane ICP
               at 2 cm (r 4 cm), every station against the first
@@ -15,6 +18,9 @@ scene.json. Cases, each a whole process (read, work, write), in the same run:
               every pair, a pose graph (odometry = the spanning tree of best pairs, others
               uncertain loop closures), global_optimization (Levenberg-Marquardt, 1.5 voxel,
               edge_prune_threshold 0.25, reference node 0)
+Each Open3D case runs under a time limit (--open3d-limit seconds); one that does not finish is
+reported as "did not finish in N s", with no figures. Time the whole script under the shared lock:
+    flock /tmp/rq-timing.lock /usr/bin/python3 tests/bench/bench_register.py ...
 Per case: stations within 2 mm (and 1 cm) RMS displacement of their true pose (over the station's
 own points), the worst RMS, wall time. "Within" counts only registered stations.
 """
@@ -141,13 +147,16 @@ def main():
     ap.add_argument("--out", default="/tmp/reliquary_bench_register")
     ap.add_argument("--skip-open3d", action="store_true")
     ap.add_argument("--skip-multiway", action="store_true")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--open3d-limit", type=float, default=600, help="seconds per Open3D case")
     args = ap.parse_args()
     env = dict(os.environ, PYTHONPATH=ADDON)
-    sim = os.path.join(args.out, "sim_%d" % args.points)
+    sim = os.path.join(args.out, "sim_%d_seed%d" % (args.points, args.seed))
     if not os.path.exists(os.path.join(sim, "scene.json")):
         t = time.perf_counter()
         subprocess.run([sys.executable, "-m", "reliquary", "simulate", sim, "--points", str(args.points),
-                        "--no-station-files", "--no-pts", "--unregistered", "%g,%g" % (args.deg, args.metres)],
+                        "--no-station-files", "--no-pts", "--unregistered", "%g,%g" % (args.deg, args.metres),
+                        "--seed", str(args.seed)],
                        check=True, env=env)
         print("simulated in %.1f s" % (time.perf_counter() - t))
     scene = json.load(open(os.path.join(sim, "scene.json")))
@@ -156,6 +165,7 @@ def main():
     truths = [np.array(p) for p in un["poses"]]
     from reliquary import cloud as cloud_io
     clouds = [cloud_io.read(f).world_positions() for f in files]
+    print("uptime at the start:", subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip())
     print("%d stations, %d points, perturbed up to %g deg and %g m" % (
         len(files), sum(len(c) for c in clouds), un["max_deg"], un["max_m"]))
     out = {}
@@ -172,11 +182,26 @@ def main():
     out["reliquary"] = score("reliquary", files, [s["matrix"] for s in doc["scans"]],
                              [s["registered"] for s in doc["scans"]], truths, secs, clouds)
     if not args.skip_open3d:
+        native = __import__("reliquary.native", fromlist=["load"]).load()
+        small = []
+        os.makedirs(os.path.join(args.out, "o3d_input"), exist_ok=True)
+        for f, P in zip(files, (cloud_io.read(f) for f in files)):
+            path = os.path.join(args.out, "o3d_input", os.path.basename(f))
+            down = native.voxel_downsample(P.positions, 0.02)["positions"]
+            cloud_io.write(path, cloud_io.PointCloud(positions=down, offset=P.offset.copy()))
+            small.append(path)
+        print("Open3D input: %d points (2 cm voxels)" % sum(len(cloud_io.read(f).positions) for f in small))
         modes = ["first"] + ([] if args.skip_multiway else ["multi"])
         for mode in modes:
             t = time.perf_counter()
-            r = subprocess.run(["/usr/bin/python3", "-c", OPEN3D, json.dumps(files), mode,
-                                os.path.join(args.out, "o3d_%s.ply" % mode)], capture_output=True, text=True)
+            try:
+                r = subprocess.run(["/usr/bin/python3", "-c", OPEN3D, json.dumps(small), mode,
+                                    os.path.join(args.out, "o3d_%s.ply" % mode)], capture_output=True, text=True,
+                                   timeout=args.open3d_limit)
+            except subprocess.TimeoutExpired:
+                print("%-12s did not finish in %.0f s (time limit; stopped)" % ("o3d-" + mode, args.open3d_limit))
+                out["o3d-" + mode] = {"did_not_finish_s": args.open3d_limit}
+                continue
             secs = time.perf_counter() - t
             poses = None
             for line in r.stdout.splitlines():
@@ -186,10 +211,12 @@ def main():
                 print("o3d-%s failed: %s" % (mode, r.stderr[-500:]))
                 continue
             out["o3d-" + mode] = score("o3d-" + mode, files, poses, [True] * len(files), truths, secs, clouds)
-    if "o3d-first" in out:
-        print("time ratio o3d-first / reliquary: %.2f" % (out["o3d-first"]["seconds"] / out["reliquary"]["seconds"]))
-    if "o3d-multi" in out:
-        print("time ratio o3d-multi / reliquary: %.2f" % (out["o3d-multi"]["seconds"] / out["reliquary"]["seconds"]))
+    for name in ("o3d-first", "o3d-multi"):
+        if "seconds" in out.get(name, {}):
+            print("time ratio %s / reliquary: %.2f" % (name, out[name]["seconds"] / out["reliquary"]["seconds"]))
+        elif name in out:
+            print("time ratio %s / reliquary: > %.2f (did not finish)" % (
+                name, out[name]["did_not_finish_s"] / out["reliquary"]["seconds"]))
     print("uptime:", subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip())
     with open(os.path.join(args.out, "bench_register.json"), "w") as f:
         json.dump(out, f, indent=1)
