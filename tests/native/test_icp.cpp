@@ -94,46 +94,54 @@ INSTANTIATE_TEST_SUITE_P(Variants, IcpRecovers,
                                            Case{rq::IcpMethod::point_to_plane, false},
                                            Case{rq::IcpMethod::point_to_plane, true}));
 
-TEST(Icp, TrimmingIgnoresOutliers) {
-  RowMatX3f V;
+// The bumpy mesh (V, F) and a source S = its samples moved by known_motion()^-1, every `every`-th
+// of the first count * every samples lifted by dz off the surface.
+struct LiftedCase {
+  RowMatX3f V, S;
   RowMatX3i F;
-  bumpy_mesh(40, V, F);
-  RowMatX3f on_surface = sample_on(V, F, 2000, 3);
-  // 10% outliers 3 cm off the surface
-  for (int i = 0; i < 200; ++i) on_surface(i, 2) += 0.03f;
-  const Eigen::Matrix4d M = known_motion();
-  RowMatX3f S = rq::transform_points(on_surface, M.inverse());
+  Eigen::Matrix4d M = known_motion();
+};
+
+LiftedCase lifted_case(unsigned seed, int count, int every, float dz) {
+  LiftedCase c;
+  bumpy_mesh(40, c.V, c.F);
+  RowMatX3f on_surface = sample_on(c.V, c.F, 2000, seed);
+  for (int i = 0; i < count; ++i) on_surface(i * every, 2) += dz;
+  c.S = rq::transform_points(on_surface, c.M.inverse());
+  return c;
+}
+
+rq::IcpOptions plane_options() {
   rq::IcpOptions o;
   o.method = rq::IcpMethod::point_to_plane;
   o.max_iterations = 200;
+  return o;
+}
+
+TEST(Icp, TrimmingIgnoresOutliers) {
+  const LiftedCase c = lifted_case(3, 200, 1, 0.03f);  // 10% outliers 3 cm off the surface
+  rq::IcpOptions o = plane_options();
   o.trim_fraction = 0.15f;
-  rq::IcpResult r = rq::icp(S, V, F, o);
-  expect_recovered(r.transform, M);
+  rq::IcpResult r = rq::icp(c.S, c.V, c.F, o);
+  expect_recovered(r.transform, c.M);
 }
 
 // A quarter of the source 1.5 cm off the surface, inside the correspondence distance (points the
 // target never saw, as between two scanner stations): they bias plain point-to-plane by mm;
 // max_plane_distance rejects them and the motion is recovered.
 TEST(Icp, PlaneDistanceRejectsPointsWithNoCounterpart) {
-  RowMatX3f V;
-  RowMatX3i F;
-  bumpy_mesh(40, V, F);
-  RowMatX3f on_surface = sample_on(V, F, 2000, 5);
-  for (int i = 0; i < 500; ++i) on_surface(i * 4, 2) += 0.015f;
-  const Eigen::Matrix4d M = known_motion();
-  RowMatX3f S = rq::transform_points(on_surface, M.inverse());
-  rq::IcpOptions o;
-  o.method = rq::IcpMethod::point_to_plane;
-  o.max_iterations = 200;
+  const LiftedCase c = lifted_case(5, 500, 4, 0.015f);
+  const Eigen::Matrix4d& M = c.M;
+  rq::IcpOptions o = plane_options();
   o.max_correspondence_distance = 0.05f;
-  const rq::IcpResult plain = rq::icp(S, V, F, o, M);
+  const rq::IcpResult plain = rq::icp(c.S, c.V, c.F, o, M);
   EXPECT_GT((plain.transform.topRightCorner<3, 1>() - M.topRightCorner<3, 1>()).norm(), 1e-3);
   o.max_plane_distance = 0.01f;
-  const rq::IcpResult gated = rq::icp(S, V, F, o, M);
+  const rq::IcpResult gated = rq::icp(c.S, c.V, c.F, o, M);
   expect_recovered(gated.transform, M);
   EXPECT_EQ(gated.correspondences, 1500);
   o.max_plane_distance = 0.f;
-  EXPECT_THROW(rq::icp(S, V, F, o), std::invalid_argument);
+  EXPECT_THROW(rq::icp(c.S, c.V, c.F, o), std::invalid_argument);
 }
 
 TEST(Icp, ClearErrors) {
