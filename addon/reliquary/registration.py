@@ -27,7 +27,8 @@ POSES_FORMAT = "reliquary-poses-1"
 # layer passes through (a dict of any of them).
 OPTION_NAMES = ("fine_voxel", "feature_voxel", "normal_radius", "feature_radius", "keypoint_voxel",
                 "max_keypoints", "match_tolerance", "hypotheses", "fine_hypotheses", "fine_points",
-                "overlap_distance", "max_free_space", "free_space_cell_deg", "free_space_weight",
+                "overlap_distance", "plane_distance", "max_free_space", "free_space_cell_deg",
+                "free_space_weight",
                 "check_points",
                 "min_overlap", "ambiguity_ratio", "min_constraint", "line_process_distance",
                 "switch_off_weight", "reference", "seed")
