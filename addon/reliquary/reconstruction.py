@@ -257,6 +257,11 @@ def _zero_area(v, f):
     return np.einsum("ij,ij->i", n, n) == 0
 
 
+def zero_area_faces(mesh):
+    """How many triangles of `mesh` have no area (what drop_degenerate removes; report key)."""
+    return int(_zero_area(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)).sum())
+
+
 def drop_degenerate(mesh, passes=4):
     """The mesh without zero-area triangles, which viewers and Open3D's distance queries trip on.
 
@@ -315,11 +320,58 @@ def drop_degenerate(mesh, passes=4):
         if drop:
             f = np.delete(f, drop, axis=0)
             fixed += len(drop)
+    f, collapsed = _collapse_slivers(v, f, passes)
+    fixed += collapsed
     if not fixed:
         return mesh
     out = compact(Mesh(mesh.vertices, f.astype(np.int32), mesh.offset, mesh.colors, dict(mesh.report)))
     out.report["degenerate_faces_fixed"] = fixed
     return out
+
+
+def _collapse_slivers(v, f, passes):
+    """(faces, slivers removed): the zero-area triangles a flip cannot remove (the edge it would make
+    exists already; Liepa closings of collinear rims leave such fans) go by collapsing their middle
+    vertex o onto the nearer end of the edge it lies on, where the link condition holds (the two
+    vertices share no neighbour but the ones across their common edges), so the surface stays
+    manifold and moves by at most |o - end|."""
+    fixed = 0
+    for _ in range(passes):
+        bad = np.flatnonzero(_zero_area(v, f))
+        if len(bad) == 0:
+            break
+        near = np.flatnonzero(np.isin(f, np.unique(f[bad])).any(axis=1))
+        faces_of = {}
+        for i, row in zip(near.tolist(), f[near].tolist()):
+            for x in row:
+                faces_of.setdefault(x, set()).add(i)
+
+        def ring(x):
+            return {y for i in faces_of.get(x, ()) for y in f[i].tolist()} - {x}
+
+        touched, gone = set(), set()
+        for i in bad.tolist():
+            row = [int(x) for x in f[i]]
+            if i in gone or touched.intersection(row) or len(set(row)) < 3:
+                continue
+            lengths = [np.sum((v[row[(k + 1) % 3]] - v[row[k]]) ** 2) for k in range(3)]
+            k = int(np.argmax(lengths))
+            a, b, o = row[k], row[(k + 1) % 3], row[(k + 2) % 3]
+            for t in sorted((a, b), key=lambda t: np.sum((v[t] - v[o]) ** 2)):
+                shared = faces_of.get(o, set()) & faces_of.get(t, set())  # faces on the edge o-t
+                across = {y for j in shared for y in f[j].tolist()} - {o, t}
+                if ring(o) & ring(t) != across or not shared:
+                    continue  # collapsing would glue two sheets together
+                for j in faces_of.get(o, set()) - shared:
+                    f[j][f[j] == o] = t
+                gone |= shared
+                touched |= ring(o) | ring(t) | {o, t}
+                break
+        if not gone:
+            break
+        f = np.delete(f, sorted(gone), axis=0)
+        fixed += len(gone)
+    return f, fixed
 
 
 def topology(mesh):

@@ -473,6 +473,7 @@ def reconstruct_model(project, parts, run, interior=None, runner=None, threads=1
                                         for k, key, m in out.inserts})
         run.step("seams", t0, faces_in, len(out.model.faces), counts="triangles", strips=report["seams"]["seams"]["strips"],
                  closed=report["seams"]["closed"], holes_left=after["holes"])
+    report["model"]["zero_area_faces"] = reconstruction.zero_area_faces(out.model)
     if finish.simplify_faces > 0:
         t0 = time.perf_counter()
         out.web = _with_progress(run, "simplify", lambda p: simplify(out.model, finish, p))
