@@ -334,7 +334,7 @@ def stream_workflow_one(project, run, work_dir, chunk_points=2_000_000):
     The same steps and report entries as workflow.read_scans/pose/planes/segment, but the scans are
     read twice in chunks (bounds, then segment) and the components go to work_dir/NAME.ply.
     """
-    from .pipeline import component_clouds, pose_matrices, segment_cloud
+    from .pipeline import component_clouds, segment_cloud
     from .preview import preview_indices
     from .project import plane_matrices
     from .workflow import _with_progress
@@ -355,17 +355,27 @@ def stream_workflow_one(project, run, work_dir, chunk_points=2_000_000):
     project["offset"] = [float(x) for x in offset]
     total = sum(counts)
     run.step("import", t0, total, total, scans={s["path"]: n for s, n in zip(scans, counts)}, out_of_core=True)
-    # pose: the project's matrices, or PCA of an every-k-th subsample (out of core; not the whole scan)
+    # pose: the project's matrices, or the in-memory run's pose (pose.py: upright levels from the
+    # stations or the horizontal surfaces) of an every-k-th subsample (not the whole scan)
     t0 = time.perf_counter()
+    extra = {}
     if project["pose"] != "none" and not any("matrix" in s for s in scans):
+        from .pose import pose_matrices
+
         step = max(1, total // 4_000_000)
-        subs = [cloud_io.PointCloud(positions=np.concatenate(
-            [c.positions[::step] for _, c in read_chunks(s["path"], offset, chunk_points)] or
-            [np.zeros((0, 3), np.float32)]), offset=offset) for s in scans]
-        matrices, _ = pose_matrices(subs, [np.eye(4)] * len(subs), upright=project["pose"] == "upright")
+        subs = []
+        for s in scans:
+            kept, stations = [], []
+            for _, c in read_chunks(s["path"], offset, chunk_points):  # one chunk in memory at a time
+                kept.append(c.positions[::step].copy())
+                stations = stations or list(c.stations or [])
+            subs.append(cloud_io.PointCloud(positions=np.concatenate(kept or [np.zeros((0, 3), np.float32)]),
+                                            offset=offset, stations=stations))
+        matrices, rep = pose_matrices(subs, [np.eye(4)] * len(subs), mode=project["pose"])
         project["scans"] = scans = [dict(s, matrix=m.tolist()) for s, m in zip(scans, matrices)]
+        extra = {k: rep[k] for k in ("source", "vertical", "tilt_before_deg", "tilt_deg", "warning") if k in rep}
         del subs
-    run.step("pose", t0, total, total, pose=project["pose"])
+    run.step("pose", t0, total, total, pose=project["pose"], **extra)
     matrices = [np.asarray(s.get("matrix", np.eye(4)), dtype=np.float64) for s in scans]
     # planes, oriented to the centre of the scans' bounds (as workflow.planes)
     t0 = time.perf_counter()

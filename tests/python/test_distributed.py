@@ -243,3 +243,35 @@ def test_tiled_components_stitch_without_seams_and_match_on_a_cluster(room, remo
     r = cli("reconstruct", path, "--out", tmp_path / "remote", "--tile-points", "5000", "--scheduler", remote)
     assert r.returncode == 0, r.stderr
     same_model(tmp_path / "one", tmp_path / "remote")
+
+
+def test_out_of_core_pose_levels_like_the_in_memory_run(room, tmp_path):
+    """pose "upright" out of core is the in-memory run's pose (pose.py: levelled from the horizontal
+    surfaces), of a subsample: the room tilted by 8 degrees comes out level either way."""
+    from reliquary.pipeline import rotation_about
+    from reliquary.pose import angle_deg
+
+    path, _, _ = room
+    data = json.loads(path.read_text())
+    scan = cloud_io.read(data["scans"][0]["path"])
+    tilt = rotation_about([1, 0.3, 0], np.radians(8))
+    scan.positions = (scan.positions.astype(np.float64) @ tilt.T).astype(np.float32)
+    tilted = tmp_path / "tilted.ply"
+    cloud_io.write(str(tilted), scan)
+    data["scans"][0]["path"] = str(tilted)
+    data["pose"] = "upright"
+    proj = tmp_path / "tilted.json"
+    proj.write_text(json.dumps(data))
+    ups = []
+    for stream in (False, True):
+        p, run = project_io.load(str(proj)), workflow.Run()
+        if stream:
+            outofcore.stream_workflow_one(p, run, str(tmp_path / "spill"), chunk_points=7000)
+        else:
+            workflow.pose(p, [cloud_io.read(str(tilted))], run)
+        m = np.asarray(p["scans"][0]["matrix"], dtype=np.float64)
+        ups.append(m[:3, :3] @ tilt[:, 2])  # the room's true vertical after the pose
+        assert [s for s in run.steps if s["step"] == "pose"][0]["source"] == "horizontal surfaces"
+    for up in ups:
+        assert angle_deg(up, [0, 0, 1]) < 0.5, ups
+    assert angle_deg(ups[0], ups[1]) < 0.2, ups
