@@ -262,6 +262,17 @@ def zero_area_faces(mesh):
     return int(_zero_area(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)).sum())
 
 
+def _slivers(v, f, passes, current):
+    """Yields (zero-area faces, the faces touching their vertices) of current() up to `passes` times,
+    while there are any: only those faces can be a sliver's twin or hold an edge a fix would make."""
+    for _ in range(passes):
+        f = current()
+        bad = np.flatnonzero(_zero_area(v, f))
+        if len(bad) == 0:
+            return
+        yield bad, np.flatnonzero(np.isin(f, np.unique(f[bad])).any(axis=1))
+
+
 def drop_degenerate(mesh, passes=4):
     """The mesh without zero-area triangles, which viewers and Open3D's distance queries trip on.
 
@@ -272,14 +283,9 @@ def drop_degenerate(mesh, passes=4):
     v = np.asarray(mesh.vertices, dtype=np.float64)
     f = np.array(mesh.faces, dtype=np.int64)
     fixed = 0
-    for _ in range(passes):
-        bad = np.flatnonzero(_zero_area(v, f))
-        if len(bad) == 0:
-            break
+    for bad, near in _slivers(v, f, passes, lambda: f):
         # directed edge -> (face, corner), kept up to date as faces are flipped (a lookup per edge,
         # not a scan of every face per sliver: 750 slivers on a 500 k-face model took 98 s that way)
-        # only faces touching a sliver's vertex can be its twin or hold the edge a flip would make
-        near = np.flatnonzero(np.isin(f, np.unique(f[bad])).any(axis=1))
         directed = {}
         for i, row in zip(near.tolist(), f[near].tolist()):
             for c in range(3):
@@ -336,11 +342,7 @@ def _collapse_slivers(v, f, passes):
     vertices share no neighbour but the ones across their common edges), so the surface stays
     manifold and moves by at most |o - end|."""
     fixed = 0
-    for _ in range(passes):
-        bad = np.flatnonzero(_zero_area(v, f))
-        if len(bad) == 0:
-            break
-        near = np.flatnonzero(np.isin(f, np.unique(f[bad])).any(axis=1))
+    for bad, near in _slivers(v, f, passes, lambda: f):
         faces_of = {}
         for i, row in zip(near.tolist(), f[near].tolist()):
             for x in row:
