@@ -328,6 +328,12 @@ def drop_degenerate(mesh, passes=4):
             fixed += len(drop)
     f, collapsed = _collapse_slivers(v, f, passes)
     fixed += collapsed
+    # the last few sit on coincident vertices where a collapse would glue two sheets: dropped (they
+    # cover nothing; each leaves a loop of zero area), so no written mesh has a zero-area triangle
+    left = _zero_area(v, f)
+    if left.any():
+        f = f[~left]
+        fixed += int(left.sum())
     if not fixed:
         return mesh
     out = compact(Mesh(mesh.vertices, f.astype(np.int32), mesh.offset, mesh.colors, dict(mesh.report)))

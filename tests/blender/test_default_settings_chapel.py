@@ -56,9 +56,9 @@ assert {"wall-shelf-1", "wall-shelf-2", "wall-shelf-3", "wall-shelf-4", "wall-sh
 assert "roof" not in filled and auto["roof"]["fill"].startswith("no: the remainder"), auto["roof"]
 assert "box-1" not in filled and "box-2" not in filled, (auto["box-1"], auto["box-2"])
 assert report["model"]["nonmanifold_edges"] == 0, report["model"]
-# slivers: the seams step's closings of collinear rims made 656 before drop_degenerate collapsed
-# them; the few left sit on coincident vertices where a collapse would glue two sheets
-assert report["model"]["zero_area_faces"] <= 10, report["model"]
+# no zero-area triangle in the model (the seams step's closings of collinear rims left 656 on the
+# committed project before drop_degenerate collapsed them)
+assert report["model"]["zero_area_faces"] == 0, report["model"]
 
 # `reliquary reconstruct` on the same project gives the same model, so the same F (not evaluated
 # twice: without finish.truth the run skips the evaluator, about 10 s)
