@@ -77,8 +77,7 @@ DENSE, DENSE_SIZE = 5_000_000, 0.01
 HOLES = {"close_max_edges": 30, "fill": [], "patches": []}
 FILLED = {"close_max_edges": 30, "fill": [{"face": "auto", "mode": "holes"}], "patches": []}
 FILL = ("wall-shelf-1", "wall-shelf-2", "wall-shelf-3", "wall-shelf-4", "wall-shelf-5")
-FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "web": True, "truth": os.path.join(HERE, "truth.ply"),
-          "tau": 0.01}
+FINISH = {"weld": 0.0, "simplify_faces": 150000, "camera": True, "web": True, "tau": 0.01}
 
 # The doorway's outer end (where the scan stops, beyond the steps) stays open: the seams step closes
 # every other loop of the model (docs/project-file.md, "openings").
@@ -147,6 +146,9 @@ def main():
     draft["components"] = components
     draft["remainder_mesh"] = dict(mesh)
     draft["finish"] = dict(FINISH)
+    truth = os.path.join(os.path.dirname(scan), "truth.ply")  # the simulation's own (simulate OUT writes it)
+    if os.path.isfile(truth):
+        draft["finish"]["truth"] = truth
     draft["openings"] = OPENINGS
     with open(os.path.join(HERE, "annotations.json"), encoding="utf-8") as f:  # the site's hotspots
         draft["annotations"] = json.load(f)

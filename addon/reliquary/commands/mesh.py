@@ -14,8 +14,8 @@ def register(subparsers):
     p.add_argument("input", help="point cloud with normals (.ply, .pts, ...)")
     p.add_argument("output", help="output mesh (.ply)")
     p.add_argument("--radii", default=None, type=A.positive_float_list,
-                   help="ball radii as multiples of the mean point spacing r, e.g. 2,4 (default) "
-                        "or 10,25 as in the paper")
+                   help="ball radii as multiples of the mean point spacing r (default 2,4; the paper used "
+                        "10,25; a project's components default to 1,2,3 of their sample spacing)")
     p.add_argument("--radius-abs", default=None, type=A.positive_float_list,
                    help="ball radii as lengths in the cloud's units (metres), e.g. 0.01,0.02; "
                         "overrides --radii")
