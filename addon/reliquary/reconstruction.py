@@ -262,9 +262,10 @@ def zero_area_faces(mesh):
     return int(_zero_area(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)).sum())
 
 
-def _slivers(v, f, passes, current):
-    """Yields (zero-area faces, the faces touching their vertices) of current() up to `passes` times,
-    while there are any: only those faces can be a sliver's twin or hold an edge a fix would make."""
+def _slivers(v, current, passes):
+    """Yields (zero-area faces, the faces touching their vertices) of the faces current() returns
+    (the caller's, as it edits them), up to `passes` times while there are any: only those faces
+    can be a sliver's twin or hold an edge a fix would make."""
     for _ in range(passes):
         f = current()
         bad = np.flatnonzero(_zero_area(v, f))
@@ -283,7 +284,7 @@ def drop_degenerate(mesh, passes=4):
     v = np.asarray(mesh.vertices, dtype=np.float64)
     f = np.array(mesh.faces, dtype=np.int64)
     fixed = 0
-    for bad, near in _slivers(v, f, passes, lambda: f):
+    for bad, near in _slivers(v, lambda: f, passes):
         # directed edge -> (face, corner), kept up to date as faces are flipped (a lookup per edge,
         # not a scan of every face per sliver: 750 slivers on a 500 k-face model took 98 s that way)
         directed = {}
@@ -348,7 +349,7 @@ def _collapse_slivers(v, f, passes):
     vertices share no neighbour but the ones across their common edges), so the surface stays
     manifold and moves by at most |o - end|."""
     fixed = 0
-    for bad, near in _slivers(v, f, passes, lambda: f):
+    for bad, near in _slivers(v, lambda: f, passes):
         faces_of = {}
         for i, row in zip(near.tolist(), f[near].tolist()):
             for x in row:

@@ -84,7 +84,7 @@ def align(args):
         _, rep = pose_matrices([c], [np.eye(4)], mode=args.mode, progress=progress)
     # the pose acts on world coordinates (offset included) and the result is centred, in float64
     D = np.asarray(rep["matrix"], dtype=np.float64)
-    center = c.positions.astype(np.float64).mean(axis=0) if len(c) else np.zeros(3)
+    center = c.positions.astype(np.float64).mean(axis=0)
     M = np.eye(4)
     M[:3, :3] = D[:3, :3]
     M[:3, 3] = -D[:3, :3] @ (center + c.offset)
