@@ -149,14 +149,15 @@ template <class T>
 py::array_t<T, py::array::c_style> as_matrix(py::handle h, const char* name, py::ssize_t rows, py::ssize_t cols) {
   py::array a = py::array::ensure(h);
   if (!a) throw py::value_error(std::string(name) + ": expected a numpy array, got " + std::string(py::str(py::type::of(h).attr("__name__"))));
-  const std::string want = std::string(py::str(py::dtype::of<T>()));
-  const std::string shape = cols == 1 ? "(N,)" : "(N, " + std::to_string(cols) + ")";
   const bool ok = cols == 1 ? (a.ndim() == 1 || (a.ndim() == 2 && a.shape(1) == 1))
                             : (a.ndim() == 2 && a.shape(1) == cols);
-  if (!ok || (rows >= 0 && a.shape(0) != rows))
+  if (!ok || (rows >= 0 && a.shape(0) != rows)) {  // the message only when it is needed: str(dtype) is Python code
+    const std::string want = std::string(py::str(py::dtype::of<T>()));
+    const std::string shape = cols == 1 ? "(N,)" : "(N, " + std::to_string(cols) + ")";
     throw py::value_error(std::string(name) + ": expected " +
                           (rows >= 0 ? (cols == 1 ? "(" + std::to_string(rows) + ",)" : "(" + std::to_string(rows) + ", " + std::to_string(cols) + ")") : shape) +
                           " " + want + ", got " + describe(a));
+  }
   return py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
 }
 
