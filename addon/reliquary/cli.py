@@ -5,6 +5,7 @@ Exit codes: 0 success, 2 bad input or arguments (one-line message on stderr), 13
 import argparse
 import importlib
 import os
+import signal
 import sys
 
 from .commands import COMMAND_MODULES, COMMANDS
@@ -46,6 +47,13 @@ def _one_line(exc):
     return text.splitlines()[0] if text else exc.__class__.__name__
 
 
+def _ignore_sigint():
+    try:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except (ValueError, KeyboardInterrupt):  # not the main thread; or a Ctrl-C pending right now
+        pass
+
+
 def main(argv=None):
     # File names that are not UTF-8 (surrogate escapes) print as their bytes, not as an error.
     for stream in (sys.stdout, sys.stderr):
@@ -63,6 +71,7 @@ def main(argv=None):
             pass
         return 0
     except (Cancelled, KeyboardInterrupt):
+        _ignore_sigint()  # cancelled already: a second Ctrl-C must not cut the message or the exit
         print("reliquary: cancelled", file=sys.stderr)
         return 130
     except NativeModuleMissing as exc:

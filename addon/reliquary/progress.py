@@ -26,12 +26,15 @@ class TerminalProgress:
             self._previous_handler = None
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, exc_type, exc, tb):
         if self._previous_handler is not None:
             signal.signal(signal.SIGINT, self._previous_handler)
         if self.enabled:
             self.stream.write("\n")
             self.stream.flush()
+        if self.cancelled and exc_type is None:  # Ctrl-C after the work's last progress check: still cancel
+            from .errors import Cancelled
+            raise Cancelled("cancelled")
         return False
 
     def _on_sigint(self, signum, frame):

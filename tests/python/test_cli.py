@@ -123,3 +123,82 @@ def test_cli_process_runs_on_huge_pages(source_dir, tmp_path):
     r = subprocess.run([sys.executable, "-m", "reliquary", "info", source_dir + "/assets/sample/room.pts"],
                        env=env, capture_output=True, text=True)
     assert r.returncode == 0 and r.stderr.count("start ") == 1
+
+
+def test_a_late_ctrl_c_still_cancels():
+    """Ctrl-C after the native work's last progress check (the handler only sets a flag) must not be
+    lost: leaving the progress block raises Cancelled, so the CLI stops with 130."""
+    import os
+    import signal
+
+    import pytest
+
+    from reliquary.errors import Cancelled
+    from reliquary.progress import TerminalProgress
+
+    previous = signal.getsignal(signal.SIGINT)
+    with pytest.raises(Cancelled):
+        with TerminalProgress("work", enabled=False) as progress:
+            assert progress(0.5)
+            os.kill(os.getpid(), signal.SIGINT)  # the handler runs at the next bytecode: only a flag
+            for _ in range(1000):
+                pass
+            assert not progress(1.0)
+    assert signal.getsignal(signal.SIGINT) is previous  # the handler is put back either way
+    with TerminalProgress("work", enabled=False) as progress:  # no Ctrl-C: no exception
+        progress(1.0)
+
+
+def test_cancel_exit_survives_a_pending_ctrl_c(monkeypatch, capsys):
+    """A second Ctrl-C while the CLI reports a cancel must not turn exit 130 into death by SIGINT."""
+    import signal
+
+    from reliquary import cli
+    from reliquary.errors import Cancelled
+
+    def cancel(args):
+        raise Cancelled("cancelled")
+
+    parser = cli.build_parser(["info", "x"])
+    monkeypatch.setattr(cli, "build_parser", lambda argv=None: parser)
+    monkeypatch.setattr(parser, "parse_args", lambda argv=None: type("A", (), {"func": staticmethod(cancel)})())
+    previous = signal.getsignal(signal.SIGINT)
+    try:
+        assert cli.main(["info", "x"]) == 130
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert capsys.readouterr().err.strip() == "reliquary: cancelled"
+
+
+WRAPPER = '''
+import ctypes, runpy, sys
+import reliquary.cli
+
+def interrupted_then_cancelled(argv=None):
+    try:  # what a Ctrl-C during a lazy import does: it leaves an exec() of a string (dataclasses)
+        exec("raise KeyboardInterrupt")
+    except KeyboardInterrupt:
+        pass
+    flag = ctypes.c_int.in_dll(ctypes.pythonapi, "_Py_UnhandledKeyboardInterrupt").value
+    sys.stderr.write("flag %d\\\\n" % flag)
+    return 130
+
+reliquary.cli.main = interrupted_then_cancelled
+runpy.run_module("reliquary", run_name="__main__", alter_sys=True)
+'''
+
+
+def test_a_handled_interrupt_exits_130_not_by_sigint(source_dir, tmp_path):
+    """CPython 3.11 kills a `-m` program with SIGINT at exit when a KeyboardInterrupt ever left an
+    exec() of a string, caught or not; the CLI caught it and said 130, so 130 is what the shell sees."""
+    import os
+    import subprocess
+    import sys
+
+    (tmp_path / "wrapper_cli.py").write_text(WRAPPER)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), os.path.join(source_dir, "addon")]),
+               RELIQUARY_HUGE_PAGES="0")
+    p = subprocess.run([sys.executable, "-m", "wrapper_cli"], env=env, capture_output=True, text=True, timeout=60)
+    assert "flag 1" in p.stderr  # the interpreter did note the interrupt: the case is real
+    assert p.returncode == 130, (p.returncode, p.stderr)
