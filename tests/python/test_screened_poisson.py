@@ -92,3 +92,21 @@ def test_mesh_settings_method_errors():
         MeshSettings.parse({"poisson_trim": -0.1})
     with pytest.raises(ValueError, match=r"mesh.poisson_support"):
         MeshSettings.parse({"poisson_support": -1})
+
+
+def test_cli_mesh_auto_keeps_the_mesh_that_covers_the_points(cli, tmp_path):
+    P, N, C = sphere(3000)
+    inp, out = tmp_path / "s.ply", tmp_path / "m.ply"
+    cloud_io.write(str(inp), PointCloud(positions=P, normals=N, colors=C))
+    r = cli("mesh", inp, out, "--method", "auto", "--depth", "6")  # balls of 2 and 4 r cover the sphere
+    assert r.returncode == 0, r.stderr
+    assert "by ball_pivoting" in r.stdout and "poisson" not in r.stdout  # Poisson not even tried
+    assert len(cloud_io.read(str(out)).faces) > 5000
+    r = cli("mesh", inp, out, "--method", "auto", "--depth", "6", "--radii", "0.3")  # balls fall through
+    assert r.returncode == 0, r.stderr
+    assert "by poisson" in r.stdout
+    m = cloud_io.read(str(out))
+    assert len(m.faces) > 1000 and m.colors is not None
+    assert abs(np.linalg.norm(m.positions, axis=1).mean() - 1.0) < 0.02
+    r = cli("mesh", inp, out, "--method", "auto", "--radius-abs", "0.1")
+    assert r.returncode == 2 and "--radius-abs: --method auto takes --radii" in r.stderr

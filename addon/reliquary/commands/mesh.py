@@ -21,9 +21,12 @@ def register(subparsers):
                         "overrides --radii")
     p.add_argument("--min-component", type=A.non_negative_int, default=0,
                    help="drop connected pieces with fewer faces than this (default 0: keep all)")
-    p.add_argument("--method", choices=("ball_pivoting", "poisson"), default="ball_pivoting",
-                   help="ball_pivoting (default; the mesh's vertices are the points) or poisson "
-                        "(screened Poisson, Kazhdan & Hoppe 2013: a watertight surface)")
+    p.add_argument("--method", choices=("ball_pivoting", "poisson", "auto"), default="ball_pivoting",
+                   help="ball_pivoting (default; the mesh's vertices are the points), poisson "
+                        "(screened Poisson, Kazhdan & Hoppe 2013: a watertight surface) or auto (ball "
+                        "pivoting; where it leaves over 10 %% of the points uncovered, also Poisson "
+                        "trimmed to the points' support, and the one that covers more is kept: the "
+                        "choice a project's components make, docs/user-guide.md)")
     p.add_argument("--depth", type=int, default=None,
                    help="poisson: octree depth, finest cell = 1.1 x bounding-box side / 2^depth "
                         "(default 8)")
@@ -42,6 +45,8 @@ def mesh(args):
         from .mesh_poisson import mesh_poisson
 
         return mesh_poisson(args)
+    if args.method == "auto":
+        return mesh_auto(args)
     radii, radii_abs = args.radii, args.radius_abs  # lists of numbers > 0 (A.positive_float_list)
     c = read_oriented(args.input, "ball pivoting")
     nat = native.load()
@@ -62,4 +67,35 @@ def mesh(args):
             rep["dropped_components"], rep["dropped_component_faces"], args.min_component))
     if rep["message"]:
         print("note: " + rep["message"])
+    return 0
+
+
+def mesh_auto(args):
+    """`--method auto`: mesh_choice.mesh_auto, the per-component choice of a project, on one cloud
+    (every point is a sample: no sampling, no smoothing)."""
+    from ..mesh_choice import mesh_auto as choose
+    from ..reconstruction import ball_pivoting_mesh, poisson_mesh, support_unit
+    from ..settings import MeshSettings
+
+    if args.radius_abs:
+        raise ValueError("--radius-abs: --method auto takes --radii (multiples of the mean spacing)")
+    if args.depth is not None and args.spacing is not None:
+        raise ValueError("--depth and --spacing: give one of them")
+    if args.spacing is not None and not args.spacing > 0:
+        raise ValueError("--spacing: expected a length > 0 in metres, got %g" % args.spacing)
+    settings = MeshSettings.parse(dict(
+        method="auto", sampling="none", smooth=False, radii=args.radii or [2.0, 4.0],
+        min_component=args.min_component, size=args.spacing or 0.0, poisson_depth=args.depth or 0,
+        poisson_trim=args.trim), where="options")
+    c = read_oriented(args.input, "meshing")
+    with TerminalProgress("meshing (auto)") as progress:
+        mesh = choose(c, c, settings, {}, {}, ball_pivoting_mesh, poisson_mesh, support_unit(c, settings),
+                      progress=progress)
+    out = cloud_io.PointCloud(positions=mesh.vertices, offset=c.offset, colors=mesh.colors, faces=mesh.faces)
+    with TerminalProgress("writing " + str(args.output)) as progress:
+        cloud_io.write(args.output, out, progress=progress)
+    choice = mesh.report["choice"]
+    print("wrote %s: %d faces, %d vertices by %s (points covered within %.4g: %s)" % (
+        args.output, len(mesh.faces), len(mesh.vertices), choice["method"], choice["tau"],
+        ", ".join("%s %.3f" % (k, v["coverage"]) for k, v in choice["scores"].items())))
     return 0
