@@ -39,6 +39,10 @@ target_link_libraries(reliquary_core PUBLIC Eigen3::Eigen PRIVATE TBB::tbb embre
 file(GLOB RELIQUARY_PY_SOURCES CONFIGURE_DEPENDS native/python/*.cpp)
 pybind11_add_module(_native ${RELIQUARY_PY_SOURCES})
 target_link_libraries(_native PRIVATE reliquary_core TBB::tbb)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # pybind11 links the module with -flto: let GCC run its link-time jobs on every core, not in series.
+  target_link_options(_native PRIVATE -flto=auto)
+endif()
 set_target_properties(_native PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/addon/reliquary)
 
