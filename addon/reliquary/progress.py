@@ -10,6 +10,8 @@ class TerminalProgress:
     Use as a context manager: it installs a SIGINT handler for its lifetime.
     """
 
+    _late_cancel = False  # a Ctrl-C the finished step did not see: the next step cancels at its start
+
     def __init__(self, label, stream=None, enabled=None):
         self.label = label
         self.stream = stream or sys.stderr
@@ -20,6 +22,10 @@ class TerminalProgress:
         self._previous_handler = None
 
     def __enter__(self):
+        if TerminalProgress._late_cancel:  # Ctrl-C came after the last step's final progress check
+            TerminalProgress._late_cancel = False
+            from .errors import Cancelled
+            raise Cancelled("cancelled")
         try:
             self._previous_handler = signal.signal(signal.SIGINT, self._on_sigint)
         except ValueError:  # not the main thread
@@ -32,9 +38,10 @@ class TerminalProgress:
         if self.enabled:
             self.stream.write("\n")
             self.stream.flush()
-        if self.cancelled and exc_type is None:  # Ctrl-C after the work's last progress check: still cancel
-            from .errors import Cancelled
-            raise Cancelled("cancelled")
+        if self.cancelled and exc_type is None:
+            # Ctrl-C after the work's last progress check: the step is complete (its file may be in
+            # place), so the cancel lands at the next step, not here; if none follows, the work is done.
+            TerminalProgress._late_cancel = True
         return False
 
     def _on_sigint(self, signum, frame):

@@ -127,7 +127,7 @@ def test_cli_process_runs_on_huge_pages(source_dir, tmp_path):
 
 def test_a_late_ctrl_c_still_cancels():
     """Ctrl-C after the native work's last progress check (the handler only sets a flag) must not be
-    lost: leaving the progress block raises Cancelled, so the CLI stops with 130."""
+    lost, nor undo a finished step (its file is in place): the next step cancels at its start."""
     import os
     import signal
 
@@ -137,16 +137,18 @@ def test_a_late_ctrl_c_still_cancels():
     from reliquary.progress import TerminalProgress
 
     previous = signal.getsignal(signal.SIGINT)
+    with TerminalProgress("work", enabled=False) as progress:
+        assert progress(0.5)
+        os.kill(os.getpid(), signal.SIGINT)  # the handler runs at the next bytecode: only a flag
+        for _ in range(1000):
+            pass
+        assert not progress(1.0)
+    assert signal.getsignal(signal.SIGINT) is previous  # the handler is put back
     with pytest.raises(Cancelled):
-        with TerminalProgress("work", enabled=False) as progress:
-            assert progress(0.5)
-            os.kill(os.getpid(), signal.SIGINT)  # the handler runs at the next bytecode: only a flag
-            for _ in range(1000):
-                pass
-            assert not progress(1.0)
-    assert signal.getsignal(signal.SIGINT) is previous  # the handler is put back either way
-    with TerminalProgress("work", enabled=False) as progress:  # no Ctrl-C: no exception
-        progress(1.0)
+        with TerminalProgress("next step", enabled=False):
+            pytest.fail("the next step must not start")
+    with TerminalProgress("work", enabled=False) as progress:  # the cancel was used up: no exception
+        assert progress(1.0)
 
 
 def test_cancel_exit_survives_a_pending_ctrl_c(monkeypatch, capsys):
