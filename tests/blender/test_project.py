@@ -127,6 +127,25 @@ for broken, needle in [
         assert needle in str(exc), (needle, str(exc))
     assert sorted(o.name for o in bpy.data.objects) == objects
 
+# the seams step's settings and the openings travel through Load and Save (the doorway stays open)
+opened = dict(data, seams={"gap": 0.08, "max_area": 1.5, "enabled": False},
+              openings=[{"name": "doorway", "min": [0.0, -0.1, -10.0], "max": [1.0, 0.1, -8.0]}])
+seams_path = os.path.join(tmp, "seams.json")
+json.dump(opened, open(seams_path, "w"))
+assert bpy.ops.reliquary.load_project(filepath=seams_path) == {"FINISHED"}
+assert not scene.reliquary.finish.seams
+assert bpy.ops.reliquary.save_project(filepath=seams_path) == {"FINISHED"}
+again = json.load(open(seams_path))
+assert again["openings"] == opened["openings"], again.get("openings")
+assert again["seams"]["gap"] == 0.08 and again["seams"]["max_area"] == 1.5 and again["seams"]["enabled"] is False
+bad = os.path.join(tmp, "bad-seams.json")
+json.dump(dict(data, seams={"gap": -1}), open(bad, "w"))
+try:
+    bpy.ops.reliquary.load_project(filepath=bad)
+    raise AssertionError("must fail: seams.gap")
+except RuntimeError as exc:
+    assert "seams.gap" in str(exc), str(exc)
+
 # a bug inside a plain operator is reported as an error (RuntimeError from bpy.ops), never a
 # Python traceback escaping into Blender, and the file on disk is left as it was
 from reliquary.blender import scene_project

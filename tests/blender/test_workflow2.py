@@ -245,6 +245,32 @@ assert bpy.ops.reliquary.merge() == {"FINISHED"}
 assert len([o for o in scene.objects if o.get("reliquary_kind") == "model"]) == 1, "merge again replaces"
 model = bpy.data.objects["Model"]
 
+# Merge closes the seams (on by default, as in the headless run): the strips and closings are
+# pieces of their own ("model" inserts), made anew by each merge; off, the model is only welded.
+assert settings.finish.seams
+seam_pieces = meshes.objects_of(scene, ("insert",), component="model")
+assert seam_pieces and all(o.hide_get() for o in seam_pieces), seam_pieces
+closed = meshes.object_report(model)["seams"]
+assert closed["after"]["boundary_edges"] < closed["before"]["boundary_edges"], closed
+assert set(model["reliquary_pieces"]) >= {o.name for o in seam_pieces}
+assert bpy.ops.reliquary.merge() == {"FINISHED"}
+assert len(meshes.objects_of(scene, ("insert",), component="model")) == len(seam_pieces), "made anew, not added"
+closed_faces = len(bpy.data.objects["Model"].data.polygons)
+settings.finish.seams = False
+assert bpy.ops.reliquary.merge() == {"FINISHED"}
+assert not meshes.objects_of(scene, ("insert",), component="model"), "weld only: no seams pieces left over"
+welded = bpy.data.objects["Model"]
+assert "seams" not in meshes.object_report(welded) and len(welded.data.polygons) < closed_faces
+topo = lib.mesh_topology(*[np.ascontiguousarray(a) for a in (meshes.object_mesh(welded).vertices,
+                                                             meshes.object_mesh(welded).faces.astype(np.int32))])
+assert topo["boundary_edges"] == closed["before"]["boundary_edges"], (topo, closed)
+settings.finish.seams = True
+before = state()  # cancelled in the seams part (after the weld's 30 %): the weld-only model stays
+assert bpy.ops.reliquary.merge(cancel_after=0.6) == {"CANCELLED"}
+assert state() == before
+assert bpy.ops.reliquary.merge() == {"FINISHED"}
+model = bpy.data.objects["Model"]
+
 # --- Simplify for web -------------------------------------------------------------------------
 n_model = len(model.data.polygons)
 expect_error(bpy.ops.reliquary.simplify, "above 0", faces=0)

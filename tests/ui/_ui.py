@@ -190,3 +190,14 @@ def aim_at(points, room_centre, lens=18.0):
     centre, room = np.mean(points, axis=0), np.asarray(room_centre, dtype=float)
     look(centre, room + 0.3 * (room - centre), lens=lens, clip_start=0.01)
     return win, region, area.spaces.active.region_3d
+
+
+def scroll_sidebar(steps):
+    """Scrolls the sidebar (mouse wheel over it): positive steps go down."""
+    win, area, _ = view3d()
+    sb = [r for r in area.regions if r.type == "UI"][0]
+    x, y = sb.x + sb.width // 2, sb.y + sb.height // 2
+    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
+    for _ in range(abs(steps)):
+        kind = "WHEELDOWNMOUSE" if steps > 0 else "WHEELUPMOUSE"
+        win.event_simulate(type=kind, value="PRESS", x=x, y=y)

@@ -57,17 +57,6 @@ def inside(lens=14.0):
     ui.look(lo + np.array([0.75, 0.9, 0.3]) * ext, lo + np.array([0.06, 0.12, 0.6]) * ext, lens=lens, clip_start=0.01)
 
 
-def scroll_sidebar(steps):
-    """Scrolls the sidebar (mouse wheel over it): positive steps go down."""
-    win, area, _ = ui.view3d()
-    sb = [r for r in area.regions if r.type == "UI"][0]
-    x, y = sb.x + sb.width // 2, sb.y + sb.height // 2
-    win.event_simulate(type="MOUSEMOVE", value="NOTHING", x=x, y=y)
-    for _ in range(abs(steps)):
-        kind = "WHEELDOWNMOUSE" if steps > 0 else "WHEELUPMOUSE"
-        win.event_simulate(type=kind, value="PRESS", x=x, y=y)
-
-
 def modal(op, **kw):
     with ui.override():
         r = op("EXEC_DEFAULT", **kw)
@@ -194,7 +183,7 @@ def workflow():
     inside()
     yield 1.0
     screenshot("byhand-03-planes-kept-side")
-    scroll_sidebar(25)  # down to the components' list and the active one's plane rows
+    ui.scroll_sidebar(25)  # down to the components' list and the active one's plane rows
     yield 1.0
     screenshot("byhand-03b-components-list")
     modal(bpy.ops.reliquary.segment)
@@ -206,7 +195,7 @@ def workflow():
     inside()
     yield 1.0
     screenshot("byhand-04-components-coloured")
-    scroll_sidebar(-40)
+    ui.scroll_sidebar(-40)
 
     # Workflow II with every mesh and hole setting at its default
     names = [c.name for c in settings.components]

@@ -193,6 +193,9 @@ def workflow():
     shading("MATERIAL")
     yield from shaders_compiled()
     screenshot("w2-08-walkthrough-camera")
+    ui.scroll_sidebar(60)  # down to the Finish panel: merge, web, camera, texture and site
+    yield 1.0
+    screenshot("w2-09-finish-panel")
     log("web model %d triangles, glb %d bytes" % (
         len([o for o in scene.objects if o.get("reliquary_kind") == "web"][0].data.polygons),
         os.path.getsize(os.path.join(OUT, "model.glb"))))

@@ -27,16 +27,73 @@ def model_object(scene, web=True):
 
 # --- merge --------------------------------------------------------------------------------------
 
+MODEL_INSERTS = "model"  # the component name of the seams step's inserts (they belong to the model)
+
+
 def merge_pieces(scene):
-    """The objects that make the model: every component mesh and insert, in a stable order."""
-    return objects_of(scene, ("mesh",)) + objects_of(scene, ("insert",))
+    """The objects that make the model: every component mesh and insert, in a stable order (not the
+    previous merge's own seams inserts: the seams step makes them anew)."""
+    return objects_of(scene, ("mesh",)) + [o for o in objects_of(scene, ("insert",))
+                                           if o.get("reliquary_component") != MODEL_INSERTS]
 
 
-def merge_work(meshes, weld):
+def seams_project(settings):
+    """The project's "seams" settings and "openings" as the scene keeps them (what the seams step reads)."""
+    import json
+
+    fin = settings.finish
+    out = {"seams": dict(json.loads(fin.seams_settings or "{}"), enabled=bool(fin.seams))}
+    if fin.openings:
+        out["openings"] = json.loads(fin.openings)
+    return out
+
+
+class CachedPart:
+    """A component's full-resolution points for the seams step, read when it gets to them, one
+    component at a time (the step's station views are built part by part)."""
+
+    def __init__(self, path, count, offset):
+        self.path, self.count, self.offset = path, int(count), offset
+
+    def __len__(self):
+        return self.count
+
+    def load(self):
+        from .cache import read_full
+
+        return read_full(self.path, self.offset)
+
+
+def seam_parts(scene):
+    """Main thread: {component: CachedPart} of every segmented component and the remainder."""
+    from .cache import cache_path, scene_offset
+    from .objects import component_object
+
+    settings, offset = scene.reliquary, scene_offset(scene)
+    counts = {c.name: c.points for c in settings.components}
+    counts[settings.remainder_name] = settings.remainder_points
+    parts = {}
+    for name, count in counts.items():
+        obj = component_object(scene, name)
+        if obj is not None and count > 0:
+            parts[name] = CachedPart(cache_path(obj), count, offset)
+    if not parts:
+        raise ValueError("close seams: no component points (run Segment), or turn Close seams off")
+    return parts
+
+
+def merge_work(meshes, weld, seams=None):
+    """Worker: the merged Mesh and the seams step's inserts [(kind, key, Mesh)]; seams = (project
+    part {"seams", "openings"}, {component: points}) or None (weld only)."""
     def work(progress):
-        from .. import reconstruction
+        from .. import reconstruction, workflow
+        from ..pipeline import sub_progress
 
-        return reconstruction.merge(meshes, weld_distance=weld, progress=progress)
+        model = reconstruction.merge(meshes, weld_distance=weld, progress=sub_progress(progress, 0.0, 0.3 if seams else 1.0))
+        if seams is None:
+            return model, []
+        closed, inserts, _ = workflow.seams(model, seams[0], seams[1], sub_progress(progress, 0.3, 1.0))
+        return closed, inserts  # closed.report["seams"]: what was bridged, closed and refused
     return work
 
 
@@ -64,17 +121,33 @@ class RELIQUARY_OT_merge(JobOperator, bpy.types.Operator):
         pieces = merge_pieces(context.scene)
         if not pieces:
             raise ValueError("merge: no component meshes yet (run Reconstruct first)")
-        weld = self.weld if self.weld >= 0 else context.scene.reliquary.finish.weld
+        settings = context.scene.reliquary
+        weld = self.weld if self.weld >= 0 else settings.finish.weld
+        project = seams_project(settings)
+        from ..settings import SeamsSettings
+
+        SeamsSettings.parse(project["seams"])  # a bad stored setting refuses here, before any work
+        seams = (project, seam_parts(context.scene)) if settings.finish.seams else None
         self._pieces = [p.name for p in pieces]
         meshes = [object_mesh(p) for p in pieces]
-        return merge_work(meshes, weld), "Merging %d pieces" % len(pieces)
+        return merge_work(meshes, weld, seams), "Merging %d pieces%s" % (len(pieces), ", closing seams" if seams else "")
 
-    def finish_job(self, context, mesh):
+    def finish_job(self, context, result):
+        from .objects import apply_inserts
+
+        mesh, inserts = result
         pieces = [bpy.data.objects[n] for n in self._pieces if n in bpy.data.objects]
+        remove_objects(objects_of(context.scene, ("insert",), component=MODEL_INSERTS))  # the last merge's
+        pieces += apply_inserts(context, MODEL_INSERTS, inserts)
         apply_merge(context, mesh, pieces)
         r = mesh.report
-        self.report({"INFO"}, "Merged %d pieces: %d triangles, %d vertices welded, %d non-manifold edges" % (
-            len(pieces), len(mesh.faces), r.get("welded_vertices", 0), r.get("nonmanifold_edges", 0)))
+        text = "Merged %d pieces: %d triangles, %d vertices welded, %d non-manifold edges" % (
+            len(pieces), len(mesh.faces), r.get("welded_vertices", 0), r.get("nonmanifold_edges", 0))
+        if "seams" in r:
+            after = r["seams"]["after"]
+            text += "; seams closed: %d holes left, %d boundary edges, %d new pieces" % (
+                after["holes"], after["boundary_edges"], len(inserts))
+        self.report({"INFO"}, text)
         return {"FINISHED"}
 
 

@@ -360,12 +360,21 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
         row = layout.row(align=True)
         row.prop(fin, "weld")
         row.operator("reliquary.merge", icon="AUTOMERGE_ON")
+        layout.prop(fin, "seams")
+        if fin.seams and fin.openings:  # the project's loops left open (a doorway)
+            import json
+
+            names = [o.get("name", "?") for o in json.loads(fin.openings)]
+            layout.label(text="left open: " + ", ".join(names), icon="OUTLINER_OB_EMPTY")
         model = model_object(context.scene, web=False)
         if model is not None:
             r = object_report(model)
             col = layout.column(align=True)
             col.label(text="Model %s tri" % short_count(len(model.data.polygons)), icon="CHECKMARK")
             col.label(text="non-manifold edges %s" % r.get("nonmanifold_edges", "?"))
+            if "seams" in r:
+                col.label(text="holes left %d, open edges %s" % (r["seams"]["after"]["holes"],
+                                                               short_count(r["seams"]["after"]["boundary_edges"])))
         col = layout.column(align=True)
         col.prop(fin, "simplify_faces", text="Web tri")
         col.operator("reliquary.simplify", icon="MOD_DECIM", text="Simplify for Web")
@@ -380,9 +389,9 @@ class VIEW3D_PT_reliquary_finish(_Panel, bpy.types.Panel):
         if cam is not None and cam.get("reliquary_kind") == "camera":
             layout.operator("reliquary.walk", icon="MOD_DYNAMICPAINT")
             layout.label(text="or Shift+` (gravity on)")
-        row = layout.row(align=True)
-        row.prop(fin, "texture", text="Texture")
-        row.operator("reliquary.export_web_site", icon="URL")  # blender/web.py: the walkthrough site
+        col = layout.column(align=True)
+        col.prop(fin, "texture", text="Site texture")
+        col.operator("reliquary.export_web_site", icon="URL")  # blender/web.py: the walkthrough site
 
 
 classes = (VIEW3D_PT_reliquary_scans, VIEW3D_PT_reliquary_pose, VIEW3D_PT_reliquary_landmarks,

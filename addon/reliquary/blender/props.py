@@ -5,7 +5,8 @@ from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProp
                        IntProperty, PointerProperty, StringProperty)
 
 from ..landmark_check import WARN_DISTANCE as LANDMARK_WARN
-from ..settings import FillSettings, FinishSettings, HolesSettings, MeshSettings, PatchSettings, format_radii
+from ..settings import (FillSettings, FinishSettings, HolesSettings, MeshSettings, PatchSettings, SeamsSettings,
+                        format_radii)
 
 M, H, F = MeshSettings.default, HolesSettings.default, FinishSettings.default  # every default is defined there
 
@@ -133,6 +134,14 @@ class ReliquaryFinish(bpy.types.PropertyGroup):
     truth: StringProperty(name="Truth", subtype="FILE_PATH",
                           description="A ground-truth mesh for the evaluator (simulations)")
     tau: FloatProperty(name="Tau", default=F("tau"), min=1e-4, subtype="DISTANCE", unit="LENGTH")
+    seams: BoolProperty(name="Close seams and holes", default=SeamsSettings.default("enabled"),
+                        description="Merge also bridges the seams between components and closes the model's "
+                                    "remaining loops, except the project's openings and loops a station saw "
+                                    "through; each closing is its own piece (seams.py)")
+    seams_settings: StringProperty(options={"HIDDEN"}, description="The project's other seams settings (JSON), "
+                                                                   "kept for Save Project")
+    openings: StringProperty(options={"HIDDEN"}, description="The project's openings (JSON): loops the seams step "
+                                                             "leaves open (a doorway)")
     glb_path: StringProperty(name="Web model", subtype="FILE_PATH", default="//model.glb")
 
 

@@ -1,4 +1,5 @@
 """Scene <-> project file. The scene is the source of truth; the project is its export."""
+import json
 import os
 
 import bpy
@@ -6,7 +7,7 @@ import numpy as np
 from bpy.props import StringProperty
 from bpy_extras.io_utils import ExportHelper, ImportHelper
 
-from ..settings import FinishSettings
+from ..settings import FinishSettings, SeamsSettings
 from .jobs import JobOperator, Operator
 
 
@@ -69,6 +70,9 @@ def export_project(context, name=None):
     if fin.truth:
         finish["truth"] = bpy.path.abspath(fin.truth)
     extra = {"finish": finish}
+    from .finish import seams_project
+
+    extra.update(seams_project(settings))
     from .web import scene_annotations
 
     annotations = scene_annotations(scene)  # the Annotations collection's empties (scene frame)
@@ -219,6 +223,10 @@ def build_scene(context, project, scan_results, fit_planes=True, timings=None):
     fin.weld, fin.simplify_faces, fin.camera, fin.tau = finish.weld, finish.simplify_faces, finish.camera, finish.tau
     fin.web, fin.texture = finish.web, finish.texture
     fin.truth = _project_path(finish.truth, project) if finish.truth else ""
+    seams = SeamsSettings.parse(project.get("seams")).to_dict()
+    fin.seams = seams.pop("enabled")
+    fin.seams_settings = json.dumps(seams)
+    fin.openings = json.dumps(project["openings"]) if project.get("openings") else ""
     return dict(scans=objs, planes=plane_objs, fits=fits)
 
 
