@@ -76,7 +76,10 @@ def seam_parts(scene):
     for name, count in counts.items():
         obj = component_object(scene, name)
         if obj is not None and count > 0:
-            parts[name] = CachedPart(cache_path(obj), count, offset)
+            try:
+                parts[name] = CachedPart(cache_path(obj), count, offset)
+            except ValueError as exc:
+                raise ValueError("close seams: %s (or turn Close seams and holes off)" % exc) from None
     if not parts:
         raise ValueError("close seams: no component points (run Segment), or turn Close seams off")
     return parts
