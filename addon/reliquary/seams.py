@@ -97,6 +97,31 @@ def _sample_faces(group, per_group):
     return np.sort(order[(rank % step == 0) & (rank // step < per_group)])
 
 
+def _piece_share(piece, weight, mask, counted):
+    """Per piece: the share of its counted weight (area) where mask holds (0 where nothing counted)."""
+    n = int(piece.max()) + 1 if len(piece) else 0
+    total = np.bincount(piece, weights=weight * counted, minlength=n)
+    part = np.bincount(piece, weights=weight * (mask & counted), minlength=n)
+    return np.where(total > 0, part / np.maximum(total, 1e-30), 0.0)
+
+
+def _piece_flatness(piece, tri, tri_area, n):
+    """Per piece: the RMS distance of its face centres to their (area-weighted) best-fit plane,
+    over the square root of its area (0: flat; as find_holes' planarity)."""
+    c = tri.mean(axis=1)
+    w = np.bincount(piece, weights=tri_area, minlength=n)
+    mean = np.stack([np.bincount(piece, weights=tri_area * c[:, j], minlength=n) for j in range(3)], 1)
+    mean /= np.maximum(w, 1e-30)[:, None]
+    d = c - mean[piece]
+    cov = np.zeros((n, 3, 3))
+    for i in range(3):
+        for j in range(3):
+            cov[:, i, j] = np.bincount(piece, weights=tri_area * d[:, i] * d[:, j], minlength=n)
+    cov /= np.maximum(w, 1e-30)[:, None, None]
+    lowest = np.linalg.eigvalsh(cov)[:, 0]
+    return np.sqrt(np.maximum(lowest, 0.0)) / np.sqrt(np.maximum(w, 1e-30))
+
+
 def _centroid(x):
     return [round(float(v), 3) for v in x]
 
@@ -153,15 +178,24 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
         seen = np.zeros(len(caps), bool)
         sample = _sample_faces(piece, s.max_samples)  # a bounded number of faces per piece
         centres = tri[sample].mean(axis=1)
-        if views is not None:
-            normals = cross[sample] / np.maximum(2 * tri_area[sample], 1e-30)[:, None]
-            seen[sample] = views.seen_through(centres, normals, s.seen_tolerance)
+        sampled = np.zeros(len(caps), bool)
+        support = through_share = None  # per piece: area share with a scan return on it; rays through it
+        if views is not None:  # exact: the kept station rays that meet a face, through it or ending on it
+            through, ending = views.pierced(V2, caps, s.seen_tolerance, progress=sub_progress(progress, 0.85, 0.9))
+            n_p = int(piece.max()) + 1 if len(piece) else 0
+            t_p = np.bincount(piece, weights=through, minlength=n_p)
+            e_p = np.bincount(piece, weights=ending, minlength=n_p)
+            through_share = np.where(t_p > 0, t_p / np.maximum(t_p + e_p, 1), 0.0)
+            on = np.zeros(len(caps), bool)
+            on[sample] = views.supported(centres, s.support_tolerance)
+            hit = np.zeros(len(caps), bool)
+            hit[sample] = True
+            support = _piece_share(piece, tri_area, on, hit)
         else:
             scan_index = nat.PointIndex(np.ascontiguousarray(scan, np.float32)) if scan is not None and len(scan) else None
             mesh_index = nat.MeshIndex(V2, F1) if stations is not None and len(stations) else None
             seen[sample] = seen_through(mesh_index, centres, scan_index, stations, s.seen_tolerance)
-        sampled = np.zeros(len(caps), bool)
-        sampled[sample] = True
+            sampled[sample] = True
         n_pieces = int(piece.max()) + 1 if len(piece) else 0
         area = np.bincount(piece, weights=tri_area, minlength=n_pieces)
         sampled_area = np.bincount(piece, weights=tri_area * sampled, minlength=n_pieces)
@@ -174,23 +208,34 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
         centre_of = np.zeros((n_pieces, 3))
         np.add.at(centre_of, piece, tri.mean(axis=1) * tri_area[:, None])
         entry_of = {}
+        flat = _piece_flatness(piece, tri, tri_area, n_pieces)
         for pc in np.unique(piece):
             faces = piece == pc
             h = loops[int(hole[faces][0])]
             a = float(area[pc])
-            frac = float(seen_area[pc] / sampled_area[pc]) if sampled_area[pc] > 0 else 0.0
+            if through_share is not None:
+                frac = float(through_share[pc])
+            else:
+                frac = float(seen_area[pc] / sampled_area[pc]) if sampled_area[pc] > 0 else 0.0
             cuts = len(pieces_of[int(hole[faces][0])])
             entry = dict(kind="liepa" if cuts == 1 else "liepa-cut", loop_edges=h["edges"], faces=int(count[pc]),
                          area=round(a, 5), seen_fraction=round(frac, 3),
                          centroid=_centroid(centre_of[pc] / a if a > 0 else h["centroid"]))
             if cuts > 1:
                 entry["loop_pieces"] = cuts
+            entry["flatness"] = round(float(flat[pc]), 4)
+            if support is not None:
+                entry["support"] = round(float(support[pc]), 3)
             if frac > s.max_seen_fraction:
                 keep[faces] = False
                 open_loops.append(dict(entry, reason="seen through (an opening, or scanned surface behind it)"))
             elif a > s.max_area:
                 keep[faces] = False
                 open_loops.append(dict(entry, reason="too large"))
+            elif (support is not None and a >= s.free_area and support[pc] < s.min_support
+                  and flat[pc] > s.max_flatness):
+                keep[faces] = False
+                open_loops.append(dict(entry, reason="unsupported (a large curved closing without scan under it)"))
             else:
                 closings.append(entry)
                 entry_of[int(pc)] = entry

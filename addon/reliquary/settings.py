@@ -274,6 +274,14 @@ class SeamsSettings(Settings):
                                       "one), square metres", lo=0.0, hi=1e6)
     seen_tolerance: float = setting(0.03, "a closing point counts as seen through when a station's ray passes within "
                                           "this distance of it and ends more than this behind it, metres", lo=1e-4, hi=1.0)
+    free_area: float = setting(0.05, "closings smaller than this pass without scan support (a ragged rim, a ball "
+                                     "that fell through), square metres", lo=0.0, hi=1e6)
+    min_support: float = setting(0.3, "a larger closing needs a scan return within support_tolerance under this share "
+                                      "of its area, unless it is flat (max_flatness)", lo=0.0, hi=1.0)
+    support_tolerance: float = setting(0.015, "a scan return this near a closing's point supports it, metres",
+                                       lo=1e-4, hi=1.0)
+    max_flatness: float = setting(0.005, "a larger closing this flat (RMS off its plane / sqrt(area)) passes without "
+                                        "scan support (an occlusion hole in a wall or floor)", lo=0.0, hi=10.0)
     max_seen_fraction: float = setting(0.1, "a closing seen through at more of its points than this fraction is "
                                             "refused (an opening or scanned surface behind it)", lo=0.0, hi=1.0)
 

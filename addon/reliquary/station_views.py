@@ -1,8 +1,12 @@
 """What each station saw (bpy-free): its laser rays, for judging an insert.
 
 An insert (a closing, a fill) is wrong where a station's laser went *through* it: a ray from the
-station passes within `tolerance` of a point of the insert and ends on a return on the insert's
-other side, farther than `tolerance` from its plane. The insert then covers space the scanner saw
+station to one of its returns crosses a triangle of the insert and the return lies more than
+`tolerance` beyond that crossing (``pierced``, exact: a ray cast of every kept ray against the
+insert's triangles only; a closing is judged by the share of the rays meeting it that went
+through rather than ended on it). The older sampled test (``seen_through``: a ray crossing the insert's
+plane near a sample point) counts rays that pass *beside* a small ragged closing in clutter as
+well, so it refused most closings among bones and crania. The insert then covers space the scanner saw
 to be empty -- an opening to the outside, or a gap in front of scanned surface it would hide
 (issue 20: "a fill must never hide scanned surface"). The test needs no ray cast against the model
 (a model full of small holes lets rays through everywhere) and no index of every scan point: per
@@ -13,6 +17,7 @@ in memory at a time and the views take at most 12 bytes x max_points per station
 import numpy as np
 
 from . import native
+from .pipeline import check_progress
 
 
 class StationViews:
@@ -71,6 +76,54 @@ class StationViews:
                 self._index.append(None if len(p) == 0 else
                                    (nat.PointIndex(np.ascontiguousarray(p / r[:, None], np.float32)), p, r))
         return self._index
+
+    def pierced(self, vertices, faces, tolerance, progress=None):
+        """Per face of the mesh (vertices (V, 3), faces (F, 3)): (through, ending), how many kept
+        station rays cross it and end on a return more than `tolerance` beyond the crossing (the
+        face covers space a laser went through: an opening, or scanned surface behind it), and
+        how many end on it (within `tolerance` of the crossing: the scan supports it). One ray
+        cast per kept return against these faces only (Embree), so the cost is the returns kept
+        (at most max_points per station), not the scan's size."""
+        faces = np.ascontiguousarray(faces, np.int32).reshape(-1, 3)
+        through = np.zeros(len(faces), np.int64)
+        ending = np.zeros(len(faces), np.int64)
+        if len(faces) == 0 or len(self.positions) == 0:
+            return through, ending
+        nat = native.load()
+        index = nat.MeshIndex(np.ascontiguousarray(vertices, np.float32), faces)
+        for s in range(len(self.positions)):
+            check_progress(progress, s / len(self.positions))
+            p = self.points(s)
+            if not len(p):
+                continue
+            o = self.positions[s].astype(np.float32)
+            d = p - o
+            r = np.linalg.norm(d, axis=1)
+            ok = r > tolerance
+            d, r = d[ok], r[ok]
+            hit = index.ray_cast(np.broadcast_to(o, d.shape).copy(), np.ascontiguousarray(d / r[:, None], np.float32),
+                                 t_max=np.float32(np.inf))
+            t, tri = np.asarray(hit["distances"]), np.asarray(hit["triangles"])
+            met = tri >= 0
+            through += np.bincount(tri[met & (t < r - tolerance)], minlength=len(faces))
+            ending += np.bincount(tri[met & (np.abs(t - r) <= tolerance)], minlength=len(faces))
+        return through, ending
+
+    def supported(self, points, tolerance, k=8):
+        """Mask of `points` (N, 3) with a kept return within `tolerance`: some station's k rays
+        nearest in direction end there (the scan supports a surface through the point)."""
+        q = np.asarray(points, np.float64).reshape(-1, 3)
+        out = np.zeros(len(q), bool)
+        for s, entry in enumerate(self._indices()):
+            if entry is None or not len(q):
+                continue
+            index, rays, ranges = entry
+            d = q - self.positions[s]
+            u = d / np.maximum(np.linalg.norm(d, axis=1), 1e-12)[:, None]
+            idx, _ = index.knn(np.ascontiguousarray(u, np.float32), min(k, len(ranges)))
+            gap = np.linalg.norm(rays[np.asarray(idx, np.int64)] - d[:, None, :], axis=2)
+            out |= gap.min(axis=1) < tolerance
+        return out
 
     def seen_through(self, points, normals, tolerance, reach=3.0, k=16):
         """Mask of `points` (N, 3) with unit `normals` (N, 3) of the insert there that a station saw

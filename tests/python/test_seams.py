@@ -48,7 +48,7 @@ def test_seam_bridged_and_scanned_ends_closed():
     scan = np.concatenate([disk_points(0.0), disk_points(0.6)])  # the ends were scanned: surface there
     station = np.array([[0.0, 0.0, 0.3]], np.float32)
     # Liepa's fairing domes a tube's end cap by ~4 cm over its 40 cm: points within 8 cm support it
-    out, inserts, report = seams.close_model(model, {"seen_tolerance": 0.08, "piece_area": 0.1},
+    out, inserts, report = seams.close_model(model, {"seen_tolerance": 0.08, "support_tolerance": 0.08, "piece_area": 0.1},
                                              views=views_of(scan, station))
     topo = topology(out)
     assert topo["boundary_edges"] == 0 and topo["nonmanifold_edges"] == 0
@@ -73,7 +73,8 @@ def test_an_end_seen_through_stays_open():
     # the bottom end was scanned; through the top one the station saw a ceiling 0.4 m above it
     scan = np.concatenate([disk_points(0.0), disk_points(1.0, r=0.3)])
     station = np.array([[0.0, 0.0, 0.3]], np.float32)
-    out, _, report = seams.close_model(model, {"seen_tolerance": 0.08}, views=views_of(scan, station))
+    out, _, report = seams.close_model(model, {"seen_tolerance": 0.08, "support_tolerance": 0.08},
+                                       views=views_of(scan, station))
     assert report["closed"] == 1
     assert topology(out)["boundary_edges"] == 48
     (left,) = report["open"]
