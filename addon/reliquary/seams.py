@@ -97,6 +97,50 @@ def _sample_faces(group, per_group):
     return np.sort(order[(rank % step == 0) & (rank // step < per_group)])
 
 
+def _fan_small_loops(V, F, F_model, loops, untouched, hole, piece, max_edges):
+    """Loops Liepa's triangulation left open (every triangulation of them needs an edge the mesh
+    already has, e.g. a pinched quad) of at most `max_edges` edges, each closed by a fan about a new
+    vertex at its centroid: its spokes are new edges, so the result stays edge-manifold. A loop
+    through a vertex twice, or whose fan has a triangle without area, is left as it is. Returns
+    (V, F, hole, piece, fan pieces) with the fans appended (each its own piece)."""
+    if max_edges < 3 or not untouched:
+        return V, F, hole, piece, set()
+    directed = np.sort(np.concatenate([F_model[:, [0, 1]], F_model[:, [1, 2]], F_model[:, [2, 0]]]).astype(np.int64)
+                       @ np.array([len(V), 1], np.int64))
+
+    def has(a, b):  # a face of the model runs a -> b
+        key = int(a) * len(V) + int(b)
+        j = np.searchsorted(directed, key)
+        return j < len(directed) and directed[j] == key
+    new_v, new_f, new_hole, new_piece, fans = [], [], [], [], set()
+    next_piece = int(piece.max()) + 1 if len(piece) else 0
+    for i in untouched:
+        loop = np.asarray(loops[i]["loop"], np.int64)
+        if len(loop) < 3 or len(loop) > max_edges or len(np.unique(loop)) != len(loop):
+            continue
+        a, b = loop, np.roll(loop, -1)
+        # the existing face along rim edge (a, b) runs a -> b or b -> a: the fan's face runs the other way
+        forward = has(a[0], b[0])
+        if not forward and not has(b[0], a[0]):
+            continue
+        c = V[loop].astype(np.float64).mean(axis=0)
+        tri = np.stack([np.repeat(c[None], len(loop), 0), V[b].astype(np.float64), V[a].astype(np.float64)], 1)
+        if np.min(np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)) < 1e-12:
+            continue
+        k = len(V) + len(new_v)
+        new_v.append(c)
+        f = np.stack([np.full(len(loop), k), b, a], 1) if forward else np.stack([np.full(len(loop), k), a, b], 1)
+        new_f.append(f)
+        new_hole.append(np.full(len(loop), i))
+        new_piece.append(np.full(len(loop), next_piece))
+        fans.add(next_piece)
+        next_piece += 1
+    if not new_f:
+        return V, F, hole, piece, set()
+    return (np.concatenate([V, np.asarray(new_v, np.float32)]), np.concatenate([F, np.concatenate(new_f).astype(np.int32)]),
+            np.concatenate([hole, np.concatenate(new_hole)]), np.concatenate([piece, np.concatenate(new_piece)]), fans)
+
+
 def _piece_share(piece, weight, mask, counted):
     """Per piece: the share of its counted weight (area) where mask holds (0 where nothing counted)."""
     n = int(piece.max()) + 1 if len(piece) else 0
@@ -108,6 +152,8 @@ def _piece_share(piece, weight, mask, counted):
 def _piece_flatness(piece, tri, tri_area, n):
     """Per piece: the RMS distance of its face centres to their (area-weighted) best-fit plane,
     over the square root of its area (0: flat; as find_holes' planarity)."""
+    if len(piece) == 0:
+        return np.zeros(n)
     c = tri.mean(axis=1)
     w = np.bincount(piece, weights=tri_area, minlength=n)
     mean = np.stack([np.bincount(piece, weights=tri_area * c[:, j], minlength=n) for j in range(3)], 1)
@@ -169,9 +215,13 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
         r = nat.close_holes(V0, F1, max_edges=int(s.close_max_edges), keep_outer=False, keep_open=keep_open,
                             max_polygon=int(s.max_polygon), progress=sub_progress(progress, 0.3, 0.85))
         V2, F2 = np.asarray(r["vertices"], np.float32), np.asarray(r["faces"], np.int32)
-        caps = F2[len(F1):]
         hole = np.asarray(r["face_hole"], np.int64)
         piece = np.asarray(r["face_piece"], np.int64)
+        held = set(keep_open)
+        tried = [i for i, h in enumerate(loops) if h["edges"] <= s.close_max_edges and not held.intersection(h["loop"].tolist())]
+        V2, F2, hole, piece, fans = _fan_small_loops(V2, F2, F1, loops, sorted(set(tried) - set(hole.tolist())), hole, piece,
+                                                     s.fan_max_edges)
+        caps = F2[len(F1):]
         tri = V2[caps].astype(np.float64)
         cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         tri_area = 0.5 * np.linalg.norm(cross, axis=1)
@@ -218,7 +268,8 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
             else:
                 frac = float(seen_area[pc] / sampled_area[pc]) if sampled_area[pc] > 0 else 0.0
             cuts = len(pieces_of[int(hole[faces][0])])
-            entry = dict(kind="liepa" if cuts == 1 else "liepa-cut", loop_edges=h["edges"], faces=int(count[pc]),
+            kind = "fan" if int(pc) in fans else "liepa" if cuts == 1 else "liepa-cut"
+            entry = dict(kind=kind, loop_edges=h["edges"], faces=int(count[pc]),
                          area=round(a, 5), seen_fraction=round(frac, 3),
                          centroid=_centroid(centre_of[pc] / a if a > 0 else h["centroid"]))
             if cuts > 1:

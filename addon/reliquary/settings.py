@@ -264,6 +264,8 @@ class SeamsSettings(Settings):
                                lo=1.0, hi=179.0)
     close_max_edges: int = setting(20000, "close loops of at most this many edges (Liepa 2003; 0: bridge only)",
                                    lo=0, hi=1_000_000)
+    fan_max_edges: int = setting(12, "loops of at most this many edges Liepa's triangulation cannot close (a pinched "
+                                     "quad) get a fan about a new centre vertex (0: none)", lo=0, hi=1000)
     max_polygon: int = setting(120, "longer loops are first cut by chords into pieces of at most this many corners "
                                     "(Liepa's triangulation is cubic in a piece's size)", lo=8, hi=2000)
     max_samples: int = setting(400, "faces of each closing tested against the stations' rays (evenly spread)",

@@ -176,3 +176,92 @@ def test_a_box_with_holes_of_each_kind():
     f = out.faces
     assert np.all(np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1) > 0)
     assert {k for k, key, _ in inserts} == {"close"}  # nothing to bridge
+
+
+def board_with_hole():
+    """A 1 m board (25 x 25 cells of 4 cm) at z 1 with a 3 x 3 cell hole 4 cm from its west edge
+    (x 0.04 .. 0.16, y 0.40 .. 0.52): a ragged occlusion hole at the front of a shelf board."""
+    from test_hole_filling import grid_mesh
+
+    v, f = grid_mesh(25, 0.04, cells(1, 10, 3))
+    v[:, 2] = 1.0
+    return Mesh(v, f)
+
+
+def board_scan():
+    """What a station 20 cm above the board, just off its west edge, returns: the board (not in
+    the hole: something above it hid that part) and the floor 1 m below beyond the edge, so its rays
+    pass the hole's plane 2 to 7 cm from the hole, beside it, not through it."""
+    rng = np.random.default_rng(7)
+    board = np.c_[rng.random((20000, 2)), np.ones(20000)].astype(np.float32)
+    in_hole = (board[:, 0] > 0.04) & (board[:, 0] < 0.16) & (board[:, 1] > 0.40) & (board[:, 1] < 0.52)
+    floor = np.c_[-0.3 * rng.random(6000), rng.random(6000), np.zeros(6000)].astype(np.float32)
+    return np.concatenate([board[~in_hole], floor]), np.array([[-0.02, 0.46, 1.2]], np.float32)
+
+
+def test_a_ragged_rim_beside_which_rays_pass_is_closed():
+    model = board_with_hole()
+    scan, station = board_scan()
+    views = views_of(scan, station)
+    # the board's own outline is the room's limit here: an opening holding most of it (not the hole)
+    openings = project_io.validate({"version": 2, "scans": [{"name": "s", "path": "s.ply"}],
+                                    "openings": [{"name": "outline", "min": [0.3, -0.1, 0.9],
+                                                  "max": [1.1, 1.1, 1.1]}]})["openings"]
+    out, inserts, report = seams.close_model(model, {}, openings=openings, views=views)
+    assert report["closed"] == 1 and report["closed_area"] == pytest.approx(9 * 0.04 ** 2, rel=1e-3)
+    (closing,) = report["closings"]
+    assert closing["seen_fraction"] == 0.0  # no ray meets the closing: they all pass beside it
+    assert [o["reason"] for o in report["open"]] == ["opening outline"]
+    assert report["after"]["holes"] == 1 and report["after"]["nonmanifold_edges"] == 0
+    # the scenario holds: rays to the floor cross the hole's plane within 9 cm of its rim (the older
+    # sampled test's reach) and end 1 m beyond it, beside the hole, never through it
+    floor = scan[scan[:, 2] == 0] - station[0]
+    cross = station[0] + floor * ((1.0 - station[0, 2]) / floor[:, 2])[:, None]
+    rim = np.array([[0.04, 0.46, 1.0]])
+    assert np.sum(np.linalg.norm(cross - rim, axis=1) < 0.09) > 50
+
+
+def one_tube():
+    return Mesh(*tube(z0=0.0, z1=0.6, m=24))
+
+
+def test_a_large_curved_closing_needs_scan_under_it():
+    model = one_tube()
+    station = np.array([[0.0, 0.0, 0.3]], np.float32)
+    views = views_of(disk_points(0.0), station)  # the bottom end was scanned, the top end was not
+    # Liepa's fairing domes each 0.126 m2 end cap by ~4 cm: returns within 8 cm support the bottom one
+    out, _, report = seams.close_model(model, {"support_tolerance": 0.08}, views=views)
+    assert report["closed"] == 1 and report["closings"][0]["support"] > 0.9
+    assert report["closings"][0]["centroid"][2] < 0.1
+    (left,) = report["open"]
+    assert left["reason"].startswith("unsupported") and left["support"] == 0.0 and left["flatness"] > 0.005
+    # a flat enough closing needs no support (an occlusion hole in a wall): here, the domes pass as flat
+    out, _, report = seams.close_model(model, {"support_tolerance": 0.08, "max_flatness": 0.2}, views=views)
+    assert report["closed"] == 2 and report["after"]["holes"] == 0
+    # small closings need none either
+    out, _, report = seams.close_model(model, {"support_tolerance": 0.08, "free_area": 0.2}, views=views)
+    assert report["closed"] == 2
+
+
+def test_a_pinched_quad_liepa_cannot_close_gets_a_fan():
+    floor = box_face(2, 0.0, removed=cells(5, 5, 1))  # a one-cell hole in the floor of a closed box
+    model = merge([floor, box_face(2, 1.0), box_face(0, 0.0), box_face(0, 1.0), box_face(1, 0.0), box_face(1, 1.0)])
+    v, f = model.vertices, model.faces
+
+    def corner(x, y):
+        return int(np.argmin(np.linalg.norm(v - np.array([x, y, 0.0], np.float32), axis=1)))
+    a, b, c, d = corner(0.2, 0.2), corner(0.24, 0.2), corner(0.24, 0.24), corner(0.2, 0.24)
+    # two thin closed tents stand on the hole's diagonals: every triangulation of the quad needs an edge
+    # the mesh already has, which Liepa's triangulation refuses
+    p = len(v)
+    v = np.vstack([v, [[0.22, 0.22, 0.3], [0.22, 0.22, 0.35]]]).astype(np.float32)
+    f = np.vstack([f, [[a, c, p], [c, a, p], [b, d, p + 1], [d, b, p + 1]]]).astype(np.int32)
+    model = Mesh(v, f)
+    assert topology(model)["boundary_edges"] == 4
+    out, _, report = seams.close_model(model, {"fan_max_edges": 0})
+    assert report["closed"] == 0 and report["after"]["holes"] == 1
+    out, _, report = seams.close_model(model, {})
+    assert [c["kind"] for c in report["closings"]] == ["fan"]
+    assert report["closings"][0]["area"] == pytest.approx(0.04 ** 2, rel=1e-4)
+    assert report["after"] == {"boundary_edges": 0, "holes": 0, "nonmanifold_edges": 0}
+    assert topology(out)["degenerate_triangles"] == 0
