@@ -7,12 +7,18 @@ Issue 20's "no holes left", after workflow.merge:
 2. every remaining boundary loop is closed (Liepa 2003, native close_holes) except
    - the project's openings (``project["openings"]``: boxes; a loop with half its rim inside one
      stays open, e.g. the doorway), and
-   - loops a station saw through: a closing whose points a station's ray reaches, unblocked by the
-     model, with no scan point there, covers space the scanner saw to be empty — an opening to the
-     outside (the scan's outer limit: nothing beyond) or a gap in front of scanned surface (it
-     would hide it). Such a closing is refused and the loop stays open. Without station
-     positions occlusion is unknown: a closing is refused wherever no scan point supports it
-     (an open top of a room, say; occlusion holes then stay open too).
+   - closings a station saw through: of the station rays that meet the closing (station_views.py,
+     an exact ray cast against the closing's triangles), more than max_seen_fraction went through
+     it and ended beyond -- it covers space the scanner saw to be empty: an opening to the outside
+     or a gap in front of scanned surface (it would hide it);
+   - larger curved closings the scan does not support: at least free_area, less than
+     min_support of the area with a return within support_tolerance, and not flat (flatness above
+     max_flatness) -- a membrane guessed across an occlusion hole in clutter, which lies 1 to 3 cm
+     off the hidden surface (precision); flat ones (a wall's or the floor's occlusion hole) pass;
+   - closings over max_area.
+   Loops Liepa's triangulation cannot close (every triangulation needs an edge the mesh has)
+   get a fan about a centre vertex. Without station positions occlusion is unknown: a closing is
+   refused wherever no scan point supports it (an open top of a room, say).
 
 Every insert stays its own Mesh ("seams": the strips; "close": the closings), so a user can remove
 it; the report lists each with its area and kind, and every loop left open with the reason.
@@ -66,7 +72,7 @@ def seen_through(model, points, scan_index, stations, tolerance):
     """Mask of `points` (closing samples) without station views: a station's ray reaches the point
     unblocked by `model` (a MeshIndex) and no scan point lies within `tolerance` of it. Without
     stations every point counts as reached (occlusion unknown: only closings the scan supports
-    pass); without scan points nothing is seen. With station views use StationViews.seen_through."""
+    pass); without scan points nothing is seen. With station views, StationViews.pierced judges instead."""
     points = np.ascontiguousarray(points, np.float32)
     if len(points) == 0 or scan_index is None:
         return np.zeros(len(points), bool)

@@ -2,17 +2,18 @@
 
 An insert (a closing, a fill) is wrong where a station's laser went *through* it: a ray from the
 station to one of its returns crosses a triangle of the insert and the return lies more than
-`tolerance` beyond that crossing (``pierced``, exact: a ray cast of every kept ray against the
-insert's triangles only; a closing is judged by the share of the rays meeting it that went
-through rather than ended on it). The older sampled test (``seen_through``: a ray crossing the insert's
-plane near a sample point) counts rays that pass *beside* a small ragged closing in clutter as
-well, so it refused most closings among bones and crania. The insert then covers space the scanner saw
-to be empty -- an opening to the outside, or a gap in front of scanned surface it would hide
-(issue 20: "a fill must never hide scanned surface"). The test needs no ray cast against the model
-(a model full of small holes lets rays through everywhere) and no index of every scan point: per
-station an index of its ray directions (unit vectors), at most `max_points` per station (a
-deterministic random subset, thinned as the parts stream past, so out of core one spilled part is
-in memory at a time and the views take at most 12 bytes x max_points per station).
+`tolerance` beyond that crossing (``pierced``: an exact ray cast of every kept ray against the
+insert's triangles only). The insert then covers space the scanner saw to be empty -- an opening
+to the outside, or a gap in front of scanned surface it would hide (issue 20: "a fill must never
+hide scanned surface"). Rays that pass *beside* a small ragged closing in clutter do not count (an
+earlier sampled test -- a ray crossing the insert's plane within 3 x `tolerance` of a sample point
+-- counted them and refused most closings among bones and crania). ``supported`` tells where a
+return lies on the insert (the scan supports it there). The tests need no ray cast against the
+model (a model full of small holes lets rays through everywhere) and no index of every scan
+point: per station its kept returns and an index of their directions (unit vectors), at most
+`max_points` per station (a deterministic random subset, thinned as the parts stream past, so
+out of core one spilled part is in memory at a time and the views take at most 12 bytes x
+max_points per station).
 """
 import numpy as np
 
@@ -124,35 +125,3 @@ class StationViews:
             gap = np.linalg.norm(rays[np.asarray(idx, np.int64)] - d[:, None, :], axis=2)
             out |= gap.min(axis=1) < tolerance
         return out
-
-    def seen_through(self, points, normals, tolerance, reach=3.0, k=16):
-        """Mask of `points` (N, 3) with unit `normals` (N, 3) of the insert there that a station saw
-        through: one of its k rays nearest in direction crosses the insert's plane at `points`
-        within reach x tolerance of the point and ends more than `tolerance` behind that plane.
-        (A ray that crosses next to a closing's rim ends on the real surface, in the plane: not
-        behind it, so rays passing beside an insert do not count.)"""
-        q = np.asarray(points, np.float64).reshape(-1, 3)
-        n = np.asarray(normals, np.float64).reshape(-1, 3)
-        seen = np.zeros(len(q), bool)
-        if len(q) == 0:
-            return seen
-        for s, entry in enumerate(self._indices()):
-            if entry is None:
-                continue
-            index, rays, ranges = entry
-            d = q - self.positions[s]
-            r = np.linalg.norm(d, axis=1)
-            u = d / np.maximum(r, 1e-12)[:, None]
-            idx, _ = index.knn(np.ascontiguousarray(u, np.float32), min(k, len(ranges)))
-            idx = np.asarray(idx, np.int64)
-            rd = rays[idx] / ranges[idx][..., None]                          # (N, k, 3) unit rays
-            facing = np.einsum("nkj,nj->nk", rd, n)
-            plane = np.einsum("nj,nj->n", d, n)                              # station to the plane along n
-            with np.errstate(divide="ignore", invalid="ignore"):
-                t = plane[:, None] / facing                                  # where each ray meets the plane
-            cross = rd * t[..., None] - d[:, None, :]
-            near = np.linalg.norm(cross, axis=2) < reach * tolerance
-            behind = (ranges[idx] - t) * np.abs(facing) > tolerance          # the return beyond the plane
-            hit = np.isfinite(t) & (t > 0) & near & behind
-            seen |= hit.any(axis=1)
-        return seen
