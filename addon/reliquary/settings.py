@@ -268,14 +268,14 @@ class SeamsSettings(Settings):
                                      "quad) get a fan about a new centre vertex (0: none)", lo=0, hi=1000)
     max_polygon: int = setting(120, "longer loops are first cut by chords into pieces of at most this many corners "
                                     "(Liepa's triangulation is cubic in a piece's size)", lo=8, hi=2000)
-    max_samples: int = setting(400, "faces of each closing tested against the stations' rays (evenly spread)",
-                               lo=1, hi=1_000_000)
+    max_samples: int = setting(400, "faces of each closing tested for scan support (and, without station views, "
+                                    "against the scan points; evenly spread)", lo=1, hi=1_000_000)
     max_area: float = setting(2.0, "a closing (or a piece of a cut loop) larger than this is refused: a membrane "
                                    "that large spans clutter or the inside of a solid, square metres", lo=0.0, hi=1e6)
     piece_area: float = setting(0.25, "closings at least this large are each their own piece (smaller ones share "
                                       "one), square metres", lo=0.0, hi=1e6)
-    seen_tolerance: float = setting(0.03, "a closing point counts as seen through when a station's ray passes within "
-                                          "this distance of it and ends more than this behind it, metres", lo=1e-4, hi=1.0)
+    seen_tolerance: float = setting(0.03, "a station ray that crosses a closing and ends more than this beyond it went "
+                                          "through it, metres", lo=1e-4, hi=1.0)
     free_area: float = setting(0.05, "closings smaller than this pass without scan support (a ragged rim, a ball "
                                      "that fell through), square metres", lo=0.0, hi=1e6)
     min_support: float = setting(0.3, "a larger closing needs a scan return within support_tolerance under this share "
@@ -284,8 +284,8 @@ class SeamsSettings(Settings):
                                        lo=1e-4, hi=1.0)
     max_flatness: float = setting(0.005, "a larger closing this flat (RMS off its plane / sqrt(area)) passes without "
                                         "scan support (an occlusion hole in a wall or floor)", lo=0.0, hi=10.0)
-    max_seen_fraction: float = setting(0.1, "a closing seen through at more of its points than this fraction is "
-                                            "refused (an opening or scanned surface behind it)", lo=0.0, hi=1.0)
+    max_seen_fraction: float = setting(0.1, "a closing is refused when more than this share of the station rays meeting "
+                                            "it went through it (an opening, or scanned surface behind it)", lo=0.0, hi=1.0)
 
 
 @dataclass
