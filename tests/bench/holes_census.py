@@ -7,9 +7,10 @@ The workflow runs up to the merge once (components meshed and filled as the proj
 model merged; cached in CACHE_DIR/merged.npz, the station views in CACHE_DIR/views.npz), then
 the seams step (seams.close_model) with the project's settings (or --seams overriding them) and
 prints, per component, the loops left open by reason (opening, seen through, too large, too long,
-Liepa failed / never closed) with their edge counts, and which of them are real openings: the
-project's openings, or loops on the scan's outer limit (no station sees anything beyond the rim:
-measured here as the share of the loop's vertices within 5 cm of the scan's bounding box).
+unsupported, never closed) with their edge counts, and how many loops lie near the scan's
+bounding box (half the rim within 5 cm of it): candidates for the scan's outer limit in an open
+scene; in a closed room (the chapel) the walls are that box, so this counts wall loops, and the
+real openings are the project's (reason "opening").
 A loop's component is the one most of its rim vertices came from. --dump writes each open loop's
 neighbourhood (faces within 20 cm of its rim, rim faces red) as PLY for tests/bench/render_mesh.py.
 """
@@ -170,7 +171,7 @@ def main():
     print("close_model %.2f s: before %s, after %s" % (seconds, report["before"], report["after"]))
     print(table(rows))
     outer = [r for r in rows if r["outer"] >= 0.5]
-    print("on the scan's outer limit (>= half the rim within 5 cm of the scan's box): %d loops %d edges"
+    print("near the scan's bounding box (>= half the rim within 5 cm; in a closed room: the walls): %d loops %d edges"
           % (len(outer), sum(r["edges"] for r in outer)))
     sizes = np.array([r["edges"] for r in rows])
     if len(sizes):
