@@ -155,10 +155,16 @@ def table(rows):
     return "\n".join(lines)
 
 
+def parser(doc):
+    """The command line every census-based script starts from: PROJECT.json CACHE_DIR."""
+    ap = argparse.ArgumentParser(description=doc.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("project", help="the project file")
+    ap.add_argument("cache", help="folder of the cached merged model (made on the first run)")
+    return ap
+
+
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("project")
-    ap.add_argument("cache")
+    ap = parser(__doc__)
     ap.add_argument("--json")
     ap.add_argument("--seams", default="{}")
     ap.add_argument("--dump")

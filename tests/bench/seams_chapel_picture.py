@@ -10,7 +10,6 @@ the scan's colours, lightened):
 CACHE_DIR is tests/bench/holes_census.py's (the merged model, made there once). The default box is
 the north wall around the split-3 cut (x = 3 m) up to the springing, seen from the room (+y).
 """
-import argparse
 import os
 import sys
 
@@ -20,7 +19,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "addon"))
 sys.path.insert(0, HERE)
 
-from holes_census import merged_model  # noqa: E402
+from holes_census import merged_model, parser  # noqa: E402
 from reliquary import cloud as cloud_io  # noqa: E402
 from reliquary import native  # noqa: E402
 from reliquary import project as project_io  # noqa: E402
@@ -61,9 +60,7 @@ def insert_kind(out, inserts):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("project")
-    ap.add_argument("cache")
+    ap = parser(__doc__)
     ap.add_argument("out")
     ap.add_argument("--box", default="2.3,3.9,0,3.7,4.6,3.1")
     a = ap.parse_args()
