@@ -265,3 +265,24 @@ def test_a_pinched_quad_liepa_cannot_close_gets_a_fan():
     assert report["closings"][0]["area"] == pytest.approx(0.04 ** 2, rel=1e-4)
     assert report["after"] == {"boundary_edges": 0, "holes": 0, "nonmanifold_edges": 0}
     assert topology(out)["degenerate_triangles"] == 0
+
+
+def test_the_workflow_step_builds_the_views_part_by_part():
+    """workflow.seams: the stations' rays come from the parts (split in two here, as components
+    stream past), and the step decides as close_model with those views does."""
+    from reliquary import workflow
+    from reliquary.cloud import PointCloud
+
+    model = holed_box()
+    scan, station = box_scan()
+    half = len(scan) // 2
+    parts = {name: PointCloud(positions=p, station=np.zeros(len(p), np.int32),
+                              stations=[{"position": station[0].astype(np.float64)}])
+             for name, p in (("a", scan[:half]), ("b", scan[half:]))}
+    project = {"seams": {"max_polygon": 20, "seen_tolerance": 0.02}, "openings": box_openings()}
+    out, inserts, report = workflow.seams(model, project, parts)
+    reasons = sorted(o["reason"].split(" (")[0] for o in report["open"])
+    assert reasons == ["opening doorway", "seen through"]
+    assert report["after"]["holes"] == 2 and report["after"]["nonmanifold_edges"] == 0
+    _, _, direct = seams.close_model(model, project["seams"], openings=project["openings"], views=views_of(scan, station))
+    assert report["closed"] == direct["closed"] and report["after"] == direct["after"]
