@@ -7,12 +7,18 @@ Issue 20's "no holes left", after workflow.merge:
 2. every remaining boundary loop is closed (Liepa 2003, native close_holes) except
    - the project's openings (``project["openings"]``: boxes; a loop with half its rim inside one
      stays open, e.g. the doorway), and
-   - loops a station saw through: a closing whose points a station's ray reaches, unblocked by the
-     model, with no scan point there, covers space the scanner saw to be empty — an opening to the
-     outside (the scan's outer limit: nothing beyond) or a gap in front of scanned surface (it
-     would hide it). Such a closing is refused and the loop stays open. Without station
-     positions occlusion is unknown: a closing is refused wherever no scan point supports it
-     (an open top of a room, say; occlusion holes then stay open too).
+   - closings a station saw through: of the station rays that meet the closing (station_views.py,
+     an exact ray cast against the closing's triangles), more than max_seen_fraction went through
+     it and ended beyond -- it covers space the scanner saw to be empty: an opening to the outside
+     or a gap in front of scanned surface (it would hide it);
+   - larger curved closings the scan does not support: at least free_area, less than
+     min_support of the area with a return within support_tolerance, and not flat (flatness above
+     max_flatness) -- a membrane guessed across an occlusion hole in clutter, which lies 1 to 3 cm
+     off the hidden surface (precision); flat ones (a wall's or the floor's occlusion hole) pass;
+   - closings over max_area.
+   Loops Liepa's triangulation cannot close (every triangulation needs an edge the mesh has)
+   get a fan about a centre vertex. Without station positions occlusion is unknown: a closing is
+   refused wherever no scan point supports it (an open top of a room, say).
 
 Every insert stays its own Mesh ("seams": the strips; "close": the closings), so a user can remove
 it; the report lists each with its area and kind, and every loop left open with the reason.
@@ -66,7 +72,7 @@ def seen_through(model, points, scan_index, stations, tolerance):
     """Mask of `points` (closing samples) without station views: a station's ray reaches the point
     unblocked by `model` (a MeshIndex) and no scan point lies within `tolerance` of it. Without
     stations every point counts as reached (occlusion unknown: only closings the scan supports
-    pass); without scan points nothing is seen. With station views use StationViews.seen_through."""
+    pass); without scan points nothing is seen. With station views, StationViews.pierced judges instead."""
     points = np.ascontiguousarray(points, np.float32)
     if len(points) == 0 or scan_index is None:
         return np.zeros(len(points), bool)
@@ -95,6 +101,77 @@ def _sample_faces(group, per_group):
     rank = np.arange(len(g)) - start
     step = np.maximum(1, n // per_group)
     return np.sort(order[(rank % step == 0) & (rank // step < per_group)])
+
+
+def _fan_small_loops(V, F, F_model, loops, untouched, hole, piece, max_edges):
+    """Loops Liepa's triangulation left open (every triangulation of them needs an edge the mesh
+    already has, e.g. a pinched quad) of at most `max_edges` edges, each closed by a fan about a new
+    vertex at its centroid: its spokes are new edges, so the result stays edge-manifold. A loop
+    through a vertex twice, or whose fan has a triangle without area, is left as it is. Returns
+    (V, F, hole, piece, fan pieces) with the fans appended (each its own piece)."""
+    if max_edges < 3 or not untouched:
+        return V, F, hole, piece, set()
+    directed = np.sort(np.concatenate([F_model[:, [0, 1]], F_model[:, [1, 2]], F_model[:, [2, 0]]]).astype(np.int64)
+                       @ np.array([len(V), 1], np.int64))
+
+    def has(a, b):  # a face of the model runs a -> b
+        key = int(a) * len(V) + int(b)
+        j = np.searchsorted(directed, key)
+        return j < len(directed) and directed[j] == key
+    new_v, new_f, new_hole, new_piece, fans = [], [], [], [], set()
+    next_piece = int(piece.max()) + 1 if len(piece) else 0
+    for i in untouched:
+        loop = np.asarray(loops[i]["loop"], np.int64)
+        if len(loop) < 3 or len(loop) > max_edges or len(np.unique(loop)) != len(loop):
+            continue
+        a, b = loop, np.roll(loop, -1)
+        # the existing face along rim edge (a, b) runs a -> b or b -> a: the fan's face runs the other way
+        forward = has(a[0], b[0])
+        if not forward and not has(b[0], a[0]):
+            continue
+        c = V[loop].astype(np.float64).mean(axis=0)
+        tri = np.stack([np.repeat(c[None], len(loop), 0), V[b].astype(np.float64), V[a].astype(np.float64)], 1)
+        if np.min(np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)) < 1e-12:
+            continue
+        k = len(V) + len(new_v)
+        new_v.append(c)
+        f = np.stack([np.full(len(loop), k), b, a], 1) if forward else np.stack([np.full(len(loop), k), a, b], 1)
+        new_f.append(f)
+        new_hole.append(np.full(len(loop), i))
+        new_piece.append(np.full(len(loop), next_piece))
+        fans.add(next_piece)
+        next_piece += 1
+    if not new_f:
+        return V, F, hole, piece, set()
+    return (np.concatenate([V, np.asarray(new_v, np.float32)]), np.concatenate([F, np.concatenate(new_f).astype(np.int32)]),
+            np.concatenate([hole, np.concatenate(new_hole)]), np.concatenate([piece, np.concatenate(new_piece)]), fans)
+
+
+def _piece_share(piece, weight, mask, counted):
+    """Per piece: the share of its counted weight (area) where mask holds (0 where nothing counted)."""
+    n = int(piece.max()) + 1 if len(piece) else 0
+    total = np.bincount(piece, weights=weight * counted, minlength=n)
+    part = np.bincount(piece, weights=weight * (mask & counted), minlength=n)
+    return np.where(total > 0, part / np.maximum(total, 1e-30), 0.0)
+
+
+def _piece_flatness(piece, tri, tri_area, n):
+    """Per piece: the RMS distance of its face centres to their (area-weighted) best-fit plane,
+    over the square root of its area (0: flat; as find_holes' planarity)."""
+    if len(piece) == 0:
+        return np.zeros(n)
+    c = tri.mean(axis=1)
+    w = np.bincount(piece, weights=tri_area, minlength=n)
+    mean = np.stack([np.bincount(piece, weights=tri_area * c[:, j], minlength=n) for j in range(3)], 1)
+    mean /= np.maximum(w, 1e-30)[:, None]
+    d = c - mean[piece]
+    cov = np.zeros((n, 3, 3))
+    for i in range(3):
+        for j in range(3):
+            cov[:, i, j] = np.bincount(piece, weights=tri_area * d[:, i] * d[:, j], minlength=n)
+    cov /= np.maximum(w, 1e-30)[:, None, None]
+    lowest = np.linalg.eigvalsh(cov)[:, 0]
+    return np.sqrt(np.maximum(lowest, 0.0)) / np.sqrt(np.maximum(w, 1e-30))
 
 
 def _centroid(x):
@@ -144,24 +221,37 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
         r = nat.close_holes(V0, F1, max_edges=int(s.close_max_edges), keep_outer=False, keep_open=keep_open,
                             max_polygon=int(s.max_polygon), progress=sub_progress(progress, 0.3, 0.85))
         V2, F2 = np.asarray(r["vertices"], np.float32), np.asarray(r["faces"], np.int32)
-        caps = F2[len(F1):]
         hole = np.asarray(r["face_hole"], np.int64)
         piece = np.asarray(r["face_piece"], np.int64)
+        held = set(keep_open)
+        tried = [i for i, h in enumerate(loops) if h["edges"] <= s.close_max_edges and not held.intersection(h["loop"].tolist())]
+        V2, F2, hole, piece, fans = _fan_small_loops(V2, F2, F1, loops, sorted(set(tried) - set(hole.tolist())), hole, piece,
+                                                     s.fan_max_edges)
+        caps = F2[len(F1):]
         tri = V2[caps].astype(np.float64)
         cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
         tri_area = 0.5 * np.linalg.norm(cross, axis=1)
         seen = np.zeros(len(caps), bool)
         sample = _sample_faces(piece, s.max_samples)  # a bounded number of faces per piece
         centres = tri[sample].mean(axis=1)
-        if views is not None:
-            normals = cross[sample] / np.maximum(2 * tri_area[sample], 1e-30)[:, None]
-            seen[sample] = views.seen_through(centres, normals, s.seen_tolerance)
+        sampled = np.zeros(len(caps), bool)
+        support = through_share = None  # per piece: area share with a scan return on it; rays through it
+        if views is not None:  # exact: the kept station rays that meet a face, through it or ending on it
+            through, ending = views.pierced(V2, caps, s.seen_tolerance, progress=sub_progress(progress, 0.85, 0.9))
+            n_p = int(piece.max()) + 1 if len(piece) else 0
+            t_p = np.bincount(piece, weights=through, minlength=n_p)
+            e_p = np.bincount(piece, weights=ending, minlength=n_p)
+            through_share = np.where(t_p > 0, t_p / np.maximum(t_p + e_p, 1), 0.0)
+            on = np.zeros(len(caps), bool)
+            on[sample] = views.supported(centres, s.support_tolerance)
+            hit = np.zeros(len(caps), bool)
+            hit[sample] = True
+            support = _piece_share(piece, tri_area, on, hit)
         else:
             scan_index = nat.PointIndex(np.ascontiguousarray(scan, np.float32)) if scan is not None and len(scan) else None
             mesh_index = nat.MeshIndex(V2, F1) if stations is not None and len(stations) else None
             seen[sample] = seen_through(mesh_index, centres, scan_index, stations, s.seen_tolerance)
-        sampled = np.zeros(len(caps), bool)
-        sampled[sample] = True
+            sampled[sample] = True
         n_pieces = int(piece.max()) + 1 if len(piece) else 0
         area = np.bincount(piece, weights=tri_area, minlength=n_pieces)
         sampled_area = np.bincount(piece, weights=tri_area * sampled, minlength=n_pieces)
@@ -174,23 +264,35 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
         centre_of = np.zeros((n_pieces, 3))
         np.add.at(centre_of, piece, tri.mean(axis=1) * tri_area[:, None])
         entry_of = {}
+        flat = _piece_flatness(piece, tri, tri_area, n_pieces)
         for pc in np.unique(piece):
             faces = piece == pc
             h = loops[int(hole[faces][0])]
             a = float(area[pc])
-            frac = float(seen_area[pc] / sampled_area[pc]) if sampled_area[pc] > 0 else 0.0
+            if through_share is not None:
+                frac = float(through_share[pc])
+            else:
+                frac = float(seen_area[pc] / sampled_area[pc]) if sampled_area[pc] > 0 else 0.0
             cuts = len(pieces_of[int(hole[faces][0])])
-            entry = dict(kind="liepa" if cuts == 1 else "liepa-cut", loop_edges=h["edges"], faces=int(count[pc]),
+            kind = "fan" if int(pc) in fans else "liepa" if cuts == 1 else "liepa-cut"
+            entry = dict(kind=kind, loop_edges=h["edges"], faces=int(count[pc]),
                          area=round(a, 5), seen_fraction=round(frac, 3),
                          centroid=_centroid(centre_of[pc] / a if a > 0 else h["centroid"]))
             if cuts > 1:
                 entry["loop_pieces"] = cuts
+            entry["flatness"] = round(float(flat[pc]), 4)
+            if support is not None:
+                entry["support"] = round(float(support[pc]), 3)
             if frac > s.max_seen_fraction:
                 keep[faces] = False
                 open_loops.append(dict(entry, reason="seen through (an opening, or scanned surface behind it)"))
             elif a > s.max_area:
                 keep[faces] = False
                 open_loops.append(dict(entry, reason="too large"))
+            elif (support is not None and a >= s.free_area and support[pc] < s.min_support
+                  and flat[pc] > s.max_flatness):
+                keep[faces] = False
+                open_loops.append(dict(entry, reason="unsupported (a large curved closing without scan under it)"))
             else:
                 closings.append(entry)
                 entry_of[int(pc)] = entry
