@@ -12,7 +12,8 @@ py::dict report_dict(ScreenedPoissonReport r) {
                      RQ_FIELD(R, unusable_normals), RQ_FIELD(R, sample_cells), RQ_FIELD(R, level_nodes),
                      RQ_FIELD(R, level_iterations), RQ_FIELD(R, level_residuals), RQ_FIELD(R, vertices),
                      RQ_FIELD(R, faces), RQ_FIELD(R, trimmed_vertices), RQ_FIELD(R, trimmed_faces),
-                     RQ_FIELD(R, trim_threshold), RQ_FIELD(R, trimmed_by_distance));
+                     RQ_FIELD(R, trim_threshold), RQ_FIELD(R, trimmed_by_distance),
+                     RQ_FIELD(R, sample_trim_threshold));
 }
 
 }  // namespace
@@ -22,7 +23,7 @@ void bind_screened_poisson(py::module_& m) {
       "screened_poisson",
       [](py::object positions, py::object normals, py::object colors, int depth, double spacing, double scale,
          double point_weight, int full_depth, int band, int iterations, int full_iterations, double tolerance,
-         double trim_quantile, double trim_density, double trim_distance, py::object progress) {
+         double trim_quantile, double trim_sample_quantile, double trim_density, double trim_distance, bool tetrahedra, py::object progress) {
         auto p = as_matrix<float>(positions, "positions", -1, 3);
         auto n = as_matrix<float>(normals, "normals", p.shape(0), 3);
         py::array_t<uint8_t, py::array::c_style> c;
@@ -38,8 +39,10 @@ void bind_screened_poisson(py::module_& m) {
         o.full_iterations = full_iterations;
         o.tolerance = tolerance;
         o.trim_quantile = trim_quantile;
+        o.trim_sample_quantile = trim_sample_quantile;
         o.trim_density = trim_density;
         o.trim_distance = trim_distance;
+        o.tetrahedra = tetrahedra;
         Eigen::Map<const RowMatX3f> P(p.data(), p.shape(0), 3), N(n.data(), n.shape(0), 3);
         Eigen::Map<const RowMatX3u8> C(colors.is_none() ? nullptr : c.data(), colors.is_none() ? 0 : c.shape(0), 3);
         ScreenedPoissonResult r = run_released(progress, [&](ProgressCallback cb) {
@@ -54,12 +57,15 @@ void bind_screened_poisson(py::module_& m) {
       py::arg("positions"), py::arg("normals"), py::arg("colors") = py::none(), py::arg("depth") = 8,
       py::arg("spacing") = 0.0, py::arg("scale") = 1.1, py::arg("point_weight") = 4.0, py::arg("full_depth") = 5,
       py::arg("band") = 1, py::arg("iterations") = 16, py::arg("full_iterations") = 100,
-      py::arg("tolerance") = 1e-5, py::arg("trim_quantile") = 0.0, py::arg("trim_density") = 0.0,
-      py::arg("trim_distance") = 0.0, py::arg("progress") = py::none(),
+      py::arg("tolerance") = 1e-5, py::arg("trim_quantile") = 0.0,
+      py::arg("trim_sample_quantile") = 0.0, py::arg("trim_density") = 0.0,
+      py::arg("trim_distance") = 0.0, py::arg("tetrahedra") = false, py::arg("progress") = py::none(),
       "Screened Poisson reconstruction (Kazhdan & Hoppe 2013) of oriented points. depth: octree "
       "depth (finest cell = scale x bbox side / 2^depth), or spacing > 0: the finest cell size in "
-      "metres. trim_quantile: drop vertices below this quantile of density; trim_distance: drop "
-      "vertices farther than this from every input point. Returns dict(vertices "
+      "metres. trim_quantile: drop vertices below this quantile of density; trim_sample_quantile: "
+      "below this quantile of the density at the input points; trim_distance: drop "
+      "vertices farther than this from every input point; tetrahedra: extract by six tetrahedra per "
+      "cell instead of marching cubes. Returns dict(vertices "
       "(V, 3) float32, faces (F, 3) int32, density (V,) float32, colors (V, 3) uint8 or None, "
       "report dict). The mesh is watertight and edge-manifold.");
 }

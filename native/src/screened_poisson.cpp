@@ -323,11 +323,13 @@ constexpr int kTets[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6,
 
 class Extractor {
  public:
-  Extractor(const std::vector<Level>& levels, int D) : levels_(levels), D_(D), n_(levels[size_t(D)].n) {}
+  Extractor(const std::vector<Level>& levels, int D, bool tetrahedra)
+      : levels_(levels), D_(D), n_(levels[size_t(D)].n), tetrahedra_(tetrahedra) {}
 
   void visit(int d, int i, int j, int k, const float f[8], Output& out) const {
     if (d == D_) {
-      emit(i, j, k, f, out);
+      if (tetrahedra_) emit(i, j, k, f, out);
+      else emit_cube(i, j, k, f, out);
       return;
     }
     const Level& F = levels_[size_t(d + 1)];
@@ -426,8 +428,135 @@ class Extractor {
     }
   }
 
+  // Marching cubes with faces resolved by the asymptotic decider (Nielson & Hamann 1991): each
+  // cube face is cut into segments by its own four values only, so the two cells sharing it cut
+  // it alike; the segments of a cell close into cycles (every crossed edge starts one segment and
+  // ends another), each fanned into triangles. Every mesh edge lies on one cube face or inside one
+  // cell, so it has exactly two triangles: watertight and edge-manifold, with about a third of
+  // the six-tetrahedra triangles. A vertex is recorded only by the cell owning its edge (the cell
+  // where the edge runs along its low corner), or by the cell itself at the domain's far side.
+  void emit_cube(int i, int j, int k, const float f[8], Output& out) const {
+    bool neg = false, pos = false;
+    for (int t = 0; t < 8; ++t) (f[t] < 0.f ? neg : pos) = true;
+    if (!(neg && pos)) return;
+    // edge id = 4 * axis + (index of the low corner among the 4 with that axis bit clear)
+    auto edge_id = [](int lo, int axis) {
+      const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+      return 4 * axis + ((lo >> b) & 1) + 2 * ((lo >> c) & 1);
+    };
+    int next[12];
+    for (int e = 0; e < 12; ++e) next[e] = -1;
+    int edge_lo[12], edge_axis[12];
+    for (int axis = 0; axis < 3; ++axis) {
+      const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+      for (int q = 0; q < 4; ++q) {
+        const int lo = ((q & 1) << b) | (((q >> 1) & 1) << c);
+        edge_lo[4 * axis + q] = lo;
+        edge_axis[4 * axis + q] = axis;
+      }
+    }
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side) {
+        const int b = std::min((axis + 1) % 3, (axis + 2) % 3), c = std::max((axis + 1) % 3, (axis + 2) % 3);
+        // the face's corners in cyclic order (b, c) = (0,0) (1,0) (1,1) (0,1)
+        int q[4];
+        for (int t = 0; t < 4; ++t) {
+          const int ub = (t == 1 || t == 2) ? 1 : 0, uc = t >= 2 ? 1 : 0;
+          q[t] = (side << axis) | (ub << b) | (uc << c);
+        }
+        float v[4];
+        bool in[4];
+        for (int t = 0; t < 4; ++t) v[t] = f[q[t]], in[t] = v[t] < 0.f;
+        int fe[4];  // face edge t joins q[t] and q[t + 1]
+        int ncross = 0;
+        for (int t = 0; t < 4; ++t) {
+          const int a = q[t], z = q[(t + 1) & 3];
+          const int ax = (a ^ z) == (1 << b) ? b : c;
+          fe[t] = in[t] != in[(t + 1) & 3] ? edge_id(a & z, ax) : -1;
+          ncross += fe[t] >= 0;
+        }
+        if (ncross == 0) continue;
+        // segments as (face edge s, face edge e) around the corners they cut off
+        int seg[2][2], ns = 0;
+        if (ncross == 2) {
+          int a = -1, z = -1;
+          for (int t = 0; t < 4; ++t)
+            if (fe[t] >= 0) (a < 0 ? a : z) = t;
+          seg[0][0] = a, seg[0][1] = z, ns = 1;
+        } else {
+          // q0, q2 on one side, q1, q3 on the other; the saddle of the bilinear face decides
+          // which pair is joined across the face
+          const double den = double(v[0]) + v[2] - v[1] - v[3];
+          const double saddle = (double(v[0]) * v[2] - double(v[1]) * v[3]) / den;
+          const bool saddle_in = saddle < 0.0;
+          // corners cut off: those of the sign the saddle does not have
+          const bool cut_even = in[0] != saddle_in;  // cut off q0 and q2
+          if (cut_even) seg[0][0] = 3, seg[0][1] = 0, seg[1][0] = 1, seg[1][1] = 2;
+          else seg[0][0] = 0, seg[0][1] = 1, seg[1][0] = 2, seg[1][1] = 3;
+          ns = 2;
+        }
+        const double nf[3] = {axis == 0 ? (side ? 1. : -1.) : 0., axis == 1 ? (side ? 1. : -1.) : 0.,
+                              axis == 2 ? (side ? 1. : -1.) : 0.};
+        for (int sgi = 0; sgi < ns; ++sgi) {
+          const int ta = seg[sgi][0], tz = seg[sgi][1];
+          // the corners between face edges ta and tz (cyclically after ta up to tz) form one group
+          double g_in[3] = {0, 0, 0}, g_out[3] = {0, 0, 0};
+          int n_in = 0, n_out = 0;
+          for (int t = 0; t < 4; ++t) {
+            const bool grp = ((t - ta - 1 + 8) & 3) < ((tz - ta + 8) & 3);  // t in ta+1 .. tz
+            // the group's corners go with corner ta+1's sign, the others with the other sign
+            double* g = (grp == in[(ta + 1) & 3]) ? g_in : g_out;
+            for (int ax = 0; ax < 3; ++ax) g[ax] += double((q[t] >> ax) & 1);
+            (g == g_in ? n_in : n_out) += 1;
+          }
+          double d[3];
+          for (int ax = 0; ax < 3; ++ax) d[ax] = g_out[ax] / std::max(n_out, 1) - g_in[ax] / std::max(n_in, 1);
+          const double T[3] = {d[1] * nf[2] - d[2] * nf[1], d[2] * nf[0] - d[0] * nf[2], d[0] * nf[1] - d[1] * nf[0]};
+          const int ea = fe[ta], ez = fe[tz];
+          double dir = 0;
+          for (int ax = 0; ax < 3; ++ax) {
+            const double pa = ax == edge_axis[ea] ? 0.5 : double((edge_lo[ea] >> ax) & 1);
+            const double pz = ax == edge_axis[ez] ? 0.5 : double((edge_lo[ez] >> ax) & 1);
+            dir += (pz - pa) * T[ax];
+          }
+          if (dir >= 0) next[ea] = ez;
+          else next[ez] = ea;
+        }
+      }
+    // vertices of the crossed edges this cell owns
+    uint64_t keys[12];
+    for (int e = 0; e < 12; ++e) {
+      if (next[e] < 0) continue;
+      const int lo = edge_lo[e], axis = edge_axis[e], hi = lo | (1 << axis);
+      keys[e] = key(i, j, k, lo, 1 << axis);
+      const int oi = i + (lo & 1), oj = j + ((lo >> 1) & 1), ok = k + ((lo >> 2) & 1);
+      if (lo == 0 || oi >= n_ || oj >= n_ || ok >= n_) {
+        const float t01 = f[lo] / (f[lo] - f[hi]);
+        VertRec vr;
+        vr.key = keys[e];
+        const int base[3] = {i, j, k};
+        for (int ax = 0; ax < 3; ++ax)
+          vr.p[ax] = float((double(base[ax] + ((lo >> ax) & 1)) + (ax == axis ? double(t01) : 0.0)) / n_);
+        out.verts.push_back(vr);
+      }
+    }
+    // cycles, fanned
+    bool used[12] = {};
+    for (int e0 = 0; e0 < 12; ++e0) {
+      if (next[e0] < 0 || used[e0]) continue;
+      int cyc[12], nc = 0;
+      for (int e = e0; !used[e] && nc < 12; e = next[e]) {
+        used[e] = true;
+        cyc[nc++] = e;
+        if (next[e] < 0) break;  // cannot happen: every crossed edge starts and ends a segment
+      }
+      for (int t = 1; t + 1 < nc; ++t) out.tris.push_back({{keys[cyc[0]], keys[cyc[t]], keys[cyc[t + 1]]}});
+    }
+  }
+
   const std::vector<Level>& levels_;
   int D_, n_;
+  bool tetrahedra_;
 };
 
 void require(bool ok, const std::string& what) {
@@ -454,6 +583,8 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   require(opt.iterations >= 1 && opt.full_iterations >= 1, "iterations must be >= 1");
   require(opt.tolerance >= 0, "tolerance must be >= 0");
   require(opt.trim_quantile >= 0 && opt.trim_quantile < 1, "trim_quantile must be in [0, 1), got " + std::to_string(opt.trim_quantile));
+  require(opt.trim_sample_quantile >= 0 && opt.trim_sample_quantile < 1,
+          "trim_sample_quantile must be in [0, 1), got " + std::to_string(opt.trim_sample_quantile));
   require(opt.trim_density >= 0, "trim_density must be >= 0, got " + std::to_string(opt.trim_density));
   require(opt.trim_distance >= 0 && std::isfinite(opt.trim_distance),
           "trim_distance must be >= 0 and finite, got " + std::to_string(opt.trim_distance));
@@ -864,7 +995,7 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   const size_t top = size_t(n0) * n0 * n0;
   std::vector<Output> outs(top);
   {
-    Extractor ex(levels, D);
+    Extractor ex(levels, D, opt.tetrahedra);
     const float iso = float(rep.iso_value);
     const size_t chunks = 32;
     for (size_t ch = 0; ch < chunks; ++ch) {
@@ -933,27 +1064,52 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
       rh.assign(L.slots(), 0.f);
       splat_samples(L, [&](size_t s, const BrickSample& sm, float w) { rh[s] += sm.count * w; });
     }
-    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nv), [&](const tbb::blocked_range<Eigen::Index>& r) {
-      for (Eigen::Index i = r.begin(); i != r.end(); ++i) {
-        float s = 0.f, scale = 1.f;
-        for (int d = dl; d >= dmin && s <= 0.f; --d, scale /= 8.f) {
-          const Level& L = levels[size_t(d)];
-          int c[3];
-          float l[3], w[8];
-          for (int a = 0; a < 3; ++a) {
-            const double g = double(verts[size_t(i)].p[a]) * L.n;
-            c[a] = std::clamp(int(std::floor(g)), 0, L.n - 1);
-            l[a] = float(std::clamp(g - c[a], 0.0, 1.0));
-          }
-          corner_weights(l, w);
-          float v = 0.f;
-          for (int t = 0; t < 8; ++t)
-            v += w[t] * L.value(rho[size_t(d)], c[0] + (t & 1), c[1] + ((t >> 1) & 1), c[2] + ((t >> 2) & 1));
-          s = v * scale;
+    auto density_at = [&](const float p[3]) {  // p in unit-cube coordinates
+      float s = 0.f, scale = 1.f;
+      for (int d = dl; d >= dmin && s <= 0.f; --d, scale /= 8.f) {
+        const Level& L = levels[size_t(d)];
+        int c[3];
+        float l[3], w[8];
+        for (int a = 0; a < 3; ++a) {
+          const double g = double(p[a]) * L.n;
+          c[a] = std::clamp(int(std::floor(g)), 0, L.n - 1);
+          l[a] = float(std::clamp(g - c[a], 0.0, 1.0));
         }
-        dens[i] = s;
+        corner_weights(l, w);
+        float v = 0.f;
+        for (int t = 0; t < 8; ++t)
+          v += w[t] * L.value(rho[size_t(d)], c[0] + (t & 1), c[1] + ((t >> 1) & 1), c[2] + ((t >> 2) & 1));
+        s = v * scale;
       }
+      return s;
+    };
+    tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, nv), [&](const tbb::blocked_range<Eigen::Index>& r) {
+      for (Eigen::Index i = r.begin(); i != r.end(); ++i) dens[i] = density_at(verts[size_t(i)].p);
     });
+    // trim_sample_quantile: the density the data itself has, at the finest cells' mean sample
+    // positions, each counting for its points; the threshold is its weighted quantile
+    if (opt.trim_sample_quantile > 0) {
+      const std::vector<CellSample>& cells = levels[size_t(D)].cells;
+      std::vector<std::pair<float, double>> ds(cells.size());
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, cells.size()), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t q = r.begin(); q != r.end(); ++q) {
+          const float p[3] = {float(cells[q].pos[0]), float(cells[q].pos[1]), float(cells[q].pos[2])};
+          ds[q] = {density_at(p), cells[q].count};
+        }
+      });
+      tbb::parallel_sort(ds.begin(), ds.end());
+      double total = 0;
+      for (const auto& e : ds) total += e.second;
+      const double want = opt.trim_sample_quantile * total;
+      double acc = 0;
+      for (const auto& e : ds) {
+        acc += e.second;
+        if (acc >= want) {
+          rep.sample_trim_threshold = double(e.first);
+          break;
+        }
+      }
+    }
   }
   std::vector<VertRec>().swap(verts);
   levels.clear();
@@ -981,7 +1137,7 @@ ScreenedPoissonResult screened_poisson(const Eigen::Ref<const RowMatX3f>& P, con
   report_progress(progress, 0.93f);
 
   // ---- trimming by density (quantile, absolute) and by the distance to the nearest input point
-  double thr = opt.trim_density;
+  double thr = std::max(opt.trim_density, rep.sample_trim_threshold);
   if (opt.trim_quantile > 0 && nv > 0) {
     std::vector<float> sorted(dens.data(), dens.data() + nv);
     const size_t q = std::min(size_t(opt.trim_quantile * double(nv)), size_t(nv - 1));

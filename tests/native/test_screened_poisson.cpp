@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "reliquary/mesh_index.h"
 #include "reliquary/screened_poisson.h"
 #include "test_helpers.h"
 
@@ -210,20 +211,20 @@ TEST(ScreenedPoisson, AThinRodOnAFloorKeepsItsShape) {
     c.P.row(i) << float(x), float(r * std::cos(a)), float(0.05 + r * std::sin(a));
     c.N.row(i) << 0.f, float(std::cos(a)), float(std::sin(a));
   }
-  rq::ScreenedPoissonOptions o;
-  o.depth = depth;
-  const auto res = rq::screened_poisson(c.P, c.N, c.C, o);
-  std::vector<Eigen::Vector3f> near;  // the vertices around the rod
-  for (Eigen::Index i = 0; i < res.vertices.rows(); ++i)
-    if (std::abs(res.vertices(i, 1)) < 4 * r && res.vertices(i, 2) > 0.05f - 4 * float(r)) near.push_back(res.vertices.row(i));
-  int covered = 0;
-  for (int i = nf; i < nf + nr; ++i) {
-    float best = INFINITY;
-    for (const auto& v : near) best = std::min(best, (v - c.P.row(i).transpose()).norm());
-    covered += best < 0.5 * cell;
+  // Both extractions (marching cubes, the default; six tetrahedra per cell): points within half
+  // a cell of the surface (point-to-triangle distance).
+  for (const bool tetrahedra : {false, true}) {
+    rq::ScreenedPoissonOptions o;
+    o.depth = depth;
+    o.tetrahedra = tetrahedra;
+    const auto res = rq::screened_poisson(c.P, c.N, c.C, o);
+    const rq::MeshIndex index(res.vertices, res.faces);
+    const auto closest = index.closest_points(c.P.bottomRows(nr));
+    int covered = 0;
+    for (int i = 0; i < nr; ++i) covered += closest.distances[i] < 0.5 * cell;
+    EXPECT_GT(double(covered) / nr, 0.9) << (tetrahedra ? "tetrahedra" : "cubes");
+    EXPECT_EQ(topology(res.faces).nonmanifold_edges, 0);
   }
-  EXPECT_GT(double(covered) / nr, 0.9);
-  EXPECT_EQ(topology(res.faces).nonmanifold_edges, 0);
 }
 
 TEST(ScreenedPoisson, ColoursComeFromTheNearestPoints) {

@@ -48,9 +48,19 @@ struct ScreenedPoissonOptions {
   int full_iterations = 100;
   // A level's solve stops early when the residual falls below this fraction of its start.
   double tolerance = 1e-5;
+  // Extraction: false = marching cubes on the finest cells (faces resolved by the asymptotic
+  // decider; watertight and edge-manifold, about a third of the triangles of), true = six
+  // tetrahedra per finest cell (the extraction before 2026-12-18).
+  bool tetrahedra = false;
   // Trimming: vertices whose density is below this quantile of all vertex densities are removed
   // with their faces (0 = keep all; e.g. 0.05 drops the 5 % least supported). In [0, 1).
   double trim_quantile = 0.0;
+  // ... and vertices whose density is below this quantile of the density at the input points
+  // themselves (0 = off; e.g. 0.01: below what the 1 % least supported points have). Unlike
+  // trim_quantile it does not depend on how many vertices the mesh has where: the surface the
+  // solve invents away from the data (under a shelf board no station saw) has far less density
+  // than any scanned point, and goes whatever its share of the vertices.
+  double trim_sample_quantile = 0.0;
   // ... and vertices whose density is below this absolute value (samples; 0 = off).
   double trim_density = 0.0;
   // ... and vertices farther than this from every input point (points' units; 0 = off): the
@@ -75,6 +85,7 @@ struct ScreenedPoissonReport {
   long long trimmed_faces = 0;
   long long trimmed_by_distance = 0;  // of trimmed_vertices, those removed by trim_distance
   double trim_threshold = 0.0;    // density below which vertices were removed
+  double sample_trim_threshold = 0.0;  // trim_sample_quantile's density threshold (0 = off)
 };
 
 struct ScreenedPoissonResult {
