@@ -13,7 +13,8 @@ tolerances, boundary and non-manifold edges (native mesh_topology).
       # DIR from `reliquary simulate DIR --points 10000000 --seed 1` (scan.ply, truth.ply): the
       # oriented points are bench_workflow's Poisson input (PCA normals to the stations, 1 cm
       # Poisson-disk sample), both sides trimmed at the same density quantile, scored like
-      # bench_workflow (F over the truth the scan saw, hidden walls covered)
+      # bench_workflow (F over the truth the scan saw, hidden walls covered); ours trims by the
+      # quantile of the density at the input points unless --ours-trim-by says otherwise
 
 The torus: R = 1 m, r = 0.35 m, area-uniform samples, Gaussian noise along the normal (default
 2 mm), exact normals; seed fixed. Both sides run untrimmed (the torus is closed).
@@ -58,7 +59,8 @@ def torus_mesh(nu=3000, nv=1000):
 OURS = """
 from reliquary.cli import main
 t = time.perf_counter()
-rc = main(["mesh", %(inp)r, %(out)r, "--method", "poisson", "--depth", "%(depth)d", "--trim", "%(trim)r"])
+rc = main(["mesh", %(inp)r, %(out)r, "--method", "poisson", "--depth", "%(depth)d", "--trim", "%(trim)r",
+           "--trim-by", %(trim_by)r])
 result = dict(rc=rc, method_seconds=time.perf_counter() - t)
 ru = resource.getrusage(resource.RUSAGE_SELF)
 result["cpu_seconds"] = ru.ru_utime + ru.ru_stime
@@ -160,6 +162,10 @@ def main():
     ap.add_argument("--chapel", default=None, help="a simulated chapel folder (scan.ply, truth.ply) instead "
                                                    "of the torus")
     ap.add_argument("--trim", type=float, default=0.0, help="density quantile trimmed on both sides")
+    ap.add_argument("--ours-trim-by", default="points",
+                    help="comma-separated: ours runs once per rule of `mesh --trim-by` (vertices: the quantile "
+                         "of the mesh's vertex densities, as Open3D's side; points: of the density at the input "
+                         "points), e.g. vertices,points")
     args = ap.parse_args()
     work = args.keep or tempfile.mkdtemp(prefix="bench_poisson_")
     os.makedirs(work, exist_ok=True)
@@ -183,27 +189,31 @@ def main():
         print("%d points on a torus (R %g, r %g), noise %g m, depth %d, trim %g; nproc %d" % (
             args.points, R_MAJOR, R_MINOR, args.noise, args.depth, args.trim, os.cpu_count()))
     rows = {}
-    for name, code in (("ours", OURS), ("open3d", OPEN3D)):
+    rules = [b for b in args.ours_trim_by.split(",") if b] if args.trim > 0 else ["vertices"]
+    cases = [("ours" if len(rules) == 1 else "ours-" + b, OURS, b) for b in rules] + [("open3d", OPEN3D, "")]
+    for name, code, trim_by in cases:
         out = os.path.join(work, "%s_d%d.ply" % (name, args.depth))
-        r = timed_case(code % dict(inp=inp, out=out, depth=args.depth, trim=args.trim))
+        r = timed_case(code % dict(inp=inp, out=out, depth=args.depth, trim=args.trim, trim_by=trim_by))
         if r.get("status") != "ok" or r.get("rc"):
             print("%s: %s" % (name, r.get("status"), ))
             continue
         r.update(score_mesh(out))
         rows[name] = r
-        print("%-7s process %.2f s (method %.2f s, CPU %.2f s), peak %.2f GB, %d faces, F %s, chamfer %.3g mm, "
+        print("%-14s process %.2f s (method %.2f s, CPU %.2f s), peak %.2f GB, %d faces, F %s, chamfer %.3g mm, "
               "%d boundary / %d non-manifold edges" % (
                   name, r["seconds"], r["method_seconds"], r["cpu_seconds"], r["max_rss_gb"], r["faces"],
                   " ".join("%.4f@%gmm" % (r["f@%g" % t], 1000 * t) for t in taus), 1000 * r["chamfer"],
                   r["boundary_edges"], r["nonmanifold_edges"])
               + (", hidden walls covered %.3f" % r["hidden_walls_covered"] if "hidden_walls_covered" in r else ""))
-    if len(rows) == 2:
-        o, p = rows["ours"], rows["open3d"]
-        print("ratio (open3d / ours): process time %.2fx, method time %.2fx, CPU time %.2fx, peak memory %.2fx" % (
-            p["seconds"] / o["seconds"], p["method_seconds"] / o["method_seconds"],
+    for name in [n for n in rows if n.startswith("ours")]:
+        if "open3d" not in rows:
+            break
+        o, p = rows[name], rows["open3d"]
+        print("ratio (open3d / %s): process time %.2fx, method time %.2fx, CPU time %.2fx, peak memory %.2fx" % (
+            name, p["seconds"] / o["seconds"], p["method_seconds"] / o["method_seconds"],
             p["cpu_seconds"] / o["cpu_seconds"], p["max_rss_gb"] / o["max_rss_gb"]))
-        print("F-score ours - open3d: %s" % " ".join("%+.4f@%gmm" % (o["f@%g" % t] - p["f@%g" % t], 1000 * t)
-                                                      for t in taus))
+        print("F-score %s - open3d: %s" % (name, " ".join("%+.4f@%gmm" % (o["f@%g" % t] - p["f@%g" % t], 1000 * t)
+                                                          for t in taus)))
     print("uptime:", subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip())
 
 

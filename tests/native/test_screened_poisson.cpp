@@ -191,6 +191,62 @@ TEST(ScreenedPoisson, TrimmingRemovesTheSurfaceFarFromTheData) {
   EXPECT_GT(topology(trimmed.faces).boundary_edges, 0);  // the cap's rim is now open
 }
 
+TEST(ScreenedPoisson, TrimmingBySamplesRemovesTheCapWhateverItsShareOfVertices) {
+  // The same gap, trimmed by the density the points themselves have: 1 % of the points is enough
+  // to set a threshold under which the whole unsupported cap goes (trim_quantile needs the cap's
+  // share of the vertices, 15 % above), while the surface through the points stays.
+  const Cloud c = sphere(20000, 4, 1.0, 0.6);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 6;
+  o.scale = 1.5;
+  const auto full = rq::screened_poisson(c.P, c.N, c.C, o);
+  o.trim_sample_quantile = 0.01;
+  const auto trimmed = rq::screened_poisson(c.P, c.N, c.C, o);
+  EXPECT_GT(trimmed.report.sample_trim_threshold, 0.0);
+  EXPECT_EQ(trimmed.report.trim_threshold, trimmed.report.sample_trim_threshold);
+  long long cap_left = 0, data_side = 0, data_side_full = 0;
+  for (Eigen::Index i = 0; i < trimmed.vertices.rows(); ++i) {
+    cap_left += trimmed.vertices(i, 2) > 0.8f;
+    data_side += trimmed.vertices(i, 2) < 0.4f;
+  }
+  for (Eigen::Index i = 0; i < full.vertices.rows(); ++i) data_side_full += full.vertices(i, 2) < 0.4f;
+  EXPECT_EQ(cap_left, 0);
+  EXPECT_GT(double(data_side), 0.99 * double(data_side_full));
+  EXPECT_EQ(topology(trimmed.faces).nonmanifold_edges, 0);
+  // the vertex quantile of the same value leaves most of the cap
+  o.trim_sample_quantile = 0;
+  o.trim_quantile = 0.01;
+  const auto by_vertices = rq::screened_poisson(c.P, c.N, c.C, o);
+  long long cap_vertices = 0;
+  for (Eigen::Index i = 0; i < by_vertices.vertices.rows(); ++i) cap_vertices += by_vertices.vertices(i, 2) > 0.8f;
+  EXPECT_GT(cap_vertices, 50);
+}
+
+TEST(ScreenedPoisson, MarchingCubesMakesAboutAThirdOfTheTetrahedraTriangles) {
+  // Both extractions are closed, edge-manifold and genus 0 on the sphere; the cubes' mesh has
+  // well under half the triangles and lies as close to the points.
+  const Cloud c = sphere(20000, 6);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 6;
+  const auto cubes = rq::screened_poisson(c.P, c.N, c.C, o);
+  o.tetrahedra = true;
+  const auto tets = rq::screened_poisson(c.P, c.N, c.C, o);
+  for (const auto* r : {&cubes, &tets}) {
+    const Topology t = topology(r->faces);
+    EXPECT_EQ(t.boundary_edges, 0);
+    EXPECT_EQ(t.nonmanifold_edges, 0);
+    EXPECT_EQ(t.inconsistent_edges, 0);
+    EXPECT_EQ(t.euler, 2);
+  }
+  EXPECT_LT(double(cubes.faces.rows()), 0.45 * double(tets.faces.rows()));
+  auto mean_error = [](const rq::ScreenedPoissonResult& r) {
+    double s = 0;
+    for (Eigen::Index i = 0; i < r.vertices.rows(); ++i) s += std::abs(double(r.vertices.row(i).norm()) - 1.0);
+    return s / double(r.vertices.rows());
+  };
+  EXPECT_LT(mean_error(cubes), 1.2 * mean_error(tets));
+}
+
 TEST(ScreenedPoisson, AThinRodOnAFloorKeepsItsShape) {
   // A rod one finest cell in radius lying on a one-sided floor (a bone on a shelf): the screening
   // (alpha 2^d at depth d) must keep it. With the finest level's screening as weak as a constant

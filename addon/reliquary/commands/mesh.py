@@ -35,6 +35,9 @@ def register(subparsers):
     p.add_argument("--trim", type=float, default=0.0,
                    help="poisson: remove vertices below this density quantile, e.g. 0.02, with the "
                         "unsupported surface (default 0: keep the closed surface)")
+    p.add_argument("--trim-by", choices=("vertices", "points"), default="vertices",
+                   help="poisson: the quantile of --trim is taken over the mesh's vertices (default) or "
+                        "over the input points (the surface less supported than that share of the points goes)")
     p.set_defaults(func=mesh)
 
 
