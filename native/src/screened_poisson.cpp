@@ -523,25 +523,33 @@ class Extractor {
           else next[ez] = ea;
         }
       }
-    // vertices of the crossed edges this cell owns
+    // vertices of the crossed edges (recorded by the cell owning the edge)
     uint64_t keys[12];
+    float vpos[12][3];
+    int faces_of[12];  // bit 2 axis + side for each of the two cube faces the edge lies on
     for (int e = 0; e < 12; ++e) {
       if (next[e] < 0) continue;
       const int lo = edge_lo[e], axis = edge_axis[e], hi = lo | (1 << axis);
+      const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+      faces_of[e] = (1 << (2 * b + ((lo >> b) & 1))) | (1 << (2 * c + ((lo >> c) & 1)));
       keys[e] = key(i, j, k, lo, 1 << axis);
+      const float t01 = f[lo] / (f[lo] - f[hi]);
+      const int base[3] = {i, j, k};
+      for (int ax = 0; ax < 3; ++ax)
+        vpos[e][ax] = float((double(base[ax] + ((lo >> ax) & 1)) + (ax == axis ? double(t01) : 0.0)) / n_);
       const int oi = i + (lo & 1), oj = j + ((lo >> 1) & 1), ok = k + ((lo >> 2) & 1);
       if (lo == 0 || oi >= n_ || oj >= n_ || ok >= n_) {
-        const float t01 = f[lo] / (f[lo] - f[hi]);
         VertRec vr;
         vr.key = keys[e];
-        const int base[3] = {i, j, k};
-        for (int ax = 0; ax < 3; ++ax)
-          vr.p[ax] = float((double(base[ax] + ((lo >> ax) & 1)) + (ax == axis ? double(t01) : 0.0)) / n_);
+        std::copy(vpos[e], vpos[e] + 3, vr.p);
         out.verts.push_back(vr);
       }
     }
-    // cycles, fanned
+    // Cycles, triangulated without a chord between two vertices on one cube face (the cell
+    // across that face could draw the same chord: an edge of four triangles): a fan from a
+    // vertex that shares no face with the others it joins, else a vertex at the cycle's centre.
     bool used[12] = {};
+    int ncycle = 0;
     for (int e0 = 0; e0 < 12; ++e0) {
       if (next[e0] < 0 || used[e0]) continue;
       int cyc[12], nc = 0;
@@ -550,7 +558,32 @@ class Extractor {
         cyc[nc++] = e;
         if (next[e] < 0) break;  // cannot happen: every crossed edge starts and ends a segment
       }
-      for (int t = 1; t + 1 < nc; ++t) out.tris.push_back({{keys[cyc[0]], keys[cyc[t]], keys[cyc[t + 1]]}});
+      const int cycle = ncycle++;
+      if (nc < 3) continue;
+      int apex = -1;
+      for (int a = 0; a < nc && apex < 0; ++a) {
+        bool ok = true;
+        for (int t = 2; t + 1 < nc && ok; ++t) ok = !(faces_of[cyc[a]] & faces_of[cyc[(a + t) % nc]]);
+        if (ok) apex = a;
+      }
+      if (apex >= 0) {
+        for (int t = 1; t + 1 < nc; ++t)
+          out.tris.push_back({{keys[cyc[apex]], keys[cyc[(apex + t) % nc]], keys[cyc[(apex + t + 1) % nc]]}});
+        continue;
+      }
+      // the centre: keyed by the cell's low corner with a direction code no edge uses (0, 3, 5,
+      // 6: a cell has at most four cycles)
+      constexpr int kFree[4] = {0, 3, 5, 6};
+      VertRec vr;
+      const uint64_t m = uint64_t(n_) + 1;
+      vr.key = ((uint64_t(i) + m * (uint64_t(j) + m * uint64_t(k))) << 3) | uint64_t(kFree[cycle & 3]);
+      for (int ax = 0; ax < 3; ++ax) {
+        double sum = 0;
+        for (int t = 0; t < nc; ++t) sum += vpos[cyc[t]][ax];
+        vr.p[ax] = float(sum / nc);
+      }
+      out.verts.push_back(vr);
+      for (int t = 0; t < nc; ++t) out.tris.push_back({{keys[cyc[t]], keys[cyc[(t + 1) % nc]], vr.key}});
     }
   }
 

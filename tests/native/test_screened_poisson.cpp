@@ -247,11 +247,40 @@ TEST(ScreenedPoisson, MarchingCubesMakesAboutAThirdOfTheTetrahedraTriangles) {
   EXPECT_LT(mean_error(cubes), 1.2 * mean_error(tets));
 }
 
+TEST(ScreenedPoisson, ATangledFieldStillGivesAnEdgeManifoldMesh) {
+  // Two-sided sheets of points a cell or two apart, with noise of a cell and strong screening:
+  // chi is full of saddles, where marching cubes meets ambiguous faces and tunnels. A plain fan
+  // over a cell's cycle could draw the same chord as the cell across a face (an edge of four
+  // triangles); the mesh must stay edge-manifold.
+  for (const int variant : {0, 2}) {  // with a plain fan: 16 and 24 non-manifold edges
+    std::mt19937 rng(11 + variant);
+    std::uniform_real_distribution<float> u(-1.f, 1.f);
+    std::normal_distribution<float> g;
+    const int depth = 6, n = 40000;
+    const float cell = 2.2f / float(1 << depth);
+    Cloud c{RowMatX3f(n, 3), RowMatX3f(n, 3), RowMatX3u8(0, 3)};
+    for (int i = 0; i < n; ++i) {
+      const int sheet = i % 6;
+      const float z = float(sheet / 2) * (variant + 1) * cell + (variant == 2 ? 0.f : cell * g(rng));
+      c.P.row(i) << u(rng), u(rng), z + (variant == 2 ? 0.7f * cell * g(rng) : 0.f);
+      c.N.row(i) << 0.2f * g(rng), 0.2f * g(rng), sheet % 2 ? 1.f : -1.f;
+    }
+    rq::ScreenedPoissonOptions o;
+    o.depth = depth;
+    o.point_weight = 64;
+    const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
+    ASSERT_GT(r.faces.rows(), 1000);
+    const Topology t = topology(r.faces);
+    EXPECT_EQ(t.nonmanifold_edges, 0) << "variant " << variant;
+    EXPECT_EQ(t.inconsistent_edges, 0) << "variant " << variant;
+  }
+}
+
 TEST(ScreenedPoisson, AThinRodOnAFloorKeepsItsShape) {
   // A rod one finest cell in radius lying on a one-sided floor (a bone on a shelf): the screening
   // (alpha 2^d at depth d) must keep it. With the finest level's screening as weak as a constant
   // alpha made it (point_weight 4 / 2^7 here) only 27 % of the rod's points were within half a
-  // cell of a mesh vertex.
+  // cell of a mesh vertex (19 % within half a cell of the surface, marching cubes).
   const int depth = 7;
   const double cell = 1.1 / double(1 << depth), r = cell;
   std::mt19937 rng(5);

@@ -64,6 +64,26 @@ def test_cli_mesh_poisson_writes_a_watertight_coloured_mesh(cli, tmp_path):
     assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "depth must be in 1..11" in r.stderr
 
 
+def test_cli_mesh_poisson_trim_by_points_removes_the_invented_cap(cli, tmp_path):
+    # a sphere without its top: 1 % of the points' density as the threshold removes the whole cap,
+    # 1 % of the vertices' keeps most of it
+    P, N, C = sphere(12000)
+    keep = P[:, 2] < 0.6
+    inp, out = tmp_path / "s.ply", tmp_path / "m.ply"
+    cloud_io.write(str(inp), PointCloud(positions=P[keep], normals=N[keep], colors=C[keep]))
+    caps = {}
+    for by in ("vertices", "points"):
+        r = cli("mesh", inp, out, "--method", "poisson", "--depth", "6", "--trim", "0.01", "--trim-by", by)
+        assert r.returncode == 0, r.stderr
+        assert "quantile over the %s" % by in r.stdout
+        m = cloud_io.read(str(out))
+        caps[by] = int(((m.positions + m.offset)[:, 2] > 0.85).sum())
+        assert (edge_use(m.faces) <= 2).all()
+    assert caps["points"] == 0 and caps["vertices"] > 20, caps
+    r = cli("mesh", inp, out, "--method", "poisson", "--trim-by", "faces")
+    assert r.returncode == 2 and "invalid choice" in r.stderr
+
+
 def test_mesh_component_poisson_method_interior_faces_the_station():
     P, N, C = sphere(6000, inward=True)  # scanned from the centre: normals point inwards
     c = PointCloud(positions=P, normals=N, colors=C, offset=np.array([10.0, 20.0, 0.0]))

@@ -14,9 +14,11 @@
 // as in the paper) is solved level by
 // level, coarse to fine (cascadic multigrid, conjugate gradients per level): each finer level
 // solves for a correction inside its band with the coarser solution fixed around it. The
-// iso-surface chi = mean chi(samples) is extracted by marching tetrahedra (six Kuhn tetrahedra
-// per finest cell, on the piecewise-trilinear chi evaluated down the octree), so the output is
-// watertight and edge-manifold by construction (a closed 2-manifold unless it leaves the cube).
+// iso-surface chi = mean chi(samples) is extracted by marching cubes on the finest cells (on the
+// piecewise-trilinear chi evaluated down the octree; each cube face cut by the asymptotic decider
+// from its own four values, so neighbouring cells agree), or optionally by six Kuhn tetrahedra per
+// cell, so the output is watertight and edge-manifold by construction (a closed 2-manifold unless
+// it leaves the cube). Trimming by density removes what the solve invents away from the data.
 // Parallel with TBB; every reduction runs in a fixed order, so the output is identical for any
 // thread count.
 #pragma once
@@ -49,8 +51,8 @@ struct ScreenedPoissonOptions {
   // A level's solve stops early when the residual falls below this fraction of its start.
   double tolerance = 1e-5;
   // Extraction: false = marching cubes on the finest cells (faces resolved by the asymptotic
-  // decider; watertight and edge-manifold, about a third of the triangles of), true = six
-  // tetrahedra per finest cell (the extraction before 2026-12-18).
+  // decider; watertight and edge-manifold, about a third of the triangles of the tetrahedra),
+  // true = six tetrahedra per finest cell (the only extraction before 2026-12-18).
   bool tetrahedra = false;
   // Trimming: vertices whose density is below this quantile of all vertex densities are removed
   // with their faces (0 = keep all; e.g. 0.05 drops the 5 % least supported). In [0, 1).
