@@ -225,19 +225,18 @@ TEST(ScreenedPoisson, TrimmingBySamplesRemovesTheCapWhateverItsShareOfVertices) 
 TEST(ScreenedPoisson, MarchingCubesMakesAboutAThirdOfTheTetrahedraTriangles) {
   // Both extractions are closed, edge-manifold and genus 0 on the sphere; the cubes' mesh has
   // well under half the triangles and lies as close to the points.
+  rq::ScreenedPoissonOptions cube_options, tet_options;
+  cube_options.depth = tet_options.depth = 6;
+  tet_options.tetrahedra = true;
   const Cloud c = sphere(20000, 6);
-  rq::ScreenedPoissonOptions o;
-  o.depth = 6;
-  const auto cubes = rq::screened_poisson(c.P, c.N, c.C, o);
-  o.tetrahedra = true;
-  const auto tets = rq::screened_poisson(c.P, c.N, c.C, o);
-  for (const auto* r : {&cubes, &tets}) {
-    const Topology t = topology(r->faces);
-    EXPECT_EQ(t.boundary_edges, 0);
-    EXPECT_EQ(t.nonmanifold_edges, 0);
-    EXPECT_EQ(t.inconsistent_edges, 0);
-    EXPECT_EQ(t.euler, 2);
-  }
+  const auto cubes = rq::screened_poisson(c.P, c.N, c.C, cube_options);
+  const auto tets = rq::screened_poisson(c.P, c.N, c.C, tet_options);
+  auto closed_genus_zero = [](const RowMatX3i& F) {
+    const Topology t = topology(F);
+    return t.boundary_edges == 0 && t.nonmanifold_edges == 0 && t.inconsistent_edges == 0 && t.euler == 2;
+  };
+  EXPECT_TRUE(closed_genus_zero(cubes.faces));
+  EXPECT_TRUE(closed_genus_zero(tets.faces));
   EXPECT_LT(double(cubes.faces.rows()), 0.45 * double(tets.faces.rows()));
   auto mean_error = [](const rq::ScreenedPoissonResult& r) {
     double s = 0;
