@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "reliquary/mesh_index.h"
 #include "reliquary/screened_poisson.h"
 #include "test_helpers.h"
 
@@ -190,11 +191,95 @@ TEST(ScreenedPoisson, TrimmingRemovesTheSurfaceFarFromTheData) {
   EXPECT_GT(topology(trimmed.faces).boundary_edges, 0);  // the cap's rim is now open
 }
 
+TEST(ScreenedPoisson, TrimmingBySamplesRemovesTheCapWhateverItsShareOfVertices) {
+  // The same gap, trimmed by the density the points themselves have: 1 % of the points is enough
+  // to set a threshold under which the whole unsupported cap goes (trim_quantile needs the cap's
+  // share of the vertices, 15 % above), while the surface through the points stays.
+  const Cloud c = sphere(20000, 4, 1.0, 0.6);
+  rq::ScreenedPoissonOptions o;
+  o.depth = 6;
+  o.scale = 1.5;
+  const auto full = rq::screened_poisson(c.P, c.N, c.C, o);
+  o.trim_sample_quantile = 0.01;
+  const auto trimmed = rq::screened_poisson(c.P, c.N, c.C, o);
+  EXPECT_GT(trimmed.report.sample_trim_threshold, 0.0);
+  EXPECT_EQ(trimmed.report.trim_threshold, trimmed.report.sample_trim_threshold);
+  long long cap_left = 0, data_side = 0, data_side_full = 0;
+  for (Eigen::Index i = 0; i < trimmed.vertices.rows(); ++i) {
+    cap_left += trimmed.vertices(i, 2) > 0.8f;
+    data_side += trimmed.vertices(i, 2) < 0.4f;
+  }
+  for (Eigen::Index i = 0; i < full.vertices.rows(); ++i) data_side_full += full.vertices(i, 2) < 0.4f;
+  EXPECT_EQ(cap_left, 0);
+  EXPECT_GT(double(data_side), 0.99 * double(data_side_full));
+  EXPECT_EQ(topology(trimmed.faces).nonmanifold_edges, 0);
+  // the vertex quantile of the same value leaves most of the cap
+  o.trim_sample_quantile = 0;
+  o.trim_quantile = 0.01;
+  const auto by_vertices = rq::screened_poisson(c.P, c.N, c.C, o);
+  long long cap_vertices = 0;
+  for (Eigen::Index i = 0; i < by_vertices.vertices.rows(); ++i) cap_vertices += by_vertices.vertices(i, 2) > 0.8f;
+  EXPECT_GT(cap_vertices, 50);
+}
+
+TEST(ScreenedPoisson, MarchingCubesMakesAboutAThirdOfTheTetrahedraTriangles) {
+  // Both extractions are closed, edge-manifold and genus 0 on the sphere; the cubes' mesh has
+  // well under half the triangles and lies as close to the points.
+  rq::ScreenedPoissonOptions cube_options, tet_options;
+  cube_options.depth = tet_options.depth = 6;
+  tet_options.tetrahedra = true;
+  const Cloud c = sphere(20000, 6);
+  const auto cubes = rq::screened_poisson(c.P, c.N, c.C, cube_options);
+  const auto tets = rq::screened_poisson(c.P, c.N, c.C, tet_options);
+  auto closed_genus_zero = [](const RowMatX3i& F) {
+    const Topology t = topology(F);
+    return t.boundary_edges == 0 && t.nonmanifold_edges == 0 && t.inconsistent_edges == 0 && t.euler == 2;
+  };
+  EXPECT_TRUE(closed_genus_zero(cubes.faces));
+  EXPECT_TRUE(closed_genus_zero(tets.faces));
+  EXPECT_LT(double(cubes.faces.rows()), 0.45 * double(tets.faces.rows()));
+  auto mean_error = [](const rq::ScreenedPoissonResult& r) {
+    double s = 0;
+    for (Eigen::Index i = 0; i < r.vertices.rows(); ++i) s += std::abs(double(r.vertices.row(i).norm()) - 1.0);
+    return s / double(r.vertices.rows());
+  };
+  EXPECT_LT(mean_error(cubes), 1.2 * mean_error(tets));
+}
+
+TEST(ScreenedPoisson, ATangledFieldStillGivesAnEdgeManifoldMesh) {
+  // Two-sided sheets of points a cell or two apart, with noise of a cell and strong screening:
+  // chi is full of saddles, where marching cubes meets ambiguous faces and tunnels. A plain fan
+  // over a cell's cycle could draw the same chord as the cell across a face (an edge of four
+  // triangles); the mesh must stay edge-manifold.
+  for (const int variant : {0, 2}) {  // with a plain fan: 16 and 24 non-manifold edges
+    std::mt19937 rng(11 + variant);
+    std::uniform_real_distribution<float> u(-1.f, 1.f);
+    std::normal_distribution<float> g;
+    const int depth = 6, n = 40000;
+    const float cell = 2.2f / float(1 << depth);
+    Cloud c{RowMatX3f(n, 3), RowMatX3f(n, 3), RowMatX3u8(0, 3)};
+    for (int i = 0; i < n; ++i) {
+      const int sheet = i % 6;
+      const float z = float(sheet / 2) * (variant + 1) * cell + (variant == 2 ? 0.f : cell * g(rng));
+      c.P.row(i) << u(rng), u(rng), z + (variant == 2 ? 0.7f * cell * g(rng) : 0.f);
+      c.N.row(i) << 0.2f * g(rng), 0.2f * g(rng), sheet % 2 ? 1.f : -1.f;
+    }
+    rq::ScreenedPoissonOptions o;
+    o.depth = depth;
+    o.point_weight = 64;
+    const auto r = rq::screened_poisson(c.P, c.N, c.C, o);
+    ASSERT_GT(r.faces.rows(), 1000);
+    const Topology t = topology(r.faces);
+    EXPECT_EQ(t.nonmanifold_edges, 0) << "variant " << variant;
+    EXPECT_EQ(t.inconsistent_edges, 0) << "variant " << variant;
+  }
+}
+
 TEST(ScreenedPoisson, AThinRodOnAFloorKeepsItsShape) {
   // A rod one finest cell in radius lying on a one-sided floor (a bone on a shelf): the screening
   // (alpha 2^d at depth d) must keep it. With the finest level's screening as weak as a constant
   // alpha made it (point_weight 4 / 2^7 here) only 27 % of the rod's points were within half a
-  // cell of a mesh vertex.
+  // cell of a mesh vertex (19 % within half a cell of the surface, marching cubes).
   const int depth = 7;
   const double cell = 1.1 / double(1 << depth), r = cell;
   std::mt19937 rng(5);
@@ -210,20 +295,20 @@ TEST(ScreenedPoisson, AThinRodOnAFloorKeepsItsShape) {
     c.P.row(i) << float(x), float(r * std::cos(a)), float(0.05 + r * std::sin(a));
     c.N.row(i) << 0.f, float(std::cos(a)), float(std::sin(a));
   }
-  rq::ScreenedPoissonOptions o;
-  o.depth = depth;
-  const auto res = rq::screened_poisson(c.P, c.N, c.C, o);
-  std::vector<Eigen::Vector3f> near;  // the vertices around the rod
-  for (Eigen::Index i = 0; i < res.vertices.rows(); ++i)
-    if (std::abs(res.vertices(i, 1)) < 4 * r && res.vertices(i, 2) > 0.05f - 4 * float(r)) near.push_back(res.vertices.row(i));
-  int covered = 0;
-  for (int i = nf; i < nf + nr; ++i) {
-    float best = INFINITY;
-    for (const auto& v : near) best = std::min(best, (v - c.P.row(i).transpose()).norm());
-    covered += best < 0.5 * cell;
+  // Both extractions (marching cubes, the default; six tetrahedra per cell): points within half
+  // a cell of the surface (point-to-triangle distance).
+  for (const bool tetrahedra : {false, true}) {
+    rq::ScreenedPoissonOptions o;
+    o.depth = depth;
+    o.tetrahedra = tetrahedra;
+    const auto res = rq::screened_poisson(c.P, c.N, c.C, o);
+    const rq::MeshIndex index(res.vertices, res.faces);
+    const auto closest = index.closest_points(c.P.bottomRows(nr));
+    int covered = 0;
+    for (int i = 0; i < nr; ++i) covered += closest.distances[i] < 0.5 * cell;
+    EXPECT_GT(double(covered) / nr, 0.9) << (tetrahedra ? "tetrahedra" : "cubes");
+    EXPECT_EQ(topology(res.faces).nonmanifold_edges, 0);
   }
-  EXPECT_GT(double(covered) / nr, 0.9);
-  EXPECT_EQ(topology(res.faces).nonmanifold_edges, 0);
 }
 
 TEST(ScreenedPoisson, ColoursComeFromTheNearestPoints) {
