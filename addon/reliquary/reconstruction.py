@@ -251,27 +251,9 @@ def compact(mesh):
                 None if mesh.colors is None else mesh.colors[used], dict(mesh.report))
 
 
-def _zero_area(v, f):
-    """Mask of the faces of (v, f) whose triangle has no area (collinear or repeated vertices)."""
-    n = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-    return np.einsum("ij,ij->i", n, n) == 0
-
-
 def zero_area_faces(mesh):
     """How many triangles of `mesh` have no area (what drop_degenerate removes; report key)."""
-    return int(_zero_area(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)).sum())
-
-
-def _slivers(v, current, passes):
-    """Yields (zero-area faces, the faces touching their vertices) of the faces current() returns
-    (the caller's, as it edits them), up to `passes` times while there are any: only those faces
-    can be a sliver's twin or hold an edge a fix would make."""
-    for _ in range(passes):
-        f = current()
-        bad = np.flatnonzero(_zero_area(v, f))
-        if len(bad) == 0:
-            return
-        yield bad, np.flatnonzero(np.isin(f, np.unique(f[bad])).any(axis=1))
+    return int(np.count_nonzero(native.load().zero_area_mask(mesh.vertices, mesh.faces)))
 
 
 def drop_degenerate(mesh, passes=4):
@@ -280,107 +262,15 @@ def drop_degenerate(mesh, passes=4):
     A zero-area triangle (a, b, o) with o on its longest edge ab is removed by flipping ab with
     the neighbouring triangle (b, a, d) into (a, d, o) and (d, b, o): the surface and its topology
     stay, only the sliver goes. On the boundary (no neighbour) or with repeated vertices the
-    triangle is dropped (it covers nothing). Report key `degenerate_faces_fixed`."""
-    v = np.asarray(mesh.vertices, dtype=np.float64)
-    f = np.array(mesh.faces, dtype=np.int64)
-    fixed = 0
-    for bad, near in _slivers(v, lambda: f, passes):
-        # directed edge -> (face, corner), kept up to date as faces are flipped (a lookup per edge,
-        # not a scan of every face per sliver: 750 slivers on a 500 k-face model took 98 s that way)
-        directed = {}
-        for i, row in zip(near.tolist(), f[near].tolist()):
-            for c in range(3):
-                directed.setdefault((row[c], row[(c + 1) % 3]), []).append((i, c))
-
-        def forget(i):
-            for c in range(3):
-                key = (int(f[i][c]), int(f[i][(c + 1) % 3]))
-                directed[key] = [x for x in directed.get(key, []) if x[0] != i]
-
-        def learn(i):
-            for c in range(3):
-                directed.setdefault((int(f[i][c]), int(f[i][(c + 1) % 3])), []).append((i, c))
-        drop = []
-        for i in bad:
-            a_, b_, c_ = f[i]
-            if a_ == b_ or b_ == c_ or a_ == c_:
-                drop.append(i)
-                continue
-            lengths = [np.sum((v[f[i][(k + 1) % 3]] - v[f[i][k]]) ** 2) for k in range(3)]
-            k = int(np.argmax(lengths))
-            a, b, o = int(f[i][k]), int(f[i][(k + 1) % 3]), int(f[i][(k + 2) % 3])
-            twins = directed.get((b, a), [])  # the directed edge b -> a
-            if len(twins) != 1:
-                drop.append(i)  # boundary (or a non-manifold edge): the sliver covers nothing
-                continue
-            j, c = twins[0]
-            d = int(f[j][(c + 2) % 3])
-            if d == o or directed.get((o, d)) or directed.get((d, o)):
-                continue  # the new edge o-d exists already: leave this one
-            forget(i)
-            forget(j)
-            f[i] = (a, d, o)
-            f[j] = (d, b, o)
-            learn(i)
-            learn(j)
-            fixed += 1
-        if drop:
-            f = np.delete(f, drop, axis=0)
-            fixed += len(drop)
-    f, collapsed = _collapse_slivers(v, f, passes)
-    fixed += collapsed
-    # the last few sit on coincident vertices where a collapse would glue two sheets: dropped (they
-    # cover nothing; each leaves a loop of zero area), so no written mesh has a zero-area triangle
-    left = _zero_area(v, f)
-    if left.any():
-        f = f[~left]
-        fixed += int(left.sum())
-    if not fixed:
-        return mesh
-    out = compact(Mesh(mesh.vertices, f.astype(np.int32), mesh.offset, mesh.colors, dict(mesh.report)))
-    out.report["degenerate_faces_fixed"] = fixed
+    triangle is dropped (it covers nothing). Slivers a flip cannot remove (the edge it would make
+    exists already) go by collapsing their middle vertex onto the nearer end where the link
+    condition holds; the last few (on coincident vertices) are dropped. Native (mesh_degenerate.h):
+    one parallel pass over the faces per round, the fixes in face order. Report key
+    `degenerate_faces_fixed`."""
+    r = native.load().drop_degenerate(mesh.vertices, mesh.faces, passes=int(passes))
+    out = compact(Mesh(mesh.vertices, r["faces"], mesh.offset, mesh.colors, dict(mesh.report)))
+    out.report["degenerate_faces_fixed"] = int(r["fixed"])
     return out
-
-
-def _collapse_slivers(v, f, passes):
-    """(faces, slivers removed): the zero-area triangles a flip cannot remove (the edge it would make
-    exists already; Liepa closings of collinear rims leave such fans) go by collapsing their middle
-    vertex o onto the nearer end of the edge it lies on, where the link condition holds (the two
-    vertices share no neighbour but the ones across their common edges), so the surface stays
-    manifold and moves by at most |o - end|."""
-    fixed = 0
-    for bad, near in _slivers(v, lambda: f, passes):
-        faces_of = {}
-        for i, row in zip(near.tolist(), f[near].tolist()):
-            for x in row:
-                faces_of.setdefault(x, set()).add(i)
-
-        def ring(x):
-            return {y for i in faces_of.get(x, ()) for y in f[i].tolist()} - {x}
-
-        touched, gone = set(), set()
-        for i in bad.tolist():
-            row = [int(x) for x in f[i]]
-            if i in gone or touched.intersection(row) or len(set(row)) < 3:
-                continue
-            lengths = [np.sum((v[row[(k + 1) % 3]] - v[row[k]]) ** 2) for k in range(3)]
-            k = int(np.argmax(lengths))
-            a, b, o = row[k], row[(k + 1) % 3], row[(k + 2) % 3]
-            for t in sorted((a, b), key=lambda t: np.sum((v[t] - v[o]) ** 2)):
-                shared = faces_of.get(o, set()) & faces_of.get(t, set())  # faces on the edge o-t
-                across = {y for j in shared for y in f[j].tolist()} - {o, t}
-                if ring(o) & ring(t) != across or not shared:
-                    continue  # collapsing would glue two sheets together
-                for j in faces_of.get(o, set()) - shared:
-                    f[j][f[j] == o] = t
-                gone |= shared
-                touched |= ring(o) | ring(t) | {o, t}
-                break
-        if not gone:
-            break
-        f = np.delete(f, sorted(gone), axis=0)
-        fixed += len(gone)
-    return f, fixed
 
 
 def topology(mesh):

@@ -101,7 +101,8 @@ def _centroid(x):
     return [round(float(v), 3) for v in x]
 
 
-def close_model(model, settings=None, openings=None, views=None, scan=None, stations=None, progress=None):
+def close_model(model, settings=None, openings=None, views=None, scan=None, stations=None, progress=None,
+                before=None):
     """The merged Mesh with its seams bridged and its loops closed; returns (Mesh, inserts, report).
 
     inserts: [(kind, key, Mesh)]: "seams" (the strips), "close" "small" (every closing below
@@ -110,15 +111,18 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
     views: a StationViews (station_views.py) of the scan: a closing some station saw through is
     refused. Without views, scan (N, 3) and stations (S, 3) give the older test (a mesh ray cast
     and a scan point within seen_tolerance; without stations a closing needs scan points under it;
-    without a scan nothing is refused)."""
+    without a scan nothing is refused).
+    before: the model's {"boundary_edges", "holes"} (counts) when the caller has them already (the
+    merge step does), else they are counted here."""
     from .pipeline import sub_progress
 
     s = SeamsSettings.parse(settings)
     nat = native.load()
     V0 = model.vertices
     report = dict(settings=s.to_dict())
-    before = topology(model)
-    report["before"] = {"boundary_edges": int(before["boundary_edges"]), "holes": len(find_holes(model))}
+    if before is None:
+        before = {"boundary_edges": topology(model)["boundary_edges"], "holes": len(find_holes(model))}
+    report["before"] = {"boundary_edges": int(before["boundary_edges"]), "holes": int(before["holes"])}
     b = nat.bridge_seams(V0, model.faces, gap=s.gap, max_angle=s.max_angle, progress=sub_progress(progress, 0.0, 0.3))
     F1 = np.asarray(b["faces"], np.int32)
     n0 = len(model.faces)
@@ -168,14 +172,17 @@ def close_model(model, settings=None, openings=None, views=None, scan=None, stat
         seen_area = np.bincount(piece, weights=tri_area * (seen & sampled), minlength=n_pieces)
         count = np.bincount(piece, minlength=n_pieces)
         pieces_of = {}
-        for pc, h in zip(piece, hole):
-            pieces_of.setdefault(int(h), set()).add(int(pc))
+        for h, pc in np.unique(np.stack([hole, piece], axis=1), axis=0).tolist():  # (loop, piece) pairs
+            pieces_of.setdefault(h, set()).add(pc)
+        by_piece = np.argsort(piece, kind="stable")  # each piece's faces (ascending), not a mask per piece
+        piece_ids, piece_start = np.unique(piece[by_piece], return_index=True)
+        rows_of = dict(zip(piece_ids.tolist(), np.split(by_piece, piece_start[1:])))
         keep = np.ones(len(caps), bool)
         centre_of = np.zeros((n_pieces, 3))
         np.add.at(centre_of, piece, tri.mean(axis=1) * tri_area[:, None])
         entry_of = {}
         for pc in np.unique(piece):
-            faces = piece == pc
+            faces = rows_of[int(pc)]
             h = loops[int(hole[faces][0])]
             a = float(area[pc])
             frac = float(seen_area[pc] / sampled_area[pc]) if sampled_area[pc] > 0 else 0.0

@@ -77,29 +77,45 @@ class StationViews:
         through: one of its k rays nearest in direction crosses the insert's plane at `points`
         within reach x tolerance of the point and ends more than `tolerance` behind that plane.
         (A ray that crosses next to a closing's rim ends on the real surface, in the plane: not
-        behind it, so rays passing beside an insert do not count.)"""
+        behind it, so rays passing beside an insert do not count.)
+        Each (station, block of BLOCK points) is its own job, on threads (the kNN and numpy release
+        the GIL): the blocks bound the temporary arrays, and a point's answer is its own."""
+        import os
+        from concurrent.futures import ThreadPoolExecutor
+
         q = np.asarray(points, np.float64).reshape(-1, 3)
         n = np.asarray(normals, np.float64).reshape(-1, 3)
         seen = np.zeros(len(q), bool)
         if len(q) == 0:
             return seen
-        for s, entry in enumerate(self._indices()):
-            if entry is None:
-                continue
-            index, rays, ranges = entry
-            d = q - self.positions[s]
+        entries = self._indices()
+        jobs = [(s, lo) for s, entry in enumerate(entries) if entry is not None for lo in range(0, len(q), BLOCK)]
+
+        def job(item):
+            s, lo = item
+            index, rays, ranges = entries[s]
+            d = q[lo:lo + BLOCK] - self.positions[s]
+            ns = n[lo:lo + BLOCK]
             r = np.linalg.norm(d, axis=1)
             u = d / np.maximum(r, 1e-12)[:, None]
             idx, _ = index.knn(np.ascontiguousarray(u, np.float32), min(k, len(ranges)))
             idx = np.asarray(idx, np.int64)
             rd = rays[idx] / ranges[idx][..., None]                          # (N, k, 3) unit rays
-            facing = np.einsum("nkj,nj->nk", rd, n)
-            plane = np.einsum("nj,nj->n", d, n)                              # station to the plane along n
+            facing = np.einsum("nkj,nj->nk", rd, ns)
+            plane = np.einsum("nj,nj->n", d, ns)                             # station to the plane along n
             with np.errstate(divide="ignore", invalid="ignore"):
                 t = plane[:, None] / facing                                  # where each ray meets the plane
             cross = rd * t[..., None] - d[:, None, :]
             near = np.linalg.norm(cross, axis=2) < reach * tolerance
             behind = (ranges[idx] - t) * np.abs(facing) > tolerance          # the return beyond the plane
             hit = np.isfinite(t) & (t > 0) & near & behind
-            seen |= hit.any(axis=1)
+            return lo, hit.any(axis=1)
+
+        threads = min(len(jobs), os.cpu_count() or 1)
+        with ThreadPoolExecutor(max_workers=max(1, threads), thread_name_prefix="station-views") as pool:
+            for lo, hit in pool.map(job, jobs):
+                seen[lo:lo + len(hit)] |= hit
         return seen
+
+
+BLOCK = 65536  # points per seen_through job (about 25 MB per (N, k, 3) temporary)

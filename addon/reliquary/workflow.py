@@ -234,7 +234,7 @@ def merge(pieces, settings=None, progress=None):
     return reconstruction.merge(pieces, weld_distance=s.weld, progress=progress)
 
 
-def seams(model, project, parts, progress=None):
+def seams(model, project, parts, progress=None, before=None):
     """The merged model with its seams bridged and its loops closed but the openings (seams.close_model):
     returns (Mesh, inserts [(kind, key, Mesh)], report).
 
@@ -262,7 +262,7 @@ def seams(model, project, parts, progress=None):
         views = None
         scan = [(p.load() if hasattr(p, "load") else p).positions for p in parts.values() if len(p)]
     return close_model(model, project.get("seams"), openings=project.get("openings"), views=views,
-                       scan=np.concatenate(scan) if scan else None, progress=progress)
+                       scan=np.concatenate(scan) if scan else None, progress=progress, before=before)
 
 
 def simplify(model, settings=None, progress=None):
@@ -463,7 +463,8 @@ def reconstruct_model(project, parts, run, interior=None, runner=None, threads=1
     if SeamsSettings.parse(project.get("seams")).enabled:
         t0 = time.perf_counter()
         faces_in = len(out.model.faces)
-        out.model, out.inserts, report["seams"] = _with_progress(run, "seams", lambda p: seams(out.model, project, parts, p))
+        out.model, out.inserts, report["seams"] = _with_progress(run, "seams", lambda p: seams(
+            out.model, project, parts, p, before={"boundary_edges": topo["boundary_edges"], "holes": len(loops)}))
         after = report["seams"]["after"]
         report["model"].update(triangles=len(out.model.faces), vertices=len(out.model.vertices),
                                pieces=len(pieces) + len(out.inserts), boundary_edges=after["boundary_edges"],

@@ -157,7 +157,12 @@ void bind_hole_filling(py::module_& m) {
         HoleOptions o;
         o.max_small_edges = max_small_edges;
         o.max_planarity = max_planarity;
-        return list_of(hole_dict)(find_holes(V.map(), F.map(), o));
+        std::vector<Hole> holes;
+        {
+          py::gil_scoped_release release;  // seconds on a merged model: other threads run meanwhile
+          holes = find_holes(V.map(), F.map(), o);
+        }
+        return list_of(hole_dict)(holes);
       },
       py::arg("vertices"), py::arg("faces"), py::arg("max_small_edges") = 60, py::arg("max_planarity") = 0.05,
       "Boundary loops, longest first: list of dict(loop, edges, perimeter, area, planarity, centroid, normal,\n"

@@ -13,7 +13,7 @@ namespace rq::py_bind {
 using Bind = void(py::module_&);
 Bind bind_scan_io, bind_point_index, bind_normals, bind_mesh_index, bind_tls_simulator, bind_evaluate,
     bind_hole_filling, bind_geometry, bind_ball_pivoting, bind_mesh_weld, bind_mesh_simplify, bind_mls_projection,
-    bind_e57, bind_meshopt_codec, bind_registration, bind_screened_poisson, bind_seams;
+    bind_e57, bind_meshopt_codec, bind_registration, bind_screened_poisson, bind_seams, bind_mesh_degenerate;
 }  // namespace rq::py_bind
 
 namespace {
@@ -57,6 +57,7 @@ PYBIND11_MODULE(_native, m) {
   for (b::Bind* bind : {b::bind_scan_io, b::bind_point_index, b::bind_normals, b::bind_mesh_index, b::bind_tls_simulator,
                         b::bind_evaluate, b::bind_hole_filling, b::bind_geometry, b::bind_ball_pivoting,
                         b::bind_mesh_weld, b::bind_mesh_simplify, b::bind_mls_projection, b::bind_e57,
-                        b::bind_meshopt_codec, b::bind_registration, b::bind_screened_poisson, b::bind_seams})
+                        b::bind_meshopt_codec, b::bind_registration, b::bind_screened_poisson, b::bind_seams,
+                        b::bind_mesh_degenerate})
     bind(m);
 }
