@@ -239,10 +239,13 @@ class Runner:
 
         if self.settings.tile_points:
             return self.settings.tile_points
-        return points_per_task(self.memory) if self.memory else None
+        if not self.memory:
+            return None
+        threads = self.settings.threads if self.client is None else 1  # tasks at once in this process
+        return points_per_task(self.memory / threads)
 
     def __call__(self, tasks, parts, offset, run, interior, remainder=None):
-        from .workflow import component_task
+        from .workflow import run_components
 
         self.remainder = remainder  # the project's remainder component (no automatic plane fill)
         limit = self.tile_points()
@@ -257,15 +260,15 @@ class Runner:
             if self.client is not None and rest:
                 self.client.cancel(submitted, force=True)
             raise
-        if self.client is None:  # this process: one component in memory at a time
-            for name, ms, hs in rest:
-                t0 = time.perf_counter()
-                c = component_task(name, spilled(parts[name]), ms, hs, offset, run, interior,
-                                   remainder=name == self.remainder)
-                self.tasks.append(dict(task=name, worker="process", host=socket.gethostname(), pid=os.getpid(),
-                                       time_s=round(time.perf_counter() - t0, 3),
-                                       peak_mb=max(e.get("peak_mb", 0) for e in run.steps[-2:]), points=c.points))
-                done[name] = c
+        if self.client is None:  # this process: one component in memory at a time (--threads N: N at once)
+            first = len(run.steps)
+            for c in run_components(rest, parts, offset, run, interior, self.remainder, self.settings.threads,
+                                    load=spilled):
+                mine = [e for e in run.steps[first:] if e["step"] in ("mesh " + c.name, "holes " + c.name)]
+                self.tasks.append(dict(task=c.name, worker="process", host=socket.gethostname(), pid=os.getpid(),
+                                       time_s=round(sum(e["time_s"] for e in mine), 3),
+                                       peak_mb=max(e.get("peak_mb", 0) for e in mine), points=c.points))
+                done[c.name] = c
         elif rest:
             done.update(zip([t[0] for t in rest], self._collect(rest, submitted, offset, run)))
         return [done[name] for name, _, _ in tasks]

@@ -313,8 +313,9 @@ class ScaleSettings(Settings):
     memory: str = setting("", "memory per process, e.g. 4GB ('': no cap, all in memory unless a cluster is used)")
     shared: str = setting("", "the folder every worker can read and write at the same path ('': OUT/work)")
     chunk_points: int = setting(2_000_000, "points read at a time out of core", lo=1000, hi=1_000_000_000)
-    threads: int = setting(1, "in memory (no --memory, no cluster): component tasks run at once in this process, "
-                              "on threads", lo=1, hi=64)
+    threads: int = setting(1, "component tasks run at once in this process, on threads (in memory, or out of core "
+                              "with --memory: then each task's budget is memory / threads; not with a cluster)",
+                           lo=1, hi=64)
     tile_points: int = setting(0, "components with more scan points are meshed as overlapping tiles of about this "
                                   "many (0: as many as --memory allows; no tiles without it)", lo=0, hi=2_000_000_000)
 
@@ -322,8 +323,8 @@ class ScaleSettings(Settings):
         if self.workers and self.scheduler:
             raise SettingsError("%s: workers and scheduler exclude each other (a local cluster or an existing one)"
                                 % where)
-        if self.threads > 1 and self.scaled():
-            raise SettingsError("%s: threads is for the in-memory run (out of core and on Dask the tasks are "
+        if self.threads > 1 and (self.workers or self.scheduler):
+            raise SettingsError("%s: threads is for a run in this process (on Dask the tasks are worker "
                                 "processes: --workers)" % where)
         if self.scheduler and "://" not in self.scheduler:
             raise SettingsError("%s.scheduler: expected an address like tcp://HOST:PORT, got %r"

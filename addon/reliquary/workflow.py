@@ -388,14 +388,17 @@ class _SharedMeter:
             return {"peak_mb": self.meter.process_peak_mb(), "peak": "process so far (concurrent tasks)"}
 
 
-def run_components(tasks, parts, offset, run, interior, remainder, threads=1):
+def run_components(tasks, parts, offset, run, interior, remainder, threads=1, load=None):
     """[ComponentResult] of component_task for each of `tasks`, in their order. threads > 1: that many
     tasks at once on threads of this process (the native steps release the GIL; each is parallel
     itself, but find_holes, close_holes and the Python around them are not, so two tasks keep two
     cores busy), the biggest components first; their step entries are added in project order,
-    whichever finished first, so report.json and the model do not depend on the schedule."""
+    whichever finished first, so report.json and the model do not depend on the schedule.
+    load: part -> PointCloud, called in the task (out of core: outofcore.spilled reads the part's
+    spill file, so only the running tasks' points are in memory)."""
+    load = load or (lambda part: part)
     if threads <= 1 or len(tasks) < 2:
-        return [component_task(n, parts[n], ms, hs, offset, run, interior, remainder=n == remainder)
+        return [component_task(n, load(parts[n]), ms, hs, offset, run, interior, remainder=n == remainder)
                 for n, ms, hs in tasks]
     import threading
     from concurrent.futures import ThreadPoolExecutor
@@ -408,9 +411,12 @@ def run_components(tasks, parts, offset, run, interior, remainder, threads=1):
         subs.append(sub)
     order = sorted(range(len(tasks)), key=lambda i: -len(parts[tasks[i][0]]))  # the longest first
     pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="component")
+
+    def task(i):
+        name, ms, hs = tasks[i]
+        return component_task(name, load(parts[name]), ms, hs, offset, subs[i], interior, remainder=name == remainder)
     try:
-        futures = {i: pool.submit(component_task, tasks[i][0], parts[tasks[i][0]], tasks[i][1], tasks[i][2], offset,
-                                  subs[i], interior, remainder=tasks[i][0] == remainder) for i in order}
+        futures = {i: pool.submit(task, i) for i in order}
         results = [futures[i].result() for i in range(len(tasks))]
     except BaseException:
         stop.set()  # the running tasks end at their next progress check (Cancelled)

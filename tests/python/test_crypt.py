@@ -106,5 +106,5 @@ def test_threads_give_the_same_model(crypt):
     assert a == b
     steps = [[s["step"] for s in json.load(open(os.path.join(o, "report.json")))["steps"]] for o in outs]
     assert steps[0] == steps[1]
-    r = cli("reconstruct", project, "--out", outs[1], "--threads", "2", "--memory", "1GB", check=False)
-    assert r.returncode == 2 and "threads is for the in-memory run" in r.stderr
+    r = cli("reconstruct", project, "--out", outs[1], "--threads", "2", "--workers", "2", check=False)
+    assert r.returncode == 2 and "threads is for a run in this process" in r.stderr

@@ -129,6 +129,23 @@ def test_out_of_core_in_one_process_gives_the_same_model(room, tmp_path, cli):
     assert not os.path.exists(tmp_path / "work")  # spill files removed with the run
 
 
+def test_out_of_core_with_threads_gives_the_same_model(room, tmp_path, cli):
+    """--memory with --threads 2: two component tasks at once in this process (each on half the
+    budget: no tiles here either), read from their spill files in their threads; the model is the
+    in-memory one byte for byte, and with tiles (--tile-points) the one-thread tiled run's."""
+    path, ref, _ = room
+    r = cli("reconstruct", path, "--out", tmp_path / "m", "--memory", "1GB", "--threads", "2")
+    assert r.returncode == 0, r.stderr
+    same_model(ref, tmp_path / "m")
+    report = json.load(open(tmp_path / "m" / "report.json"))
+    assert [t["task"] for t in report["tasks"]] == list(report["meshes"])
+    assert all(s.get("threads") == 2 for s in report["steps"] if s["step"].startswith(("mesh ", "holes ")))
+    for threads in ("1", "2"):
+        r = cli("reconstruct", path, "--out", tmp_path / ("t" + threads), "--tile-points", "5000", "--threads", threads)
+        assert r.returncode == 0, r.stderr
+    same_model(tmp_path / "t1", tmp_path / "t2")
+
+
 def test_local_cluster_gives_the_same_model_and_reports_workers(room, tmp_path):
     path, ref, ref_report = room
     with Runner(str(tmp_path), {"workers": 2}) as runner:
