@@ -234,35 +234,45 @@ def merge(pieces, settings=None, progress=None):
     return reconstruction.merge(pieces, weld_distance=s.weld, progress=progress)
 
 
-def seams(model, project, parts, progress=None, before=None):
-    """The merged model with its seams bridged and its loops closed but the openings (seams.close_model):
-    returns (Mesh, inserts [(kind, key, Mesh)], report).
-
-    The closings are judged by the stations' range images (station_views.py), built part by part:
-    out of core one spilled part is in memory at a time, and no index of every scan point is made.
-    Without station positions the scan points themselves are needed (seams.seen_through)."""
+def station_views(parts):
+    """The stations' range images (station_views.StationViews) of every part, built part by part (out
+    of core one spilled part is in memory at a time), indexed; None when a part has no station
+    positions (or no part has points)."""
     from .reconstruction import station_arrays
-    from .seams import close_model
     from .station_views import StationViews
 
-    views, scan, missing = None, [], False
+    views = None
     for p in parts.values():
         if not len(p):
             continue
-        c = p.load() if hasattr(p, "load") else p  # out of core: one spilled part at a time
+        c = p.load() if hasattr(p, "load") else p
         st = station_arrays(c)
         if st is None:
-            missing = True
-            scan.append(c.positions)
-            continue
+            return None
         views = views or StationViews()
         views.add(c.positions, st[0], st[1])
         del c
-    if missing:  # a part without station positions: the older test, on every scan point
-        views = None
+    if views is not None:
+        views._indices()  # the per-station indexes, here (on the caller's thread) rather than in the seams step
+    return views
+
+
+def seams(model, project, parts, progress=None, before=None, views=None):
+    """The merged model with its seams bridged and its loops closed but the openings (seams.close_model):
+    returns (Mesh, inserts [(kind, key, Mesh)], report).
+
+    The closings are judged by the stations' range images (station_views.py; `views`, or built here
+    from `parts`): no index of every scan point is made. Without station positions the scan points
+    themselves are needed (seams.seen_through)."""
+    from .seams import close_model
+
+    views = views or station_views(parts)
+    scan = None
+    if views is None:  # a part without station positions: the older test, on every scan point
         scan = [(p.load() if hasattr(p, "load") else p).positions for p in parts.values() if len(p)]
+        scan = np.concatenate(scan) if scan else None
     return close_model(model, project.get("seams"), openings=project.get("openings"), views=views,
-                       scan=np.concatenate(scan) if scan else None, progress=progress, before=before)
+                       scan=scan, progress=progress, before=before)
 
 
 def simplify(model, settings=None, progress=None):
@@ -428,14 +438,17 @@ def run_components(tasks, parts, offset, run, interior, remainder, threads=1, lo
     return results
 
 
-def reconstruct_model(project, parts, run, interior=None, runner=None, threads=1):
+def reconstruct_model(project, parts, run, interior=None, runner=None, threads=1, release_parts=False):
     """Workflow II on segmented components: per component mesh -> holes, then merge -> simplify ->
     camera -> evaluation (when finish.truth is set). Returns a ModelResult.
 
     runner: None runs the component tasks here, one after another; else a callable
     runner(tasks, parts, offset, run, interior, remainder=NAME) -> [ComponentResult] in the order of `tasks`
     ([(name, MeshSettings, HolesSettings)]), e.g. distributed.Runner (Dask).
-    threads: without a runner, how many component tasks run at once here (run_components)."""
+    threads: without a runner, how many component tasks run at once here (run_components).
+    release_parts: the caller no longer needs `parts`: once the components are meshed and the
+    stations' views taken from them, the dict is emptied (the scan's points freed before the merge
+    and seams steps; not when finish.truth evaluates against them)."""
     finish = FinishSettings.parse(project.get("finish"))
     offset = np.asarray(project["offset"], dtype=np.float64)
     out = ModelResult(components=[])
@@ -455,9 +468,24 @@ def reconstruct_model(project, parts, run, interior=None, runner=None, threads=1
         report["meshes"][c.name], report["holes"][c.name] = c.report["mesh"], c.report["holes"]
     if not out.components:
         return out
-    t0 = time.perf_counter()
-    pieces = out.pieces()
-    out.model = _with_progress(run, "merge", lambda p: merge(pieces, finish, p))
+    views = None
+    if SeamsSettings.parse(project.get("seams")).enabled and runner is None:
+        # in memory the stations' views are taken while the merge runs (its native weld releases the
+        # GIL); out of core each part would be read back during the merge, so they wait for the seams step
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=1, thread_name_prefix="station-views") as pool:
+            views = pool.submit(station_views, parts)
+            t0 = time.perf_counter()
+            pieces = out.pieces()
+            out.model = _with_progress(run, "merge", lambda p: merge(pieces, finish, p))
+            views = views.result()
+        if release_parts and views is not None and not finish.truth:
+            parts.clear()  # nothing reads the scan's points from here on
+    else:
+        t0 = time.perf_counter()
+        pieces = out.pieces()
+        out.model = _with_progress(run, "merge", lambda p: merge(pieces, finish, p))
     topo = reconstruction.topology(out.model)
     loops = reconstruction.find_holes(out.model)
     report["model"] = {"triangles": len(out.model.faces), "vertices": len(out.model.vertices), "pieces": len(pieces),
@@ -470,7 +498,8 @@ def reconstruct_model(project, parts, run, interior=None, runner=None, threads=1
         t0 = time.perf_counter()
         faces_in = len(out.model.faces)
         out.model, out.inserts, report["seams"] = _with_progress(run, "seams", lambda p: seams(
-            out.model, project, parts, p, before={"boundary_edges": topo["boundary_edges"], "holes": len(loops)}))
+            out.model, project, parts, p, before={"boundary_edges": topo["boundary_edges"], "holes": len(loops)},
+            views=views))
         after = report["seams"]["after"]
         report["model"].update(triangles=len(out.model.faces), vertices=len(out.model.vertices),
                                pieces=len(pieces) + len(out.inserts), boundary_edges=after["boundary_edges"],
@@ -609,7 +638,8 @@ def reconstruct(project, out_dir, run, name=None, runner=None, threads=1):
     if runner is not None:
         report.update(runner.report())
     if wants_model(project) and parts:
-        result = reconstruct_model(project, parts, run, interior=interior, runner=runner, threads=threads)
+        result = reconstruct_model(project, parts, run, interior=interior, runner=runner, threads=threads,
+                                   release_parts=True)
         report.update(result.report)
         report.update(write_outputs(result, out_dir, name, run, project=project))
     report["process_peak_mb"] = run.meter.process_peak_mb()
