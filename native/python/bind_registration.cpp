@@ -41,6 +41,9 @@ void set_options(RegistrationOptions& o, const py::dict& d) {
     else if (k == "free_space_weight") o.free_space_weight = v.cast<float>();
     else if (k == "check_points") o.check_points = v.cast<int>();
     else if (k == "fine_points") o.fine_points = v.cast<int>();
+    else if (k == "early_fine_points") o.early_fine_points = v.cast<int>();
+    else if (k == "hopeless_overlap") o.hopeless_overlap = v.cast<float>();
+    else if (k == "fine_ratio") o.fine_ratio = v.cast<float>();
     else if (k == "overlap_distance") o.overlap_distance = v.cast<float>();
     else if (k == "plane_distance") o.plane_distance = v.cast<float>();
     else if (k == "min_overlap") o.min_overlap = v.cast<float>();

@@ -5,7 +5,7 @@
 #include "reliquary/registration.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include <tbb/blocked_range.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
@@ -19,6 +19,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "reliquary/fpfh.h"
 #include "reliquary/global_match.h"
@@ -28,7 +29,18 @@
 #include "reliquary/pose_graph.h"
 #include "reliquary/voxel_downsample.h"
 
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 namespace rq {
+namespace prof_tmp {
+std::atomic<long long> t[8], its[8], calls[8];
+inline IcpResult rec(int k, IcpResult r) { its[k] += r.iterations; calls[k] += 1; return r; }
+struct Scope { int k; std::chrono::steady_clock::time_point s = std::chrono::steady_clock::now();
+  explicit Scope(int k) : k(k) {}
+  ~Scope() { t[k] += std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - s).count(); } };
+}
 
 namespace {
 
@@ -43,6 +55,7 @@ struct Prepared {
   RowMatX3f keypoints;
   RowMatXf descriptors;
   RowMatX3f sample;         // of the fine cloud: ICP source and figures
+  RowMatX3f early_sample;   // a subset of sample: the first fine ICP rounds
   RowMatX3f coarse_sample;  // of the feature cloud: coarse ICP source
   RowMatX3f check;          // of the fine cloud: hypothesis scores (pairs and joins of groups)
   // Free space seen from the scanner: per direction cell the nearest range (3 x 3 cells dilated),
@@ -199,37 +212,33 @@ IcpOptions icp_options(float distance, int iterations) {
   return o;
 }
 
-// Coarse ICP (feature clouds) from `start`; false when ICP found too few pairs on the way.
-bool refine_coarse(const Prepared& A, const Prepared& B, const RegistrationOptions& o, const Eigen::Matrix4d& start,
-                   Eigen::Matrix4d& out) {
+// Coarse ICP (feature clouds) from `start`, its first round (gate match_tolerance) alone, or
+// only its second (gate feature_voxel); false when ICP found too few pairs on the way.
+bool refine_coarse_round(const Prepared& A, const Prepared& B, const RegistrationOptions& o, int round,
+                         const Eigen::Matrix4d& start, Eigen::Matrix4d& out) {
   try {
-    Eigen::Matrix4d M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
-                            icp_options(o.match_tolerance, 30), start).transform;
-    M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals, icp_options(o.feature_voxel, 30), M)
-            .transform;
-    out = M;
+    out = prof_tmp::rec(round, icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
+                              icp_options(round == 0 ? o.match_tolerance : o.feature_voxel, 30), start))
+              .transform;
     return out.allFinite();
   } catch (const std::invalid_argument&) {
     return false;
   }
 }
 
-// Coarse then fine ICP from `start`; false when ICP found too few pairs on the way.
+// Coarse (optional) then fine ICP from `start`; false when ICP found too few pairs on the way.
+// The first two fine rounds (gates 2 and 1 overlap_distance) run on B's early sample (a subset of
+// its fine sample), the last (plane_distance) on the whole fine sample: it alone sets the result.
 bool refine(const Prepared& A, const Prepared& B, const RegistrationOptions& o, Eigen::Matrix4d start,
             bool coarse, Eigen::Matrix4d& out) {
+  Eigen::Matrix4d M = start;
+  if (coarse && !(refine_coarse_round(A, B, o, 0, M, M) && refine_coarse_round(A, B, o, 1, M, M))) return false;
   try {
-    Eigen::Matrix4d M = start;
-    if (coarse) {
-      M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
-              icp_options(o.match_tolerance, 30), M).transform;
-      M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
-              icp_options(o.feature_voxel, 30), M).transform;
-    }
-    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, icp_options(2.f * o.overlap_distance, 30), M).transform;
-    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, icp_options(o.overlap_distance, 40), M).transform;
+    M = prof_tmp::rec(4, icp(B.early_sample, *A.fine_index, A.fine, A.fine_normals, icp_options(2.f * o.overlap_distance, 30), M)).transform;
+    M = prof_tmp::rec(5, icp(B.early_sample, *A.fine_index, A.fine, A.fine_normals, icp_options(o.overlap_distance, 40), M)).transform;
     IcpOptions tight = icp_options(o.overlap_distance, 40);
     tight.max_plane_distance = o.plane_distance;
-    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, tight, M).transform;
+    M = prof_tmp::rec(6, icp(B.sample, *A.fine_index, A.fine, A.fine_normals, tight, M)).transform;
     out = M;
     return out.allFinite();
   } catch (const std::invalid_argument&) {
@@ -337,26 +346,57 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
     GlobalMatchOptions go;
     go.tolerance = o.match_tolerance;
     go.hypotheses = o.hypotheses;
+    prof_tmp::Scope sc0(0);
     const GlobalMatchResult gm = global_match(B.keypoints, B.descriptors, A.keypoints, A.descriptors, go);
-    // Every hypothesis through the coarse ICP, ranked by its coarse agreement (free space counted
-    // against it); the best few through the fine ICP. None is dropped for being second: a twin
-    // and the truth both go on, and the joins of groups (below) decide between them.
+    // Every hypothesis through the coarse ICP (hypotheses that its first round brings to the same
+    // motion go on once), ranked by its coarse agreement (free space counted against it); the best
+    // few through the fine ICP. None is dropped for being second while it scores about as well as
+    // the best (fine_ratio): a twin and the truth both go on, and the joins of groups (below)
+    // decide between them. One far below the best, or below hopeless_overlap, is not refined: a
+    // pair whose every hypothesis is hopeless gets no fine ICP at all ("no overlap").
     struct Coarse {
       Eigen::Matrix4d T;
       double score;
     };
+    std::vector<Eigen::Matrix4d> first_round;
     std::vector<Coarse> coarse;
     for (const MatchHypothesis& h : gm.hypotheses) {
-      Eigen::Matrix4d T;
-      if (!refine_coarse(A, B, o, h.transform, T)) continue;
+      Eigen::Matrix4d T1, T;
+      bool okc;
+      { prof_tmp::Scope sc(1); okc = refine_coarse_round(A, B, o, 0, h.transform, T1); }
+      if (!okc) continue;
       bool seen = false;
+      for (const Eigen::Matrix4d& f : first_round) seen = seen || same_motion(f, T1, same_angle, same_shift);
+      if (seen) continue;
+      first_round.push_back(T1);
+      { prof_tmp::Scope sc(1); okc = refine_coarse_round(A, B, o, 1, T1, T); }
+      if (!okc) continue;
       for (const Coarse& c : coarse) seen = seen || same_motion(c.T, T, same_angle, same_shift);
+      prof_tmp::Scope sc(2);
       if (!seen) coarse.push_back({T, coarse_agreement(A, B, T, o)});
     }
     std::stable_sort(coarse.begin(), coarse.end(), [](const Coarse& x, const Coarse& y) { return x.score > y.score; });
-    for (size_t c = 0; c < coarse.size() && c < size_t(o.fine_hypotheses); ++c) {
+    if (std::getenv("RQ_REG_DUMP"))
+      for (size_t c = 0; c < coarse.size(); ++c) {
+        const Eigen::Matrix4d& M = coarse[c].T;
+        std::fprintf(stderr, "COARSE %d %d %zu %.5f %zu", a, b, c, coarse[c].score, gm.hypotheses.size());
+        for (int r = 0; r < 3; ++r)
+          for (int q = 0; q < 4; ++q) std::fprintf(stderr, " %.9g", M(r, q));
+        std::fprintf(stderr, "\n");
+      }
+    const double worth = coarse.empty() ? 0.0 : std::max(double(o.hopeless_overlap), double(o.fine_ratio) * coarse[0].score);
+    for (size_t c = 0; c < coarse.size() && c < size_t(o.fine_hypotheses) && coarse[c].score >= worth; ++c) {
       Eigen::Matrix4d T;
-      if (refine(A, B, o, coarse[c].T, false, T)) add(T);
+      bool okf;
+      { prof_tmp::Scope sc(3); okf = refine(A, B, o, coarse[c].T, false, T); }
+      prof_tmp::Scope sc4(4);
+      if (okf) add(T);
+    }
+    if (!coarse.empty() && coarse[0].score < o.hopeless_overlap) {
+      out.link.transform = coarse[0].T;
+      out.link.overlap = std::max(0.0, coarse[0].score);
+      out.link.status = "no overlap";
+      return out;
     }
   }
   // Plausible: enough overlap, every motion constrained, not mostly in free space.
@@ -553,6 +593,7 @@ void prepare(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f* viewpo
     s.build_free_space(P, *no.toward, std::max(o.free_space_cell_deg, sparse_deg));
   }
   s.sample = random_rows(s.fine, o.fine_points, seed * 2654435761u + 1);
+  s.early_sample = random_rows(s.sample, o.early_fine_points, seed * 2654435761u + 4);
   s.coarse_sample = random_rows(s.feature, 5000, seed * 2654435761u + 2);
   s.check = random_rows(s.fine, o.check_points, seed * 2654435761u + 3);
   s.usable = s.keypoints.rows() >= 10;
@@ -573,6 +614,12 @@ void validate_options(const RegistrationOptions& o) {
   positive(o.plane_distance, "plane_distance");
   if (o.max_keypoints < 10) throw std::invalid_argument("register_scans: max_keypoints must be >= 10");
   if (o.fine_points < 100) throw std::invalid_argument("register_scans: fine_points must be >= 100");
+  if (o.early_fine_points < 100)
+    throw std::invalid_argument("register_scans: early_fine_points must be >= 100, got " + std::to_string(o.early_fine_points));
+  if (!(o.hopeless_overlap >= 0.f && o.hopeless_overlap <= 1.f))
+    throw std::invalid_argument("register_scans: hopeless_overlap must be in [0, 1], got " + std::to_string(o.hopeless_overlap));
+  if (!(o.fine_ratio >= 0.f && o.fine_ratio <= 1.f))
+    throw std::invalid_argument("register_scans: fine_ratio must be in [0, 1], got " + std::to_string(o.fine_ratio));
   if (o.hypotheses < 1) throw std::invalid_argument("register_scans: hypotheses must be >= 1");
   if (o.fine_hypotheses < 1) throw std::invalid_argument("register_scans: fine_hypotheses must be >= 1");
   positive(o.free_space_cell_deg, "free_space_cell_deg");
@@ -627,14 +674,21 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
   std::vector<Eigen::Matrix4d> guess(pairs.size());
   if (guided)
     for (size_t k = 0; k < pairs.size(); ++k) guess[k] = inverse_rigid(initial[pairs[k].first]) * initial[pairs[k].second];
-  const size_t batch = size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
-  for (size_t start = 0; start < pairs.size(); start += batch) {
-    const size_t end = std::min(pairs.size(), start + batch);
-    tbb::parallel_for(start, end, [&](size_t k) {
-      const int a = pairs[k].first, b = pairs[k].second;
-      outcome[k] = process_pair(prep[a], prep[b], a, b, o, guided ? &guess[k] : nullptr);
+  // One parallel loop over all pairs (a pair's cost varies by 10x: batches of a core's count left
+  // cores idle); progress and cancel from the calling thread whenever it finishes a pair.
+  {
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<size_t> done{0};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t k = r.begin(); k < r.end(); ++k) {
+        const int a = pairs[k].first, b = pairs[k].second;
+        outcome[k] = process_pair(prep[a], prep[b], a, b, o, guided ? &guess[k] : nullptr);
+        const size_t finished = ++done;
+        if (std::this_thread::get_id() == caller)
+          report_progress(progress, 0.3f + 0.55f * float(finished) / float(pairs.size()));
+      }
     });
-    report_progress(progress, 0.3f + 0.55f * float(end) / float(pairs.size()));
+    report_progress(progress, 0.85f);
   }
 
   // 3. Groups and the poses inside them: joined by agreement, or given by the initial poses.
@@ -806,6 +860,10 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
   });
   for (size_t k = 0; k < pairs.size(); ++k) res.links.push_back(outcome[k].link);
   report_progress(progress, 1.f);
+  if (std::getenv("RQ_REG_PROFILE"))
+    for (int k = 0; k < 5; ++k) std::fprintf(stderr, "prof stage %d: %.1f thread-s\n", k, prof_tmp::t[k] / 1e6);
+  if (std::getenv("RQ_REG_PROFILE"))
+    for (int k = 0; k < 7; ++k) std::fprintf(stderr, "icp call %d: %lld calls, %.1f iterations avg\n", k, (long long)prof_tmp::calls[k], prof_tmp::its[k] / std::max(1.0, double(prof_tmp::calls[k])));
   return res;
 }
 

@@ -241,8 +241,39 @@ TEST(RegisterScans, FourPartialScansWithKnownMotions) {
   }
   ASSERT_EQ(r.links.size(), 6u);
   int used = 0;
-  for (const rq::RegistrationLink& l : r.links) used += l.used;
+  for (const rq::RegistrationLink& l : r.links) {
+    used += l.used;
+    EXPECT_NE(l.status, "no overlap") << l.a << "-" << l.b << ": every pair here overlaps, none may be pruned";
+  }
   EXPECT_GE(used, 4);
+}
+
+// The pruning before the fine ICP (hopeless_overlap): a scan of another place shares nothing with
+// the two of the room, so its pairs get no fine ICP ("no overlap") and it is not registered; the
+// pair that truly overlaps is kept and right.
+TEST(RegisterScans, PairsThatDoNotOverlapArePrunedBeforeTheFineIcp) {
+  const Scene room = cluttered_room(1);
+  Scene other;  // a long low vault with a row of pillars and boulders: no part of it is in the room
+  other.rects.push_back({{0, 0, 0}, {9, 0, 0}, {0, 2, 0}});
+  other.rects.push_back({{0, 0, 0}, {9, 0, 0}, {0, 0, 1.6}});
+  other.rects.push_back({{0, 2, 0}, {9, 0, 0}, {0, 0, 1.6}});
+  for (int i = 0; i < 6; ++i) other.box({0.7 + 1.4 * i, 0.8, 0}, {1.0 + 1.4 * i, 1.1, 1.6});
+  for (int i = 0; i < 8; ++i) other.balls.push_back({{0.4 + 1.1 * i, 0.3 + 0.2 * (i % 3), 0.2}, 0.12 + 0.03 * (i % 4)});
+  const Eigen::Matrix4d m1 = motion(60, {0.1, 0, 1}, {1, -0.5, 0.1}), m2 = motion(-35, {0, 0.2, 1}, {3, 2, 0});
+  const RowMatX3f a = room.sample(120000, 0.001, 11, [](const Eigen::Vector3d& p) { return p.x() <= 4; });
+  const RowMatX3f b = rq::transform_points(
+      room.sample(120000, 0.001, 12, [](const Eigen::Vector3d& p) { return p.x() >= 1.5; }), m1.inverse());
+  const RowMatX3f c = rq::transform_points(other.sample(120000, 0.001, 13, [](const Eigen::Vector3d&) { return true; }),
+                                           m2.inverse());
+  const rq::RegistrationResult r = run({a, b, c});
+  ASSERT_EQ(r.links.size(), 3u);  // (0, 1), (0, 2), (1, 2)
+  EXPECT_EQ(r.links[0].status, "used");
+  EXPECT_EQ(r.links[1].status, "no overlap");
+  EXPECT_EQ(r.links[2].status, "no overlap");
+  EXPECT_TRUE(r.scans[1].registered);
+  EXPECT_FALSE(r.scans[2].registered);
+  const RowMatX3f got = rq::transform_points(b, r.scans[1].matrix), want = rq::transform_points(b, m1);
+  EXPECT_LT(std::sqrt((got - want).rowwise().squaredNorm().mean()), 0.002);
 }
 
 TEST(RegisterScans, PlanarSceneIsRejectedNotGuessed) {

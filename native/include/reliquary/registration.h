@@ -38,7 +38,15 @@ struct RegistrationOptions {
   int hypotheses = 8;             // global-match hypotheses through the coarse ICP per pair
   int fine_hypotheses = 3;        // the best of them (coarse agreement) through the fine ICP; all
                                   // that pass are kept as the pair's candidates
+  float hopeless_overlap = 0.05f; // a coarse hypothesis whose coarse agreement (share of the
+                                  // coarse sample within feature_voxel, free space counted
+                                  // against it) is below this is not refined; a pair whose best is
+                                  // below it gets no fine ICP ("no overlap"); 0 = refine all
+  float fine_ratio = 0.5f;        // ... nor one scoring below this share of the pair's best (a
+                                  // twin of the truth scores about as well and goes on); 0 = off
   int fine_points = 20000;        // ICP source points sampled from the fine cloud per pair
+  int early_fine_points = 5000;   // of them, the first two fine ICP rounds' source (the last,
+                                  // which sets the result, runs on all fine_points)
   float overlap_distance = 0.05f; // a fine point with a partner this close overlaps
   float plane_distance = 0.01f;   // the last fine ICP rounds (and the pose graph's information)
                                   // keep only pairs this close along the target normal: a pair
@@ -90,7 +98,8 @@ struct RegistrationLink {
   double weight = 0;    // line-process weight (0 when never in the graph)
   std::string status;   // "used", "switched off", "inconsistent" (the joined poses agree with
                         // none of its hypotheses), "ambiguous", "not joined to the reference",
-                        // "unconstrained", "low overlap", "free-space conflict", "no match",
+                        // "unconstrained", "low overlap", "no overlap" (every hypothesis
+                        // hopeless after the coarse ICP: no fine ICP), "free-space conflict", "no match",
                         // "too few points"
 };
 
