@@ -27,7 +27,7 @@ POSES_FORMAT = "reliquary-poses-1"
 # layer passes through (a dict of any of them).
 OPTION_NAMES = ("fine_voxel", "feature_voxel", "normal_radius", "feature_radius", "keypoint_voxel",
                 "max_keypoints", "match_tolerance", "hypotheses", "fine_hypotheses", "fine_points",
-                "early_fine_points", "hopeless_overlap", "fine_ratio",
+                "early_fine_points", "early_coarse_points", "hopeless_overlap", "fine_ratio",
                 "overlap_distance", "plane_distance", "max_free_space", "free_space_cell_deg",
                 "free_space_weight",
                 "check_points",

@@ -42,6 +42,7 @@ void set_options(RegistrationOptions& o, const py::dict& d) {
     else if (k == "check_points") o.check_points = v.cast<int>();
     else if (k == "fine_points") o.fine_points = v.cast<int>();
     else if (k == "early_fine_points") o.early_fine_points = v.cast<int>();
+    else if (k == "early_coarse_points") o.early_coarse_points = v.cast<int>();
     else if (k == "hopeless_overlap") o.hopeless_overlap = v.cast<float>();
     else if (k == "fine_ratio") o.fine_ratio = v.cast<float>();
     else if (k == "overlap_distance") o.overlap_distance = v.cast<float>();

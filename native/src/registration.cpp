@@ -57,6 +57,7 @@ struct Prepared {
   RowMatX3f sample;         // of the fine cloud: ICP source and figures
   RowMatX3f early_sample;   // a subset of sample: the first fine ICP rounds
   RowMatX3f coarse_sample;  // of the feature cloud: coarse ICP source
+  RowMatX3f early_coarse_sample;  // a subset of it: the first coarse ICP round
   RowMatX3f check;          // of the fine cloud: hypothesis scores (pairs and joins of groups)
   // Free space seen from the scanner: per direction cell the nearest range (3 x 3 cells dilated),
   // +inf where nothing returned. Empty when the scanner position is unknown.
@@ -212,12 +213,13 @@ IcpOptions icp_options(float distance, int iterations) {
   return o;
 }
 
-// Coarse ICP (feature clouds) from `start`, its first round (gate match_tolerance) alone, or
-// only its second (gate feature_voxel); false when ICP found too few pairs on the way.
+// One round of the coarse ICP (feature clouds) from `start`: round 0 (gate match_tolerance, on B's
+// early coarse sample) or round 1 (gate feature_voxel, the whole coarse sample); false when ICP
+// found too few pairs on the way.
 bool refine_coarse_round(const Prepared& A, const Prepared& B, const RegistrationOptions& o, int round,
                          const Eigen::Matrix4d& start, Eigen::Matrix4d& out) {
   try {
-    out = prof_tmp::rec(round, icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
+    out = prof_tmp::rec(round, icp(round == 0 ? B.early_coarse_sample : B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
                               icp_options(round == 0 ? o.match_tolerance : o.feature_voxel, 30), start))
               .transform;
     return out.allFinite();
@@ -595,6 +597,7 @@ void prepare(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f* viewpo
   s.sample = random_rows(s.fine, o.fine_points, seed * 2654435761u + 1);
   s.early_sample = random_rows(s.sample, o.early_fine_points, seed * 2654435761u + 4);
   s.coarse_sample = random_rows(s.feature, 5000, seed * 2654435761u + 2);
+  s.early_coarse_sample = random_rows(s.coarse_sample, o.early_coarse_points, seed * 2654435761u + 5);
   s.check = random_rows(s.fine, o.check_points, seed * 2654435761u + 3);
   s.usable = s.keypoints.rows() >= 10;
 }
@@ -614,6 +617,8 @@ void validate_options(const RegistrationOptions& o) {
   positive(o.plane_distance, "plane_distance");
   if (o.max_keypoints < 10) throw std::invalid_argument("register_scans: max_keypoints must be >= 10");
   if (o.fine_points < 100) throw std::invalid_argument("register_scans: fine_points must be >= 100");
+  if (o.early_coarse_points < 100)
+    throw std::invalid_argument("register_scans: early_coarse_points must be >= 100, got " + std::to_string(o.early_coarse_points));
   if (o.early_fine_points < 100)
     throw std::invalid_argument("register_scans: early_fine_points must be >= 100, got " + std::to_string(o.early_fine_points));
   if (!(o.hopeless_overlap >= 0.f && o.hopeless_overlap <= 1.f))

@@ -2,7 +2,7 @@
 
     /usr/bin/python3 tests/bench/bench_register.py [--points 6000000] [--deg 180] [--metres 2] [--seed 1]
                                                     [--out /tmp/reliquary_bench_register] [--skip-open3d]
-                                                    [--open3d-limit 600]
+                                                    [--skip-first] [--skip-multiway] [--open3d-limit 600]
 
 The chapel is simulated once with `simulate OUT --unregistered DEG,M`: every station in its own
 scanner frame, turned by up to DEG about a random axis and moved up to M, true poses in
@@ -28,6 +28,7 @@ import argparse
 import glob
 import json
 import os
+import resource
 import subprocess
 import sys
 import time
@@ -147,6 +148,7 @@ def main():
     ap.add_argument("--out", default="/tmp/reliquary_bench_register")
     ap.add_argument("--skip-open3d", action="store_true")
     ap.add_argument("--skip-multiway", action="store_true")
+    ap.add_argument("--skip-first", action="store_true", help="no Open3D first-vs-all case (multiway only)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--open3d-limit", type=float, default=600, help="seconds per Open3D case")
     args = ap.parse_args()
@@ -175,6 +177,9 @@ def main():
                        env=env, capture_output=True, text=True)
     secs = time.perf_counter() - t
     print(r.stdout[-3000:])
+    # ru_maxrss of the children waited for so far: the register process (and the simulation, when
+    # this run made it: then the figure is the larger of the two)
+    print("peak RSS of reliquary register: %.2f GB" % (resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1e6))
     if r.returncode not in (0, 3):
         print(r.stderr)
         sys.exit(1)
@@ -191,7 +196,7 @@ def main():
             cloud_io.write(path, cloud_io.PointCloud(positions=down, offset=P.offset.copy()))
             small.append(path)
         print("Open3D input: %d points (2 cm voxels)" % sum(len(cloud_io.read(f).positions) for f in small))
-        modes = ["first"] + ([] if args.skip_multiway else ["multi"])
+        modes = ([] if args.skip_first else ["first"]) + ([] if args.skip_multiway else ["multi"])
         for mode in modes:
             t = time.perf_counter()
             try:

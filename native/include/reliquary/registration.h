@@ -35,6 +35,8 @@ struct RegistrationOptions {
   float keypoint_voxel = 0.2f;    // descriptors are matched at one point per such voxel
   int max_keypoints = 5000;       // per scan (a seeded subset when more)
   float match_tolerance = 0.25f;  // global match: consistency and inlier distance
+  int early_coarse_points = 2000; // the first coarse ICP round's source (of the 5000-point coarse
+                                  // sample of the feature cloud; the second round uses all)
   int hypotheses = 8;             // global-match hypotheses through the coarse ICP per pair
   int fine_hypotheses = 3;        // the best of them (coarse agreement) through the fine ICP; all
                                   // that pass are kept as the pair's candidates
