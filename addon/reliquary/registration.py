@@ -72,7 +72,7 @@ def split_scans(path, c):
     multi = len(groups) > 1
     scans = []
     for s, idx in groups:
-        part = c if idx is None else c.subset(idx)
+        part = c if idx is None or len(idx) == len(c) else c.subset(idx)  # one station: no copy
         st = c.stations[s] if s < len(c.stations) else {}
         pose = np.asarray(st.get("transform", np.eye(4)), dtype=np.float64) if st else np.eye(4)
         world = part.world_positions()

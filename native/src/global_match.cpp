@@ -40,36 +40,57 @@ struct Nearest {
   float second = std::numeric_limits<float>::infinity();
 };
 
-// For every row of Q its nearest and second-nearest row of R (squared Euclidean), blocked GEMM.
-std::vector<Nearest> nearest_descriptors(const RowMatXf& Q, const RowMatXf& R) {
-  std::vector<Nearest> out(Q.rows());
-  if (R.rows() == 0) return out;
+void keep_two(Nearest& n, float d, int32_t j) {
+  if (d < n.best) {
+    n.second = n.best;
+    n.best = d;
+    n.index = j;
+  } else if (d < n.second) {
+    n.second = d;
+  }
+}
+
+// For every row of Q its nearest and second-nearest row of R, and for every row of R the same in
+// Q (squared Euclidean), from one blocked GEMM: each block of Q's rows gives its rows' results and
+// a partial result per row of R, merged in block order (so ties go to the lower index, as a scan
+// in order would).
+void mutual_nearest_descriptors(const RowMatXf& Q, const RowMatXf& R, std::vector<Nearest>& q_in_r,
+                                std::vector<Nearest>& r_in_q) {
+  q_in_r.assign(Q.rows(), Nearest());
+  r_in_q.assign(R.rows(), Nearest());
+  if (R.rows() == 0 || Q.rows() == 0) return;
   const Eigen::VectorXf rn = R.rowwise().squaredNorm();
   const Eigen::Index block = 256;
   const Eigen::Index blocks = (Q.rows() + block - 1) / block;
+  std::vector<Nearest> partial(size_t(blocks) * R.rows());  // per block, per row of R (distances without |r|^2)
   tbb::parallel_for(Eigen::Index(0), blocks, [&](Eigen::Index b) {
     const Eigen::Index start = b * block, count = std::min(block, Q.rows() - start);
     Eigen::MatrixXf D = -2.f * (Q.middleRows(start, count) * R.transpose());
-    D.rowwise() += rn.transpose();
+    Nearest* col = &partial[size_t(b) * R.rows()];
     for (Eigen::Index i = 0; i < count; ++i) {
+      const float qn = Q.row(start + i).squaredNorm();
       Nearest n;
       for (Eigen::Index j = 0; j < R.rows(); ++j) {
-        const float d = D(i, j);
-        if (d < n.best) {
-          n.second = n.best;
-          n.best = d;
-          n.index = int32_t(j);
-        } else if (d < n.second) {
-          n.second = d;
-        }
+        const float d = D(i, j) + rn(j);
+        keep_two(n, d, int32_t(j));
+        keep_two(col[j], D(i, j) + qn, int32_t(start + i));
       }
-      const float qn = Q.row(start + i).squaredNorm();
       n.best = std::max(0.f, n.best + qn);
       n.second = std::max(0.f, n.second + qn);
-      out[start + i] = n;
+      q_in_r[start + i] = n;
     }
   });
-  return out;
+  tbb::parallel_for(Eigen::Index(0), R.rows(), [&](Eigen::Index j) {
+    Nearest n;
+    for (Eigen::Index b = 0; b < blocks; ++b) {
+      const Nearest& p = partial[size_t(b) * R.rows() + j];
+      keep_two(n, p.best, p.index);
+      if (p.second < n.second) n.second = p.second;
+    }
+    n.best = std::max(0.f, n.best + rn(j));
+    n.second = std::max(0.f, n.second + rn(j));
+    r_in_q[j] = n;
+  });
 }
 
 double angle_between(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
@@ -101,9 +122,8 @@ GlobalMatchResult global_match(const Eigen::Ref<const RowMatX3f>& S, const Eigen
 
   // 1. Mutual nearest descriptors, ordered by the ratio best / second best (Lowe 2004).
   const RowMatXf fs = FS, ft = FT;
-  const std::vector<Nearest> st = nearest_descriptors(fs, ft);
-  report_progress(progress, 0.3f);
-  const std::vector<Nearest> ts = nearest_descriptors(ft, fs);
+  std::vector<Nearest> st, ts;
+  mutual_nearest_descriptors(fs, ft, st, ts);
   report_progress(progress, 0.6f);
   struct Corr {
     int32_t s, t;
@@ -142,7 +162,6 @@ GlobalMatchResult global_match(const Eigen::Ref<const RowMatX3f>& S, const Eigen
     degree[i] = d;
   });
   report_progress(progress, 0.75f);
-  auto linked = [&](int i, int j) { return (adj[size_t(i) * words + (j >> 6)] >> (j & 63)) & 1u; };
 
   // 3. Greedy maximal cliques from the best-connected seeds; each gives a Kabsch hypothesis.
   std::vector<int> by_degree(n);
@@ -173,13 +192,16 @@ GlobalMatchResult global_match(const Eigen::Ref<const RowMatX3f>& S, const Eigen
   tbb::parallel_for(0, seeds, [&](int q) {
     const int seed = by_degree[q];
     if (degree[seed] + 1 < o.min_clique) return;
+    // Greedy: each candidate (by degree) joins when it is linked to every member so far, i.e. its
+    // bit is set in the AND of the members' rows (kept as one bitset: a word per 64 candidates).
     std::vector<int> clique{seed};
+    std::vector<uint64_t> common(adj.begin() + size_t(seed) * words, adj.begin() + size_t(seed + 1) * words);
     for (int c : by_degree) {
-      if (c == seed || !linked(seed, c)) continue;
+      if (c == seed || !((common[c >> 6] >> (c & 63)) & 1u)) continue;
       if (degree[c] + 1 < int(clique.size())) break;  // cannot be in a clique this large (sorted)
-      bool all = true;
-      for (size_t m = 1; m < clique.size() && all; ++m) all = linked(clique[m], c);
-      if (all) clique.push_back(c);
+      clique.push_back(c);
+      const uint64_t* row = &adj[size_t(c) * words];
+      for (int w = 0; w < words; ++w) common[w] &= row[w];
     }
     if (int(clique.size()) < o.min_clique) return;
     Eigen::Matrix4d M = fit(clique);
