@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -29,18 +30,7 @@
 #include "reliquary/pose_graph.h"
 #include "reliquary/voxel_downsample.h"
 
-#include <atomic>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 namespace rq {
-namespace prof_tmp {
-std::atomic<long long> t[8], its[8], calls[8];
-inline IcpResult rec(int k, IcpResult r) { its[k] += r.iterations; calls[k] += 1; return r; }
-struct Scope { int k; std::chrono::steady_clock::time_point s = std::chrono::steady_clock::now();
-  explicit Scope(int k) : k(k) {}
-  ~Scope() { t[k] += std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - s).count(); } };
-}
 
 namespace {
 
@@ -219,8 +209,8 @@ IcpOptions icp_options(float distance, int iterations) {
 bool refine_coarse_round(const Prepared& A, const Prepared& B, const RegistrationOptions& o, int round,
                          const Eigen::Matrix4d& start, Eigen::Matrix4d& out) {
   try {
-    out = prof_tmp::rec(round, icp(round == 0 ? B.early_coarse_sample : B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
-                              icp_options(round == 0 ? o.match_tolerance : o.feature_voxel, 30), start))
+    out = icp(round == 0 ? B.early_coarse_sample : B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
+              icp_options(round == 0 ? o.match_tolerance : o.feature_voxel, 30), start)
               .transform;
     return out.allFinite();
   } catch (const std::invalid_argument&) {
@@ -236,11 +226,11 @@ bool refine(const Prepared& A, const Prepared& B, const RegistrationOptions& o, 
   Eigen::Matrix4d M = start;
   if (coarse && !(refine_coarse_round(A, B, o, 0, M, M) && refine_coarse_round(A, B, o, 1, M, M))) return false;
   try {
-    M = prof_tmp::rec(4, icp(B.early_sample, *A.fine_index, A.fine, A.fine_normals, icp_options(2.f * o.overlap_distance, 30), M)).transform;
-    M = prof_tmp::rec(5, icp(B.early_sample, *A.fine_index, A.fine, A.fine_normals, icp_options(o.overlap_distance, 40), M)).transform;
+    M = icp(B.early_sample, *A.fine_index, A.fine, A.fine_normals, icp_options(2.f * o.overlap_distance, 30), M).transform;
+    M = icp(B.early_sample, *A.fine_index, A.fine, A.fine_normals, icp_options(o.overlap_distance, 40), M).transform;
     IcpOptions tight = icp_options(o.overlap_distance, 40);
     tight.max_plane_distance = o.plane_distance;
-    M = prof_tmp::rec(6, icp(B.sample, *A.fine_index, A.fine, A.fine_normals, tight, M)).transform;
+    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, tight, M).transform;
     out = M;
     return out.allFinite();
   } catch (const std::invalid_argument&) {
@@ -348,7 +338,6 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
     GlobalMatchOptions go;
     go.tolerance = o.match_tolerance;
     go.hypotheses = o.hypotheses;
-    prof_tmp::Scope sc0(0);
     const GlobalMatchResult gm = global_match(B.keypoints, B.descriptors, A.keypoints, A.descriptors, go);
     // Every hypothesis through the coarse ICP (hypotheses that its first round brings to the same
     // motion go on once), ranked by its coarse agreement (free space counted against it); the best
@@ -364,35 +353,20 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
     std::vector<Coarse> coarse;
     for (const MatchHypothesis& h : gm.hypotheses) {
       Eigen::Matrix4d T1, T;
-      bool okc;
-      { prof_tmp::Scope sc(1); okc = refine_coarse_round(A, B, o, 0, h.transform, T1); }
-      if (!okc) continue;
+      if (!refine_coarse_round(A, B, o, 0, h.transform, T1)) continue;
       bool seen = false;
       for (const Eigen::Matrix4d& f : first_round) seen = seen || same_motion(f, T1, same_angle, same_shift);
       if (seen) continue;
       first_round.push_back(T1);
-      { prof_tmp::Scope sc(1); okc = refine_coarse_round(A, B, o, 1, T1, T); }
-      if (!okc) continue;
+      if (!refine_coarse_round(A, B, o, 1, T1, T)) continue;
       for (const Coarse& c : coarse) seen = seen || same_motion(c.T, T, same_angle, same_shift);
-      prof_tmp::Scope sc(2);
       if (!seen) coarse.push_back({T, coarse_agreement(A, B, T, o)});
     }
     std::stable_sort(coarse.begin(), coarse.end(), [](const Coarse& x, const Coarse& y) { return x.score > y.score; });
-    if (std::getenv("RQ_REG_DUMP"))
-      for (size_t c = 0; c < coarse.size(); ++c) {
-        const Eigen::Matrix4d& M = coarse[c].T;
-        std::fprintf(stderr, "COARSE %d %d %zu %.5f %zu", a, b, c, coarse[c].score, gm.hypotheses.size());
-        for (int r = 0; r < 3; ++r)
-          for (int q = 0; q < 4; ++q) std::fprintf(stderr, " %.9g", M(r, q));
-        std::fprintf(stderr, "\n");
-      }
     const double worth = coarse.empty() ? 0.0 : std::max(double(o.hopeless_overlap), double(o.fine_ratio) * coarse[0].score);
     for (size_t c = 0; c < coarse.size() && c < size_t(o.fine_hypotheses) && coarse[c].score >= worth; ++c) {
       Eigen::Matrix4d T;
-      bool okf;
-      { prof_tmp::Scope sc(3); okf = refine(A, B, o, coarse[c].T, false, T); }
-      prof_tmp::Scope sc4(4);
-      if (okf) add(T);
+      if (refine(A, B, o, coarse[c].T, false, T)) add(T);
     }
     if (!coarse.empty() && coarse[0].score < o.hopeless_overlap) {
       out.link.transform = coarse[0].T;
@@ -865,10 +839,6 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
   });
   for (size_t k = 0; k < pairs.size(); ++k) res.links.push_back(outcome[k].link);
   report_progress(progress, 1.f);
-  if (std::getenv("RQ_REG_PROFILE"))
-    for (int k = 0; k < 5; ++k) std::fprintf(stderr, "prof stage %d: %.1f thread-s\n", k, prof_tmp::t[k] / 1e6);
-  if (std::getenv("RQ_REG_PROFILE"))
-    for (int k = 0; k < 7; ++k) std::fprintf(stderr, "icp call %d: %lld calls, %.1f iterations avg\n", k, (long long)prof_tmp::calls[k], prof_tmp::its[k] / std::max(1.0, double(prof_tmp::calls[k])));
   return res;
 }
 
