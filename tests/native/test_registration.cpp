@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <tbb/task_arena.h>
 
 #include "reliquary/fpfh.h"
 #include "reliquary/global_match.h"
@@ -274,6 +275,28 @@ TEST(RegisterScans, PairsThatDoNotOverlapArePrunedBeforeTheFineIcp) {
   EXPECT_FALSE(r.scans[2].registered);
   const RowMatX3f got = rq::transform_points(b, r.scans[1].matrix), want = rq::transform_points(b, m1);
   EXPECT_LT(std::sqrt((got - want).rowwise().squaredNorm().mean()), 0.002);
+}
+
+// The pairs run in one parallel loop: the poses must not depend on the thread count.
+TEST(RegisterScans, SamePosesWhateverTheThreadCount) {
+  const Scene room = cluttered_room(2);
+  const Eigen::Matrix4d m1 = motion(-50, {0, 0.1, 1}, {0.5, 1, 0}), m2 = motion(120, {0.1, 0.1, 1}, {-1, 0.5, 0.2});
+  const RowMatX3f a = room.sample(60000, 0.001, 21, [](const Eigen::Vector3d& p) { return p.x() <= 4; });
+  const RowMatX3f b = rq::transform_points(
+      room.sample(60000, 0.001, 22, [](const Eigen::Vector3d& p) { return p.x() >= 1.5; }), m1.inverse());
+  const RowMatX3f c = rq::transform_points(
+      room.sample(60000, 0.001, 23, [](const Eigen::Vector3d& p) { return p.y() <= 2.5; }), m2.inverse());
+  rq::RegistrationResult one, two;
+  tbb::task_arena(1).execute([&] { one = run({a, b, c}); });
+  tbb::task_arena(2).execute([&] { two = run({a, b, c}); });
+  ASSERT_EQ(one.scans.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(one.scans[i].registered) << i;
+    EXPECT_EQ(one.scans[i].registered, two.scans[i].registered) << i;
+    EXPECT_TRUE(one.scans[i].matrix == two.scans[i].matrix) << "scan " << i << "\n" << one.scans[i].matrix << "\n"
+                                                          << two.scans[i].matrix;
+  }
+  for (size_t k = 0; k < one.links.size(); ++k) EXPECT_EQ(one.links[k].status, two.links[k].status) << k;
 }
 
 TEST(RegisterScans, PlanarSceneIsRejectedNotGuessed) {
