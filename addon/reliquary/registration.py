@@ -194,7 +194,13 @@ def merged_cloud(scans, result):
     keep = [i for i, s in enumerate(result["scans"]) if s["registered"]]
     ref = scans[result["reference"]]
     offset = ref.cloud.offset.copy()
-    parts, station, stations = [], [], []
+    # Filled in place, a million points at a time in float64: no per-scan copies to concatenate
+    # (at 60 M points those were 0.8 GB of the peak).
+    total = sum(len(scans[i]) for i in keep)
+    positions = np.empty((total, 3), np.float32)
+    station = np.empty(total, np.int32)
+    stations = []
+    at = 0
     for i, (sc, rs) in enumerate(zip(scans, result["scans"])):
         M = np.asarray(rs["matrix"]) @ _translation(sc.origin)  # local -> reference frame
         if rs["registered"] and sc.viewpoint is not None:
@@ -202,19 +208,22 @@ def merged_cloud(scans, result):
         else:
             stations.append({"position": None})
         if i in keep:
-            pts = sc.local.astype(np.float64) @ M[:3, :3].T + (M[:3, 3] - offset)
-            parts.append(pts.astype(np.float32))
-            station.append(np.full(len(sc), i, dtype=np.int32))
+            n = len(sc)
+            for s0 in range(0, n, 1 << 20):
+                block = sc.local[s0:s0 + (1 << 20)].astype(np.float64) @ M[:3, :3].T
+                block += M[:3, 3] - offset
+                positions[at + s0:at + s0 + len(block)] = block
+            station[at:at + n] = i
+            at += n
     clouds = [scans[i].cloud for i in keep]
     def stack(name):
         vals = [getattr(c, name) for c in clouds]
         return None if not vals or any(v is None for v in vals) else np.concatenate(vals)
     label_names = set.intersection(*[set(c.labels) for c in clouds]) if clouds else set()
     labels = {n: np.concatenate([c.labels[n] for c in clouds]) for n in sorted(label_names)}
-    positions = np.concatenate(parts) if parts else np.zeros((0, 3), np.float32)
     return PointCloud(positions=positions, offset=offset, colors=stack("colors"),
                       intensity=stack("intensity"),
-                      station=np.concatenate(station) if station else None,
+                      station=station if keep else None,
                       stations=stations, labels=labels)
 
 

@@ -44,8 +44,10 @@ struct RegistrationOptions {
                                   // coarse sample within feature_voxel, free space counted
                                   // against it) is below this is not refined; a pair whose best is
                                   // below it gets no fine ICP ("no overlap"); 0 = refine all
-  float fine_ratio = 0.5f;        // ... nor one scoring below this share of the pair's best (a
-                                  // twin of the truth scores about as well and goes on); 0 = off
+  float fine_ratio = 0.25f;       // ... nor one scoring below this share of the pair's best (a
+                                  // twin of the truth can score more than the truth here: 2.3x in
+                                  // test_register_symmetric's twin room, where 0.5 lost the truth);
+                                  // 0 = off
   int fine_points = 20000;        // ICP source points sampled from the fine cloud per pair
   int early_fine_points = 5000;   // of them, the first two fine ICP rounds' source (the last,
                                   // which sets the result, runs on all fine_points)
