@@ -5,11 +5,12 @@
 #include "reliquary/registration.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include <tbb/blocked_range.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -19,6 +20,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "reliquary/fpfh.h"
 #include "reliquary/global_match.h"
@@ -43,7 +45,9 @@ struct Prepared {
   RowMatX3f keypoints;
   RowMatXf descriptors;
   RowMatX3f sample;         // of the fine cloud: ICP source and figures
+  RowMatX3f early_sample;   // a subset of sample: the first fine ICP rounds
   RowMatX3f coarse_sample;  // of the feature cloud: coarse ICP source
+  RowMatX3f early_coarse_sample;  // a subset of it: the first coarse ICP round
   RowMatX3f check;          // of the fine cloud: hypothesis scores (pairs and joins of groups)
   // Free space seen from the scanner: per direction cell the nearest range (3 x 3 cells dilated),
   // +inf where nothing returned. Empty when the scanner position is unknown.
@@ -199,34 +203,31 @@ IcpOptions icp_options(float distance, int iterations) {
   return o;
 }
 
-// Coarse ICP (feature clouds) from `start`; false when ICP found too few pairs on the way.
-bool refine_coarse(const Prepared& A, const Prepared& B, const RegistrationOptions& o, const Eigen::Matrix4d& start,
-                   Eigen::Matrix4d& out) {
+// One round of the coarse ICP (feature clouds) from `start`: round 0 (gate match_tolerance, on B's
+// early coarse sample) or round 1 (gate feature_voxel, the whole coarse sample); false when ICP
+// found too few pairs on the way.
+bool refine_coarse_round(const Prepared& A, const Prepared& B, const RegistrationOptions& o, int round,
+                         const Eigen::Matrix4d& start, Eigen::Matrix4d& out) {
   try {
-    Eigen::Matrix4d M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
-                            icp_options(o.match_tolerance, 30), start).transform;
-    M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals, icp_options(o.feature_voxel, 30), M)
-            .transform;
-    out = M;
+    out = icp(round == 0 ? B.early_coarse_sample : B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
+              icp_options(round == 0 ? o.match_tolerance : o.feature_voxel, 30), start)
+              .transform;
     return out.allFinite();
   } catch (const std::invalid_argument&) {
     return false;
   }
 }
 
-// Coarse then fine ICP from `start`; false when ICP found too few pairs on the way.
+// Coarse (optional) then fine ICP from `start`; false when ICP found too few pairs on the way.
+// The first two fine rounds (gates 2 and 1 overlap_distance) run on B's early sample (a subset of
+// its fine sample), the last (plane_distance) on the whole fine sample: it alone sets the result.
 bool refine(const Prepared& A, const Prepared& B, const RegistrationOptions& o, Eigen::Matrix4d start,
             bool coarse, Eigen::Matrix4d& out) {
+  Eigen::Matrix4d M = start;
+  if (coarse && !(refine_coarse_round(A, B, o, 0, M, M) && refine_coarse_round(A, B, o, 1, M, M))) return false;
   try {
-    Eigen::Matrix4d M = start;
-    if (coarse) {
-      M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
-              icp_options(o.match_tolerance, 30), M).transform;
-      M = icp(B.coarse_sample, *A.feature_index, A.feature, A.feature_normals,
-              icp_options(o.feature_voxel, 30), M).transform;
-    }
-    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, icp_options(2.f * o.overlap_distance, 30), M).transform;
-    M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, icp_options(o.overlap_distance, 40), M).transform;
+    M = icp(B.early_sample, *A.fine_index, A.fine, A.fine_normals, icp_options(2.f * o.overlap_distance, 30), M).transform;
+    M = icp(B.early_sample, *A.fine_index, A.fine, A.fine_normals, icp_options(o.overlap_distance, 40), M).transform;
     IcpOptions tight = icp_options(o.overlap_distance, 40);
     tight.max_plane_distance = o.plane_distance;
     M = icp(B.sample, *A.fine_index, A.fine, A.fine_normals, tight, M).transform;
@@ -338,25 +339,40 @@ PairOutcome process_pair(const Prepared& A, const Prepared& B, int a, int b, con
     go.tolerance = o.match_tolerance;
     go.hypotheses = o.hypotheses;
     const GlobalMatchResult gm = global_match(B.keypoints, B.descriptors, A.keypoints, A.descriptors, go);
-    // Every hypothesis through the coarse ICP, ranked by its coarse agreement (free space counted
-    // against it); the best few through the fine ICP. None is dropped for being second: a twin
-    // and the truth both go on, and the joins of groups (below) decide between them.
+    // Every hypothesis through the coarse ICP (hypotheses that its first round brings to the same
+    // motion go on once), ranked by its coarse agreement (free space counted against it); the best
+    // few through the fine ICP. None is dropped for being second while it scores about as well as
+    // the best (fine_ratio): a twin and the truth both go on, and the joins of groups (below)
+    // decide between them. One far below the best, or below hopeless_overlap, is not refined: a
+    // pair whose every hypothesis is hopeless gets no fine ICP at all ("no overlap").
     struct Coarse {
       Eigen::Matrix4d T;
       double score;
     };
+    std::vector<Eigen::Matrix4d> first_round;
     std::vector<Coarse> coarse;
     for (const MatchHypothesis& h : gm.hypotheses) {
-      Eigen::Matrix4d T;
-      if (!refine_coarse(A, B, o, h.transform, T)) continue;
+      Eigen::Matrix4d T1, T;
+      if (!refine_coarse_round(A, B, o, 0, h.transform, T1)) continue;
       bool seen = false;
+      for (const Eigen::Matrix4d& f : first_round) seen = seen || same_motion(f, T1, same_angle, same_shift);
+      if (seen) continue;
+      first_round.push_back(T1);
+      if (!refine_coarse_round(A, B, o, 1, T1, T)) continue;
       for (const Coarse& c : coarse) seen = seen || same_motion(c.T, T, same_angle, same_shift);
       if (!seen) coarse.push_back({T, coarse_agreement(A, B, T, o)});
     }
     std::stable_sort(coarse.begin(), coarse.end(), [](const Coarse& x, const Coarse& y) { return x.score > y.score; });
-    for (size_t c = 0; c < coarse.size() && c < size_t(o.fine_hypotheses); ++c) {
+    const double worth = coarse.empty() ? 0.0 : std::max(double(o.hopeless_overlap), double(o.fine_ratio) * coarse[0].score);
+    for (size_t c = 0; c < coarse.size() && c < size_t(o.fine_hypotheses) && coarse[c].score >= worth; ++c) {
       Eigen::Matrix4d T;
       if (refine(A, B, o, coarse[c].T, false, T)) add(T);
+    }
+    if (!coarse.empty() && coarse[0].score < o.hopeless_overlap) {
+      out.link.transform = coarse[0].T;
+      out.link.overlap = std::max(0.0, coarse[0].score);
+      out.link.status = "no overlap";
+      return out;
     }
   }
   // Plausible: enough overlap, every motion constrained, not mostly in free space.
@@ -553,7 +569,9 @@ void prepare(const Eigen::Ref<const RowMatX3f>& P, const Eigen::Vector3f* viewpo
     s.build_free_space(P, *no.toward, std::max(o.free_space_cell_deg, sparse_deg));
   }
   s.sample = random_rows(s.fine, o.fine_points, seed * 2654435761u + 1);
+  s.early_sample = random_rows(s.sample, o.early_fine_points, seed * 2654435761u + 4);
   s.coarse_sample = random_rows(s.feature, 5000, seed * 2654435761u + 2);
+  s.early_coarse_sample = random_rows(s.coarse_sample, o.early_coarse_points, seed * 2654435761u + 5);
   s.check = random_rows(s.fine, o.check_points, seed * 2654435761u + 3);
   s.usable = s.keypoints.rows() >= 10;
 }
@@ -573,6 +591,14 @@ void validate_options(const RegistrationOptions& o) {
   positive(o.plane_distance, "plane_distance");
   if (o.max_keypoints < 10) throw std::invalid_argument("register_scans: max_keypoints must be >= 10");
   if (o.fine_points < 100) throw std::invalid_argument("register_scans: fine_points must be >= 100");
+  if (o.early_coarse_points < 100)
+    throw std::invalid_argument("register_scans: early_coarse_points must be >= 100, got " + std::to_string(o.early_coarse_points));
+  if (o.early_fine_points < 100)
+    throw std::invalid_argument("register_scans: early_fine_points must be >= 100, got " + std::to_string(o.early_fine_points));
+  if (!(o.hopeless_overlap >= 0.f && o.hopeless_overlap <= 1.f))
+    throw std::invalid_argument("register_scans: hopeless_overlap must be in [0, 1], got " + std::to_string(o.hopeless_overlap));
+  if (!(o.fine_ratio >= 0.f && o.fine_ratio <= 1.f))
+    throw std::invalid_argument("register_scans: fine_ratio must be in [0, 1], got " + std::to_string(o.fine_ratio));
   if (o.hypotheses < 1) throw std::invalid_argument("register_scans: hypotheses must be >= 1");
   if (o.fine_hypotheses < 1) throw std::invalid_argument("register_scans: fine_hypotheses must be >= 1");
   positive(o.free_space_cell_deg, "free_space_cell_deg");
@@ -627,14 +653,21 @@ RegistrationResult register_scans(const std::vector<Eigen::Ref<const RowMatX3f>>
   std::vector<Eigen::Matrix4d> guess(pairs.size());
   if (guided)
     for (size_t k = 0; k < pairs.size(); ++k) guess[k] = inverse_rigid(initial[pairs[k].first]) * initial[pairs[k].second];
-  const size_t batch = size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
-  for (size_t start = 0; start < pairs.size(); start += batch) {
-    const size_t end = std::min(pairs.size(), start + batch);
-    tbb::parallel_for(start, end, [&](size_t k) {
-      const int a = pairs[k].first, b = pairs[k].second;
-      outcome[k] = process_pair(prep[a], prep[b], a, b, o, guided ? &guess[k] : nullptr);
+  // One parallel loop over all pairs (a pair's cost varies by 10x: batches of a core's count left
+  // cores idle); progress and cancel from the calling thread whenever it finishes a pair.
+  {
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<size_t> done{0};
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, pairs.size(), 1), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t k = r.begin(); k < r.end(); ++k) {
+        const int a = pairs[k].first, b = pairs[k].second;
+        outcome[k] = process_pair(prep[a], prep[b], a, b, o, guided ? &guess[k] : nullptr);
+        const size_t finished = ++done;
+        if (std::this_thread::get_id() == caller)
+          report_progress(progress, 0.3f + 0.55f * float(finished) / float(pairs.size()));
+      }
     });
-    report_progress(progress, 0.3f + 0.55f * float(end) / float(pairs.size()));
+    report_progress(progress, 0.85f);
   }
 
   // 3. Groups and the poses inside them: joined by agreement, or given by the initial poses.

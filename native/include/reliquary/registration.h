@@ -35,10 +35,22 @@ struct RegistrationOptions {
   float keypoint_voxel = 0.2f;    // descriptors are matched at one point per such voxel
   int max_keypoints = 5000;       // per scan (a seeded subset when more)
   float match_tolerance = 0.25f;  // global match: consistency and inlier distance
+  int early_coarse_points = 2000; // the first coarse ICP round's source (of the 5000-point coarse
+                                  // sample of the feature cloud; the second round uses all)
   int hypotheses = 8;             // global-match hypotheses through the coarse ICP per pair
   int fine_hypotheses = 3;        // the best of them (coarse agreement) through the fine ICP; all
                                   // that pass are kept as the pair's candidates
+  float hopeless_overlap = 0.05f; // a coarse hypothesis whose coarse agreement (share of the
+                                  // coarse sample within feature_voxel, free space counted
+                                  // against it) is below this is not refined; a pair whose best is
+                                  // below it gets no fine ICP ("no overlap"); 0 = refine all
+  float fine_ratio = 0.25f;       // ... nor one scoring below this share of the pair's best (a
+                                  // twin of the truth can score more than the truth here: 2.3x in
+                                  // test_register_symmetric's twin room, where 0.5 lost the truth);
+                                  // 0 = off
   int fine_points = 20000;        // ICP source points sampled from the fine cloud per pair
+  int early_fine_points = 5000;   // of them, the first two fine ICP rounds' source (the last,
+                                  // which sets the result, runs on all fine_points)
   float overlap_distance = 0.05f; // a fine point with a partner this close overlaps
   float plane_distance = 0.01f;   // the last fine ICP rounds (and the pose graph's information)
                                   // keep only pairs this close along the target normal: a pair
@@ -90,7 +102,8 @@ struct RegistrationLink {
   double weight = 0;    // line-process weight (0 when never in the graph)
   std::string status;   // "used", "switched off", "inconsistent" (the joined poses agree with
                         // none of its hypotheses), "ambiguous", "not joined to the reference",
-                        // "unconstrained", "low overlap", "free-space conflict", "no match",
+                        // "unconstrained", "low overlap", "no overlap" (every hypothesis
+                        // hopeless after the coarse ICP: no fine ICP), "free-space conflict", "no match",
                         // "too few points"
 };
 
