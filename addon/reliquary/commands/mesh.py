@@ -79,13 +79,13 @@ def mesh_auto(args):
     from ..mesh_choice import mesh_auto as choose
     from ..reconstruction import ball_pivoting_mesh, poisson_mesh, support_unit
     from ..settings import MeshSettings
+    from .mesh_poisson import check_poisson_options
 
     if args.radius_abs:
         raise ValueError("--radius-abs: --method auto takes --radii (multiples of the mean spacing)")
-    if args.depth is not None and args.spacing is not None:
-        raise ValueError("--depth and --spacing: give one of them")
-    if args.spacing is not None and not args.spacing > 0:
-        raise ValueError("--spacing: expected a length > 0 in metres, got %g" % args.spacing)
+    if args.trim_by != "vertices":
+        raise ValueError("--trim-by points: --method auto trims by the mesh's vertices (and the points' support)")
+    check_poisson_options(args)
     settings = MeshSettings.parse(dict(
         method="auto", sampling="none", smooth=False, radii=args.radii or [2.0, 4.0],
         min_component=args.min_component, size=args.spacing or 0.0, poisson_depth=args.depth or 0,

@@ -5,15 +5,20 @@ from ..progress import TerminalProgress
 from .scan import read_oriented
 
 
-def mesh_poisson(args):
-    if not str(args.output).lower().endswith(".ply"):
-        raise ValueError("%s: the mesh is written as .ply" % args.output)
+def check_poisson_options(args):
+    """The Poisson options of `mesh` (--depth, --spacing, --trim), refused with a one-line message."""
     if args.depth is not None and args.spacing is not None:
         raise ValueError("--depth and --spacing: give one of them")
     if args.spacing is not None and not args.spacing > 0:
         raise ValueError("--spacing: expected a length > 0 in metres, got %g" % args.spacing)
     if not 0.0 <= args.trim < 1.0:
         raise ValueError("--trim: expected a density quantile in [0, 1), got %g" % args.trim)
+
+
+def mesh_poisson(args):
+    if not str(args.output).lower().endswith(".ply"):
+        raise ValueError("%s: the mesh is written as .ply" % args.output)
+    check_poisson_options(args)
     by_points = getattr(args, "trim_by", "vertices") == "points"
     c = read_oriented(args.input, "screened Poisson")
     nat = native.load()
